@@ -1,0 +1,1 @@
+//! Identity checks as data, used by `verify`, the tests and the fuzz targets.

@@ -1,0 +1,1 @@
+//! Readers and writers: cdd `.ext`/`.ine`, OFF, JSON; exact number syntax.

@@ -1,0 +1,19 @@
+//! # polardual
+//!
+//! Exact generalized barycentric coordinates by the polar-dual construction of Ju,
+//! Schaefer, Warren and Desbrun (SGP 2005), in any dimension, over rational numbers and —
+//! through the same generic code — over `f64`.
+//!
+//! Layers, bottom to top (a module imports only from below): [`scalar`], [`linalg`],
+//! [`polytope`], [`io`], [`check`]. See `ARCHITECTURE.md`.
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod check;
+pub mod io;
+pub mod linalg;
+pub mod polytope;
+pub mod scalar;
+
+pub use polytope::{Generator, Inequality, Polytope, PolytopeError};
+pub use scalar::{ExactInt, ExactScalar, Int, Rational, Scalar};

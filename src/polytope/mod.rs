@@ -1,0 +1,374 @@
+//! Convex polyhedra in any dimension with their exact combinatorics.
+//!
+//! A [`Polytope`] is a full-dimensional, pointed convex polyhedron `P ⊂ R^d` (bounded, or
+//! unbounded with rays). It is built exactly from a V-representation
+//! ([`Polytope::from_generators`], [`Polytope::from_vertices`]) or an H-representation
+//! ([`Polytope::from_inequalities`]) by the double description method over big integers
+//! (see [`dd`]), and carries: its vertices and extreme rays, its facets as primitive
+//! integer inequalities, vertex–facet and ray–facet incidences, the edge graph, vertex
+//! figures and the face lattice.
+//!
+//! `Polytope<f64>` is made from an exact one with [`Polytope::from_exact`]: the same
+//! combinatorics, the coordinates rounded, so floating point never decides a predicate.
+
+pub mod dd;
+mod faces;
+mod input;
+
+pub use faces::FaceLattice;
+pub use input::{Generator, Inequality};
+
+use crate::scalar::{ExactScalar, Scalar};
+
+/// Why an input does not describe a full-dimensional pointed polyhedron.
+///
+/// Row indices are 0-based positions in the input slice.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum PolytopeError {
+    /// No rows at all.
+    #[error("the input has no rows")]
+    Empty,
+    /// The ambient dimension is below the supported minimum.
+    #[error("dimension {dim} is not supported (need at least 2)")]
+    DimensionTooSmall {
+        /// The dimension given.
+        dim: usize,
+    },
+    /// The ambient dimension is above the configured limit.
+    #[error("dimension {dim} exceeds the limit of {limit}")]
+    DimensionTooLarge {
+        /// The dimension given.
+        dim: usize,
+        /// The limit.
+        limit: usize,
+    },
+    /// A row has a different number of coordinates than the first row.
+    #[error("row {row} has {got} coordinates, expected {expected}")]
+    WrongLength {
+        /// The row.
+        row: usize,
+        /// The number of coordinates of row 0.
+        expected: usize,
+        /// The number of coordinates of this row.
+        got: usize,
+    },
+    /// Two generator rows are equal (points) or positively parallel (rays).
+    #[error("row {row} duplicates row {first}")]
+    Duplicate {
+        /// The later row.
+        row: usize,
+        /// The earlier row it repeats.
+        first: usize,
+    },
+    /// A ray with direction 0.
+    #[error("row {row} is a ray with zero direction")]
+    ZeroRay {
+        /// The row.
+        row: usize,
+    },
+    /// An inequality `0·y ≤ b` with `b < 0`: nothing satisfies it.
+    #[error("row {row} is an inequality with zero normal and negative right-hand side: the polyhedron is empty")]
+    ContradictoryRow {
+        /// The row.
+        row: usize,
+    },
+    /// A V-representation of a bounded polytope needs at least `d + 1` points.
+    #[error("{got} points and no rays cannot span dimension {dim}: need at least {}", dim + 1)]
+    TooFewPoints {
+        /// The ambient dimension.
+        dim: usize,
+        /// The number of points.
+        got: usize,
+    },
+    /// The input lies in a proper affine subspace.
+    #[error("the input is not full-dimensional: its affine hull has dimension {affine_dim} in R^{dim}")]
+    NotFullDimensional {
+        /// The ambient dimension.
+        dim: usize,
+        /// The dimension of the affine hull of the polyhedron.
+        affine_dim: usize,
+    },
+    /// The polyhedron contains a line: it is not pointed.
+    #[error("the polyhedron contains a line (lineality space of dimension {lineality_dim}); only pointed polyhedra are supported")]
+    Lineality {
+        /// The dimension of the lineality space.
+        lineality_dim: usize,
+    },
+    /// The H-representation has no solution.
+    #[error("the inequalities have no common solution: the polyhedron is empty")]
+    Infeasible,
+    /// A size limit of the exact engine was exceeded.
+    #[error("{what} exceeds the limit of {limit}")]
+    LimitExceeded {
+        /// What was too large.
+        what: &'static str,
+        /// The limit.
+        limit: usize,
+    },
+}
+
+/// What became of one input row.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum RowRole {
+    /// A point row that is vertex number `i` of the polytope.
+    Vertex(usize),
+    /// A ray row that is extreme ray number `j`.
+    Ray(usize),
+    /// A point or ray row that is not extreme (inside, or on a face but not a vertex/ray).
+    RedundantGenerator,
+    /// An inequality row that defines facet number `k` (the first such row for `k`).
+    Facet(usize),
+    /// An inequality row that defines no facet (implied by the others, or a repeat).
+    RedundantInequality,
+}
+
+/// Limits of the exact engine (to bound time and memory on hostile input).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Limits {
+    /// Largest ambient dimension accepted.
+    pub max_dim: usize,
+    /// Largest number of intermediate rays kept by the double description method.
+    pub max_dd_rays: usize,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            max_dim: 32,
+            max_dd_rays: 2_000_000,
+        }
+    }
+}
+
+/// A full-dimensional pointed convex polyhedron with exact combinatorics.
+///
+/// Vertices keep the order of the input rows that produced them (for an H-representation:
+/// lexicographic order); facets keep the order of the input inequalities (for a
+/// V-representation: lexicographic order of their primitive integer rows `(b, a)`).
+#[derive(Clone, Debug)]
+pub struct Polytope<T> {
+    pub(crate) dim: usize,
+    pub(crate) vertices: Vec<Vec<T>>,
+    pub(crate) rays: Vec<Vec<T>>,
+    pub(crate) facets: Vec<Inequality<T>>,
+    pub(crate) facet_vertices: Vec<Vec<usize>>,
+    pub(crate) facet_rays: Vec<Vec<usize>>,
+    pub(crate) vertex_facets: Vec<Vec<usize>>,
+    pub(crate) ray_facets: Vec<Vec<usize>>,
+    pub(crate) edges: Vec<(usize, usize)>,
+    pub(crate) ray_edges: Vec<(usize, usize)>,
+    pub(crate) input_roles: Vec<RowRole>,
+}
+
+/// The facets and edges around one vertex: combinatorially the vertex figure (its
+/// facets are the facets of `P` through the vertex, its vertices the edges at the vertex).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct VertexFigure {
+    /// The vertex.
+    pub vertex: usize,
+    /// Facets of `P` through the vertex, ascending.
+    pub facets: Vec<usize>,
+    /// Edges at the vertex: `Edge::Bounded(j)` to vertex `j`, `Edge::Unbounded(r)` along ray `r`.
+    pub edges: Vec<EdgeEnd>,
+    /// For each entry of `edges`, the positions in `facets` of the facets containing that edge.
+    pub edge_facets: Vec<Vec<usize>>,
+}
+
+/// The far end of an edge at a vertex.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum EdgeEnd {
+    /// A bounded edge to this vertex.
+    Vertex(usize),
+    /// An unbounded edge in the direction of this ray.
+    Ray(usize),
+}
+
+impl<T: Scalar> Polytope<T> {
+    /// The ambient dimension `d`.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+    /// The vertices.
+    pub fn vertices(&self) -> &[Vec<T>] {
+        &self.vertices
+    }
+    /// The extreme rays, as primitive integer directions.
+    pub fn rays(&self) -> &[Vec<T>] {
+        &self.rays
+    }
+    /// `true` if there are no rays.
+    pub fn is_bounded(&self) -> bool {
+        self.rays.is_empty()
+    }
+    /// The facets `a·y ≤ b`, with `(b, a)` a primitive integer vector.
+    pub fn facets(&self) -> &[Inequality<T>] {
+        &self.facets
+    }
+    /// For each facet, the vertices on it (ascending).
+    pub fn facet_vertices(&self) -> &[Vec<usize>] {
+        &self.facet_vertices
+    }
+    /// For each facet, the rays parallel to it (ascending).
+    pub fn facet_rays(&self) -> &[Vec<usize>] {
+        &self.facet_rays
+    }
+    /// For each vertex, the facets through it (ascending).
+    pub fn vertex_facets(&self) -> &[Vec<usize>] {
+        &self.vertex_facets
+    }
+    /// For each ray, the facets parallel to it (ascending).
+    pub fn ray_facets(&self) -> &[Vec<usize>] {
+        &self.ray_facets
+    }
+    /// The bounded edges `(i, j)`, `i < j`, sorted.
+    pub fn edges(&self) -> &[(usize, usize)] {
+        &self.edges
+    }
+    /// The unbounded edges `(vertex, ray)`, sorted.
+    pub fn ray_edges(&self) -> &[(usize, usize)] {
+        &self.ray_edges
+    }
+    /// What became of each input row.
+    pub fn input_roles(&self) -> &[RowRole] {
+        &self.input_roles
+    }
+    /// The input rows (generators) that are not extreme.
+    pub fn redundant_rows(&self) -> Vec<usize> {
+        self.input_roles
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| matches!(r, RowRole::RedundantGenerator))
+            .map(|(i, _)| i)
+            .collect()
+    }
+
+    /// The neighbours of every vertex along edges: `EdgeEnd::Vertex` and `EdgeEnd::Ray`.
+    pub fn vertex_neighbours(&self) -> Vec<Vec<EdgeEnd>> {
+        let mut out = vec![Vec::new(); self.vertices.len()];
+        for &(i, j) in &self.edges {
+            out[i].push(EdgeEnd::Vertex(j));
+            out[j].push(EdgeEnd::Vertex(i));
+        }
+        for &(i, r) in &self.ray_edges {
+            out[i].push(EdgeEnd::Ray(r));
+        }
+        for v in &mut out {
+            v.sort();
+        }
+        out
+    }
+
+    /// The vertex figure of vertex `i`: the facets and edges at `v_i` and which facets
+    /// contain which edge.
+    ///
+    /// # Panics
+    /// If `i` is not a vertex index.
+    pub fn vertex_figure(&self, i: usize) -> VertexFigure {
+        let facets = self.vertex_facets[i].clone();
+        let edges = self.vertex_neighbours().swap_remove(i);
+        let edge_facets = edges
+            .iter()
+            .map(|e| {
+                let other: &[usize] = match *e {
+                    EdgeEnd::Vertex(j) => &self.vertex_facets[j],
+                    EdgeEnd::Ray(r) => &self.ray_facets[r],
+                };
+                facets
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, f)| other.binary_search(f).is_ok())
+                    .map(|(k, _)| k)
+                    .collect()
+            })
+            .collect();
+        VertexFigure {
+            vertex: i,
+            facets,
+            edges,
+            edge_facets,
+        }
+    }
+
+    /// The face lattice (all non-empty faces, by dimension).
+    pub fn face_lattice(&self) -> FaceLattice {
+        FaceLattice::new(self)
+    }
+
+    /// The f-vector `(f_0, …, f_{d−1})`: the number of faces of each dimension below `d`.
+    pub fn f_vector(&self) -> Vec<usize> {
+        self.face_lattice().f_vector()
+    }
+
+    /// The same polyhedron with coordinates converted to another scalar type (exactly
+    /// between rational backends, rounded to nearest for `f64`); the combinatorics are
+    /// copied, never recomputed.
+    pub fn convert<U: Scalar>(&self) -> Polytope<U>
+    where
+        T: ExactScalar,
+    {
+        let cv = |v: &Vec<T>| v.iter().map(U::from_exact).collect::<Vec<U>>();
+        Polytope {
+            dim: self.dim,
+            vertices: self.vertices.iter().map(cv).collect(),
+            rays: self.rays.iter().map(cv).collect(),
+            facets: self
+                .facets
+                .iter()
+                .map(|f| Inequality {
+                    a: cv(&f.a),
+                    b: U::from_exact(&f.b),
+                })
+                .collect(),
+            facet_vertices: self.facet_vertices.clone(),
+            facet_rays: self.facet_rays.clone(),
+            vertex_facets: self.vertex_facets.clone(),
+            ray_facets: self.ray_facets.clone(),
+            edges: self.edges.clone(),
+            ray_edges: self.ray_edges.clone(),
+            input_roles: self.input_roles.clone(),
+        }
+    }
+}
+
+impl Polytope<f64> {
+    /// The floating-point twin of an exact polytope: same combinatorics, coordinates
+    /// rounded to nearest.
+    pub fn from_exact<Q: ExactScalar>(p: &Polytope<Q>) -> Self {
+        p.convert()
+    }
+}
+
+impl<Q: ExactScalar> Polytope<Q> {
+    /// The convex hull of points (no rays), exactly. See [`Polytope::from_generators`].
+    pub fn from_vertices(points: &[Vec<Q>]) -> Result<Self, PolytopeError> {
+        let rows: Vec<Generator<Q>> = points.iter().cloned().map(Generator::Point).collect();
+        Self::from_generators(&rows)
+    }
+
+    /// The polyhedron `conv(points) + cone(rays)`, exactly. A list of rays only denotes the
+    /// cone with apex 0.
+    pub fn from_generators(rows: &[Generator<Q>]) -> Result<Self, PolytopeError> {
+        Self::from_generators_with(rows, &Limits::default())
+    }
+
+    /// [`Polytope::from_generators`] with explicit limits.
+    pub fn from_generators_with(
+        rows: &[Generator<Q>],
+        limits: &Limits,
+    ) -> Result<Self, PolytopeError> {
+        dd::from_generators(rows, limits)
+    }
+
+    /// The polyhedron `{y : a·y ≤ b for every row}`, exactly.
+    pub fn from_inequalities(rows: &[Inequality<Q>]) -> Result<Self, PolytopeError> {
+        Self::from_inequalities_with(rows, &Limits::default())
+    }
+
+    /// [`Polytope::from_inequalities`] with explicit limits.
+    pub fn from_inequalities_with(
+        rows: &[Inequality<Q>],
+        limits: &Limits,
+    ) -> Result<Self, PolytopeError> {
+        dd::from_inequalities(rows, limits)
+    }
+}

@@ -1,0 +1,150 @@
+//! `malachite_q::Rational` and `malachite_nz::integer::Integer` (feature `malachite`).
+
+use super::{ExactInt, ExactScalar, Scalar};
+use malachite_base::num::arithmetic::traits::{
+    AddMulAssign, DivExact, Gcd, Sign, SubMulAssign, UnsignedAbs,
+};
+use malachite_base::num::basic::traits::{One, Zero};
+use malachite_base::num::conversion::traits::RoundingFrom;
+use malachite_base::num::logic::traits::SignificantBits;
+use malachite_base::rounding_modes::RoundingMode;
+use malachite_nz::integer::Integer;
+use malachite_q::Rational;
+use std::cmp::Ordering;
+use std::str::FromStr;
+
+impl Scalar for Rational {
+    const EXACT: bool = true;
+    const NAME: &'static str = "malachite";
+
+    fn zero() -> Self {
+        <Rational as Zero>::ZERO
+    }
+    fn one() -> Self {
+        <Rational as One>::ONE
+    }
+    fn from_i64(n: i64) -> Self {
+        Rational::from(n)
+    }
+    fn from_ratio(p: i64, q: i64) -> Self {
+        assert!(q != 0, "from_ratio: zero denominator");
+        Rational::from_signeds(p, q)
+    }
+    fn from_f64(x: f64) -> Option<Self> {
+        Rational::try_from(x).ok()
+    }
+    fn to_f64(&self) -> f64 {
+        f64::rounding_from(self, RoundingMode::Nearest).0
+    }
+    fn from_decimal_ratio(numer: &str, denom: &str) -> Option<Self> {
+        let n = <Integer as ExactInt>::parse_decimal(numer)?;
+        let d = <Integer as ExactInt>::parse_decimal(denom)?;
+        if ExactInt::is_zero(&d) {
+            return None;
+        }
+        Some(Rational::from_integers(n, d))
+    }
+    fn add(&self, o: &Self) -> Self {
+        self + o
+    }
+    fn sub(&self, o: &Self) -> Self {
+        self - o
+    }
+    fn mul(&self, o: &Self) -> Self {
+        self * o
+    }
+    fn div(&self, o: &Self) -> Self {
+        self / o
+    }
+    fn neg(&self) -> Self {
+        -self
+    }
+    fn add_assign(&mut self, o: &Self) {
+        *self += o;
+    }
+    fn sub_assign(&mut self, o: &Self) {
+        *self -= o;
+    }
+    fn mul_assign(&mut self, o: &Self) {
+        *self *= o;
+    }
+    fn is_zero(&self) -> bool {
+        Sign::sign(self) == Ordering::Equal
+    }
+    fn sign(&self) -> Ordering {
+        Sign::sign(self)
+    }
+}
+
+impl ExactScalar for Rational {
+    type Int = Integer;
+    fn from_int(n: &Integer) -> Self {
+        Rational::from(n)
+    }
+    fn from_ints(n: &Integer, d: &Integer) -> Self {
+        assert!(!ExactInt::is_zero(d), "from_ints: zero denominator");
+        Rational::from_integers_ref(n, d)
+    }
+    fn numer(&self) -> Integer {
+        Integer::from_sign_and_abs_ref(*self >= 0u32, self.numerator_ref())
+    }
+    fn denom(&self) -> Integer {
+        Integer::from(self.denominator_ref())
+    }
+    fn is_integer(&self) -> bool {
+        *self.denominator_ref() == 1u32
+    }
+}
+
+impl ExactInt for Integer {
+    fn zero() -> Self {
+        <Integer as Zero>::ZERO
+    }
+    fn one() -> Self {
+        <Integer as One>::ONE
+    }
+    fn from_i64(n: i64) -> Self {
+        Integer::from(n)
+    }
+    fn parse_decimal(s: &str) -> Option<Self> {
+        let digits = s.strip_prefix('-').unwrap_or(s);
+        if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+            return None;
+        }
+        Integer::from_str(s).ok()
+    }
+    fn add(&self, o: &Self) -> Self {
+        self + o
+    }
+    fn sub(&self, o: &Self) -> Self {
+        self - o
+    }
+    fn mul(&self, o: &Self) -> Self {
+        self * o
+    }
+    fn neg(&self) -> Self {
+        -self
+    }
+    fn add_mul_assign(&mut self, a: &Self, b: &Self) {
+        AddMulAssign::add_mul_assign(self, a, b);
+    }
+    fn sub_mul_assign(&mut self, a: &Self, b: &Self) {
+        SubMulAssign::sub_mul_assign(self, a, b);
+    }
+    fn div_exact(&self, o: &Self) -> Self {
+        assert!(!ExactInt::is_zero(o), "div_exact: division by zero");
+        DivExact::div_exact(self, o)
+    }
+    fn gcd(&self, o: &Self) -> Self {
+        Integer::from(Gcd::gcd(self.unsigned_abs(), o.unsigned_abs()))
+    }
+    fn sign(&self) -> Ordering {
+        Sign::sign(self)
+    }
+    fn bit_length(&self) -> u64 {
+        self.significant_bits()
+    }
+    fn to_f64(&self) -> f64 {
+        f64::rounding_from(self, RoundingMode::Nearest).0
+    }
+}

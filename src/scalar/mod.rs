@@ -1,0 +1,262 @@
+//! Number types: the [`Scalar`] trait (an ordered field), the [`ExactScalar`] trait for
+//! rationals with access to numerator and denominator, and the [`ExactInt`] trait for the
+//! big integers the exact engine computes with.
+//!
+//! Implementations: `f64` (always), `malachite_q::Rational` (feature `malachite`, the
+//! default), `num_rational::BigRational` (feature `num`) and `rug::Rational` (feature
+//! `rug`). Generic code in the rest of the crate is written once against these traits.
+//!
+//! Arithmetic is by reference (`a.add(&b)`) so that big numbers are never copied
+//! implicitly; no impl is `Copy` and there is no silent conversion to `f64`.
+
+use std::cmp::Ordering;
+use std::fmt::{Debug, Display};
+use std::hash::Hash;
+
+mod float;
+#[cfg(feature = "malachite")]
+mod malachite;
+#[cfg(feature = "num")]
+mod num;
+#[cfg(feature = "rug")]
+mod rug;
+
+#[cfg(not(any(feature = "malachite", feature = "num", feature = "rug")))]
+compile_error!("polardual needs at least one exact backend: enable `malachite`, `num` or `rug`");
+
+/// The default exact rational type: malachite's `Rational` when the `malachite` feature is
+/// on, else rug's, else num-rational's `BigRational`.
+#[cfg(feature = "malachite")]
+pub type Rational = malachite_q::Rational;
+/// The default exact rational type: malachite's `Rational` when the `malachite` feature is
+/// on, else rug's, else num-rational's `BigRational`.
+#[cfg(all(not(feature = "malachite"), feature = "rug"))]
+pub type Rational = ::rug::Rational;
+/// The default exact rational type: malachite's `Rational` when the `malachite` feature is
+/// on, else rug's, else num-rational's `BigRational`.
+#[cfg(all(not(feature = "malachite"), not(feature = "rug"), feature = "num"))]
+pub type Rational = num_rational::BigRational;
+
+/// The big-integer type that goes with the default [`Rational`].
+pub type Int = <Rational as ExactScalar>::Int;
+
+/// An ordered field, with arithmetic by reference.
+///
+/// Division by zero is a caller bug: generic code checks `is_zero` before dividing, and
+/// implementations may panic (exact backends) or return an infinity (`f64`).
+pub trait Scalar:
+    Clone + PartialEq + PartialOrd + Debug + Display + Send + Sync + 'static
+{
+    /// `true` for the rational backends, `false` for `f64`.
+    const EXACT: bool;
+    /// A short name of the backend, for reports and benchmarks.
+    const NAME: &'static str;
+
+    /// The additive identity.
+    fn zero() -> Self;
+    /// The multiplicative identity.
+    fn one() -> Self;
+    /// The value of a machine integer (rounded for `f64` beyond 2^53).
+    fn from_i64(n: i64) -> Self;
+    /// The value `p/q`.
+    ///
+    /// # Panics
+    /// If `q == 0`.
+    fn from_ratio(p: i64, q: i64) -> Self;
+    /// The value of a finite double: exactly the dyadic rational it denotes for the
+    /// rational backends, the double itself for `f64`. `None` for NaN and infinities.
+    fn from_f64(x: f64) -> Option<Self>;
+    /// The nearest double (rounding to nearest for the rational backends).
+    fn to_f64(&self) -> f64;
+    /// The value `numer/denom` of two decimal integer strings (an optional leading `-` on
+    /// `numer`; `denom` positive). `None` if a string is not a decimal integer or the
+    /// denominator is zero. For `f64` the result is correctly rounded only when both parts
+    /// are exactly representable.
+    fn from_decimal_ratio(numer: &str, denom: &str) -> Option<Self>;
+
+    /// `self + o`.
+    fn add(&self, o: &Self) -> Self;
+    /// `self - o`.
+    fn sub(&self, o: &Self) -> Self;
+    /// `self * o`.
+    fn mul(&self, o: &Self) -> Self;
+    /// `self / o`.
+    ///
+    /// # Panics
+    /// Exact backends panic if `o` is zero.
+    fn div(&self, o: &Self) -> Self;
+    /// `-self`.
+    fn neg(&self) -> Self;
+    /// `self += o`.
+    fn add_assign(&mut self, o: &Self) {
+        *self = Scalar::add(&*self, o);
+    }
+    /// `self -= o`.
+    fn sub_assign(&mut self, o: &Self) {
+        *self = Scalar::sub(&*self, o);
+    }
+    /// `self *= o`.
+    fn mul_assign(&mut self, o: &Self) {
+        *self = Scalar::mul(&*self, o);
+    }
+    /// `self += a * b`.
+    fn add_mul_assign(&mut self, a: &Self, b: &Self) {
+        let p = a.mul(b);
+        self.add_assign(&p);
+    }
+    /// `self == 0`.
+    fn is_zero(&self) -> bool {
+        *self == Self::zero()
+    }
+    /// The sign of `self` compared with zero.
+    ///
+    /// For `f64`, NaN compares as `Equal`; the crate never produces NaN from finite input
+    /// except through a division by zero that generic code excludes beforehand.
+    fn sign(&self) -> Ordering {
+        self.partial_cmp(&Self::zero()).unwrap_or(Ordering::Equal)
+    }
+    /// `|self|`.
+    fn abs(&self) -> Self {
+        if self.sign() == Ordering::Less {
+            self.neg()
+        } else {
+            self.clone()
+        }
+    }
+    /// `1 / self`.
+    ///
+    /// # Panics
+    /// Exact backends panic if `self` is zero.
+    fn recip(&self) -> Self {
+        Self::one().div(self)
+    }
+    /// Exact rational conversion from any exact backend (rounded for `f64`).
+    fn from_exact<Q: ExactScalar>(q: &Q) -> Self {
+        if Self::EXACT {
+            let n = q.numer().to_string();
+            let d = q.denom().to_string();
+            Self::from_decimal_ratio(&n, &d).expect("decimal strings of an exact rational")
+        } else {
+            Self::from_f64(q.to_f64()).unwrap_or_else(Self::zero)
+        }
+    }
+    /// The string of an exact value in lowest terms, `"p/q"`, or `"p"` when `q = 1`; for
+    /// `f64` the shortest round-trip decimal.
+    fn to_exact_string(&self) -> String {
+        self.to_string()
+    }
+}
+
+/// A rational backend: a [`Scalar`] that is exact, totally ordered and hashable, with
+/// access to its numerator and denominator as big integers of type [`ExactScalar::Int`].
+pub trait ExactScalar: Scalar + Eq + Ord + Hash {
+    /// The big-integer type of this backend.
+    type Int: ExactInt;
+    /// The integer `n` as a rational.
+    fn from_int(n: &Self::Int) -> Self;
+    /// The rational `n/d` in lowest terms.
+    ///
+    /// # Panics
+    /// If `d` is zero.
+    fn from_ints(n: &Self::Int, d: &Self::Int) -> Self;
+    /// The numerator in lowest terms (carries the sign).
+    fn numer(&self) -> Self::Int;
+    /// The denominator in lowest terms (always positive).
+    fn denom(&self) -> Self::Int;
+    /// `true` if the denominator is 1.
+    fn is_integer(&self) -> bool {
+        self.denom() == Self::Int::one()
+    }
+}
+
+/// A signed arbitrary-precision integer, as used by the exact polytope engine.
+pub trait ExactInt: Clone + Eq + Ord + Hash + Debug + Display + Send + Sync + 'static {
+    /// 0.
+    fn zero() -> Self;
+    /// 1.
+    fn one() -> Self;
+    /// A machine integer.
+    fn from_i64(n: i64) -> Self;
+    /// Parses an optionally signed decimal integer; `None` on anything else.
+    fn parse_decimal(s: &str) -> Option<Self>;
+    /// `self + o`.
+    fn add(&self, o: &Self) -> Self;
+    /// `self - o`.
+    fn sub(&self, o: &Self) -> Self;
+    /// `self * o`.
+    fn mul(&self, o: &Self) -> Self;
+    /// `-self`.
+    fn neg(&self) -> Self;
+    /// `self += a * b`.
+    fn add_mul_assign(&mut self, a: &Self, b: &Self);
+    /// `self -= a * b`.
+    fn sub_mul_assign(&mut self, a: &Self, b: &Self);
+    /// `self / o` when `o` divides `self` exactly (the result is unspecified otherwise).
+    ///
+    /// # Panics
+    /// If `o` is zero.
+    fn div_exact(&self, o: &Self) -> Self;
+    /// The non-negative greatest common divisor (`gcd(0, 0) = 0`).
+    fn gcd(&self, o: &Self) -> Self;
+    /// The sign compared with zero.
+    fn sign(&self) -> Ordering;
+    /// `|self|`.
+    fn abs(&self) -> Self {
+        if self.sign() == Ordering::Less {
+            self.neg()
+        } else {
+            self.clone()
+        }
+    }
+    /// `self == 0`.
+    fn is_zero(&self) -> bool {
+        self.sign() == Ordering::Equal
+    }
+    /// The number of bits of `|self|` (0 for zero).
+    fn bit_length(&self) -> u64;
+    /// The nearest double (may be infinite for huge values).
+    fn to_f64(&self) -> f64;
+}
+
+/// Divides an integer vector by the gcd of its entries, making it primitive (the zero
+/// vector is left unchanged). Returns the gcd that was divided out.
+pub fn make_primitive<I: ExactInt>(v: &mut [I]) -> I {
+    let mut g = I::zero();
+    for x in v.iter() {
+        if !x.is_zero() {
+            g = g.gcd(x);
+            if g == I::one() {
+                return g;
+            }
+        }
+    }
+    if !g.is_zero() && g != I::one() {
+        for x in v.iter_mut() {
+            *x = x.div_exact(&g);
+        }
+    }
+    g
+}
+
+/// Clears denominators: returns the primitive integer vector that is a positive multiple
+/// of the rational vector `v`.
+pub fn primitive_integer_vector<Q: ExactScalar>(v: &[Q]) -> Vec<Q::Int> {
+    // lcm of denominators
+    let mut l = Q::Int::one();
+    for x in v {
+        let d = x.denom();
+        if d != Q::Int::one() {
+            let g = l.gcd(&d);
+            l = l.mul(&d.div_exact(&g));
+        }
+    }
+    let mut out: Vec<Q::Int> = v
+        .iter()
+        .map(|x| x.numer().mul(&l.div_exact(&x.denom())))
+        .collect();
+    make_primitive(&mut out);
+    out
+}
+
+#[cfg(test)]
+mod tests;
