@@ -1,16 +1,642 @@
-//! The double description method over big integers.
-use super::{Generator, Inequality, Limits, Polytope, PolytopeError};
-use crate::scalar::ExactScalar;
+//! The double description method over big integers, and the construction of a
+//! [`Polytope`] from either representation.
+//!
+//! Everything here is exact. A polyhedron `P ⊂ R^d` is handled through its homogenization
+//! `C = cone{(1, v) : v point} + cone{(0, r) : r ray} ⊂ R^{d+1}`:
+//! - **V→H**: the facets of `C` are the extreme rays of the dual cone
+//!   `{h : h·g ≥ 0 for every generator g}`; `h = (b, −a)` is the facet `a·y ≤ b`, and the
+//!   facet `h = (1, 0…0)` ("`1 ≥ 0`", the face at infinity) is dropped.
+//! - **H→V**: the extreme rays of `{(t, y) : t ≥ 0, b t − a·y ≥ 0}` are `(1, v)` for the
+//!   vertices and `(0, r)` for the rays; the facets are then recomputed from those (V→H),
+//!   which removes redundant inequalities and gives the incidences.
+//!
+//! [`extreme_rays`] is the double description method of Motzkin et al. with the
+//! combinatorial adjacency test (two extreme rays are adjacent iff no third ray is tight on
+//! every constraint both are tight on), on primitive integer vectors.
+
+use super::bitset::BitSet;
+use super::{Generator, Inequality, Limits, Polytope, PolytopeError, RowRole};
+use crate::linalg::{det_int, rank_int, rank_int_of};
+use crate::scalar::{make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
+use std::cmp::Ordering;
+use std::collections::HashMap;
+
+fn dot<I: ExactInt>(a: &[I], b: &[I]) -> I {
+    let mut s = I::zero();
+    for (x, y) in a.iter().zip(b) {
+        s.add_mul_assign(x, y);
+    }
+    s
+}
+
+/// The integer null vector of `D − 1` independent rows of length `D` (the generalized
+/// cross product), by fraction-free determinants.
+fn int_cofactor<I: ExactInt>(rows: &[&Vec<I>]) -> Vec<I> {
+    let n = rows.len() + 1;
+    (0..n)
+        .map(|k| {
+            let minor: Vec<Vec<I>> = rows
+                .iter()
+                .map(|r| {
+                    r.iter()
+                        .enumerate()
+                        .filter(|&(j, _)| j != k)
+                        .map(|(_, x)| x.clone())
+                        .collect()
+                })
+                .collect();
+            let d = det_int(&minor);
+            if (n - 1 + k) % 2 == 1 {
+                d.neg()
+            } else {
+                d
+            }
+        })
+        .collect()
+}
+
+/// The extreme rays of the pointed cone `{x ∈ R^D : a_i · x ≥ 0 for every row i}`, as
+/// primitive integer vectors, in no particular order. Rows are inserted in the order
+/// `order` (which must list every row index once).
+///
+/// Requires `rank(a) = D` (the cone is then pointed); returns
+/// [`PolytopeError::NotFullDimensional`] with the rank otherwise (callers translate).
+/// Fails with [`PolytopeError::LimitExceeded`] when more than `limits.max_dd_rays`
+/// intermediate rays would be kept.
+pub fn extreme_rays<I: ExactInt>(
+    a: &[Vec<I>],
+    order: &[usize],
+    limits: &Limits,
+) -> Result<Vec<Vec<I>>, PolytopeError> {
+    let m = a.len();
+    let dd = a.first().map_or(0, Vec::len);
+    // a greedy basis in insertion order
+    let mut basis: Vec<usize> = Vec::with_capacity(dd);
+    for &i in order {
+        if basis.len() == dd {
+            break;
+        }
+        basis.push(i);
+        if rank_int_of(a, basis.iter().copied()) < basis.len() {
+            basis.pop();
+        }
+    }
+    if basis.len() < dd {
+        return Err(PolytopeError::NotFullDimensional {
+            dim: dd,
+            affine_dim: basis.len(),
+        });
+    }
+    // initial simplicial cone: ray j is tight on every basis row but j
+    let mut rays: Vec<Vec<I>> = Vec::with_capacity(dd);
+    let mut zeros: Vec<BitSet> = Vec::with_capacity(dd);
+    for j in 0..dd {
+        let others: Vec<&Vec<I>> = (0..dd).filter(|&k| k != j).map(|k| &a[basis[k]]).collect();
+        let mut r = int_cofactor(&others);
+        if dot(&a[basis[j]], &r).sign() == Ordering::Less {
+            r = r.iter().map(ExactInt::neg).collect();
+        }
+        make_primitive(&mut r);
+        rays.push(r);
+        zeros.push(BitSet::from_indices(
+            m,
+            (0..dd).filter(|&k| k != j).map(|k| basis[k]),
+        ));
+    }
+    let in_basis = BitSet::from_indices(m, basis.iter().copied());
+    for &i in order {
+        if in_basis.contains(i) {
+            continue;
+        }
+        let row = &a[i];
+        let vals: Vec<I> = rays.iter().map(|r| dot(row, r)).collect();
+        let (mut pos, mut neg, mut zer) = (Vec::new(), Vec::new(), Vec::new());
+        for (k, v) in vals.iter().enumerate() {
+            match v.sign() {
+                Ordering::Greater => pos.push(k),
+                Ordering::Less => neg.push(k),
+                Ordering::Equal => zer.push(k),
+            }
+        }
+        if neg.is_empty() {
+            for &k in &zer {
+                zeros[k].insert(i);
+            }
+            continue;
+        }
+        let mut new_rays = Vec::new();
+        let mut new_zeros = Vec::new();
+        for &p in &pos {
+            for &n in &neg {
+                if zeros[p].and_count(&zeros[n]) + 2 < dd {
+                    continue;
+                }
+                let common = zeros[p].and(&zeros[n]);
+                let adjacent =
+                    (0..rays.len()).all(|k| k == p || k == n || !common.is_subset(&zeros[k]));
+                if !adjacent {
+                    continue;
+                }
+                // (a·p) n − (a·n) p is tight on row i and a positive combination
+                let neg_vn = vals[n].neg();
+                let mut r: Vec<I> = rays[n]
+                    .iter()
+                    .zip(&rays[p])
+                    .map(|(xn, xp)| {
+                        let mut t = vals[p].mul(xn);
+                        t.add_mul_assign(&neg_vn, xp);
+                        t
+                    })
+                    .collect();
+                make_primitive(&mut r);
+                let mut z = common;
+                z.insert(i);
+                new_rays.push(r);
+                new_zeros.push(z);
+            }
+        }
+        let kept = pos.len() + zer.len() + new_rays.len();
+        if kept > limits.max_dd_rays {
+            return Err(PolytopeError::LimitExceeded {
+                what: "the number of intermediate rays of the double description",
+                limit: limits.max_dd_rays,
+            });
+        }
+        let mut next_rays = Vec::with_capacity(kept);
+        let mut next_zeros = Vec::with_capacity(kept);
+        let mut old_rays: Vec<Option<Vec<I>>> = rays.into_iter().map(Some).collect();
+        let mut old_zeros: Vec<Option<BitSet>> = zeros.into_iter().map(Some).collect();
+        for &k in &pos {
+            next_rays.extend(old_rays[k].take());
+            next_zeros.extend(old_zeros[k].take());
+        }
+        for &k in &zer {
+            next_rays.extend(old_rays[k].take());
+            let mut z = old_zeros[k].take().unwrap_or_else(|| BitSet::new(m));
+            z.insert(i);
+            next_zeros.push(z);
+        }
+        next_rays.extend(new_rays);
+        next_zeros.extend(new_zeros);
+        rays = next_rays;
+        zeros = next_zeros;
+    }
+    Ok(rays)
+}
+
+/// The homogeneous generators of a polyhedron, as given or derived.
+struct Homogeneous<Q: ExactScalar> {
+    d: usize,
+    /// Primitive integer `(t, t·v)` for points (t > 0) and `(0, r)` for rays.
+    gens: Vec<Vec<Q::Int>>,
+    /// The exact coordinates of each generator (the point, or the primitive ray direction).
+    coords: Vec<Vec<Q>>,
+    is_ray: Vec<bool>,
+    /// The number of leading generators that are input rows (the rest are synthetic: the
+    /// apex 0 of a cone given by rays only).
+    n_input: usize,
+}
+
+fn check_dim(d: usize, limits: &Limits) -> Result<(), PolytopeError> {
+    if d < 2 {
+        return Err(PolytopeError::DimensionTooSmall { dim: d });
+    }
+    if d > limits.max_dim {
+        return Err(PolytopeError::DimensionTooLarge {
+            dim: d,
+            limit: limits.max_dim,
+        });
+    }
+    Ok(())
+}
 
 pub(crate) fn from_generators<Q: ExactScalar>(
-    _rows: &[Generator<Q>],
-    _l: &Limits,
+    rows: &[Generator<Q>],
+    limits: &Limits,
 ) -> Result<Polytope<Q>, PolytopeError> {
-    Err(PolytopeError::Empty)
+    let first = rows.first().ok_or(PolytopeError::Empty)?;
+    let d = first.coords().len();
+    check_dim(d, limits)?;
+    let mut seen: HashMap<Vec<Q::Int>, usize> = HashMap::new();
+    let mut h = Homogeneous::<Q> {
+        d,
+        gens: Vec::with_capacity(rows.len()),
+        coords: Vec::with_capacity(rows.len()),
+        is_ray: Vec::with_capacity(rows.len()),
+        n_input: rows.len(),
+    };
+    for (row, g) in rows.iter().enumerate() {
+        let c = g.coords();
+        if c.len() != d {
+            return Err(PolytopeError::WrongLength {
+                row,
+                expected: d,
+                got: c.len(),
+            });
+        }
+        let (hom, coords) = match g {
+            Generator::Point(v) => {
+                let mut x = Vec::with_capacity(d + 1);
+                x.push(Q::one());
+                x.extend(v.iter().cloned());
+                (primitive_integer_vector(&x), v.clone())
+            }
+            Generator::Ray(r) => {
+                if r.iter().all(|x| x.is_zero()) {
+                    return Err(PolytopeError::ZeroRay { row });
+                }
+                let mut x = Vec::with_capacity(d + 1);
+                x.push(Q::zero());
+                x.extend(r.iter().cloned());
+                let p = primitive_integer_vector(&x);
+                let dir = p[1..].iter().map(Q::from_int).collect();
+                (p, dir)
+            }
+        };
+        if let Some(&first) = seen.get(&hom) {
+            return Err(PolytopeError::Duplicate { row, first });
+        }
+        seen.insert(hom.clone(), row);
+        h.gens.push(hom);
+        h.coords.push(coords);
+        h.is_ray.push(g.is_ray());
+    }
+    let n_points = h.is_ray.iter().filter(|&&r| !r).count();
+    if n_points == 0 {
+        // a list of rays only: the cone with apex 0
+        let mut apex = vec![Q::Int::zero(); d + 1];
+        apex[0] = Q::Int::one();
+        h.gens.push(apex);
+        h.coords.push(vec![Q::zero(); d]);
+        h.is_ray.push(false);
+    } else if n_points == rows.len() && n_points < d + 1 {
+        return Err(PolytopeError::TooFewPoints {
+            dim: d,
+            got: n_points,
+        });
+    }
+    let (p, _) = build(h, limits)?;
+    Ok(p)
 }
+
+/// Builds the polytope of homogeneous generators: facets by [`extreme_rays`], then the
+/// extreme generators, incidences and edges. Returns the polytope and the homogeneous
+/// facet rows `(b, −a)` in the polytope's facet order.
+fn build<Q: ExactScalar>(
+    h: Homogeneous<Q>,
+    limits: &Limits,
+) -> Result<(Polytope<Q>, Vec<Vec<Q::Int>>), PolytopeError> {
+    let d = h.d;
+    let ng = h.gens.len();
+    let rank = rank_int(&h.gens);
+    if rank < d + 1 {
+        return Err(PolytopeError::NotFullDimensional {
+            dim: d,
+            affine_dim: rank.saturating_sub(1),
+        });
+    }
+    // insertion order: points in lexicographic order, then rays
+    let mut order: Vec<usize> = (0..ng).collect();
+    order.sort_by(|&i, &j| {
+        h.is_ray[i]
+            .cmp(&h.is_ray[j])
+            .then_with(|| h.coords[i].cmp(&h.coords[j]))
+    });
+    let dual = extreme_rays(&h.gens, &order, limits)?;
+    // drop the face at infinity (1, 0, …, 0); sort the facets lexicographically
+    let mut facets: Vec<Vec<Q::Int>> = dual
+        .into_iter()
+        .filter(|f| f[1..].iter().any(|x| !x.is_zero()))
+        .collect();
+    // (b, a) lexicographically, i.e. b ascending, then −a descending
+    facets.sort_by(|x, y| x[0].cmp(&y[0]).then_with(|| y[1..].cmp(&x[1..])));
+    let normals: Vec<Vec<Q::Int>> = facets.iter().map(|f| f[1..].to_vec()).collect();
+    let nrank = rank_int(&normals);
+    if nrank < d {
+        return Err(PolytopeError::Lineality {
+            lineality_dim: d - nrank,
+        });
+    }
+    let nf = facets.len();
+    // tight sets of every generator
+    let tight: Vec<BitSet> = h
+        .gens
+        .iter()
+        .map(|g| BitSet::from_indices(nf, (0..nf).filter(|&f| dot(&facets[f], g).is_zero())))
+        .collect();
+    let extreme: Vec<bool> = (0..ng)
+        .map(|g| {
+            let need = if h.is_ray[g] { d - 1 } else { d };
+            tight[g].count() >= need && rank_int_of(&normals, tight[g].iter()) == need
+        })
+        .collect();
+    // vertices and rays in generator (= input) order
+    let mut input_roles = Vec::with_capacity(h.n_input);
+    let mut vertex_gen = Vec::new();
+    let mut ray_gen = Vec::new();
+    for g in 0..ng {
+        let role = if !extreme[g] {
+            RowRole::RedundantGenerator
+        } else if h.is_ray[g] {
+            ray_gen.push(g);
+            RowRole::Ray(ray_gen.len() - 1)
+        } else {
+            vertex_gen.push(g);
+            RowRole::Vertex(vertex_gen.len() - 1)
+        };
+        if g < h.n_input {
+            input_roles.push(role);
+        }
+    }
+    let vertex_facets: Vec<Vec<usize>> = vertex_gen
+        .iter()
+        .map(|&g| tight[g].iter().collect())
+        .collect();
+    let ray_facets: Vec<Vec<usize>> = ray_gen.iter().map(|&g| tight[g].iter().collect()).collect();
+    let mut facet_vertices = vec![Vec::new(); nf];
+    for (i, fs) in vertex_facets.iter().enumerate() {
+        for &f in fs {
+            facet_vertices[f].push(i);
+        }
+    }
+    let mut facet_rays = vec![Vec::new(); nf];
+    for (r, fs) in ray_facets.iter().enumerate() {
+        for &f in fs {
+            facet_rays[f].push(r);
+        }
+    }
+    let (edges, ray_edges) = edges(&vertex_facets, &ray_facets, &facet_vertices, &facet_rays);
+    let inequalities = facets
+        .iter()
+        .map(|f| Inequality {
+            b: Q::from_int(&f[0]),
+            a: f[1..].iter().map(|x| Q::from_int(&x.neg())).collect(),
+        })
+        .collect();
+    let p = Polytope {
+        dim: d,
+        vertices: vertex_gen.iter().map(|&g| h.coords[g].clone()).collect(),
+        rays: ray_gen.iter().map(|&g| h.coords[g].clone()).collect(),
+        facets: inequalities,
+        facet_vertices,
+        facet_rays,
+        vertex_facets,
+        ray_facets,
+        edges,
+        ray_edges,
+        input_roles,
+    };
+    Ok((p, facets))
+}
+
+/// The edges of a polyhedron from its incidences: `u` and `w` span an edge iff the smallest
+/// face containing both (the generators tight on every facet through both) is `{u, w}`.
+/// Works per vertex on the generators sharing a facet with it, in time
+/// `O(Σ_u k_u² · deg_u / 64)` with `k_u` that number.
+#[allow(clippy::type_complexity)]
+fn edges(
+    vertex_facets: &[Vec<usize>],
+    ray_facets: &[Vec<usize>],
+    facet_vertices: &[Vec<usize>],
+    facet_rays: &[Vec<usize>],
+) -> (Vec<(usize, usize)>, Vec<(usize, usize)>) {
+    let nv = vertex_facets.len();
+    let mut edges = Vec::new();
+    let mut ray_edges = Vec::new();
+    for (u, fu) in vertex_facets.iter().enumerate() {
+        // local incidence: for each other generator, which facets of u it lies on
+        // generator ids: vertices 0..nv, rays nv..
+        let mut local: HashMap<usize, BitSet> = HashMap::new();
+        for (k, &f) in fu.iter().enumerate() {
+            let others = facet_vertices[f]
+                .iter()
+                .copied()
+                .filter(|&w| w != u)
+                .chain(facet_rays[f].iter().map(|&r| nv + r));
+            for w in others {
+                local
+                    .entry(w)
+                    .or_insert_with(|| BitSet::new(fu.len()))
+                    .insert(k);
+            }
+        }
+        let mut cand: Vec<(usize, BitSet)> = local.into_iter().collect();
+        cand.sort_by(|a, b| a.0.cmp(&b.0));
+        for (i, (w, s)) in cand.iter().enumerate() {
+            if *w < u && *w < nv {
+                continue; // each bounded edge once, from its smaller end
+            }
+            let maximal = cand
+                .iter()
+                .enumerate()
+                .all(|(j, (_, t))| j == i || !s.is_subset(t));
+            if maximal {
+                if *w < nv {
+                    edges.push((u, *w));
+                } else {
+                    ray_edges.push((u, *w - nv));
+                }
+            }
+        }
+    }
+    let _ = ray_facets;
+    edges.sort_unstable();
+    ray_edges.sort_unstable();
+    (edges, ray_edges)
+}
+
 pub(crate) fn from_inequalities<Q: ExactScalar>(
-    _rows: &[Inequality<Q>],
-    _l: &Limits,
+    rows: &[Inequality<Q>],
+    limits: &Limits,
 ) -> Result<Polytope<Q>, PolytopeError> {
-    Err(PolytopeError::Empty)
+    let first = rows.first().ok_or(PolytopeError::Empty)?;
+    let d = first.a.len();
+    check_dim(d, limits)?;
+    // homogeneous constraint rows (b, −a): b·t − a·y ≥ 0; row 0 is t ≥ 0
+    let mut cons: Vec<Vec<Q::Int>> = Vec::with_capacity(rows.len() + 1);
+    let mut t_row = vec![Q::Int::zero(); d + 1];
+    t_row[0] = Q::Int::one();
+    cons.push(t_row);
+    let mut row_key: Vec<Option<Vec<Q::Int>>> = Vec::with_capacity(rows.len());
+    for (row, ineq) in rows.iter().enumerate() {
+        if ineq.a.len() != d {
+            return Err(PolytopeError::WrongLength {
+                row,
+                expected: d,
+                got: ineq.a.len(),
+            });
+        }
+        if ineq.a.iter().all(|x| x.is_zero()) {
+            if ineq.b.sign() == Ordering::Less {
+                return Err(PolytopeError::ContradictoryRow { row });
+            }
+            row_key.push(None);
+            continue;
+        }
+        let mut x = Vec::with_capacity(d + 1);
+        x.push(ineq.b.clone());
+        x.extend(ineq.a.iter().map(|v| v.neg()));
+        let p = primitive_integer_vector(&x);
+        cons.push(p.clone());
+        row_key.push(Some(p));
+    }
+    let rank = rank_int(&cons);
+    if rank < d + 1 {
+        return Err(PolytopeError::Lineality {
+            lineality_dim: d + 1 - rank,
+        });
+    }
+    let order: Vec<usize> = (0..cons.len()).collect();
+    let ext = extreme_rays(&cons, &order, limits)?;
+    // generators: (t, y) with t > 0 a vertex y/t, t = 0 a ray y; vertices sorted
+    let mut pts: Vec<Vec<Q>> = Vec::new();
+    let mut rys: Vec<Vec<Q::Int>> = Vec::new();
+    for r in ext {
+        if r[0].is_zero() {
+            rys.push(r);
+        } else {
+            let t = Q::from_int(&r[0]);
+            pts.push(r[1..].iter().map(|x| Q::from_int(x).div(&t)).collect());
+        }
+    }
+    if pts.is_empty() {
+        return Err(PolytopeError::Infeasible);
+    }
+    pts.sort();
+    rys.sort();
+    let mut h = Homogeneous::<Q> {
+        d,
+        gens: Vec::new(),
+        coords: Vec::new(),
+        is_ray: Vec::new(),
+        n_input: 0,
+    };
+    for p in pts {
+        let mut x = Vec::with_capacity(d + 1);
+        x.push(Q::one());
+        x.extend(p.iter().cloned());
+        h.gens.push(primitive_integer_vector(&x));
+        h.coords.push(p);
+        h.is_ray.push(false);
+    }
+    for r in rys {
+        h.coords.push(r[1..].iter().map(Q::from_int).collect());
+        h.gens.push(r);
+        h.is_ray.push(true);
+    }
+    let (mut p, facet_rows) = build(h, limits)?;
+    // every facet is defined by some input row; facets follow the first such row
+    let index: HashMap<&Vec<Q::Int>, usize> =
+        facet_rows.iter().enumerate().map(|(k, f)| (f, k)).collect();
+    let mut first_row = vec![usize::MAX; facet_rows.len()];
+    let mut row_facet = vec![None; rows.len()];
+    for (row, key) in row_key.iter().enumerate() {
+        if let Some(&k) = key.as_ref().and_then(|key| index.get(key)) {
+            if first_row[k] == usize::MAX {
+                first_row[k] = row;
+                row_facet[row] = Some(k);
+            }
+        }
+    }
+    debug_assert!(first_row.iter().all(|&r| r != usize::MAX));
+    let mut perm: Vec<usize> = (0..facet_rows.len()).collect();
+    perm.sort_by_key(|&k| first_row[k]);
+    let mut new_of_old = vec![0; perm.len()];
+    for (new, &old) in perm.iter().enumerate() {
+        new_of_old[old] = new;
+    }
+    p.reorder_facets(&perm, &new_of_old);
+    p.input_roles = row_facet
+        .iter()
+        .map(|f| match f {
+            Some(k) => RowRole::Facet(new_of_old[*k]),
+            None => RowRole::RedundantInequality,
+        })
+        .collect();
+    Ok(p)
+}
+
+impl<Q: ExactScalar> Polytope<Q> {
+    /// Renumbers the facets: new facet `k` is old facet `perm[k]`.
+    fn reorder_facets(&mut self, perm: &[usize], new_of_old: &[usize]) {
+        self.facets = perm.iter().map(|&k| self.facets[k].clone()).collect();
+        self.facet_vertices = perm
+            .iter()
+            .map(|&k| self.facet_vertices[k].clone())
+            .collect();
+        self.facet_rays = perm.iter().map(|&k| self.facet_rays[k].clone()).collect();
+        for fs in self
+            .vertex_facets
+            .iter_mut()
+            .chain(self.ray_facets.iter_mut())
+        {
+            for f in fs.iter_mut() {
+                *f = new_of_old[*f];
+            }
+            fs.sort_unstable();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scalar::{Int, Rational, Scalar};
+
+    fn q(n: i64) -> Rational {
+        Rational::from_i64(n)
+    }
+    fn pts(v: &[&[i64]]) -> Vec<Vec<Rational>> {
+        v.iter()
+            .map(|r| r.iter().map(|&x| q(x)).collect())
+            .collect()
+    }
+
+    #[test]
+    fn square_from_points_with_interior_and_edge_points() {
+        // hand: the square [0,2]^2; (1,1) is interior, (1,0) lies on the edge y = 0
+        let p = Polytope::from_vertices(&pts(&[
+            &[0, 0],
+            &[2, 0],
+            &[1, 1],
+            &[2, 2],
+            &[1, 0],
+            &[0, 2],
+        ]))
+        .unwrap();
+        assert_eq!(p.vertices().len(), 4);
+        assert_eq!(p.facets().len(), 4);
+        assert_eq!(p.redundant_rows(), vec![2, 4]);
+        assert_eq!(p.edges().len(), 4);
+        // facets sorted by (b, a) with a·y ≤ b: (0;-1,0) (0;0,-1) (2;0,1) (2;1,0)
+        let rows: Vec<(Rational, Vec<Rational>)> = p
+            .facets()
+            .iter()
+            .map(|f| (f.b.clone(), f.a.clone()))
+            .collect();
+        assert_eq!(
+            rows,
+            vec![
+                (q(0), vec![q(-1), q(0)]),
+                (q(0), vec![q(0), q(-1)]),
+                (q(2), vec![q(0), q(1)]),
+                (q(2), vec![q(1), q(0)]),
+            ]
+        );
+    }
+
+    #[test]
+    fn extreme_rays_of_orthant() {
+        // hand: {x ≥ 0} in R^3 has the unit vectors as extreme rays
+        let a: Vec<Vec<Int>> = (0..3)
+            .map(|i| (0..3).map(|j| Int::from_i64((i == j) as i64)).collect())
+            .collect();
+        let mut r = extreme_rays(&a, &[0, 1, 2], &Limits::default()).unwrap();
+        r.sort();
+        assert_eq!(r, {
+            let mut e = a.clone();
+            e.sort();
+            e
+        });
+    }
 }

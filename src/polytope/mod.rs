@@ -11,6 +11,7 @@
 //! `Polytope<f64>` is made from an exact one with [`Polytope::from_exact`]: the same
 //! combinatorics, the coordinates rounded, so floating point never decides a predicate.
 
+mod bitset;
 pub mod dd;
 mod faces;
 mod input;
