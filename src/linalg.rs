@@ -6,6 +6,9 @@
 //! result is only as good as floating point allows — no predicate of the exact engine is
 //! ever decided here in `f64`.
 
+// Index loops over rows and columns read best in elimination code.
+#![allow(clippy::needless_range_loop)]
+
 use crate::scalar::{ExactInt, Scalar};
 use std::cmp::Ordering;
 

@@ -21,6 +21,9 @@ use crate::scalar::{make_primitive, primitive_integer_vector, ExactInt, ExactSca
 use std::cmp::Ordering;
 use std::collections::HashMap;
 
+/// A polytope and its homogeneous facet rows `(b, −a)` in facet order.
+type Built<Q> = (Polytope<Q>, Vec<Vec<<Q as ExactScalar>::Int>>);
+
 fn dot<I: ExactInt>(a: &[I], b: &[I]) -> I {
     let mut s = I::zero();
     for (x, y) in a.iter().zip(b) {
@@ -285,7 +288,7 @@ pub(crate) fn from_generators<Q: ExactScalar>(
 fn build<Q: ExactScalar>(
     h: Homogeneous<Q>,
     limits: &Limits,
-) -> Result<(Polytope<Q>, Vec<Vec<Q::Int>>), PolytopeError> {
+) -> Result<Built<Q>, PolytopeError> {
     let d = h.d;
     let ng = h.gens.len();
     let rank = rank_int(&h.gens);
@@ -334,8 +337,8 @@ fn build<Q: ExactScalar>(
     let mut input_roles = Vec::with_capacity(h.n_input);
     let mut vertex_gen = Vec::new();
     let mut ray_gen = Vec::new();
-    for g in 0..ng {
-        let role = if !extreme[g] {
+    for (g, &is_extreme) in extreme.iter().enumerate() {
+        let role = if !is_extreme {
             RowRole::RedundantGenerator
         } else if h.is_ray[g] {
             ray_gen.push(g);
@@ -421,7 +424,7 @@ fn edges(
             }
         }
         let mut cand: Vec<(usize, BitSet)> = local.into_iter().collect();
-        cand.sort_by(|a, b| a.0.cmp(&b.0));
+        cand.sort_by_key(|a| a.0);
         for (i, (w, s)) in cand.iter().enumerate() {
             if *w < u && *w < nv {
                 continue; // each bounded edge once, from its smaller end
