@@ -4,6 +4,7 @@
 Standard library only; every number is exact (int or fractions.Fraction).
 Run from anywhere:  python3 benches/compare/gen.py [OUTDIR]
 The output is deterministic (fixed seed), so re-running reproduces the committed files.
+benches/compare/expected.py then writes the *.expected.json answers (from scdd_gmp).
 """
 import itertools
 import random

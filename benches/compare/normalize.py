@@ -170,10 +170,8 @@ class Canon:
         return [[j for j, g in enumerate(gens) if dot(h, g) == 0] for h in self.facets]
 
     def dimension(self):
-        gens = self.generators() + [(0, *l) for l in self.lines]
-        if gens:
-            return rank(gens) - 1
-        return self.d - rank(self.equalities)
+        """From the side the tool printed (set in from_*_output)."""
+        return self.dim
 
     def text(self):
         out = [f"ambient {self.d}", f"dimension {self.dimension()}",
@@ -243,6 +241,7 @@ def from_h_output(h, v_in=None):
     c = Canon(h.d)
     eqb, c.equalities, facets, c.dropped_trivial = h_canon(h)
     c.facets = sorted(facets)
+    c.dim = h.d - len(c.equalities)
     if v_in is None:
         return c
     hrows = c.facets + [tuple(primitive(b)) for _, b in eqb]
@@ -274,6 +273,7 @@ def from_v_output(v, h_in=None):
     c = Canon(v.d)
     _, lines, pts, rays = v_canon(v)
     set_v(c, pts, rays, lines)
+    c.dim = rank([primitive(r) for r in v.rows]) - 1
     if h_in is None:
         return c
     gens = [primitive(r) for r in v.rows]
