@@ -133,6 +133,24 @@ for f in "${files[@]}"; do
   [ $status = AGREE ] || failed+=("$name")
 done
 
+# the same polyhedron given both ways (NAME.ext and NAME.ine) must have one canonical form
+for f in "${files[@]}"; do
+  case $f in *.ext) ;; *) continue ;; esac
+  g=${f%.ext}.ine; a="$out/$(basename "$f")"; b="$out/$(basename "$g")"
+  [ -d "$b" ] || continue
+  for tool in cdd lrs pd; do
+    if [ -f "$a/$tool.canon" ] && [ -f "$b/$tool.canon" ] && [ ! -f "$a/$tool.fail" ] && [ ! -f "$b/$tool.fail" ]; then
+      if diff "$a/$tool.canon" "$b/$tool.canon" >"$a/$tool-ext-ine.diff"; then
+        echo "$(basename "${f%.ext}"): V>H and H>V canonical forms identical ($tool)"
+      else
+        echo "$(basename "${f%.ext}"): V>H and H>V canonical forms DIFFER ($tool): $a/$tool-ext-ine.diff"
+        failed+=("$(basename "${f%.ext}") (ext vs ine)")
+      fi
+      break
+    fi
+  done
+done
+
 echo
 if [ ${#failed[@]} -eq 0 ]; then
   echo "all ${#files[@]} files: AGREE (tools: cdd lrs${pd:+ polardual}); outputs in $out"
