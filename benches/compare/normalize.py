@@ -31,14 +31,11 @@ from math import gcd, lcm
 
 # ---------------------------------------------------------------- parsing
 class Rep:
-    def __init__(self, kind, rows, linearity):
+    def __init__(self, kind, rows, linearity, cols):
         self.kind = kind            # 'H' or 'V'
         self.rows = rows            # list of lists of Fraction, each of length d+1
         self.linearity = linearity  # set of 0-based row indices
-
-    @property
-    def d(self):
-        return len(self.rows[0]) - 1 if self.rows else self.cols - 1
+        self.d = cols - 1
 
 
 def parse(text, default_kind=None):
@@ -83,9 +80,7 @@ def parse(text, default_kind=None):
         raise ValueError(f"not a number: {cut!r}")
     if kind is None or cols is None or state != "done":
         raise ValueError("no complete cdd H-/V-representation block (begin .. end)")
-    rep = Rep(kind, rows, lin)
-    rep.cols = cols
-    return rep
+    return Rep(kind, rows, lin, cols)
 
 
 def read(path):
@@ -289,7 +284,7 @@ def from_v_output(v, h_in=None):
             eq.add(i)  # implicit equality
         elif rank(tight, D - 1) == D - 1:  # h != 0 vanishes on them: rank <= D - 1
             fac.append(i)
-    full = Rep("H", h_in.rows, eq)
+    full = Rep("H", h_in.rows, eq, h_in.d + 1)
     _, c.equalities, facets, c.dropped_trivial = h_canon(full, fac)
     c.facets = sorted(set(facets))
     return c
