@@ -14,6 +14,8 @@ pub mod io;
 pub mod linalg;
 pub mod polytope;
 pub mod scalar;
+#[cfg(feature = "proptest")]
+pub mod strategies;
 
 pub use polytope::{Generator, Inequality, Polytope, PolytopeError};
 pub use scalar::{ExactInt, ExactScalar, Int, Rational, Scalar};

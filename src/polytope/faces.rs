@@ -42,10 +42,13 @@ impl FaceLattice {
         for k in (1..d).rev() {
             let mut next: HashSet<BitSet> = HashSet::new();
             for face in &levels[k] {
+                let size = face.count();
+                // a (k−1)-face has at least k generators: count before building the set
                 let mut cand: Vec<BitSet> = facets
                     .iter()
+                    .filter(|g| (k..size).contains(&face.and_count(g)))
                     .map(|g| face.and(g))
-                    .filter(|s| s != face && has_vertex(s))
+                    .filter(has_vertex)
                     .collect::<HashSet<_>>()
                     .into_iter()
                     .collect();

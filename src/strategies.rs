@@ -1,0 +1,1 @@
+//! `proptest` strategies for random polytopes, points and cones (feature `proptest`).
