@@ -1,0 +1,363 @@
+//! cdd `.ext` / `.ine` reader.
+//!
+//! Layout (as in cddlib, read line by line):
+//!
+//! ```text
+//! * free text before `begin`: comments, `filename: …`, titles, blank lines
+//! V-representation            (or H-representation; optional if the caller gives a hint)
+//! linearity k i1 … ik         (optional; 1-based row numbers)
+//! begin
+//! m n numtype                 (numtype: integer | rational | real)
+//! row 1: n numbers
+//! …
+//! row m
+//! end
+//! anything after `end` (cdd options) is ignored
+//! ```
+//!
+//! Before `begin`, a line counts as the keyword or `linearity` only if that is its first
+//! word (`begin`, `end`, keywords and numtypes are matched case-insensitively); lines
+//! starting with `*` are comments. Inside the block, blank lines and `*` lines are skipped
+//! and each row is one line of exactly `n` numbers in the syntax of
+//! [`parse_number`](super::parse_number) — under every numtype (tolerant and exact).
+//!
+//! V rows `t v…`: `t = 0` is the ray `v`, `t > 0` the point `v/t` (cdd's homogeneous
+//! form; usually `t = 1`), `t < 0` an error. H rows `b c…` mean `b + c·y ≥ 0`, i.e. the
+//! [`Inequality`] `{ a: −c, b }`.
+
+use super::error::{ErrorKind, ParseError};
+use super::number::{parse_number_with, snippet};
+use super::{Kind, Parsed, ReadLimits, Rows};
+use crate::polytope::{Generator, Inequality};
+use crate::scalar::ExactScalar;
+use std::cmp::Ordering;
+
+fn is_comment(line: &str) -> bool {
+    line.trim_start().starts_with('*')
+}
+
+fn first_word(line: &str) -> Option<&str> {
+    line.split_ascii_whitespace().next()
+}
+
+fn word_is(line: &str, w: &str) -> bool {
+    first_word(line).is_some_and(|f| f.eq_ignore_ascii_case(w))
+}
+
+/// Parses a count: a positive integer within `limit`.
+fn parse_count(
+    text: &str,
+    what: &'static str,
+    limit: usize,
+    line: usize,
+) -> Result<usize, ParseError> {
+    let bad = || {
+        ParseError::at(
+            line,
+            ErrorKind::BadCount {
+                what,
+                text: snippet(text, 40),
+            },
+        )
+    };
+    let digits = text.strip_prefix('+').unwrap_or(text);
+    if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+        return Err(bad());
+    }
+    let significant = digits.trim_start_matches('0');
+    if significant.is_empty() {
+        return Err(bad());
+    }
+    let too_large = || {
+        ParseError::at(
+            line,
+            ErrorKind::LimitExceeded {
+                what,
+                value: snippet(significant, 40),
+                limit,
+            },
+        )
+    };
+    if significant.len() > 19 {
+        return Err(too_large());
+    }
+    let v: u64 = significant.parse().map_err(|_| too_large())?;
+    match usize::try_from(v) {
+        Ok(v) if v <= limit => Ok(v),
+        _ => Err(too_large()),
+    }
+}
+
+/// Reads a cdd file with the default [`ReadLimits`]. `kind_hint` decides the
+/// representation when the file has no `V-representation` / `H-representation` keyword
+/// (`.ext` → [`Kind::V`], `.ine` → [`Kind::H`]); a keyword in the file wins over the hint.
+///
+/// ```
+/// use polardual::io::{read_cdd, Rows};
+/// use polardual::{Generator, Rational, Scalar};
+/// let text = "V-representation\nbegin\n2 3 rational\n1 1/2 0\n0 0 1\nend\n";
+/// let p = read_cdd::<Rational>(text, None).unwrap();
+/// assert_eq!(p.lines, vec![4, 5]);
+/// assert_eq!(p.rows, Rows::Generators(vec![
+///     Generator::Point(vec![Rational::from_ratio(1, 2), Rational::from_i64(0)]),
+///     Generator::Ray(vec![Rational::from_i64(0), Rational::from_i64(1)]),
+/// ]));
+/// ```
+pub fn read_cdd<Q: ExactScalar>(
+    text: &str,
+    kind_hint: Option<Kind>,
+) -> Result<Parsed<Q>, ParseError> {
+    read_cdd_with(text, kind_hint, &ReadLimits::default())
+}
+
+/// [`read_cdd`] with explicit limits. Cost: linear in the size of the text plus the
+/// size of the numbers; memory proportional to the rows actually present.
+pub fn read_cdd_with<Q: ExactScalar>(
+    text: &str,
+    kind_hint: Option<Kind>,
+    limits: &ReadLimits,
+) -> Result<Parsed<Q>, ParseError> {
+    if text.lines().all(|l| l.trim().is_empty() || is_comment(l)) {
+        return Err(ParseError::nowhere(ErrorKind::Empty));
+    }
+    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l));
+
+    // Preamble.
+    let mut kind: Option<(Kind, usize)> = None;
+    // (line, tokens after `linearity`)
+    let mut linearity_line: Option<(usize, Vec<&str>)> = None;
+    let mut begin_line = None;
+    for (no, line) in lines.by_ref() {
+        if is_comment(line) {
+            continue;
+        }
+        let Some(w) = first_word(line) else { continue };
+        let this = if w.eq_ignore_ascii_case("V-representation") {
+            Some(Kind::V)
+        } else if w.eq_ignore_ascii_case("H-representation") {
+            Some(Kind::H)
+        } else {
+            None
+        };
+        if let Some(k) = this {
+            match kind {
+                Some((old, _)) if old != k => {
+                    return Err(ParseError::at(no, ErrorKind::ConflictingRepresentation))
+                }
+                _ => kind = Some((k, no)),
+            }
+        } else if w.eq_ignore_ascii_case("linearity") {
+            if linearity_line.is_some() {
+                return Err(ParseError::at(
+                    no,
+                    ErrorKind::BadLinearity {
+                        reason: "a second `linearity` line".into(),
+                    },
+                ));
+            }
+            linearity_line = Some((no, line.split_ascii_whitespace().skip(1).collect()));
+        } else if w.eq_ignore_ascii_case("begin") {
+            begin_line = Some(no);
+            break;
+        }
+    }
+    let Some(begin_no) = begin_line else {
+        return Err(ParseError::nowhere(ErrorKind::NoBegin));
+    };
+    let kind = match (kind, kind_hint) {
+        (Some((k, _)), _) => k,
+        (None, Some(k)) => k,
+        (None, None) => return Err(ParseError::at(begin_no, ErrorKind::NoRepresentation)),
+    };
+
+    // Header: the first non-blank, non-comment line after `begin`.
+    let mut header = None;
+    let mut last_no = begin_no;
+    for (no, line) in lines.by_ref() {
+        last_no = no;
+        if line.trim().is_empty() || is_comment(line) {
+            continue;
+        }
+        header = Some((no, line));
+        break;
+    }
+    let Some((hno, hline)) = header else {
+        return Err(ParseError::at(
+            last_no,
+            ErrorKind::BadHeader {
+                reason: "the file ends after `begin`; expected `m n numtype`".into(),
+            },
+        ));
+    };
+    let tokens: Vec<&str> = hline.split_ascii_whitespace().take(4).collect();
+    if tokens.len() != 3 {
+        return Err(ParseError::at(
+            hno,
+            ErrorKind::BadHeader {
+                reason: format!(
+                    "expected `m n numtype` (3 words), found {}",
+                    if tokens.len() > 3 {
+                        "more".to_string()
+                    } else {
+                        tokens.len().to_string()
+                    }
+                ),
+            },
+        ));
+    }
+    let m = parse_count(tokens[0], "m (the row count)", limits.max_rows, hno)?;
+    let n = parse_count(tokens[1], "n (the column count)", limits.max_columns, hno)?;
+    if n < 2 {
+        return Err(ParseError::at(hno, ErrorKind::TooFewColumns { n }));
+    }
+    let numtype = tokens[2];
+    if !["integer", "rational", "real"]
+        .iter()
+        .any(|t| numtype.eq_ignore_ascii_case(t))
+    {
+        return Err(ParseError::at(
+            hno,
+            ErrorKind::UnknownNumtype {
+                numtype: snippet(numtype, 40),
+            },
+        ));
+    }
+
+    // Linearity, now that m is known.
+    let mut linearity = Vec::new();
+    if let Some((lno, toks)) = &linearity_line {
+        let bad = |reason: String| ParseError::at(*lno, ErrorKind::BadLinearity { reason });
+        let Some(k_text) = toks.first() else {
+            return Err(bad("expected `linearity k i1 … ik`".into()));
+        };
+        let k: usize = match k_text.parse::<usize>() {
+            Ok(k) => k,
+            Err(_) => {
+                return Err(bad(format!(
+                    "the count k must be a non-negative integer, found `{}`",
+                    snippet(k_text, 40)
+                )))
+            }
+        };
+        let idx = &toks[1..];
+        if idx.len() != k {
+            return Err(bad(format!(
+                "the count says {k} indices but {} follow",
+                idx.len()
+            )));
+        }
+        for t in idx {
+            match t.parse::<usize>() {
+                Ok(i) if (1..=m).contains(&i) => linearity.push(i - 1),
+                _ => {
+                    return Err(ParseError::at(
+                        *lno,
+                        ErrorKind::LinearityOutOfRange {
+                            index: snippet(t, 40),
+                            m,
+                        },
+                    ))
+                }
+            }
+        }
+        linearity.sort_unstable();
+        linearity.dedup();
+    }
+
+    // Rows.
+    let mut gens: Vec<Generator<Q>> = Vec::new();
+    let mut ineqs: Vec<Inequality<Q>> = Vec::new();
+    let mut row_lines: Vec<usize> = Vec::new();
+    let mut ended = false;
+    for (no, line) in lines.by_ref() {
+        last_no = no;
+        if line.trim().is_empty() || is_comment(line) {
+            continue;
+        }
+        let got = row_lines.len();
+        if word_is(line, "end") {
+            if got < m {
+                return Err(ParseError::at(
+                    no,
+                    ErrorKind::TooFewRows {
+                        expected: m,
+                        got,
+                        at_eof: false,
+                    },
+                ));
+            }
+            ended = true;
+            break;
+        }
+        if got == m {
+            return Err(ParseError::at(no, ErrorKind::TooManyRows { expected: m }));
+        }
+        let row = got;
+        let count = line.split_ascii_whitespace().take(n + 1).count();
+        if count != n {
+            let got_entries = line.split_ascii_whitespace().count();
+            return Err(ParseError::at(
+                no,
+                ErrorKind::WrongEntryCount {
+                    row,
+                    expected: n,
+                    got: got_entries,
+                },
+            ));
+        }
+        let mut entries: Vec<Q> = Vec::with_capacity(n);
+        for (entry, tok) in line.split_ascii_whitespace().enumerate() {
+            let x = parse_number_with::<Q>(tok, &limits.number)
+                .map_err(|error| ParseError::at(no, ErrorKind::BadNumber { row, entry, error }))?;
+            entries.push(x);
+        }
+        let mut rest = entries.split_off(1);
+        let lead = entries.pop().unwrap_or_else(Q::zero);
+        match kind {
+            Kind::V => match lead.sign() {
+                Ordering::Equal => gens.push(Generator::Ray(rest)),
+                Ordering::Greater => {
+                    if linearity.binary_search(&row).is_ok() {
+                        return Err(ParseError::at(no, ErrorKind::LinearityPoint { row }));
+                    }
+                    if lead != Q::one() {
+                        rest = rest.iter().map(|x| x.div(&lead)).collect();
+                    }
+                    gens.push(Generator::Point(rest));
+                }
+                Ordering::Less => {
+                    return Err(ParseError::at(no, ErrorKind::NegativeLeadingEntry { row }))
+                }
+            },
+            Kind::H => ineqs.push(Inequality {
+                a: rest.iter().map(|c| c.neg()).collect(),
+                b: lead,
+            }),
+        }
+        row_lines.push(no);
+    }
+    if !ended {
+        let got = row_lines.len();
+        if got < m {
+            return Err(ParseError::at(
+                last_no,
+                ErrorKind::TooFewRows {
+                    expected: m,
+                    got,
+                    at_eof: true,
+                },
+            ));
+        }
+        return Err(ParseError::at(last_no, ErrorKind::MissingEnd));
+    }
+    Ok(Parsed {
+        file: "<input>".to_string(),
+        dim: n - 1,
+        rows: match kind {
+            Kind::V => Rows::Generators(gens),
+            Kind::H => Rows::Inequalities(ineqs),
+        },
+        lines: row_lines,
+        linearity,
+    })
+}

@@ -1,0 +1,150 @@
+//! Writers: cdd `.ine` / `.ext` and the crate's JSON.
+//!
+//! Every exact number is written in lowest terms, `p/q` or `p`
+//! ([`Scalar::to_exact_string`]). The readers read the output back to the same rows.
+//! (A value read from a long exponent, e.g. `1e10000`, is written with all its digits and
+//! may exceed the default [`NumberLimits::max_digits`](super::NumberLimits) on re-reading.)
+
+use crate::polytope::{Generator, Inequality, Polytope};
+use crate::scalar::{ExactScalar, Scalar};
+use serde_json::{json, Value};
+use std::fmt::Write;
+
+fn numtype<'a, Q: ExactScalar + 'a>(mut xs: impl Iterator<Item = &'a Q>) -> &'static str {
+    if xs.all(|x| x.is_integer()) {
+        "integer"
+    } else {
+        "rational"
+    }
+}
+
+fn push_row<'a, Q: Scalar + 'a>(out: &mut String, entries: impl Iterator<Item = &'a Q>) {
+    let mut first = true;
+    for x in entries {
+        if !first {
+            out.push(' ');
+        }
+        first = false;
+        out.push_str(&x.to_exact_string());
+    }
+    out.push('\n');
+}
+
+/// An H-representation in cdd format: rows `b −a1 … −ad` (meaning `b − a·y ≥ 0`, i.e.
+/// `a·y ≤ b`), numtype `integer` when every entry is an integer, else `rational`.
+///
+/// ```
+/// use polardual::io::{read_cdd, write_ine_rows, Rows};
+/// use polardual::{Inequality, Rational, Scalar};
+/// let h = vec![Inequality { a: vec![Rational::from_i64(1), Rational::from_i64(0)], b: Rational::from_i64(1) }];
+/// let text = write_ine_rows(2, &h);
+/// assert!(text.contains("1 -1 0\n"));
+/// assert_eq!(read_cdd::<Rational>(&text, None).unwrap().rows, Rows::Inequalities(h));
+/// ```
+pub fn write_ine_rows<Q: ExactScalar>(dim: usize, rows: &[Inequality<Q>]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "* polardual {}: H-representation, {} inequalities a.y <= b as rows b -a",
+        env!("CARGO_PKG_VERSION"),
+        rows.len()
+    );
+    out.push_str("H-representation\nbegin\n");
+    let nt = numtype(
+        rows.iter()
+            .flat_map(|r| std::iter::once(&r.b).chain(r.a.iter())),
+    );
+    let _ = writeln!(out, "{} {} {nt}", rows.len(), dim + 1);
+    for r in rows {
+        let neg: Vec<Q> = r.a.iter().map(|x| x.neg()).collect();
+        push_row(&mut out, std::iter::once(&r.b).chain(neg.iter()));
+    }
+    out.push_str("end\n");
+    out
+}
+
+/// A V-representation in cdd format: rows in the order given, points `1 v…`, rays
+/// `0 r…`; numtype `integer` when every coordinate is an integer, else `rational`.
+pub fn write_ext_rows<Q: ExactScalar>(dim: usize, rows: &[Generator<Q>]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "* polardual {}: V-representation, {} points (rows 1 v) and {} rays (rows 0 r)",
+        env!("CARGO_PKG_VERSION"),
+        rows.iter().filter(|g| !g.is_ray()).count(),
+        rows.iter().filter(|g| g.is_ray()).count()
+    );
+    out.push_str("V-representation\nbegin\n");
+    let nt = numtype(rows.iter().flat_map(|g| g.coords().iter()));
+    let _ = writeln!(out, "{} {} {nt}", rows.len(), dim + 1);
+    let one = Q::one();
+    let zero = Q::zero();
+    for g in rows {
+        let lead = if g.is_ray() { &zero } else { &one };
+        push_row(&mut out, std::iter::once(lead).chain(g.coords().iter()));
+    }
+    out.push_str("end\n");
+    out
+}
+
+/// The facets of `p` in cdd `.ine` format (see [`write_ine_rows`]), in facet order.
+pub fn write_ine<Q: ExactScalar>(p: &Polytope<Q>) -> String {
+    write_ine_rows(p.dim(), p.facets())
+}
+
+/// The vertices then the extreme rays of `p` in cdd `.ext` format (see
+/// [`write_ext_rows`]), in vertex and ray order.
+pub fn write_ext<Q: ExactScalar>(p: &Polytope<Q>) -> String {
+    let rows: Vec<Generator<Q>> = p
+        .vertices()
+        .iter()
+        .cloned()
+        .map(Generator::Point)
+        .chain(p.rays().iter().cloned().map(Generator::Ray))
+        .collect();
+    write_ext_rows(p.dim(), &rows)
+}
+
+fn strings<Q: Scalar>(v: &[Q]) -> Value {
+    Value::Array(
+        v.iter()
+            .map(|x| Value::String(x.to_exact_string()))
+            .collect(),
+    )
+}
+
+/// `p` as JSON:
+///
+/// ```text
+/// {"dimension": d,
+///  "vertices": [["p/q", …], …], "rays": [[…], …],
+///  "inequalities": [[b, a1, …, ad], …]        (a·y ≤ b, one per facet)
+///  "vertex_facets": [[facet indices], …], "edges": [[i, j], …],
+///  "ray_edges": [[vertex, ray], …], "f_vector": [f0, …],
+///  "redundant": [input row indices that are not extreme]}
+/// ```
+///
+/// Every exact number is a string in lowest terms; indices are 0-based. The JSON reader
+/// reads it back to the vertices and rays (generators win over `inequalities`).
+pub fn write_json<Q: ExactScalar>(p: &Polytope<Q>) -> Value {
+    let ineqs: Vec<Value> = p
+        .facets()
+        .iter()
+        .map(|f| {
+            let mut row = vec![Value::String(f.b.to_exact_string())];
+            row.extend(f.a.iter().map(|x| Value::String(x.to_exact_string())));
+            Value::Array(row)
+        })
+        .collect();
+    json!({
+        "dimension": p.dim(),
+        "vertices": p.vertices().iter().map(|v| strings(v)).collect::<Vec<_>>(),
+        "rays": p.rays().iter().map(|r| strings(r)).collect::<Vec<_>>(),
+        "inequalities": ineqs,
+        "vertex_facets": p.vertex_facets(),
+        "edges": p.edges().iter().map(|&(i, j)| json!([i, j])).collect::<Vec<_>>(),
+        "ray_edges": p.ray_edges().iter().map(|&(i, j)| json!([i, j])).collect::<Vec<_>>(),
+        "f_vector": p.f_vector(),
+        "redundant": p.redundant_rows(),
+    })
+}
