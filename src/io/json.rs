@@ -410,13 +410,15 @@ fn rows_of<Q: ExactScalar>(
         for (entry, e) in entries.iter().enumerate() {
             let text = match &e.value {
                 Value::Number(t) | Value::String(t) => t,
-                other => return Err(shape(
-                    e.line,
-                    format!(
+                other => {
+                    return Err(shape(
+                        e.line,
+                        format!(
                         "`{key}` row {row} entry {entry} must be a number or a string, found {}",
                         other.type_name()
                     ),
-                )),
+                    ))
+                }
             };
             let x = parse_number_with::<Q>(text, &limits.number).map_err(|error| {
                 ParseError::at(

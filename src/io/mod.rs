@@ -406,12 +406,21 @@ pub fn fuzz_parse(bytes: &[u8]) {
         read_off_with::<Rational>(text, &limits),
         read_json_with::<Rational>(text, &limits),
     ];
+    // Written values may have more digits than the input had (`1e10000`), so the round
+    // trip re-reads without the digit limit.
+    let relaxed = ReadLimits {
+        number: NumberLimits {
+            max_digits: usize::MAX,
+            ..limits.number.clone()
+        },
+        ..limits.clone()
+    };
     for parsed in results.into_iter().flatten() {
         let parsed: Parsed<Rational> = parsed;
         match &parsed.rows {
             Rows::Generators(g) => {
                 let again =
-                    read_cdd_with::<Rational>(&write_ext_rows(parsed.dim, g), None, &limits);
+                    read_cdd_with::<Rational>(&write_ext_rows(parsed.dim, g), None, &relaxed);
                 assert_eq!(
                     again.map(|p| p.rows),
                     Ok(parsed.rows.clone()),
@@ -420,7 +429,7 @@ pub fn fuzz_parse(bytes: &[u8]) {
             }
             Rows::Inequalities(h) => {
                 let again =
-                    read_cdd_with::<Rational>(&write_ine_rows(parsed.dim, h), None, &limits);
+                    read_cdd_with::<Rational>(&write_ine_rows(parsed.dim, h), None, &relaxed);
                 assert_eq!(
                     again.map(|p| p.rows),
                     Ok(parsed.rows.clone()),
