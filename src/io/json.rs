@@ -438,8 +438,19 @@ fn rows_of<Q: ExactScalar>(
     Ok(())
 }
 
-/// Reads the crate's JSON format with the default [`ReadLimits`] (see the
-/// [module documentation](self)).
+/// Reads the crate's JSON format with the default [`ReadLimits`].
+///
+/// Accepted shapes: `{"vertices": [[x…]…], "rays": [[r…]…]}` (either may be absent, not
+/// both; the rows are the vertices then the rays); `{"inequalities": [[b, a1…ad]…]}`
+/// meaning `a·y ≤ b`; a top-level array of arrays, read as vertices. When generators and
+/// inequalities are both present (as in [`write_json`](super::write_json) output) the
+/// generators win; other fields are ignored. Entries are JSON numbers or strings in the
+/// syntax of [`parse_number`](super::parse_number).
+///
+/// JSON numbers are read **exactly from their literal text** by a small dedicated scanner
+/// (serde_json without `arbitrary_precision` would round non-integers to `f64`):
+/// `0.1` is `1/10`, `1e400` is `10^400`. The scanner follows RFC 8259, reports line and
+/// column, limits the nesting depth and rejects duplicate keys.
 ///
 /// ```
 /// use polardual::io::{read_json, Rows};

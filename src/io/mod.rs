@@ -98,6 +98,11 @@ pub fn sniff(text: &str) -> Option<Format> {
 }
 
 /// Size limits of the readers, checked before anything is allocated.
+///
+/// Memory is proportional to the rows actually present in the input, never to a count
+/// announced in a header. One short literal may still denote a long number (`1e10000` has
+/// 10 001 digits), so the value size is bounded by [`NumberLimits`] per number, not by the
+/// input length.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ReadLimits {
     /// Limits on each number.
@@ -171,7 +176,7 @@ impl<Q: ExactScalar> Parsed<Q> {
         self.lines.is_empty()
     }
 
-    /// The generators for [`Polytope::from_generators`], or `None` for an
+    /// The generators for [`Polytope::from_generators`](crate::Polytope::from_generators), or `None` for an
     /// H-representation. Rows `0..len()` keep their input indices; for each linearity row
     /// `r` (a ray) the ray `−r` is appended after them, in linearity order, so that the
     /// cone contains the line `R·r`. (Such a polyhedron is not pointed; the polytope layer
@@ -191,7 +196,7 @@ impl<Q: ExactScalar> Parsed<Q> {
         }
     }
 
-    /// The inequalities for [`Polytope::from_inequalities`], or `None` for a
+    /// The inequalities for [`Polytope::from_inequalities`](crate::Polytope::from_inequalities), or `None` for a
     /// V-representation. Rows `0..len()` keep their input indices; for each equality row
     /// `a·y ≤ b` (a linearity row) the reverse inequality `−a·y ≤ −b` is appended after
     /// them, in linearity order.

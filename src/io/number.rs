@@ -109,6 +109,21 @@ fn all_digits(s: &str) -> bool {
 
 /// Parses one exact number with the default [`NumberLimits`].
 ///
+/// Grammar (after trimming ASCII whitespace):
+///
+/// ```text
+/// number   := sign? digits '/' digits          fraction p/q, q ≠ 0 (no sign on q)
+///           | sign? mantissa exponent?
+/// mantissa := digits ('.' digits?)? | '.' digits
+/// exponent := ('e' | 'E') sign? digits
+/// sign     := '+' | '-'
+/// ```
+///
+/// A decimal is the rational it denotes (`0.1` is exactly `1/10`), built from its digit
+/// strings, never through `f64`. `nan`, `inf`, `infinity` (any case, any sign) give
+/// [`NumberError::NanOrInfinity`]; sizes are checked against [`NumberLimits`] before any
+/// big integer is built.
+///
 /// ```
 /// use polardual::io::parse_number;
 /// use polardual::{Rational, Scalar};
@@ -121,8 +136,7 @@ pub fn parse_number<Q: ExactScalar>(s: &str) -> Result<Q, NumberError> {
     parse_number_with(s, &NumberLimits::default())
 }
 
-/// Parses one exact number (see the [module documentation](self) for the grammar), with
-/// explicit limits. Cost: linear in the length of the string plus the size of the value.
+/// Parses one exact number (see [`parse_number`] for the grammar), with explicit limits. Cost: linear in the length of the string plus the size of the value.
 pub fn parse_number_with<Q: ExactScalar>(s: &str, limits: &NumberLimits) -> Result<Q, NumberError> {
     let t = s.trim_matches(|c: char| c.is_ascii_whitespace());
     if t.is_empty() {

@@ -141,14 +141,16 @@ pub fn read_off_with<Q: ExactScalar>(
         if header_word == "nOFF" {
             // The dimension is the first word after the header.
             let d = count(
-                toks[0],
+                toks.first().copied().unwrap_or(""),
                 "the dimension of nOFF",
                 count_no,
                 limits.max_columns.saturating_sub(1),
                 false,
             )?;
             dim = d;
-            toks.remove(0);
+            if !toks.is_empty() {
+                toks.remove(0);
+            }
             if toks.is_empty() {
                 match lines.next() {
                     Some((no, l)) => {
