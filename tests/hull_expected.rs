@@ -171,14 +171,14 @@ fn redundant_inequalities() {
     let p = build(&data("polytope3_redundant.ine")).unwrap();
     assert_eq!(p.facets().len(), 7);
     assert_eq!(p.vertices().len(), 10);
-    let facet_rows: Vec<usize> = p
+    let defining_rows: Vec<usize> = p
         .input_roles()
         .iter()
         .enumerate()
         .filter(|(_, r)| matches!(r, RowRole::Facet(_)))
         .map(|(i, _)| i)
         .collect();
-    assert_eq!(facet_rows, vec![0, 1, 2, 3, 4, 5, 6]);
+    assert_eq!(defining_rows, vec![0, 1, 2, 3, 4, 5, 6]);
     // a rebuilt V-form gives the same facets
     let q = Polytope::from_vertices(p.vertices()).unwrap();
     assert_eq!(facet_rows(&q), facet_rows(&p));
