@@ -10,6 +10,7 @@
 #![warn(missing_docs)]
 
 pub mod check;
+pub mod corpus;
 pub mod io;
 pub mod linalg;
 pub mod polytope;
