@@ -172,7 +172,9 @@ fn not_yet(cmd: &str) -> ExitCode {
 }
 
 fn hull(_file: &std::path::Path, _out: Option<HullOut>) -> ExitCode {
-    usage_error("'hull' is not implemented yet: the readers and writers of polardual::io have not landed")
+    usage_error(
+        "'hull' is not implemented yet: the readers and writers of polardual::io have not landed",
+    )
 }
 
 /// Writes to stdout, treating a closed pipe as success.
@@ -224,7 +226,12 @@ fn table(reports: &[CaseReport], checks: usize, failed: usize) -> String {
         .max()
         .unwrap_or(4)
         .max(4);
-    let wf = reports.iter().map(|r| fv(r).len()).max().unwrap_or(8).max(8);
+    let wf = reports
+        .iter()
+        .map(|r| fv(r).len())
+        .max()
+        .unwrap_or(8)
+        .max(8);
     let mut s = format!(
         "{:<w$}  {:>3}  {:>5}  {:>4}  {:>6}  {:<wf$}  {:>7}  result\n",
         "case", "dim", "verts", "rays", "facets", "f-vector", "checks"

@@ -1,0 +1,517 @@
+//! Tests of `polardual::check` and `polardual::corpus`: every identity holds on the corpus,
+//! every identity CAN fail (corrupted hull data or wrong input make it fail), and the hull
+//! agrees with a brute-force facet enumeration on the small cases.
+//!
+//! Hand-made hulls below are written down from the definitions (the square `[-1,1]²` and
+//! the positive orthant of R³), so the checks are tested independently of the hull engine.
+
+use polardual::check::{self, view_checks, Check, HullView};
+use polardual::corpus::{corpus, CaseInput};
+use polardual::linalg::null_space;
+use polardual::polytope::RowRole;
+use polardual::scalar::primitive_integer_vector;
+use polardual::{Generator, Inequality, Polytope, Rational, Scalar};
+use std::collections::BTreeSet;
+
+fn q(n: i64) -> Rational {
+    Rational::from_i64(n)
+}
+fn v(x: &[i64]) -> Vec<Rational> {
+    x.iter().map(|&a| q(a)).collect()
+}
+fn ineq(a: &[i64], b: i64) -> Inequality<Rational> {
+    Inequality { a: v(a), b: q(b) }
+}
+
+fn holds(cs: &[Check], id: &str) -> bool {
+    let c = cs
+        .iter()
+        .find(|c| c.identity == id)
+        .unwrap_or_else(|| panic!("no check {id} in {cs:?}"));
+    c.holds
+}
+
+/// The square `[-1,1]²`, written down by hand: vertices in the order of the input rows,
+/// facets `x ≤ 1, −x ≤ 1, y ≤ 1, −y ≤ 1`.
+fn square() -> (CaseInput<Rational>, HullView<Rational>) {
+    let pts = [[-1, -1], [1, -1], [1, 1], [-1, 1]];
+    let mut rows: Vec<Generator<Rational>> = pts.iter().map(|p| Generator::Point(v(p))).collect();
+    rows.push(Generator::Point(v(&[0, 0]))); // redundant centre
+    let facets = vec![
+        ineq(&[1, 0], 1),
+        ineq(&[-1, 0], 1),
+        ineq(&[0, 1], 1),
+        ineq(&[0, -1], 1),
+    ];
+    let h = HullView {
+        dim: 2,
+        vertices: pts.iter().map(|p| v(p)).collect(),
+        rays: vec![],
+        facets,
+        facet_vertices: vec![vec![1, 2], vec![0, 3], vec![2, 3], vec![0, 1]],
+        facet_rays: vec![vec![]; 4],
+        vertex_facets: vec![vec![1, 3], vec![0, 3], vec![0, 2], vec![1, 2]],
+        ray_facets: vec![],
+        edges: vec![(0, 1), (0, 3), (1, 2), (2, 3)],
+        ray_edges: vec![],
+        input_roles: vec![
+            RowRole::Vertex(0),
+            RowRole::Vertex(1),
+            RowRole::Vertex(2),
+            RowRole::Vertex(3),
+            RowRole::RedundantGenerator,
+        ],
+        f_vector: vec![4, 4],
+    };
+    (CaseInput::Generators(rows), h)
+}
+
+/// The positive orthant of R³ given by its rays `e_1, e_2, e_3`: vertex 0, facets
+/// `−x_i ≤ 0`, three unbounded edges, f = (1, 3, 3).
+fn orthant() -> (CaseInput<Rational>, HullView<Rational>) {
+    let rays: Vec<Vec<Rational>> = vec![v(&[1, 0, 0]), v(&[0, 1, 0]), v(&[0, 0, 1])];
+    let rows: Vec<Generator<Rational>> = rays.iter().cloned().map(Generator::Ray).collect();
+    let h = HullView {
+        dim: 3,
+        vertices: vec![v(&[0, 0, 0])],
+        rays,
+        facets: vec![
+            ineq(&[-1, 0, 0], 0),
+            ineq(&[0, -1, 0], 0),
+            ineq(&[0, 0, -1], 0),
+        ],
+        facet_vertices: vec![vec![0]; 3],
+        facet_rays: vec![vec![1, 2], vec![0, 2], vec![0, 1]],
+        vertex_facets: vec![vec![0, 1, 2]],
+        ray_facets: vec![vec![1, 2], vec![0, 2], vec![0, 1]],
+        edges: vec![],
+        ray_edges: vec![(0, 0), (0, 1), (0, 2)],
+        input_roles: vec![RowRole::Ray(0), RowRole::Ray(1), RowRole::Ray(2)],
+        f_vector: vec![1, 3, 3],
+    };
+    (CaseInput::Generators(rows), h)
+}
+
+/// Every check except the round trip (which needs the hull engine) holds on the
+/// hand-made hulls.
+#[test]
+fn hand_made_hulls_pass_the_engine_free_checks() {
+    for (name, (input, h)) in [("square", square()), ("orthant", orthant())] {
+        for c in view_checks(&input, &h) {
+            if c.identity == check::V_H_V_ROUNDTRIP {
+                continue;
+            }
+            assert!(c.holds, "{name}: {c:?}");
+        }
+    }
+}
+
+#[test]
+fn euler_poincare_can_fail() {
+    let (input, mut h) = square();
+    h.f_vector = vec![4, 5];
+    let cs = view_checks(&input, &h);
+    assert!(!holds(&cs, check::EULER_POINCARE));
+    assert!(!holds(&cs, check::F_VECTOR_CONSISTENT));
+    // the bounded formula applied to an unbounded polyhedron fails: the orthant with its
+    // rays removed from the view is "bounded" with f = (1, 3, 3): 1 − 3 + 3 = 1 ≠ 2
+    let (_, mut o) = orthant();
+    o.rays.clear();
+    assert!(!check::check_euler_poincare(&o).holds);
+    // too short an f-vector
+    let (_, mut h) = square();
+    h.f_vector = vec![4];
+    assert!(!check::check_euler_poincare(&h).holds);
+}
+
+#[test]
+fn f_vector_consistency_can_fail() {
+    let (input, mut h) = square();
+    h.f_vector = vec![4, 4, 2];
+    assert!(!holds(&view_checks(&input, &h), check::F_VECTOR_CONSISTENT));
+}
+
+#[test]
+fn incidences_can_fail() {
+    let (_, mut h) = square();
+    h.facet_vertices[0] = vec![1];
+    assert!(!check::check_incidences_exact(&h).holds);
+    let (_, mut h) = square();
+    h.vertex_facets[2] = vec![0, 1, 2];
+    assert!(!check::check_incidences_exact(&h).holds);
+    let (_, mut o) = orthant();
+    o.ray_facets[0] = vec![1];
+    assert!(!check::check_incidences_exact(&o).holds);
+    let (_, mut o) = orthant();
+    o.facet_rays[0] = vec![0, 1, 2];
+    assert!(!check::check_incidences_exact(&o).holds);
+}
+
+#[test]
+fn facets_primitive_can_fail() {
+    let (_, mut h) = square();
+    h.facets[0] = ineq(&[2, 0], 2);
+    assert!(!check::check_facets_primitive(&h).holds);
+    let (_, mut h) = square();
+    h.facets[0].b = Rational::from_ratio(1, 2);
+    assert!(!check::check_facets_primitive(&h).holds);
+    let (_, mut h) = square();
+    h.facets[1] = h.facets[0].clone();
+    assert!(!check::check_facets_primitive(&h).holds);
+}
+
+#[test]
+fn facets_tight_can_fail() {
+    // x + y ≤ 2 is valid for the square but touches it only at (1, 1)
+    let (_, mut h) = square();
+    h.facets[0] = ineq(&[1, 1], 2);
+    assert!(!check::check_facets_tight(&h).holds);
+    // a hyperplane missing every vertex
+    let (_, mut h) = square();
+    h.facets[0] = ineq(&[1, 0], 2);
+    assert!(!check::check_facets_tight(&h).holds);
+    // unbounded: −x ≤ 0 without its rays is tight only at the apex
+    let (_, mut o) = orthant();
+    o.rays.truncate(1);
+    assert!(!check::check_facets_tight(&o).holds);
+}
+
+#[test]
+fn vertices_simple_or_more_can_fail() {
+    // dropping facet x ≤ 1 leaves (1, ±1) on a single facet
+    let (_, mut h) = square();
+    h.facets.remove(0);
+    assert!(!check::check_vertices_simple_or_more(&h).holds);
+    // a point that is no vertex listed as one
+    let (_, mut h) = square();
+    h.vertices.push(v(&[1, 0]));
+    assert!(!check::check_vertices_simple_or_more(&h).holds);
+}
+
+#[test]
+fn rays_extreme_can_fail() {
+    let (_, mut o) = orthant();
+    o.rays.push(v(&[1, 1, 0])); // on one facet only: not extreme
+    assert!(!check::check_rays_extreme(&o).holds);
+    let (_, mut o) = orthant();
+    o.rays[0] = v(&[2, 0, 0]); // not primitive
+    assert!(!check::check_rays_extreme(&o).holds);
+    let (_, mut o) = orthant();
+    o.rays[0] = v(&[0, 0, 0]);
+    assert!(!check::check_rays_extreme(&o).holds);
+}
+
+#[test]
+fn edges_algebraic_can_fail() {
+    let (_, mut h) = square();
+    h.edges.pop();
+    assert!(!check::check_edges_algebraic(&h).holds);
+    let (_, mut h) = square();
+    h.edges.push((0, 2)); // a diagonal
+    assert!(!check::check_edges_algebraic(&h).holds);
+    let (_, mut o) = orthant();
+    o.ray_edges.pop();
+    assert!(!check::check_edges_algebraic(&o).holds);
+}
+
+#[test]
+fn input_satisfies_facets_can_fail() {
+    let (mut input, h) = square();
+    if let CaseInput::Generators(rows) = &mut input {
+        rows.push(Generator::Point(v(&[2, 0])));
+        rows.push(Generator::Ray(v(&[1, 0])));
+    }
+    assert!(!holds(
+        &view_checks(&input, &h),
+        check::INPUT_SATISFIES_FACETS
+    ));
+    let (mut input, h) = orthant();
+    if let CaseInput::Generators(rows) = &mut input {
+        rows.push(Generator::Ray(v(&[-1, 1, 1])));
+    }
+    assert!(!holds(
+        &view_checks(&input, &h),
+        check::INPUT_SATISFIES_FACETS
+    ));
+}
+
+#[test]
+fn generators_satisfy_input_can_fail() {
+    let (_, h) = square();
+    let rows = vec![ineq(&[1, 0], 1), ineq(&[1, 1], 1)];
+    assert!(!check::check_generators_satisfy_input(&rows, &h).holds);
+    let (_, o) = orthant();
+    let rows = vec![ineq(&[1, 0, 0], 5)]; // bounds x: the ray e_1 violates it
+    assert!(!check::check_generators_satisfy_input(&rows, &o).holds);
+}
+
+#[test]
+fn input_roles_can_fail() {
+    // a vertex row marked redundant
+    let (input, mut h) = square();
+    h.input_roles[2] = RowRole::RedundantGenerator;
+    assert!(!check::check_input_roles(&input, &h).holds);
+    // the centre marked as a vertex
+    let (input, mut h) = square();
+    h.input_roles[4] = RowRole::Vertex(0);
+    assert!(!check::check_input_roles(&input, &h).holds);
+    // two rows claiming the same vertex
+    let (input, mut h) = square();
+    h.input_roles[1] = RowRole::Vertex(0);
+    assert!(!check::check_input_roles(&input, &h).holds);
+    // a vertex that is no input row
+    let (input, mut h) = square();
+    h.vertices[3] = v(&[-1, 2]);
+    assert!(!check::check_input_roles(&input, &h).holds);
+    // a redundant point that is independently a vertex of the facets' polyhedron
+    let (mut input, mut h) = square();
+    if let CaseInput::Generators(rows) = &mut input {
+        rows[4] = Generator::Point(v(&[1, 1]));
+        rows[2] = Generator::Point(v(&[0, 0]));
+    }
+    h.input_roles[2] = RowRole::RedundantGenerator;
+    h.input_roles[4] = RowRole::RedundantGenerator;
+    assert!(!check::check_input_roles(&input, &h).holds);
+    // wrong number of roles
+    let (input, mut h) = square();
+    h.input_roles.pop();
+    assert!(!check::check_input_roles(&input, &h).holds);
+    // rays only, but the apex is not 0
+    let (input, mut o) = orthant();
+    o.vertices[0] = v(&[1, 0, 0]);
+    assert!(!check::check_input_roles(&input, &o).holds);
+    // a ray row marked redundant although it is extreme
+    let (input, mut o) = orthant();
+    o.input_roles[0] = RowRole::RedundantGenerator;
+    assert!(!check::check_input_roles(&input, &o).holds);
+    // H input: a facet-defining row marked redundant, and a redundant row marked facet
+    let (_, h) = square();
+    let rows = vec![
+        ineq(&[1, 0], 1),
+        ineq(&[-1, 0], 1),
+        ineq(&[0, 1], 1),
+        ineq(&[0, -1], 1),
+        ineq(&[1, 1], 5),
+    ];
+    let good = vec![
+        RowRole::Facet(0),
+        RowRole::Facet(1),
+        RowRole::Facet(2),
+        RowRole::Facet(3),
+        RowRole::RedundantInequality,
+    ];
+    let hin = CaseInput::Inequalities(rows);
+    let mut hh = h.clone();
+    hh.input_roles = good.clone();
+    assert!(check::check_input_roles(&hin, &hh).holds);
+    hh.input_roles[0] = RowRole::RedundantInequality;
+    assert!(!check::check_input_roles(&hin, &hh).holds);
+    let mut hh = h.clone();
+    hh.input_roles = good;
+    hh.input_roles[4] = RowRole::Facet(0);
+    assert!(!check::check_input_roles(&hin, &hh).holds);
+}
+
+// ---------------------------------------------------------------------------------------
+// tests that need the exact hull engine
+
+/// Every identity holds on every case of the built-in corpus.
+#[test]
+fn corpus_verifies() {
+    let reports = check::verify_corpus();
+    assert_eq!(reports.len(), corpus().len());
+    let mut bad = Vec::new();
+    for r in &reports {
+        for c in r.checks.iter().filter(|c| !c.holds) {
+            bad.push(format!("{}: {} — {:?}", r.name, c.identity, c.detail));
+        }
+    }
+    assert!(bad.is_empty(), "failing checks:\n{}", bad.join("\n"));
+    // every V case has the V round trip, every H case the H round trip
+    for (case, r) in corpus().iter().zip(&reports) {
+        let id = match case.input {
+            CaseInput::Generators(_) => check::V_H_V_ROUNDTRIP,
+            CaseInput::Inequalities(_) => check::H_V_H_ROUNDTRIP,
+        };
+        assert!(holds(&r.checks, id), "{}", case.name);
+    }
+}
+
+/// Known f-vectors (from the literature: cyclic polytopes by Gale's evenness condition /
+/// the upper bound theorem; the 24-cell (24, 96, 96, 24)).
+#[test]
+fn corpus_known_f_vectors() {
+    let want: &[(&str, &[usize])] = &[
+        ("simplex_3", &[4, 6, 4]),
+        ("cube_3", &[8, 12, 6]),
+        ("cube_4", &[16, 32, 24, 8]),
+        ("cross_3", &[6, 12, 8]),
+        ("cross_4", &[8, 24, 32, 16]),
+        ("cyclic_12_4", &[12, 66, 108, 54]),
+        ("cell_24", &[24, 96, 96, 24]),
+        ("prism_pentagon", &[10, 15, 7]),
+        ("pyramid_cube_4", &[9, 20, 18, 7]),
+        ("cube_3_redundant", &[8, 12, 6]),
+        ("cube_3_h_redundant", &[8, 12, 6]),
+        ("orthant_3", &[1, 3, 3]),
+        ("orthant_3_h", &[1, 3, 3]),
+        ("parabola_2", &[7, 8]),
+        ("triangle_times_ray", &[3, 6, 4]),
+        ("cone_square_apex_111", &[1, 4, 4]),
+    ];
+    let reports = check::verify_corpus();
+    for (name, f) in want {
+        let r = reports
+            .iter()
+            .find(|r| r.name == *name)
+            .unwrap_or_else(|| panic!("no case {name}"));
+        assert_eq!(&r.f_vector[..f.len()], *f, "{name}");
+    }
+}
+
+/// The V → H → V round trip fails when a vertex is dropped from or added to the view.
+#[test]
+fn roundtrip_can_fail() {
+    let rows: Vec<Vec<Rational>> = [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+        .iter()
+        .map(|p| v(p))
+        .collect();
+    let p = Polytope::from_vertices(&rows).expect("square");
+    let mut h = HullView::of(&p);
+    assert!(check::check_v_h_v(&h).holds);
+    h.vertices.pop();
+    assert!(!check::check_v_h_v(&h).holds);
+    let mut h = HullView::of(&p);
+    h.vertices.push(v(&[0, 0]));
+    assert!(!check::check_v_h_v(&h).holds);
+    // H → V → H: a facet too many
+    let mut h = HullView::of(&p);
+    assert!(check::check_h_v_h(&h).holds);
+    h.facets.push(ineq(&[1, 1], 2));
+    assert!(!check::check_h_v_h(&h).holds);
+    // unbounded: a ray missing
+    let (_, o) = orthant();
+    assert!(check::check_v_h_v(&o).holds);
+    let mut o2 = o.clone();
+    o2.rays.pop();
+    assert!(!check::check_v_h_v(&o2).holds);
+}
+
+/// A wrong input fed to the checks of a right hull: the cube's hull against the input of
+/// a larger cube.
+#[test]
+fn wrong_input_fails() {
+    let c = corpus();
+    let cube = c.iter().find(|c| c.name == "cube_3").expect("cube_3");
+    let CaseInput::Generators(rows) = &cube.input else {
+        panic!()
+    };
+    let p = Polytope::from_generators(rows).expect("cube hull");
+    let bigger: Vec<Generator<Rational>> = rows
+        .iter()
+        .map(|g| Generator::Point(g.coords().iter().map(|x| x.mul(&q(2))).collect()))
+        .collect();
+    let cs = check::hull_checks(&CaseInput::Generators(bigger), &p);
+    assert!(!holds(&cs, check::INPUT_SATISFIES_FACETS));
+    assert!(!holds(&cs, check::INPUT_ROLES_CONSISTENT));
+}
+
+/// The facets of `conv(points) + cone(rays)` by brute force: every d-subset of the
+/// homogenized generators `(1, v)`, `(0, r)` of rank d spans a hyperplane; it is a facet if
+/// all generators lie on one side. Returns primitive integer rows `(b, a)` of `a·y ≤ b`.
+fn brute_force_facets(rows: &[Generator<Rational>], d: usize) -> BTreeSet<Vec<String>> {
+    let mut rows = rows.to_vec();
+    if rows.iter().all(Generator::is_ray) {
+        // a list of rays only is the cone with apex 0
+        rows.push(Generator::Point(vec![q(0); d]));
+    }
+    let hom: Vec<Vec<Rational>> = rows
+        .iter()
+        .map(|g| {
+            let mut h = vec![if g.is_ray() { q(0) } else { q(1) }];
+            h.extend(g.coords().iter().cloned());
+            h
+        })
+        .collect();
+    let n = hom.len();
+    let mut out = BTreeSet::new();
+    let mut idx: Vec<usize> = (0..d).collect();
+    loop {
+        let m: Vec<Vec<Rational>> = idx.iter().map(|&i| hom[i].clone()).collect();
+        let ns = null_space(&m, d + 1);
+        if ns.len() == 1 {
+            // normal c with c·(t, y) = 0 on the subset; the facet is c·(t, y) ≥ 0 or ≤ 0
+            let c = &ns[0];
+            let vals: Vec<Rational> = hom.iter().map(|g| polardual::linalg::dot(c, g)).collect();
+            let pos = vals.iter().any(|x| *x > q(0));
+            let neg = vals.iter().any(|x| *x < q(0));
+            if !(pos && neg) {
+                // orient so that every generator has c·g ≥ 0: c_0 t + c'·y ≥ 0 means
+                // (−c')·y ≤ c_0 t, i.e. b = c_0, a = −c'
+                let c: Vec<Rational> = if neg {
+                    c.iter().map(|x| x.neg()).collect()
+                } else {
+                    c.clone()
+                };
+                let mut row = vec![c[0].clone()];
+                row.extend(c[1..].iter().map(|x| x.neg()));
+                let key = primitive_integer_vector(&row);
+                // t ≥ 0 (the face at infinity of the homogenization) is no facet of P
+                if key[1..].iter().any(|x| x.to_string() != "0") {
+                    out.insert(key.iter().map(|x| x.to_string()).collect());
+                }
+            }
+        }
+        // next d-subset in lexicographic order
+        let mut k = d;
+        loop {
+            if k == 0 {
+                return out;
+            }
+            k -= 1;
+            if idx[k] < n - d + k {
+                idx[k] += 1;
+                for j in k + 1..d {
+                    idx[j] = idx[j - 1] + 1;
+                }
+                break;
+            }
+        }
+    }
+}
+
+fn binom(n: usize, k: usize) -> u128 {
+    (0..k).fold(1u128, |acc, i| acc * (n - i) as u128 / (i + 1) as u128)
+}
+
+/// The hull engine agrees with brute force on every small V case of the corpus.
+#[test]
+fn facets_match_brute_force() {
+    let mut compared = 0;
+    for case in corpus() {
+        let CaseInput::Generators(rows) = &case.input else {
+            continue;
+        };
+        let d = rows[0].coords().len();
+        if rows.len() < d || binom(rows.len(), d) > 30_000 {
+            continue;
+        }
+        let p = Polytope::from_generators(rows)
+            .unwrap_or_else(|e| panic!("{}: hull failed: {e}", case.name));
+        let got: BTreeSet<Vec<String>> = p
+            .facets()
+            .iter()
+            .map(|f| {
+                let mut row = vec![f.b.clone()];
+                row.extend(f.a.iter().cloned());
+                primitive_integer_vector(&row)
+                    .iter()
+                    .map(|x| x.to_string())
+                    .collect()
+            })
+            .collect();
+        assert_eq!(got, brute_force_facets(rows, d), "{}", case.name);
+        compared += 1;
+    }
+    assert!(compared >= 20, "only {compared} cases compared");
+}
