@@ -467,7 +467,7 @@ fn euler<Q: ExactScalar>(h: &HullView<Q>) -> Result<(), String> {
             h.f_vector.len()
         ));
     }
-    let sign = |i: usize| if i % 2 == 0 { 1i128 } else { -1i128 };
+    let sign = |i: usize| if i.is_multiple_of(2) { 1i128 } else { -1i128 };
     let chi: i128 = (0..d).map(|i| sign(i) * h.f_vector[i] as i128).sum();
     let expected = if h.rays.is_empty() {
         1 - sign(d)
