@@ -15,6 +15,13 @@ pub mod io;
 pub mod linalg;
 pub mod polytope;
 pub mod scalar;
+#[cfg(feature = "proptest")]
+pub mod strategies;
 
 pub use polytope::{Generator, Inequality, Polytope, PolytopeError};
 pub use scalar::{ExactInt, ExactScalar, Int, Rational, Scalar};
+
+/// The examples of `README.md`, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
