@@ -8,8 +8,10 @@
 
 use clap::{ArgGroup, Parser, Subcommand, ValueEnum};
 use polardual::check::{verify_corpus, CaseReport};
+use polardual::io::{self, Kind, Parsed};
+use polardual::{Polytope, PolytopeError, Rational};
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// Exact generalized barycentric coordinates by the polar dual (Ju–Schaefer–Warren–Desbrun).
@@ -171,10 +173,63 @@ fn not_yet(cmd: &str) -> ExitCode {
     usage_error(&format!("'{cmd}' is not implemented yet"))
 }
 
-fn hull(_file: &std::path::Path, _out: Option<HullOut>) -> ExitCode {
-    usage_error(
-        "'hull' is not implemented yet: the readers and writers of polardual::io have not landed",
-    )
+/// `hull FILE [--out ine|ext|json]`: reads the file, computes the exact hull and prints
+/// the other representation (or JSON).
+fn hull(file: &Path, out: Option<HullOut>) -> ExitCode {
+    let parsed = match io::read_file::<Rational>(file) {
+        Ok(p) => p,
+        Err(e) => return usage_error(&e.to_string()),
+    };
+    let kind = parsed.kind();
+    let built = match kind {
+        Kind::V => Polytope::from_generators(&parsed.clone().into_generators().unwrap_or_default()),
+        Kind::H => {
+            Polytope::from_inequalities(&parsed.clone().into_inequalities().unwrap_or_default())
+        }
+    };
+    let p = match built {
+        Ok(p) => p,
+        Err(e) => return usage_error(&polytope_error_message(&parsed, &e)),
+    };
+    let out = out.unwrap_or(match kind {
+        Kind::V => HullOut::Ine,
+        Kind::H => HullOut::Ext,
+    });
+    match out {
+        HullOut::Ine => emit(&io::write_ine(&p)),
+        HullOut::Ext => emit(&io::write_ext(&p)),
+        HullOut::Json => emit(&format!("{:#}\n", io::write_json(&p))),
+    }
+    ExitCode::SUCCESS
+}
+
+/// One line `FILE:LINE: problem` for a polytope-level error, the 0-based row index mapped
+/// to its source line.
+fn polytope_error_message(parsed: &Parsed<Rational>, e: &PolytopeError) -> String {
+    let file = &parsed.file;
+    let at = |row: usize| match parsed.line_of_row(row) {
+        Some(l) => format!("{file}:{l}"),
+        None => file.clone(),
+    };
+    let line = |row: usize| {
+        parsed
+            .line_of_row(row)
+            .map_or_else(|| format!("row {row}"), |l| format!("line {l}"))
+    };
+    match *e {
+        PolytopeError::WrongLength { row, expected, got } => {
+            format!("{}: row has {got} coordinates, expected {expected}", at(row))
+        }
+        PolytopeError::Duplicate { row, first } => {
+            format!("{}: this row duplicates the row on {}", at(row), line(first))
+        }
+        PolytopeError::ZeroRay { row } => format!("{}: a ray with zero direction", at(row)),
+        PolytopeError::ContradictoryRow { row } => format!(
+            "{}: an inequality with zero normal and negative right-hand side: the polyhedron is empty",
+            at(row)
+        ),
+        _ => format!("{file}: {e}"),
+    }
 }
 
 /// Writes to stdout, treating a closed pipe as success.
