@@ -94,6 +94,14 @@ for f in "${files[@]}"; do
 
   status=AGREE
   notes=()
+  # polardual supports full-dimensional input only: on input the peers find to be
+  # lower-dimensional, a clear "not full-dimensional" error (exit 2) is the right answer
+  lowdim_ok=0
+  if [ -f "$w/pd.fail" ] && grep -q "not full-dimensional" "$w/pd.log" 2>/dev/null; then
+    lowdim_ok=1
+    tools=(cdd lrs)
+    notes+=("polardual rejects it as specified: $(grep -m1 '^error:' "$w/pd.log")")
+  fi
   for tool in "${tools[@]}"; do
     if [ -f "$w/$tool.fail" ]; then
       status=DIFFER; notes+=("$tool failed (see $w/$tool.log)")
@@ -128,9 +136,17 @@ for f in "${files[@]}"; do
   if [ -n "$pd" ]; then
     tp=$(cat "$w/pd.time"); r1=$(ratio "$tp" "$tc"); r2=$(ratio "$tp" "$tl")
   fi
+  if [ $lowdim_ok = 1 ] && [ $status = AGREE ]; then
+    # only valid if the peers agree that the input is lower-dimensional
+    if awk '$1 == "equalities" && $2 > 0 { found = 1 } END { exit !found }' "$w/cdd.canon"; then
+      status=REJECTED-LOWDIM
+    else
+      status=DIFFER
+    fi
+  fi
   printf "$fmt" "$name" "$conv" "$dim" "$nin" "$nout" "$tc" "$tl" "$tp" "$r1" "$r2" "$status"
   for n in "${notes[@]+"${notes[@]}"}"; do echo "    $n"; done
-  [ $status = AGREE ] || failed+=("$name")
+  [ $status = AGREE ] || [ $status = REJECTED-LOWDIM ] || failed+=("$name")
 done
 
 # the same polyhedron given both ways (NAME.ext and NAME.ine) must have one canonical form
