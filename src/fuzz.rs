@@ -1,0 +1,92 @@
+//! Bodies of the cargo-fuzz targets in `fuzz/`, kept in the library so that `cargo test`
+//! replays the committed corpus (`tests/fuzz_corpus.rs`) with the very same code.
+//!
+//! A failing input panics with the decoded case in Rust constructor syntax (the `Debug`
+//! form of [`CaseInput`]), ready to paste into a test.
+
+use crate::check::hull_checks;
+use crate::corpus::CaseInput;
+use crate::linalg::rank;
+use crate::polytope::{Generator, Inequality, Polytope, PolytopeError};
+use crate::scalar::{Rational, Scalar};
+
+/// Every reader on arbitrary bytes (see [`crate::io::fuzz_parse`]).
+pub fn parse(data: &[u8]) {
+    crate::io::fuzz_parse(data);
+}
+
+/// Decodes bytes into a small, often degenerate, exact input: byte 0 picks the dimension
+/// (2–5) and the kind (points; points and rays; inequalities); each following group of
+/// `d + 1` bytes is one row with coordinates in `−4..=4` (so many points are coplanar).
+/// Repeated rows are skipped. At most 16 rows.
+pub fn decode_hull_case(data: &[u8]) -> Option<CaseInput<Rational>> {
+    let (&head, rest) = data.split_first()?;
+    let d = 2 + (head % 4) as usize;
+    let mode = (head / 4) % 3;
+    let coord = |b: u8| Rational::from_i64(((b as i8) % 5) as i64);
+    let mut seen = std::collections::HashSet::new();
+    let mut gens = Vec::new();
+    let mut ineqs = Vec::new();
+    for chunk in rest.chunks_exact(d + 1).take(16) {
+        if !seen.insert(chunk.to_vec()) {
+            continue;
+        }
+        let v: Vec<Rational> = chunk[1..].iter().map(|&b| coord(b)).collect();
+        match mode {
+            0 => gens.push(Generator::Point(v)),
+            1 if chunk[0] % 4 == 0 => gens.push(Generator::Ray(v)),
+            1 => gens.push(Generator::Point(v)),
+            _ => ineqs.push(Inequality {
+                a: v,
+                b: Rational::from_i64((chunk[0] % 9) as i64 - 1),
+            }),
+        }
+    }
+    match mode {
+        0 | 1 if !gens.is_empty() => Some(CaseInput::Generators(gens)),
+        2 if !ineqs.is_empty() => Some(CaseInput::Inequalities(ineqs)),
+        _ => None,
+    }
+}
+
+/// The exact hull of a decoded input either fails with an error that an independent rank
+/// computation confirms, or satisfies every identity of [`hull_checks`].
+///
+/// # Panics
+/// On any violated identity (that is the point).
+pub fn hull(data: &[u8]) {
+    let Some(case) = decode_hull_case(data) else {
+        return;
+    };
+    let built = match &case {
+        CaseInput::Generators(g) => Polytope::from_generators(g),
+        CaseInput::Inequalities(h) => Polytope::from_inequalities(h),
+    };
+    match built {
+        Ok(p) => {
+            for c in hull_checks(&case, &p) {
+                assert!(c.holds, "{} fails ({:?}) on {case:?}", c.identity, c.detail);
+            }
+        }
+        Err(PolytopeError::NotFullDimensional { dim, affine_dim }) => {
+            if let CaseInput::Generators(g) = &case {
+                // independent: the rank of the homogenized rows is affine_dim + 1
+                let mut rows: Vec<Vec<Rational>> = g
+                    .iter()
+                    .map(|r| {
+                        let t = if r.is_ray() { 0 } else { 1 };
+                        std::iter::once(Rational::from_i64(t))
+                            .chain(r.coords().iter().cloned())
+                            .collect()
+                    })
+                    .collect();
+                if g.iter().all(Generator::is_ray) {
+                    rows.push(std::iter::once(Rational::one()).chain(vec![Rational::zero(); dim]).collect());
+                }
+                assert_eq!(rank(&rows), affine_dim + 1, "wrong affine dimension on {case:?}");
+            }
+        }
+        Err(e @ PolytopeError::LimitExceeded { .. }) => panic!("{e} on a tiny input {case:?}"),
+        Err(_) => {}
+    }
+}
