@@ -218,6 +218,64 @@ pub trait ExactInt: Clone + Eq + Ord + Hash + Debug + Display + Send + Sync + 's
     fn to_f64(&self) -> f64;
 }
 
+/// The double nearest to `±(m + δ)·2^e`, where `δ = 0` if `sticky` is false and
+/// `0 < δ < 1` otherwise: IEEE 754 round-to-nearest, ties to even, with gradual underflow
+/// and overflow to `±∞`. The sign is negative when `negative` is true (also for zero).
+///
+/// This is the backend-independent last step of a correctly rounded conversion to `f64`:
+/// a backend reduces its value to a 64-bit head `m`, a binary exponent `e` and a sticky
+/// bit (whether anything nonzero was cut off below the head). The head may have any
+/// number of significant bits; when `sticky` is set it must have at least 55 (two more
+/// than the 53 of a double) so that the discarded tail stays below the rounding bit.
+/// Constant time.
+#[cfg_attr(not(any(feature = "num", feature = "rug")), allow(dead_code))]
+pub(crate) fn nearest_f64(negative: bool, m: u64, e: i64, sticky: bool) -> f64 {
+    debug_assert!(!sticky || m >= 1 << 54, "nearest_f64: sticky head needs 55 bits");
+    let signed = |x: f64| if negative { -x } else { x };
+    if m == 0 {
+        return signed(0.0);
+    }
+    // Normalize the head to exactly 64 significant bits: value = (q + δ')·2^e.
+    let lz = m.leading_zeros();
+    let q = m << lz;
+    let e = e.saturating_sub(i64::from(lz));
+    // The leading bit has weight 2^(e + 63).
+    let top = e.saturating_add(63);
+    if top > 1023 {
+        return signed(f64::INFINITY);
+    }
+    if top < -1075 {
+        // Below half the smallest subnormal 2^-1074 (ties at exactly 2^-1075 also go
+        // to zero, which is even).
+        return signed(0.0);
+    }
+    // Number of low bits of q to discard: keep 53 bits, or fewer for subnormals whose
+    // last bit has weight 2^-1074.
+    let s = std::cmp::max(11, -1074 - e) as u32; // 11..=65 here
+    let q = u128::from(q);
+    let kept = q >> s;
+    let rest = q & ((1u128 << s) - 1);
+    let half = 1u128 << (s - 1);
+    let up = rest > half || (rest == half && (sticky || kept & 1 == 1));
+    let mut kept = (kept + u128::from(up)) as u64; // ≤ 2^53
+    let mut e2 = e + i64::from(s); // value = kept·2^e2
+    if kept == 1 << 53 {
+        kept >>= 1;
+        e2 += 1;
+    }
+    let bits = if kept < 1 << 52 {
+        // Subnormal (or zero after rounding down): e2 = -1074.
+        kept
+    } else {
+        let biased = e2 + 52 + 1023;
+        if biased >= 2047 {
+            return signed(f64::INFINITY);
+        }
+        ((biased as u64) << 52) | (kept - (1 << 52))
+    };
+    signed(f64::from_bits(bits))
+}
+
 /// Divides an integer vector by the gcd of its entries, making it primitive (the zero
 /// vector is left unchanged). Returns the gcd that was divided out.
 pub fn make_primitive<I: ExactInt>(v: &mut [I]) -> I {
