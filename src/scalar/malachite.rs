@@ -37,6 +37,10 @@ impl Scalar for Rational {
         f64::rounding_from(self, RoundingMode::Nearest).0
     }
     fn from_decimal_ratio(numer: &str, denom: &str) -> Option<Self> {
+        // The sign belongs to the numerator: a denominator such as "-4" is rejected.
+        if denom.starts_with('-') {
+            return None;
+        }
         let n = <Integer as ExactInt>::parse_decimal(numer)?;
         let d = <Integer as ExactInt>::parse_decimal(denom)?;
         if ExactInt::is_zero(&d) {

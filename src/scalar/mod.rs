@@ -44,9 +44,7 @@ pub type Int = <Rational as ExactScalar>::Int;
 ///
 /// Division by zero is a caller bug: generic code checks `is_zero` before dividing, and
 /// implementations may panic (exact backends) or return an infinity (`f64`).
-pub trait Scalar:
-    Clone + PartialEq + PartialOrd + Debug + Display + Send + Sync + 'static
-{
+pub trait Scalar: Clone + PartialEq + PartialOrd + Debug + Display + Send + Sync + 'static {
     /// `true` for the rational backends, `false` for `f64`.
     const EXACT: bool;
     /// A short name of the backend, for reports and benchmarks.
@@ -230,7 +228,10 @@ pub trait ExactInt: Clone + Eq + Ord + Hash + Debug + Display + Send + Sync + 's
 /// Constant time.
 #[cfg_attr(not(any(feature = "num", feature = "rug")), allow(dead_code))]
 pub(crate) fn nearest_f64(negative: bool, m: u64, e: i64, sticky: bool) -> f64 {
-    debug_assert!(!sticky || m >= 1 << 54, "nearest_f64: sticky head needs 55 bits");
+    debug_assert!(
+        !sticky || m >= 1 << 54,
+        "nearest_f64: sticky head needs 55 bits"
+    );
     let signed = |x: f64| if negative { -x } else { x };
     if m == 0 {
         return signed(0.0);

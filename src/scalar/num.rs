@@ -108,9 +108,17 @@ impl Scalar for BigRational {
     }
     fn to_f64(&self) -> f64 {
         let n = self.numer();
-        ratio_to_f64(n.sign() == Sign::Minus, n.magnitude(), self.denom().magnitude())
+        ratio_to_f64(
+            n.sign() == Sign::Minus,
+            n.magnitude(),
+            self.denom().magnitude(),
+        )
     }
     fn from_decimal_ratio(numer: &str, denom: &str) -> Option<Self> {
+        // The sign belongs to the numerator: a denominator such as "-4" is rejected.
+        if denom.starts_with('-') {
+            return None;
+        }
         let n = <BigInt as ExactInt>::parse_decimal(numer)?;
         let d = <BigInt as ExactInt>::parse_decimal(denom)?;
         if Zero::is_zero(&d) {

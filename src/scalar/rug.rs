@@ -65,6 +65,10 @@ impl Scalar for Rational {
         ratio_to_f64(self.numer(), self.denom())
     }
     fn from_decimal_ratio(numer: &str, denom: &str) -> Option<Self> {
+        // The sign belongs to the numerator: a denominator such as "-4" is rejected.
+        if denom.starts_with('-') {
+            return None;
+        }
         let n = <Integer as ExactInt>::parse_decimal(numer)?;
         let d = <Integer as ExactInt>::parse_decimal(denom)?;
         if d.cmp0() == Ordering::Equal {
