@@ -135,8 +135,11 @@ fn expr_with(leaf: BoxedStrategy<Expr>) -> impl Strategy<Value = Expr> {
             inner.clone().prop_map(move |x| Expr::Neg(b(x))),
             inner.clone().prop_map(move |x| Expr::Abs(b(x))),
             inner.clone().prop_map(move |x| Expr::Recip(b(x))),
-            (inner.clone(), inner.clone(), inner)
-                .prop_map(move |(x, y, z)| Expr::AddMul(b(x), b(y), b(z))),
+            (inner.clone(), inner.clone(), inner).prop_map(move |(x, y, z)| Expr::AddMul(
+                b(x),
+                b(y),
+                b(z)
+            )),
         ]
     })
 }
@@ -154,7 +157,10 @@ fn small_expr() -> impl Strategy<Value = Expr> {
 /// Full-range leaves: multi-limb numbers after one or two operations.
 fn big_expr() -> impl Strategy<Value = Expr> {
     expr_with(
-        (any::<i64>(), any::<i64>().prop_filter("nonzero", |q| *q != 0))
+        (
+            any::<i64>(),
+            any::<i64>().prop_filter("nonzero", |q| *q != 0),
+        )
             .prop_map(|(p, q)| Expr::Leaf(p, q))
             .boxed(),
     )
@@ -253,14 +259,14 @@ fn observe_expr<Q: ExactScalar>(e: &Expr) -> Option<Observed> {
 /// Runs a generic function for every enabled exact backend; returns `(name, result)`.
 macro_rules! each_backend {
     ($f:ident ( $($arg:expr),* )) => {{
-        #[allow(unused_mut)]
-        let mut v = Vec::new();
-        #[cfg(feature = "malachite")]
-        v.push(("malachite", $f::<malachite_q::Rational>($($arg),*)));
-        #[cfg(feature = "num")]
-        v.push(("num", $f::<num_rational::BigRational>($($arg),*)));
-        #[cfg(feature = "rug")]
-        v.push(("rug", $f::<rug::Rational>($($arg),*)));
+        let v: Vec<(&str, _)> = vec![
+            #[cfg(feature = "malachite")]
+            ("malachite", $f::<malachite_q::Rational>($($arg),*)),
+            #[cfg(feature = "num")]
+            ("num", $f::<num_rational::BigRational>($($arg),*)),
+            #[cfg(feature = "rug")]
+            ("rug", $f::<rug::Rational>($($arg),*)),
+        ];
         v
     }};
 }
@@ -377,9 +383,7 @@ fn big_ratio<Q: ExactScalar>(a: i128, b: u128, c: u128) -> Observed {
     let n = int(a.to_string())
         .mul(&pow2_int(128))
         .add(&int(b.to_string()));
-    let d = int(c.to_string())
-        .mul(&pow2_int(64))
-        .add(&Q::Int::one());
+    let d = int(c.to_string()).mul(&pow2_int(64)).add(&Q::Int::one());
     observe(&Q::from_ints(&n, &d))
 }
 

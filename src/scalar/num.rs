@@ -26,12 +26,13 @@ fn ratio_to_f64(negative: bool, n: &BigUint, d: &BigUint) -> f64 {
     }
     let bn = n.bits() as i64;
     let bd = d.bits() as i64;
-    // n/d lies in [2^(bn-bd-1), 2^(bn-bd+1)).
+    // n/d lies in [2^(bn-bd-1), 2^(bn-bd+1)): beyond the
+    // two bounds below it is at least 2^1024 (overflow) or below 2^-1076 (underflow to 0).
     let signed = |x: f64| if negative { -x } else { x };
-    if bn - bd - 1 >= 1024 {
+    if bn - bd > 1024 {
         return signed(f64::INFINITY);
     }
-    if bn - bd + 1 <= -1076 {
+    if bn - bd < -1076 {
         return signed(0.0);
     }
     // Scale by 2^k so that the integer quotient has 55 or 56 bits.

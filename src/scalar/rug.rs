@@ -18,12 +18,13 @@ fn ratio_to_f64(n: &Integer, d: &Integer) -> f64 {
     }
     let bn = i64::from(n.significant_bits());
     let bd = i64::from(d.significant_bits());
-    // |n|/d lies in [2^(bn-bd-1), 2^(bn-bd+1)).
+    // |n|/d lies in [2^(bn-bd-1), 2^(bn-bd+1)): beyond the
+    // two bounds below it is at least 2^1024 (overflow) or below 2^-1076 (underflow to 0).
     let signed = |x: f64| if negative { -x } else { x };
-    if bn - bd - 1 >= 1024 {
+    if bn - bd > 1024 {
         return signed(f64::INFINITY);
     }
-    if bn - bd + 1 <= -1076 {
+    if bn - bd < -1076 {
         return signed(0.0);
     }
     // Scale by 2^k so that the integer quotient has 55 or 56 bits.
@@ -199,7 +200,7 @@ impl ExactInt for Integer {
             };
         }
         let sh = b - 64;
-        let m = Integer::from(Integer::from(self.abs_ref()) >> sh)
+        let m = (Integer::from(self.abs_ref()) >> sh)
             .to_u64()
             .expect("exactly 64 bits");
         // The lowest set bit of -n is that of n.
