@@ -1,6 +1,6 @@
 //! `f64` as a [`Scalar`]: the same generic code, evaluated in floating point.
 
-use super::Scalar;
+use super::{ExactScalar, Scalar};
 
 impl Scalar for f64 {
     const EXACT: bool = false;
@@ -74,5 +74,10 @@ impl Scalar for f64 {
     }
     fn abs(&self) -> Self {
         f64::abs(*self)
+    }
+    /// The correctly rounded double of an exact value; `±∞` beyond the range (the default
+    /// method would go through `from_f64`, which rejects infinities, and give 0).
+    fn from_exact<Q: ExactScalar>(q: &Q) -> Self {
+        q.to_f64()
     }
 }

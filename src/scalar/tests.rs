@@ -268,7 +268,7 @@ fn exact_field<Q: ExactScalar>() {
     for a in [r::<Q>(1, 3), r(-22, 7), r(5, 1), r(-1, 1_000_000_007)] {
         assert_eq!(a.mul(&a.recip()), Q::one(), "a·(1/a) = 1 for {a}");
     }
-    // 1/3 + 1/3 + 1/3 = 1 exactly (false in f64 only by luck of rounding, not in general).
+    // 1/3 + 1/3 + 1/3 = 1 exactly.
     let third = r::<Q>(1, 3);
     let mut s = Q::zero();
     for _ in 0..3 {
@@ -655,6 +655,11 @@ fn exact_from_exact<Q: ExactScalar>() {
         }
         assert_eq!(f64::from_exact(x), x.to_f64());
     }
+    // Beyond the range of f64: ±10^400 converts to ±inf, 10^-400 to 0.
+    let big = Q::from_int(&pow10_int::<Q::Int>(400));
+    assert_eq!(f64::from_exact(&big), f64::INFINITY);
+    assert_eq!(f64::from_exact(&big.neg()), f64::NEG_INFINITY);
+    assert_eq!(f64::from_exact(&big.recip()), 0.0);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -664,8 +669,8 @@ fn exact_from_exact<Q: ExactScalar>() {
 #[test]
 fn f64_is_not_exact() {
     const { assert!(!<f64 as Scalar>::EXACT) };
-    // 1/3 + 1/3 + 1/3 happens to be 1 in f64, but 0.1 + 0.2 is not 0.3: the reason the
-    // combinatorics are never decided in floating point.
+    // 1/10 + 2/10 is not 3/10 in f64: the reason the combinatorics are never decided in
+    // floating point.
     assert_ne!(r::<f64>(1, 10).add(&r(2, 10)), r::<f64>(3, 10));
     // Division by zero gives an infinity instead of a panic.
     assert_eq!(r::<f64>(1, 1).div(&0.0), f64::INFINITY);
