@@ -81,9 +81,7 @@ pub enum PolytopeError {
         got: usize,
     },
     /// The input lies in a proper affine subspace.
-    #[error(
-        "the input is not full-dimensional: its affine hull has dimension {affine_dim} in R^{dim}"
-    )]
+    #[error("the input is not full-dimensional: its affine hull has dimension {affine_dim} in R^{dim}")]
     NotFullDimensional {
         /// The ambient dimension.
         dim: usize,
