@@ -81,9 +81,17 @@ pub fn hull(data: &[u8]) {
                     })
                     .collect();
                 if g.iter().all(Generator::is_ray) {
-                    rows.push(std::iter::once(Rational::one()).chain(vec![Rational::zero(); dim]).collect());
+                    rows.push(
+                        std::iter::once(Rational::one())
+                            .chain(vec![Rational::zero(); dim])
+                            .collect(),
+                    );
                 }
-                assert_eq!(rank(&rows), affine_dim + 1, "wrong affine dimension on {case:?}");
+                assert_eq!(
+                    rank(&rows),
+                    affine_dim + 1,
+                    "wrong affine dimension on {case:?}"
+                );
             }
         }
         Err(e @ PolytopeError::LimitExceeded { .. }) => panic!("{e} on a tiny input {case:?}"),

@@ -285,10 +285,7 @@ pub(crate) fn from_generators<Q: ExactScalar>(
 /// Builds the polytope of homogeneous generators: facets by [`extreme_rays`], then the
 /// extreme generators, incidences and edges. Returns the polytope and the homogeneous
 /// facet rows `(b, −a)` in the polytope's facet order.
-fn build<Q: ExactScalar>(
-    h: Homogeneous<Q>,
-    limits: &Limits,
-) -> Result<Built<Q>, PolytopeError> {
+fn build<Q: ExactScalar>(h: Homogeneous<Q>, limits: &Limits) -> Result<Built<Q>, PolytopeError> {
     let d = h.d;
     let ng = h.gens.len();
     let rank = rank_int(&h.gens);
