@@ -1061,6 +1061,12 @@ fn roles_h<Q: ExactScalar>(rows: &[Inequality<Q>], h: &HullView<Q>) -> Result<()
                             ))
                         }
                     }
+                } else if f.a.iter().all(|x| x.is_zero()) {
+                    // 0·y ≤ b with b ≥ 0 holds everywhere: trivially redundant (b < 0 is
+                    // rejected as contradictory before a polytope exists)
+                    if f.b.sign() == Ordering::Less {
+                        return Err(format!("row {i} (0·y ≤ {}) is infeasible", f.b));
+                    }
                 } else {
                     let pts: Vec<&Vec<Q>> = h
                         .vertices

@@ -4,5 +4,5 @@
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    polardual::io::fuzz_parse(data);
+    polardual::fuzz::parse(data);
 });
