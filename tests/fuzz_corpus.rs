@@ -4,7 +4,9 @@
 use std::path::Path;
 
 fn replay(target: &str, body: fn(&[u8])) -> usize {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus").join(target);
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fuzz/corpus")
+        .join(target);
     let mut n = 0;
     for entry in std::fs::read_dir(&dir).expect("corpus directory") {
         let path = entry.unwrap().path();
@@ -29,10 +31,9 @@ fn hull_corpus() {
 #[test]
 fn hull_seeds_decode_to_the_intended_cases() {
     // the seed `square_centre`: head 0 = dimension 2, points; 5 rows
-    let bytes = std::fs::read(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus/hull/square_centre"),
-    )
-    .unwrap();
+    let bytes =
+        std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus/hull/square_centre"))
+            .unwrap();
     match polardual::fuzz::decode_hull_case(&bytes) {
         Some(polardual::corpus::CaseInput::Generators(g)) => assert_eq!(g.len(), 5),
         other => panic!("unexpected decoding {other:?}"),

@@ -219,3 +219,28 @@ fn errors() {
     assert_eq!(p.rays(), &rows(&[vec![0, -1]])[..]);
     assert_eq!(p.f_vector(), vec![2, 3]);
 }
+
+#[test]
+fn vertex_figure_of_a_square_pyramid_apex() {
+    // apex (0,0,1) over the square [-1,1]^2 × {0}: 4 side facets and 4 edges meet at the
+    // apex (a non-simple vertex); each edge lies on exactly 2 of those facets
+    let p = Polytope::from_vertices(&rows(&[
+        vec![-1, -1, 0],
+        vec![1, -1, 0],
+        vec![1, 1, 0],
+        vec![-1, 1, 0],
+        vec![0, 0, 1],
+    ]))
+    .unwrap();
+    let vf = p.vertex_figure(4);
+    assert_eq!(vf.facets.len(), 4);
+    assert_eq!(vf.edges.len(), 4);
+    assert!(vf.edge_facets.iter().all(|f| f.len() == 2));
+    // every facet at the apex contains exactly 2 of its edges
+    for k in 0..4 {
+        assert_eq!(vf.edge_facets.iter().filter(|f| f.contains(&k)).count(), 2);
+    }
+    // a base vertex is simple: 3 facets, 3 edges
+    let vf = p.vertex_figure(0);
+    assert_eq!((vf.facets.len(), vf.edges.len()), (3, 3));
+}
