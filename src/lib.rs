@@ -18,6 +18,7 @@ pub mod polytope;
 pub mod scalar;
 #[cfg(feature = "proptest")]
 pub mod strategies;
+pub mod wachspress;
 
 pub use polytope::{Generator, Inequality, Polytope, PolytopeError};
 pub use scalar::{ExactInt, ExactScalar, Int, Rational, Scalar};

@@ -15,6 +15,7 @@ mod bitset;
 pub mod dd;
 mod faces;
 mod input;
+pub mod triangulation;
 
 pub use faces::FaceLattice;
 pub use input::{Generator, Inequality};

@@ -1,0 +1,118 @@
+//! Combinatorial pulling triangulations of bounded polytopes given by their facet sets.
+//!
+//! A bounded polytope `Q` is described only combinatorially: its vertices are labels
+//! (`usize`) and `facets[t]` is the sorted label set of facet `t`. The faces of a face `F`
+//! are the inclusion-maximal proper non-empty intersections `F ∩ facets[t]`, so the
+//! recursion needs nothing else. The pulling triangulation of a `k`-face `F` picks one
+//! label `a` of `F` (the smallest, or the largest) and cones `a` over the pulling
+//! triangulations of the facets of `F` that miss `a`. Because it is defined from the
+//! combinatorics alone, it is a valid triangulation of every geometric realization of the
+//! same combinatorial type — which is what lets the Wachspress closed form precompute one
+//! triangulation per vertex figure and reuse it for every point inside the polytope.
+
+/// Which vertex a pulling triangulation pulls in each face.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pull {
+    /// The smallest label of the face.
+    Min,
+    /// The largest label of the face.
+    Max,
+}
+
+fn intersect(a: &[usize], b: &[usize]) -> Vec<usize> {
+    let (mut i, mut j, mut out) = (0, 0, Vec::new());
+    while i < a.len() && j < b.len() {
+        match a[i].cmp(&b[j]) {
+            std::cmp::Ordering::Less => i += 1,
+            std::cmp::Ordering::Greater => j += 1,
+            std::cmp::Ordering::Equal => {
+                out.push(a[i]);
+                i += 1;
+                j += 1;
+            }
+        }
+    }
+    out
+}
+
+fn is_subset(a: &[usize], b: &[usize]) -> bool {
+    intersect(a, b).len() == a.len()
+}
+
+/// The facets of the face `face` (sorted labels) of a bounded polytope with facet sets
+/// `facets`: the maximal proper non-empty intersections with the facets.
+pub fn subfaces(face: &[usize], facets: &[Vec<usize>]) -> Vec<Vec<usize>> {
+    let mut cand: Vec<Vec<usize>> = facets
+        .iter()
+        .map(|t| intersect(face, t))
+        .filter(|s| !s.is_empty() && s.len() < face.len())
+        .collect();
+    cand.sort_by_key(|s| std::cmp::Reverse(s.len()));
+    cand.dedup();
+    let mut out: Vec<Vec<usize>> = Vec::new();
+    for s in cand {
+        if !out.contains(&s) && out.iter().all(|m| !is_subset(&s, m)) {
+            out.push(s);
+        }
+    }
+    out
+}
+
+/// The pulling triangulation of the `k`-dimensional face `face` (sorted labels) of a
+/// bounded polytope with facet label sets `facets`: a list of `(k+1)`-label simplices
+/// (each sorted), whose union is the face and whose interiors are disjoint.
+///
+/// The labels of a `0`-face are a single vertex. Cost: one level of [`subfaces`] per
+/// recursion step; fine for vertex figures, which are small.
+pub fn pulling_triangulation(
+    face: &[usize],
+    k: usize,
+    facets: &[Vec<usize>],
+    pull: Pull,
+) -> Vec<Vec<usize>> {
+    if k == 0 || face.len() == k + 1 {
+        // a vertex, or a simplex (k+1 affinely independent labels)
+        return vec![face.to_vec()];
+    }
+    let a = match pull {
+        Pull::Min => face[0],
+        Pull::Max => face[face.len() - 1],
+    };
+    let mut out = Vec::new();
+    for sub in subfaces(face, facets) {
+        if sub.binary_search(&a).is_ok() {
+            continue;
+        }
+        for mut s in pulling_triangulation(&sub, k - 1, facets, pull) {
+            s.push(a);
+            s.sort_unstable();
+            out.push(s);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn square_and_cube() {
+        // square with vertices 0..4 in cyclic order: edges {0,1},{1,2},{2,3},{0,3}
+        let sq = vec![vec![0, 1], vec![1, 2], vec![2, 3], vec![0, 3]];
+        let t = pulling_triangulation(&[0, 1, 2, 3], 2, &sq, Pull::Min);
+        assert_eq!(t, vec![vec![0, 1, 2], vec![0, 2, 3]]);
+        let t = pulling_triangulation(&[0, 1, 2, 3], 2, &sq, Pull::Max);
+        assert_eq!(t.len(), 2);
+        // the 3-cube (vertex = 3-bit mask): 6 facets; a pulling triangulation has 6 tetrahedra
+        // (pulling vertex 0 cones over the 3 facets missing it, each cut into 2 triangles)
+        let cube: Vec<Vec<usize>> = (0..3)
+            .flat_map(|k| {
+                [0, 1].map(|b| (0..8).filter(|m| (m >> k) & 1 == b).collect::<Vec<usize>>())
+            })
+            .collect();
+        let t = pulling_triangulation(&(0..8).collect::<Vec<_>>(), 3, &cube, Pull::Min);
+        assert_eq!(t.len(), 6);
+        assert!(t.iter().all(|s| s.len() == 4 && s[0] == 0));
+    }
+}

@@ -1,0 +1,236 @@
+//! Wachspress coordinates: exact reference values and identities.
+
+use polardual::wachspress::{CoordError, Location, Options};
+use polardual::{Generator, Polytope, Rational, Scalar};
+
+fn r(p: i64, q: i64) -> Rational {
+    Rational::from_ratio(p, q)
+}
+fn pts(v: &[&[(i64, i64)]]) -> Vec<Vec<Rational>> {
+    v.iter()
+        .map(|p| p.iter().map(|&(a, b)| r(a, b)).collect())
+        .collect()
+}
+fn ints(v: &[Vec<i64>]) -> Vec<Vec<Rational>> {
+    v.iter()
+        .map(|p| p.iter().map(|&a| r(a, 1)).collect())
+        .collect()
+}
+
+/// Σ b = 1 and Σ b_i v_i = x, exactly.
+fn assert_identities(p: &Polytope<Rational>, x: &[Rational], b: &[Rational]) {
+    let total = b.iter().fold(Rational::zero(), |s, v| s.add(v));
+    assert_eq!(total, Rational::one(), "partition of unity");
+    for k in 0..p.dim() {
+        let s = b
+            .iter()
+            .zip(p.vertices())
+            .fold(Rational::zero(), |s, (bi, v)| s.add(&bi.mul(&v[k])));
+        assert_eq!(s, x[k], "linear precision, coordinate {k}");
+    }
+}
+
+#[test]
+fn cgal_pentagon() {
+    // CGAL Barycentric_coordinates_2 documentation/tests (MATH.md, public reference values):
+    // the pentagon (0,0),(1,0),(5/4,3/4),(1/2,3/2),(−1/4,3/4) at (1/2,1/2) has Wachspress
+    // coordinates 1/4, 1/4, 1/6, 1/6, 1/6
+    let p = Polytope::from_vertices(&pts(&[
+        &[(0, 1), (0, 1)],
+        &[(1, 1), (0, 1)],
+        &[(5, 4), (3, 4)],
+        &[(1, 2), (3, 2)],
+        &[(-1, 4), (3, 4)],
+    ]))
+    .unwrap();
+    let x = vec![r(1, 2), r(1, 2)];
+    let c = p.wachspress().coordinates(&x, &Options::default()).unwrap();
+    assert_eq!(c.location, Location::Interior);
+    assert_eq!(
+        c.coordinates,
+        vec![r(1, 4), r(1, 4), r(1, 6), r(1, 6), r(1, 6)]
+    );
+}
+
+#[test]
+fn cube_gives_the_trilinear_interpolant() {
+    // MATH.md: on [−1,1]^3, b_v(x) = Π_k (1 + v_k x_k)/8
+    let mut v = Vec::new();
+    for m in 0..8 {
+        v.push(
+            (0..3)
+                .map(|k| if m >> k & 1 == 1 { 1 } else { -1 })
+                .collect::<Vec<i64>>(),
+        );
+    }
+    let p = Polytope::from_vertices(&ints(&v)).unwrap();
+    let w = p.wachspress();
+    for x in [
+        [r(1, 3), r(-1, 5), r(2, 7)],
+        [r(0, 1), r(0, 1), r(0, 1)],
+        [r(-9, 10), r(1, 2), r(3, 4)],
+    ] {
+        let c = w.coordinates(&x, &Options::default()).unwrap();
+        for (i, vi) in v.iter().enumerate() {
+            let expect = (0..3).fold(r(1, 8), |acc, k| {
+                acc.mul(&Rational::one().add(&r(vi[k], 1).mul(&x[k])))
+            });
+            assert_eq!(c.coordinates[i], expect);
+        }
+        assert_identities(&p, &x, &c.coordinates);
+    }
+}
+
+#[test]
+fn non_simple_vertices_octahedron_and_square_pyramid() {
+    let oct = ints(&[
+        vec![1, 0, 0],
+        vec![-1, 0, 0],
+        vec![0, 1, 0],
+        vec![0, -1, 0],
+        vec![0, 0, 1],
+        vec![0, 0, -1],
+    ]);
+    let pyr = ints(&[
+        vec![-1, -1, 0],
+        vec![1, -1, 0],
+        vec![1, 1, 0],
+        vec![-1, 1, 0],
+        vec![0, 0, 1],
+    ]);
+    for (v, x) in [
+        (oct, vec![r(1, 5), r(-1, 7), r(1, 3)]),
+        (pyr, vec![r(1, 5), r(-1, 7), r(1, 3)]),
+    ] {
+        let p = Polytope::from_vertices(&v).unwrap();
+        let c = p
+            .wachspress()
+            .coordinates(
+                &x,
+                &Options {
+                    gradient: true,
+                    extend: false,
+                },
+            )
+            .unwrap();
+        assert!(c.coordinates.iter().all(|b| *b > Rational::zero()));
+        assert_identities(&p, &x, &c.coordinates);
+        // Σ ∇b_i = 0 and Σ v_i ⊗ ∇b_i = I
+        let g = c.gradients.unwrap();
+        for k in 0..3 {
+            let s = g.iter().fold(Rational::zero(), |s, gi| s.add(&gi[k]));
+            assert_eq!(s, Rational::zero());
+            for l in 0..3 {
+                let s = g
+                    .iter()
+                    .zip(p.vertices())
+                    .fold(Rational::zero(), |s, (gi, vi)| s.add(&vi[k].mul(&gi[l])));
+                assert_eq!(
+                    s,
+                    if k == l {
+                        Rational::one()
+                    } else {
+                        Rational::zero()
+                    }
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn boundary_vertex_and_exterior() {
+    // the square [0,2]^2: on the edge y = 0 at (1/2, 0) the coordinates are those of the
+    // segment (3/4, 1/4 on its two ends); at a vertex δ; outside an error without --extend
+    let p =
+        Polytope::from_vertices(&ints(&[vec![0, 0], vec![2, 0], vec![2, 2], vec![0, 2]])).unwrap();
+    let w = p.wachspress();
+    let c = w
+        .coordinates(&[r(1, 2), r(0, 1)], &Options::default())
+        .unwrap();
+    assert_eq!(c.location, Location::Boundary);
+    assert_eq!(c.coordinates, vec![r(3, 4), r(1, 4), r(0, 1), r(0, 1)]);
+    let c = w
+        .coordinates(&[r(2, 1), r(2, 1)], &Options::default())
+        .unwrap();
+    assert_eq!(c.location, Location::Vertex);
+    assert_eq!(c.coordinates, vec![r(0, 1), r(0, 1), r(1, 1), r(0, 1)]);
+    let e = w
+        .coordinates(&[r(3, 1), r(1, 1)], &Options::default())
+        .unwrap_err();
+    assert!(matches!(e, CoordError::Outside { .. }));
+    // the bilinear interpolant extends outside: at (3, 1) b = ((1-3/2)(1-1/2), (3/2)(1/2), (3/2)(1/2), (−1/2)(1/2))
+    let c = w
+        .coordinates(
+            &[r(3, 1), r(1, 1)],
+            &Options {
+                gradient: false,
+                extend: true,
+            },
+        )
+        .unwrap();
+    assert_eq!(c.location, Location::Exterior);
+    assert_eq!(c.coordinates, vec![r(-1, 4), r(3, 4), r(3, 4), r(-1, 4)]);
+    let e = w
+        .coordinates(
+            &[r(3, 1), r(2, 1)],
+            &Options {
+                gradient: false,
+                extend: true,
+            },
+        )
+        .unwrap_err();
+    assert!(matches!(e, CoordError::OnFacetHyperplane { .. }));
+}
+
+#[test]
+fn boundary_of_a_3d_face() {
+    // cube [0,2]^3 at (1/2, 1/2, 0) on the bottom face: bilinear on the face, 0 elsewhere
+    let mut v = Vec::new();
+    for m in 0..8 {
+        v.push(
+            (0..3)
+                .map(|k| if m >> k & 1 == 1 { 2 } else { 0 })
+                .collect::<Vec<i64>>(),
+        );
+    }
+    let p = Polytope::from_vertices(&ints(&v)).unwrap();
+    let x = vec![r(1, 2), r(1, 2), r(0, 1)];
+    let c = p.wachspress().coordinates(&x, &Options::default()).unwrap();
+    assert_eq!(c.location, Location::Boundary);
+    for (i, vi) in v.iter().enumerate() {
+        let expect = if vi[2] == 0 {
+            (0..2).fold(r(1, 1), |acc, k| {
+                acc.mul(&if vi[k] == 2 { r(1, 4) } else { r(3, 4) })
+            })
+        } else {
+            r(0, 1)
+        };
+        assert_eq!(c.coordinates[i], expect, "vertex {vi:?}");
+    }
+    assert_identities(&p, &x, &c.coordinates);
+}
+
+#[test]
+fn unbounded_quadrant_with_apex() {
+    // the cone x ≥ 0, y ≥ 0 (apex 0, rays e1, e2) at (1,2): one vertex, weights of the rays
+    // reproduce x: b_0 · 0 + (μ_1 e1 + μ_2 e2)/w_0 = x
+    let g = vec![
+        Generator::Point(vec![r(0, 1), r(0, 1)]),
+        Generator::Ray(vec![r(1, 1), r(0, 1)]),
+        Generator::Ray(vec![r(0, 1), r(1, 1)]),
+    ];
+    let p = Polytope::from_generators(&g).unwrap();
+    let x = vec![r(1, 1), r(2, 1)];
+    let c = p.wachspress().coordinates(&x, &Options::default()).unwrap();
+    assert_eq!(c.coordinates, vec![r(1, 1)]);
+    let w0 = &c.weights[0];
+    for k in 0..2 {
+        let s = c
+            .ray_weights
+            .iter()
+            .zip(p.rays())
+            .fold(Rational::zero(), |s, (m, ray)| s.add(&m.mul(&ray[k])));
+        assert_eq!(s.div(w0), x[k]);
+    }
+}
