@@ -8,9 +8,12 @@
 
 use clap::{ArgGroup, Parser, Subcommand, ValueEnum};
 use polardual::check::{verify_corpus, CaseReport};
-use polardual::io::{self, Kind, Parsed};
-use polardual::{Polytope, PolytopeError, Rational};
-use std::io::Write;
+use indicatif::{ProgressBar, ProgressStyle};
+use polardual::io::{self, InputOrder, Kind, Parsed, PointReader, Reported};
+use polardual::wachspress::{CoordError, Coordinates, Location, Options};
+use polardual::{Polytope, PolytopeError, Rational, Scalar};
+use serde_json::Value;
+use std::io::{BufRead, BufWriter, IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -155,7 +158,22 @@ fn main() -> ExitCode {
         Command::Verify { json } => verify(json),
         Command::Hull { file, out } => hull(&file, out),
         Command::Dual { .. } => not_yet("dual"),
-        Command::Coords { .. } => not_yet("coords"),
+        Command::Coords {
+            file,
+            at,
+            points,
+            gradient,
+            float,
+            extend,
+            json,
+        } => coords(&CoordsArgs {
+            file,
+            at,
+            points,
+            opts: Options { gradient, extend },
+            float,
+            json,
+        }),
         Command::Cone { .. } => not_yet("cone"),
         Command::Cdv { .. } => not_yet("cdv"),
         Command::Check { .. } => not_yet("check"),
@@ -173,25 +191,30 @@ fn not_yet(cmd: &str) -> ExitCode {
     usage_error(&format!("'{cmd}' is not implemented yet"))
 }
 
-/// `hull FILE [--out ine|ext|json]`: reads the file, computes the exact hull and prints
-/// the other representation (or JSON).
-fn hull(file: &Path, out: Option<HullOut>) -> ExitCode {
-    let parsed = match io::read_file::<Rational>(file) {
-        Ok(p) => p,
-        Err(e) => return usage_error(&e.to_string()),
-    };
-    let kind = parsed.kind();
-    let built = match kind {
+/// Reads FILE and builds the exact polytope; on failure prints the one `error:` line and
+/// returns status 2.
+fn load(file: &Path) -> Result<(Parsed<Rational>, Polytope<Rational>), ExitCode> {
+    let parsed = io::read_file::<Rational>(file).map_err(|e| usage_error(&e.to_string()))?;
+    let built = match parsed.kind() {
         Kind::V => Polytope::from_generators(&parsed.clone().into_generators().unwrap_or_default()),
         Kind::H => {
             Polytope::from_inequalities(&parsed.clone().into_inequalities().unwrap_or_default())
         }
     };
-    let p = match built {
-        Ok(p) => p,
-        Err(e) => return usage_error(&polytope_error_message(&parsed, &e)),
+    match built {
+        Ok(p) => Ok((parsed, p)),
+        Err(e) => Err(usage_error(&polytope_error_message(&parsed, &e))),
+    }
+}
+
+/// `hull FILE [--out ine|ext|json]`: reads the file, computes the exact hull and prints
+/// the other representation (or JSON).
+fn hull(file: &Path, out: Option<HullOut>) -> ExitCode {
+    let (parsed, p) = match load(file) {
+        Ok(x) => x,
+        Err(code) => return code,
     };
-    let out = out.unwrap_or(match kind {
+    let out = out.unwrap_or(match parsed.kind() {
         Kind::V => HullOut::Ine,
         Kind::H => HullOut::Ext,
     });
@@ -320,4 +343,363 @@ fn table(reports: &[CaseReport], checks: usize, failed: usize) -> String {
         failed_cases
     ));
     s
+}
+
+/// The arguments of `coords`.
+struct CoordsArgs {
+    file: PathBuf,
+    at: Option<String>,
+    points: Option<PathBuf>,
+    opts: Options,
+    float: bool,
+    json: bool,
+}
+
+/// How a number is printed: exact values as `"p/q"` strings, `f64` as JSON numbers.
+trait Print: Scalar {
+    /// The JSON value.
+    fn json(&self) -> Value;
+    /// The text form.
+    fn text(&self) -> String;
+    /// An exact input value (a vertex, the point x) in this representation.
+    fn of(q: &Rational) -> Self;
+}
+
+impl Print for Rational {
+    fn json(&self) -> Value {
+        Value::String(self.to_exact_string())
+    }
+    fn text(&self) -> String {
+        self.to_exact_string()
+    }
+    fn of(q: &Rational) -> Self {
+        q.clone()
+    }
+}
+
+impl Print for f64 {
+    fn json(&self) -> Value {
+        serde_json::Number::from_f64(*self).map_or(Value::Null, Value::Number)
+    }
+    fn text(&self) -> String {
+        format!("{self}")
+    }
+    fn of(q: &Rational) -> Self {
+        q.to_f64()
+    }
+}
+
+fn json_vec<T: Print>(v: &[T]) -> Value {
+    Value::Array(v.iter().map(Print::json).collect())
+}
+
+fn json_exact_vec<T: Print>(v: &[Rational]) -> Value {
+    Value::Array(v.iter().map(|q| T::of(q).json()).collect())
+}
+
+fn text_vec<T: Print>(v: &[T], sep: &str) -> String {
+    v.iter().map(Print::text).collect::<Vec<_>>().join(sep)
+}
+
+/// Where a point came from, for error messages: `--at` or `PTS:LINE`.
+fn point_origin(pts: Option<(&str, usize)>) -> String {
+    match pts {
+        Some((file, line)) => format!("{file}:{line}"),
+        None => "--at".to_string(),
+    }
+}
+
+/// The `error:` text of a coordinate error at a point; for an H-representation the violated
+/// facet is also named by its line in FILE.
+fn coord_error_message(
+    origin: &str,
+    e: &CoordError,
+    order: &InputOrder<Rational>,
+    parsed: &Parsed<Rational>,
+) -> String {
+    let facet = match *e {
+        CoordError::Outside { facet, .. } | CoordError::OnFacetHyperplane { facet, .. } => {
+            Some(facet)
+        }
+        _ => None,
+    };
+    let hint = facet
+        .and_then(|k| Some((k, parsed.line_of_row(order.facet_row(k)?)?)))
+        .map_or_else(String::new, |(k, l)| {
+            format!(" [facet {k} is the inequality on {}:{l}]", parsed.file)
+        });
+    format!("{origin}: {e}{hint}")
+}
+
+/// The buffered standard output of `coords`, remembering the first write error.
+struct Sink {
+    out: BufWriter<std::io::StdoutLock<'static>>,
+    error: Option<std::io::Error>,
+}
+
+impl Sink {
+    fn new() -> Self {
+        Sink {
+            out: BufWriter::with_capacity(1 << 16, std::io::stdout().lock()),
+            error: None,
+        }
+    }
+    fn put(&mut self, s: &str) -> bool {
+        if self.error.is_none() {
+            if let Err(e) = self.out.write_all(s.as_bytes()) {
+                self.error = Some(e);
+            }
+        }
+        self.error.is_none()
+    }
+    /// Flushes; the exit status for the output (a closed pipe counts as success).
+    fn finish(mut self, status: ExitCode) -> ExitCode {
+        if self.error.is_none() {
+            if let Err(e) = self.out.flush() {
+                self.error = Some(e);
+            }
+        }
+        match self.error {
+            None => status,
+            Some(e) if e.kind() == std::io::ErrorKind::BrokenPipe => status,
+            Some(e) => usage_error(&format!("cannot write to standard output: {e}")),
+        }
+    }
+}
+
+/// The header of the output: JSON up to `"points": [`, or `#` comment lines for text.
+fn coords_header<T: Print>(a: &CoordsArgs, d: usize, order: &InputOrder<Rational>) -> String {
+    if a.json {
+        let vertices: Vec<Value> = order.vertices().iter().map(|v| json_exact_vec::<T>(v)).collect();
+        let mut s = format!(
+            "{{\n  \"dimension\": {d},\n  \"vertices\": {},\n",
+            Value::Array(vertices)
+        );
+        if !order.rays().is_empty() {
+            let rays: Vec<Value> = order.rays().iter().map(|v| json_exact_vec::<T>(v)).collect();
+            s.push_str(&format!("  \"rays\": {},\n", Value::Array(rays)));
+        }
+        s.push_str(&format!(
+            "  \"redundant\": {},\n  \"points\": [",
+            serde_json::json!(order.redundant())
+        ));
+        s
+    } else {
+        let who = match order.vertex_rows() {
+            Some(rows) => format!(
+                "input point rows {}",
+                rows.iter().map(usize::to_string).collect::<Vec<_>>().join(" ")
+            ),
+            None => format!("the {} vertices in hull order", order.vertices().len()),
+        };
+        let mut s = format!(
+            "# polardual coords: dimension {d}; per point: location, then one coordinate for each of {who}"
+        );
+        if !order.rays().is_empty() {
+            s.push_str(", then `rays` and one weight per input ray row");
+        }
+        if a.opts.gradient {
+            s.push_str(", then `gradients` and one comma-separated gradient per coordinate");
+        }
+        s.push('\n');
+        if !order.redundant().is_empty() {
+            s.push_str(&format!(
+                "# redundant input rows (coordinate 0): {}\n",
+                order
+                    .redundant()
+                    .iter()
+                    .map(usize::to_string)
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            ));
+        }
+        s
+    }
+}
+
+/// One point of the output: a JSON object (without separator) or a text line.
+fn coords_entry<T: Print>(
+    a: &CoordsArgs,
+    x: &[Rational],
+    location: Location,
+    r: &Reported<T>,
+    with_rays: bool,
+) -> String {
+    if a.json {
+        let mut s = format!(
+            "{{\"x\": {}, \"location\": \"{}\", \"weights\": {}, \"coordinates\": {}",
+            json_exact_vec::<T>(x),
+            location.name(),
+            json_vec(&r.weights),
+            json_vec(&r.coordinates)
+        );
+        if with_rays {
+            s.push_str(&format!(", \"ray_weights\": {}", json_vec(&r.ray_weights)));
+        }
+        if a.opts.gradient {
+            let g = match &r.gradients {
+                Some(g) => Value::Array(g.iter().map(|v| json_vec(v)).collect()),
+                None => Value::Null,
+            };
+            s.push_str(&format!(", \"gradients\": {g}"));
+        }
+        s.push('}');
+        s
+    } else {
+        let mut s = format!("{} {}", location.name(), text_vec(&r.coordinates, " "));
+        if with_rays {
+            s.push_str(&format!(" rays {}", text_vec(&r.ray_weights, " ")));
+        }
+        if a.opts.gradient {
+            match &r.gradients {
+                Some(g) => {
+                    let gs: Vec<String> = g.iter().map(|v| text_vec(v, ",")).collect();
+                    s.push_str(&format!(" gradients {}", gs.join(" ")));
+                }
+                None => s.push_str(" gradients none"),
+            }
+        }
+        s.push('\n');
+        s
+    }
+}
+
+/// `coords FILE (--at X | --points PTS) [--gradient] [--f64] [--extend] [--json]`.
+fn coords(a: &CoordsArgs) -> ExitCode {
+    let (parsed, p) = match load(&a.file) {
+        Ok(x) => x,
+        Err(code) => return code,
+    };
+    let order = InputOrder::new(&p, &parsed.rows);
+    let eval = p.wachspress();
+    if a.float {
+        coords_run::<f64>(a, &parsed, &order, &|x| eval.coordinates_f64(x, &a.opts))
+    } else {
+        coords_run::<Rational>(a, &parsed, &order, &|x| eval.coordinates(x, &a.opts))
+    }
+}
+
+/// The points of `coords`, one at a time (streamed for `--points`).
+#[allow(clippy::type_complexity)]
+fn coords_run<T: Print>(
+    a: &CoordsArgs,
+    parsed: &Parsed<Rational>,
+    order: &InputOrder<Rational>,
+    evaluate: &dyn Fn(&[Rational]) -> Result<Coordinates<T>, CoordError>,
+) -> ExitCode {
+    let d = parsed.dim;
+    let with_rays = !order.rays().is_empty();
+    // Input errors found before any output are reported without printing anything.
+    let single = match &a.at {
+        Some(text) => match io::parse_row::<Rational>(text) {
+            Ok(x) if x.len() == d => Some(x),
+            Ok(x) => {
+                return usage_error(&format!(
+                    "--at: the point has {} coordinates, expected {d} (the dimension of the polytope)",
+                    x.len()
+                ))
+            }
+            Err(e) => return usage_error(&format!("--at: {e}")),
+        },
+        None => None,
+    };
+    let mut sink = Sink::new();
+    let header = coords_header::<T>(a, d, order);
+    let mut first = true;
+    // Prints one evaluated point; `false` once output fails (e.g. a closed pipe).
+    let mut print = |sink: &mut Sink, x: &[Rational], c: &Coordinates<T>| {
+        let r = order.report(c);
+        let body = coords_entry(a, x, c.location, &r, with_rays);
+        let sep = match (a.json, first) {
+            (true, true) => "\n    ",
+            (true, false) => ",\n    ",
+            (false, _) => "",
+        };
+        first = false;
+        sink.put(sep) && sink.put(&body)
+    };
+    let footer = if a.json { "\n  ]\n}\n" } else { "" };
+    if let Some(x) = single {
+        let c = match evaluate(&x) {
+            Ok(c) => c,
+            Err(e) => return usage_error(&coord_error_message("--at", &e, order, parsed)),
+        };
+        sink.put(&header);
+        print(&mut sink, &x, &c);
+        sink.put(footer);
+        return sink.finish(ExitCode::SUCCESS);
+    }
+    let Some(pts) = &a.points else {
+        return usage_error("coords needs --at X or --points PTS");
+    };
+    let (name, src): (String, Box<dyn BufRead>) = if pts.as_os_str() == "-" {
+        (
+            "<stdin>".to_string(),
+            Box::new(std::io::BufReader::new(std::io::stdin().lock())),
+        )
+    } else {
+        match std::fs::File::open(pts) {
+            Ok(f) => (
+                pts.display().to_string(),
+                Box::new(std::io::BufReader::with_capacity(1 << 16, f)),
+            ),
+            Err(e) => return usage_error(&format!("{}: cannot read: {e}", pts.display())),
+        }
+    };
+    let bar = progress_bar(pts);
+    let mut reader = PointReader::<_, Rational>::new(&name, src, Some(d));
+    let mut started = false;
+    let mut n: u64 = 0;
+    while let Some(item) = reader.next() {
+        let pt = match item {
+            Ok(pt) => pt,
+            Err(e) => {
+                bar.finish_and_clear();
+                let code = usage_error(&e.to_string());
+                return sink.finish(code);
+            }
+        };
+        let c = match evaluate(&pt.coords) {
+            Ok(c) => c,
+            Err(e) => {
+                bar.finish_and_clear();
+                let origin = point_origin(Some((&name, pt.line)));
+                let code = usage_error(&coord_error_message(&origin, &e, order, parsed));
+                return sink.finish(code);
+            }
+        };
+        if !started {
+            started = true;
+            sink.put(&header);
+        }
+        if !print(&mut sink, &pt.coords, &c) {
+            break;
+        }
+        n += 1;
+        if n % 512 == 0 {
+            bar.set_position(reader.bytes_read());
+            bar.set_message(format!("{n} points"));
+        }
+    }
+    bar.finish_and_clear();
+    sink.put(footer);
+    sink.finish(ExitCode::SUCCESS)
+}
+
+/// A progress bar over the bytes of PTS on a terminal; hidden otherwise.
+fn progress_bar(pts: &Path) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let len = std::fs::metadata(pts).ok().filter(|m| m.is_file()).map(|m| m.len());
+    let bar = match len {
+        Some(len) => ProgressBar::new(len),
+        None => ProgressBar::no_length(),
+    };
+    if let Ok(style) =
+        ProgressStyle::with_template("{msg:>16} [{bar:40}] {bytes}/{total_bytes} eta {eta}")
+    {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
 }

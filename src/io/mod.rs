@@ -8,6 +8,10 @@
 //! - [`write_ine`], [`write_ext`], [`write_json`]: a [`Polytope`](crate::Polytope) in each format; the
 //!   readers read them back to the same rows.
 //!
+//! - [`points`]: point and value files (`--at`, `--points`, `--values`), read as a stream
+//!   ([`PointReader`], [`parse_row`]), and [`InputOrder`], which reports per-vertex results
+//!   against the input rows.
+//!
 //! Every reader returns a [`Parsed`]: the rows in input order with their source lines, and
 //! the `linearity` rows of cdd; [`Parsed::into_generators`] / [`Parsed::into_inequalities`]
 //! expand linearity into the plain rows the [`Polytope`](crate::Polytope) constructors take.
@@ -20,6 +24,7 @@ mod error;
 mod json;
 mod number;
 mod off;
+pub mod points;
 mod write;
 
 pub use cdd::{read_cdd, read_cdd_with};
@@ -27,6 +32,10 @@ pub use error::{ErrorKind, ParseError};
 pub use json::{read_json, read_json_with};
 pub use number::{exact_string, parse_number, parse_number_with, NumberError, NumberLimits};
 pub use off::{read_off, read_off_with};
+pub use points::{
+    parse_row, parse_row_with, InputOrder, Point, PointErrorKind, PointReader, PointsError,
+    PointsLimits, Reported,
+};
 pub use write::{write_ext, write_ext_rows, write_ine, write_ine_rows, write_json};
 
 use crate::polytope::{Generator, Inequality};
