@@ -7,8 +7,8 @@
 #![warn(missing_docs)]
 
 use clap::{ArgGroup, Parser, Subcommand, ValueEnum};
-use polardual::check::{verify_corpus, CaseReport};
 use indicatif::{ProgressBar, ProgressStyle};
+use polardual::check::{verify_corpus, CaseReport};
 use polardual::io::{self, InputOrder, Kind, Parsed, PointReader, Reported};
 use polardual::wachspress::{CoordError, Coordinates, Location, Options};
 use polardual::{Polytope, PolytopeError, Rational, Scalar};
@@ -470,13 +470,21 @@ impl Sink {
 /// The header of the output: JSON up to `"points": [`, or `#` comment lines for text.
 fn coords_header<T: Print>(a: &CoordsArgs, d: usize, order: &InputOrder<Rational>) -> String {
     if a.json {
-        let vertices: Vec<Value> = order.vertices().iter().map(|v| json_exact_vec::<T>(v)).collect();
+        let vertices: Vec<Value> = order
+            .vertices()
+            .iter()
+            .map(|v| json_exact_vec::<T>(v))
+            .collect();
         let mut s = format!(
             "{{\n  \"dimension\": {d},\n  \"vertices\": {},\n",
             Value::Array(vertices)
         );
         if !order.rays().is_empty() {
-            let rays: Vec<Value> = order.rays().iter().map(|v| json_exact_vec::<T>(v)).collect();
+            let rays: Vec<Value> = order
+                .rays()
+                .iter()
+                .map(|v| json_exact_vec::<T>(v))
+                .collect();
             s.push_str(&format!("  \"rays\": {},\n", Value::Array(rays)));
         }
         s.push_str(&format!(
@@ -488,7 +496,10 @@ fn coords_header<T: Print>(a: &CoordsArgs, d: usize, order: &InputOrder<Rational
         let who = match order.vertex_rows() {
             Some(rows) => format!(
                 "input point rows {}",
-                rows.iter().map(usize::to_string).collect::<Vec<_>>().join(" ")
+                rows.iter()
+                    .map(usize::to_string)
+                    .collect::<Vec<_>>()
+                    .join(" ")
             ),
             None => format!("the {} vertices in hull order", order.vertices().len()),
         };
@@ -593,12 +604,10 @@ fn coords_run<T: Print>(
     let single = match &a.at {
         Some(text) => match io::parse_row::<Rational>(text) {
             Ok(x) if x.len() == d => Some(x),
-            Ok(x) => {
-                return usage_error(&format!(
-                    "--at: the point has {} coordinates, expected {d} (the dimension of the polytope)",
-                    x.len()
-                ))
-            }
+            Ok(x) => return usage_error(&format!(
+                "--at: the point has {} coordinates, expected {d} (the dimension of the polytope)",
+                x.len()
+            )),
             Err(e) => return usage_error(&format!("--at: {e}")),
         },
         None => None,
@@ -691,7 +700,10 @@ fn progress_bar(pts: &Path) -> ProgressBar {
     if !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }
-    let len = std::fs::metadata(pts).ok().filter(|m| m.is_file()).map(|m| m.len());
+    let len = std::fs::metadata(pts)
+        .ok()
+        .filter(|m| m.is_file())
+        .map(|m| m.len());
     let bar = match len {
         Some(len) => ProgressBar::new(len),
         None => ProgressBar::no_length(),

@@ -61,7 +61,9 @@ pub enum PointErrorKind {
         error: NumberError,
     },
     /// A row whose length is not the expected one.
-    #[error("the point has {got} coordinates, expected {expected} (the dimension of the polytope)")]
+    #[error(
+        "the point has {got} coordinates, expected {expected} (the dimension of the polytope)"
+    )]
     WrongDimension {
         /// The expected number of entries.
         expected: usize,
@@ -432,9 +434,7 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
             match parse_number_with::<Q>(&token, &self.limits.number) {
                 Ok(q) => coords.push(q),
                 Err(error) => {
-                    return Err(
-                        self.fail(Some(line), PointErrorKind::BadNumber { entry, error })
-                    )
+                    return Err(self.fail(Some(line), PointErrorKind::BadNumber { entry, error }))
                 }
             }
         }
@@ -750,8 +750,7 @@ impl<Q: ExactScalar> InputOrder<Q> {
     /// this order. Cost: linear in the size of the output.
     pub fn report<T: Scalar>(&self, c: &Coordinates<T>) -> Reported<T> {
         let pick = |v: &[T], slot: Option<usize>| {
-            slot.and_then(|i| v.get(i).cloned())
-                .unwrap_or_else(T::zero)
+            slot.and_then(|i| v.get(i).cloned()).unwrap_or_else(T::zero)
         };
         let weights = self
             .vertex_of
@@ -843,7 +842,9 @@ mod tests {
         assert_eq!(r.len(), 2, "stops after the first error");
         let e = r[1].as_ref().unwrap_err();
         assert_eq!(e.line, Some(2));
-        assert!(e.to_string().starts_with("p:2: the point has 3 coordinates"));
+        assert!(e
+            .to_string()
+            .starts_with("p:2: the point has 3 coordinates"));
 
         let r = read_all("1 2\n1 1/0\n", Some(2));
         assert_eq!(r[1].as_ref().unwrap_err().line, Some(2));
@@ -917,9 +918,13 @@ mod tests {
             max_columns: 3,
             ..PointsLimits::default()
         };
-        let r: Vec<_> =
-            PointReader::<_, Rational>::with_limits("p", "1 2 3 4 5 6 7 8\n".as_bytes(), None, limits.clone())
-                .collect();
+        let r: Vec<_> = PointReader::<_, Rational>::with_limits(
+            "p",
+            "1 2 3 4 5 6 7 8\n".as_bytes(),
+            None,
+            limits.clone(),
+        )
+        .collect();
         assert!(matches!(
             r[0],
             Err(PointsError {
@@ -928,7 +933,8 @@ mod tests {
             })
         ));
         let r: Vec<_> =
-            PointReader::<_, Rational>::with_limits("p", "1 2 3 4\n".as_bytes(), None, limits).collect();
+            PointReader::<_, Rational>::with_limits("p", "1 2 3 4\n".as_bytes(), None, limits)
+                .collect();
         assert!(matches!(
             r[0],
             Err(PointsError {
