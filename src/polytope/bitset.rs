@@ -36,6 +36,12 @@ impl BitSet {
                 .collect(),
         }
     }
+    /// `self ∪= o`.
+    pub(crate) fn union_with(&mut self, o: &BitSet) {
+        for (a, b) in self.words.iter_mut().zip(&o.words) {
+            *a |= b;
+        }
+    }
     /// `|self ∩ o|`.
     pub(crate) fn and_count(&self, o: &BitSet) -> usize {
         self.words

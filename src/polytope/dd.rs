@@ -129,14 +129,30 @@ pub fn extreme_rays<I: ExactInt>(
         }
         let mut new_rays = Vec::new();
         let mut new_zeros = Vec::new();
+        // a pair (p, n) needs D − 2 common tight rows; rows tight at no negative ray cannot
+        // count, so one intersection with their union screens every positive ray at once
+        let mut tight_at_neg = BitSet::new(m);
+        for &n in &neg {
+            tight_at_neg.union_with(&zeros[n]);
+        }
         for &p in &pos {
+            if zeros[p].and_count(&tight_at_neg) + 2 < dd {
+                continue;
+            }
             for &n in &neg {
                 if zeros[p].and_count(&zeros[n]) + 2 < dd {
                     continue;
                 }
                 let common = zeros[p].and(&zeros[n]);
-                let adjacent =
-                    (0..rays.len()).all(|k| k == p || k == n || !common.is_subset(&zeros[k]));
+                // two tests of adjacency, both exact and equivalent for extreme rays of a
+                // pointed cone: the algebraic one (the common tight rows have rank D − 2) is
+                // cheap when few rows are common, the combinatorial one (no third ray is
+                // tight on all of them) when many are
+                let adjacent = if common.count() <= 2 * dd {
+                    rank_int_of(a, common.iter()) + 2 == dd
+                } else {
+                    (0..rays.len()).all(|k| k == p || k == n || !common.is_subset(&zeros[k]))
+                };
                 if !adjacent {
                     continue;
                 }
