@@ -55,7 +55,9 @@ fn to_rationals(rows: Vec<Vec<i64>>) -> Vec<Vec<Rational>> {
 /// Removes repeated rows, keeping the first occurrence of each (order preserved).
 fn dedup<T: Ord + Clone>(rows: Vec<Vec<T>>) -> Vec<Vec<T>> {
     let mut seen = BTreeSet::new();
-    rows.into_iter().filter(|r| seen.insert(r.clone())).collect()
+    rows.into_iter()
+        .filter(|r| seen.insert(r.clone()))
+        .collect()
 }
 
 /// The primitive integer direction of a non-zero integer vector (divided by the gcd of
@@ -96,7 +98,9 @@ pub fn generators_full_dimensional(rows: &[Generator<Rational>]) -> bool {
         .iter()
         .map(|g| {
             let t = if g.is_ray() { q(0) } else { q(1) };
-            std::iter::once(t).chain(g.coords().iter().cloned()).collect()
+            std::iter::once(t)
+                .chain(g.coords().iter().cloned())
+                .collect()
         })
         .collect();
     if rows.iter().all(Generator::is_ray) {
@@ -161,11 +165,7 @@ pub fn coplanar_heavy_point_set(dim: usize) -> BoxedStrategy<Vec<Vec<Rational>>>
     let cap = max_generators(dim);
     let on_box = (1i64..=3)
         .prop_flat_map(move |m| {
-            vec(
-                (0..dim, prop::bool::ANY, vec(0..=m, dim)),
-                dim + 1..cap + 1,
-            )
-            .prop_map(move |pts| {
+            vec((0..dim, prop::bool::ANY, vec(0..=m, dim)), dim + 1..cap + 1).prop_map(move |pts| {
                 let rows = pts
                     .into_iter()
                     .map(|(i, upper, mut x)| {
@@ -230,11 +230,7 @@ pub fn polytope_with_interior_point(
     integer_point_set(dim, dim + 1..max_generators(dim) + 1, -4..=4).prop_map(move |pts| {
         let n = Rational::from_i64(pts.len() as i64);
         let centroid = (0..dim)
-            .map(|k| {
-                pts.iter()
-                    .fold(q(0), |s, p| s.add(&p[k]))
-                    .div(&n)
-            })
+            .map(|k| pts.iter().fold(q(0), |s, p| s.add(&p[k])).div(&n))
             .collect();
         (pts, centroid)
     })
@@ -265,7 +261,8 @@ fn pointed_rays(dim: usize, n: Range<usize>) -> impl Strategy<Value = Vec<Vec<i6
 }
 
 /// An unbounded pointed polyhedron `conv(points) + cone(rays)` in `R^dim` as a shuffled
-/// list of [`Generator`]s: one to three distinct integer points and at least one ray, all
+/// list of [`Generator`]s: one to three distinct integer points (sometimes one more, placed
+/// at a first point plus a ray, so on an unbounded face) and at least one ray, all
 /// rays in an open half-space (hence a pointed recession cone), no two rays positively
 /// parallel, full-dimensional; at most [`max_generators`]`(dim)` rows. Points and rays may
 /// be redundant.
@@ -275,10 +272,16 @@ pub fn unbounded_generators(dim: usize) -> impl Strategy<Value = Vec<Generator<R
         .prop_flat_map(move |np| {
             (
                 vec(vec(-3i64..=3, dim), np),
-                pointed_rays(dim, 1..cap + 1 - np),
+                pointed_rays(dim, 1..cap - np),
+                prop::bool::ANY,
             )
         })
-        .prop_map(|(pts, rays)| {
+        .prop_map(|(mut pts, rays, on_ray)| {
+            if on_ray && !rays.is_empty() {
+                // a point on the unbounded edge (or face) from the first point along a ray
+                let p = pts[0].iter().zip(&rays[0]).map(|(x, r)| x + r).collect();
+                pts.push(p);
+            }
             let mut rows: Vec<Generator<Rational>> = to_rationals(dedup(pts))
                 .into_iter()
                 .map(Generator::Point)
@@ -301,8 +304,7 @@ pub fn unbounded_generators(dim: usize) -> impl Strategy<Value = Vec<Generator<R
 pub fn pointed_cone(dim: usize) -> impl Strategy<Value = Vec<Generator<Rational>>> {
     pointed_rays(dim, dim..max_generators(dim))
         .prop_map(|rays| to_rationals(rays).into_iter().map(Generator::Ray).collect())
-        .prop_filter(
-            "rays must span R^dim",
-            |rows: &Vec<Generator<Rational>>| generators_full_dimensional(rows),
-        )
+        .prop_filter("rays must span R^dim", |rows: &Vec<Generator<Rational>>| {
+            generators_full_dimensional(rows)
+        })
 }

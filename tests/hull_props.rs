@@ -24,10 +24,10 @@
 
 #[cfg(not(feature = "proptest"))]
 use polardual::linalg;
-use polardual::polytope::RowRole;
-use polardual::{ExactScalar, Generator, Inequality, Polytope, PolytopeError, Rational, Scalar};
+use polardual::polytope::{EdgeEnd, RowRole};
 #[cfg(feature = "proptest")]
 use polardual::strategies;
+use polardual::{ExactScalar, Generator, Inequality, Polytope, PolytopeError, Rational, Scalar};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 use std::collections::{BTreeMap, BTreeSet};
@@ -142,7 +142,7 @@ mod oracle {
                     })
                     .collect();
                 let d = det(&minor);
-                if (n - 1 + k) % 2 == 0 {
+                if (n - 1 + k).is_multiple_of(2) {
                     d
                 } else {
                     -d
@@ -177,7 +177,13 @@ mod oracle {
 
     /// Calls `f` on every `k`-subset of `0..n` (ascending index lists).
     pub fn for_each_subset(n: usize, k: usize, f: &mut impl FnMut(&[usize])) {
-        fn rec(start: usize, n: usize, k: usize, cur: &mut Vec<usize>, f: &mut impl FnMut(&[usize])) {
+        fn rec(
+            start: usize,
+            n: usize,
+            k: usize,
+            cur: &mut Vec<usize>,
+            f: &mut impl FnMut(&[usize]),
+        ) {
             if cur.len() == k {
                 f(cur);
                 return;
@@ -395,19 +401,39 @@ fn check_generators(rows: &[Generator<Rational>]) -> Result<Polytope<Rational>, 
         .map_err(|e| TestCaseError::fail(format!("valid input rejected: {e:?}")))?;
     let o = hull_oracle(rows);
     let d = o.d;
+    if std::env::var("HULL_STATS").is_ok() {
+        let nonsimp = p.facet_vertices().iter().filter(|f| f.len() > d).count();
+        let nonsimple = p.vertex_facets().iter().filter(|f| f.len() > d).count();
+        eprintln!("STATS d={d} rows={} red={} facets={} nonsimplicial={nonsimp} nonsimple={nonsimple} rays={}",
+            rows.len(), p.redundant_rows().len(), p.facets().len(), p.rays().len());
+    }
     prop_assert_eq!(p.dim(), d);
 
     // facets: primitive integers, lexicographically sorted (b, a), equal to the oracle's
     let lib: Vec<V> = p.facets().iter().map(hom_facet).collect();
     for h in &lib {
-        prop_assert_eq!(h.iter().fold(0, |g, &x| oracle::gcd(g, x)), 1, "not primitive");
+        prop_assert_eq!(
+            h.iter().fold(0, |g, &x| oracle::gcd(g, x)),
+            1,
+            "not primitive"
+        );
     }
     let lib_ba: Vec<V> = lib.iter().map(b_a).collect();
     let mut sorted = lib_ba.clone();
     sorted.sort();
     prop_assert_eq!(&lib_ba, &sorted, "facets not in lexicographic (b, a) order");
-    let oracle_ba: Vec<V> = o.facets.iter().map(b_a).collect::<BTreeSet<_>>().into_iter().collect();
-    prop_assert_eq!(&lib_ba, &oracle_ba, "facet set differs from the brute force");
+    let oracle_ba: Vec<V> = o
+        .facets
+        .iter()
+        .map(b_a)
+        .collect::<BTreeSet<_>>()
+        .into_iter()
+        .collect();
+    prop_assert_eq!(
+        &lib_ba,
+        &oracle_ba,
+        "facet set differs from the brute force"
+    );
 
     // every input row satisfies every facet: a·v ≤ b, a·r ≤ 0
     for g in &o.gens {
@@ -442,7 +468,10 @@ fn check_generators(rows: &[Generator<Rational>]) -> Result<Polytope<Rational>, 
     let apex = o.gens.len() > rows.len();
     prop_assert_eq!(p.vertices().len(), nv + apex as usize);
     prop_assert_eq!(p.rays().len(), nr);
-    prop_assert_eq!(p.redundant_rows().len(), o.extreme[..rows.len()].iter().filter(|&&e| !e).count());
+    prop_assert_eq!(
+        p.redundant_rows().len(),
+        o.extreme[..rows.len()].iter().filter(|&&e| !e).count()
+    );
     prop_assert_eq!(p.is_bounded(), nr == 0);
 
     // library generators in library order: vertices, then rays
@@ -460,14 +489,19 @@ fn check_generators(rows: &[Generator<Rational>]) -> Result<Polytope<Rational>, 
         .filter(|(_, &e)| e)
         .map(|(g, _)| g.clone())
         .collect();
-    prop_assert_eq!(&lgens.iter().cloned().collect::<BTreeSet<_>>(), &oracle_extreme);
+    prop_assert_eq!(
+        &lgens.iter().cloned().collect::<BTreeSet<_>>(),
+        &oracle_extreme
+    );
     for (k, g) in o.gens.iter().enumerate() {
         prop_assert_eq!(o.is_ray[k], g[0] == 0);
     }
 
     // incidences, computed here by dot products, against the library's both ways
     for (f, h) in lib.iter().enumerate() {
-        let fv: Vec<usize> = (0..nvl).filter(|&i| oracle::dot(h, &lgens[i]) == 0).collect();
+        let fv: Vec<usize> = (0..nvl)
+            .filter(|&i| oracle::dot(h, &lgens[i]) == 0)
+            .collect();
         let fr: Vec<usize> = (0..p.rays().len())
             .filter(|&j| oracle::dot(h, &lgens[nvl + j]) == 0)
             .collect();
@@ -475,11 +509,19 @@ fn check_generators(rows: &[Generator<Rational>]) -> Result<Polytope<Rational>, 
         prop_assert_eq!(&p.facet_rays()[f], &fr, "facet_rays of facet {}", f);
     }
     for i in 0..nvl {
-        let vf: Vec<usize> = (0..lib.len()).filter(|&f| p.facet_vertices()[f].contains(&i)).collect();
-        prop_assert_eq!(&p.vertex_facets()[i], &vf, "vertex_facets is not the transpose");
+        let vf: Vec<usize> = (0..lib.len())
+            .filter(|&f| p.facet_vertices()[f].contains(&i))
+            .collect();
+        prop_assert_eq!(
+            &p.vertex_facets()[i],
+            &vf,
+            "vertex_facets is not the transpose"
+        );
     }
     for j in 0..p.rays().len() {
-        let rf: Vec<usize> = (0..lib.len()).filter(|&f| p.facet_rays()[f].contains(&j)).collect();
+        let rf: Vec<usize> = (0..lib.len())
+            .filter(|&f| p.facet_rays()[f].contains(&j))
+            .collect();
         prop_assert_eq!(&p.ray_facets()[j], &rf, "ray_facets is not the transpose");
         // an extreme ray is parallel to facets whose normals have rank d − 1
         let normals: Vec<V> = rf.iter().map(|&f| lib[f][1..].to_vec()).collect();
@@ -510,7 +552,49 @@ fn check_generators(rows: &[Generator<Rational>]) -> Result<Polytope<Rational>, 
             }
         }
     }
-    prop_assert_eq!(p.ray_edges(), &ray_edges[..], "ray edges differ from the rank test");
+    prop_assert_eq!(
+        p.ray_edges(),
+        &ray_edges[..],
+        "ray edges differ from the rank test"
+    );
+
+    // vertex figures: the facets through the vertex and the edges at it
+    for (i, nb) in p.vertex_neighbours().iter().enumerate() {
+        let fig = p.vertex_figure(i);
+        prop_assert_eq!(fig.vertex, i);
+        prop_assert_eq!(&fig.facets, &p.vertex_facets()[i]);
+        prop_assert_eq!(&fig.edges, nb);
+        let mut expect_ends: Vec<EdgeEnd> = edges
+            .iter()
+            .filter_map(|&(a, b)| match (a == i, b == i) {
+                (true, _) => Some(EdgeEnd::Vertex(b)),
+                (_, true) => Some(EdgeEnd::Vertex(a)),
+                _ => None,
+            })
+            .chain(
+                ray_edges
+                    .iter()
+                    .filter(|e| e.0 == i)
+                    .map(|e| EdgeEnd::Ray(e.1)),
+            )
+            .collect();
+        expect_ends.sort();
+        prop_assert_eq!(&fig.edges, &expect_ends);
+        for (e, pos) in fig.edges.iter().zip(&fig.edge_facets) {
+            let other = match *e {
+                EdgeEnd::Vertex(j) => &lgens[j],
+                EdgeEnd::Ray(r) => &lgens[nvl + r],
+            };
+            let expect: Vec<usize> = fig
+                .facets
+                .iter()
+                .enumerate()
+                .filter(|(_, &f)| oracle::dot(&lib[f], other) == 0)
+                .map(|(k, _)| k)
+                .collect();
+            prop_assert_eq!(pos, &expect);
+        }
+    }
 
     // face lattice and f-vector
     let faces = face_oracle(&lgens, &lib, nvl);
@@ -527,7 +611,12 @@ fn check_generators(rows: &[Generator<Rational>]) -> Result<Polytope<Rational>, 
             })
             .collect();
         let empty = BTreeSet::new();
-        prop_assert_eq!(&lib_k, faces.get(&k).unwrap_or(&empty), "faces of dimension {}", k);
+        prop_assert_eq!(
+            &lib_k,
+            faces.get(&k).unwrap_or(&empty),
+            "faces of dimension {}",
+            k
+        );
     }
     prop_assert!(faces.keys().all(|&k| k < d));
     let f = p.f_vector();
@@ -539,7 +628,7 @@ fn check_generators(rows: &[Generator<Rational>]) -> Result<Polytope<Rational>, 
         .enumerate()
         .map(|(i, &n)| if i % 2 == 0 { n as i64 } else { -(n as i64) })
         .sum();
-    let sign_d = if d % 2 == 0 { 1 } else { -1 };
+    let sign_d = if d.is_multiple_of(2) { 1 } else { -1 };
     if p.is_bounded() {
         prop_assert_eq!(euler, 1 - sign_d, "Euler–Poincaré");
     } else {
@@ -626,7 +715,11 @@ fn check_v_h_v(p: &Polytope<Rational>) -> Result<(), TestCaseError> {
             .iter()
             .map(|&(i, j)| {
                 let (a, b) = (x.vertices()[i].clone(), x.vertices()[j].clone());
-                if a < b { (a, b) } else { (b, a) }
+                if a < b {
+                    (a, b)
+                } else {
+                    (b, a)
+                }
             })
             .collect()
     };
@@ -640,7 +733,10 @@ fn box_with_cuts(d: usize) -> impl Strategy<Value = Vec<(Vec<i64>, i64)>> {
     let ncuts = [0, 0, 8, 6, 4, 3][d];
     (
         proptest::collection::vec(1i64..=4, d),
-        proptest::collection::vec((proptest::collection::vec(-4i64..=4, d), 1i64..=12), 1..=ncuts),
+        proptest::collection::vec(
+            (proptest::collection::vec(-4i64..=4, d), 1i64..=12),
+            1..=ncuts,
+        ),
     )
         .prop_map(move |(w, cuts)| {
             let mut rows = Vec::new();
@@ -659,7 +755,10 @@ fn box_with_cuts(d: usize) -> impl Strategy<Value = Vec<(Vec<i64>, i64)>> {
 
 fn inequalities(rows: &[(Vec<i64>, i64)]) -> Vec<Inequality<Rational>> {
     rows.iter()
-        .map(|(a, b)| Inequality { a: a.iter().map(|&x| q(x)).collect(), b: q(*b) })
+        .map(|(a, b)| Inequality {
+            a: a.iter().map(|&x| q(x)).collect(),
+            b: q(*b),
+        })
         .collect()
 }
 
@@ -751,7 +850,10 @@ proptest! {
                     b: f[i].b.add(&f[j].b),
                 },
                 1 => Inequality { a: f[i].a.clone(), b: f[i].b.add(&s) },
-                2 => Inequality { a: f[i].a.iter().map(|x| x.mul(&s)).collect(), b: f[i].b.mul(&s) },
+                2 => {
+                    let s = s.mul(&qr(1, 2));
+                    Inequality { a: f[i].a.iter().map(|x| x.mul(&s)).collect(), b: f[i].b.mul(&s) }
+                }
                 _ => Inequality { a: vec![q(0); d], b: q(1) },
             });
         }
@@ -894,11 +996,18 @@ proptest! {
 
 /// The facets `(b, a)` of the hull of `pts` computed over backend `Q`, as strings.
 fn facet_strings<Q: ExactScalar>(pts: &[Vec<Rational>]) -> Result<Vec<Vec<String>>, PolytopeError> {
-    let rows: Vec<Vec<Q>> = pts.iter().map(|r| r.iter().map(Q::from_exact).collect()).collect();
+    let rows: Vec<Vec<Q>> = pts
+        .iter()
+        .map(|r| r.iter().map(Q::from_exact).collect())
+        .collect();
     let p = Polytope::<Q>::from_vertices(&rows)?;
     Ok(p.facets()
         .iter()
-        .map(|f| std::iter::once(f.b.to_string()).chain(f.a.iter().map(|x| x.to_string())).collect())
+        .map(|f| {
+            std::iter::once(f.b.to_string())
+                .chain(f.a.iter().map(|x| x.to_string()))
+                .collect()
+        })
         .collect())
 }
 
@@ -910,7 +1019,12 @@ fn hom_facet_rational(f: &Inequality<Rational>) -> V {
         let d = ratio(x).1;
         l / oracle::gcd(l, d) * d
     });
-    h.iter().map(|x| { let (n, d) = ratio(x); n * (l / d) }).collect()
+    h.iter()
+        .map(|x| {
+            let (n, d) = ratio(x);
+            n * (l / d)
+        })
+        .collect()
 }
 
 // ------------------------------------ error cases ------------------------------------
@@ -928,12 +1042,20 @@ fn lower_dimensional(d: usize) -> impl Strategy<Value = (Vec<Generator<Rational>
         )
             .prop_map(move |(base, dirs, coefs, ray_coefs)| {
                 let comb = |c: &[i64]| -> Vec<i64> {
-                    (0..d).map(|i| c.iter().zip(&dirs).map(|(x, u)| x * u[i]).sum()).collect()
+                    (0..d)
+                        .map(|i| c.iter().zip(&dirs).map(|(x, u)| x * u[i]).sum())
+                        .collect()
                 };
                 let mut seen = BTreeSet::new();
                 let mut rows: Vec<Generator<Rational>> = coefs
                     .iter()
-                    .map(|c| comb(c).iter().zip(&base).map(|(x, b)| x + b).collect::<Vec<i64>>())
+                    .map(|c| {
+                        comb(c)
+                            .iter()
+                            .zip(&base)
+                            .map(|(x, b)| x + b)
+                            .collect::<Vec<i64>>()
+                    })
                     .filter(|p| seen.insert(p.clone()))
                     .map(|p| Generator::Point(p.iter().map(|&x| q(x)).collect()))
                     .collect();
@@ -949,9 +1071,10 @@ fn lower_dimensional(d: usize) -> impl Strategy<Value = (Vec<Generator<Rational>
                 let affine = oracle::rank(&gens) - 1;
                 (rows, affine)
             })
-            .prop_filter("need d + 1 points and affine dimension ≥ 1", move |(rows, k)| {
-                rows.iter().filter(|g| !g.is_ray()).count() > d && *k >= 1
-            })
+            .prop_filter(
+                "need d + 1 points and affine dimension ≥ 1",
+                move |(rows, k)| rows.iter().filter(|g| !g.is_ray()).count() > d && *k >= 1,
+            )
     })
 }
 
@@ -1076,4 +1199,152 @@ proptest! {
             Some(PolytopeError::Infeasible)
         );
     }
+}
+
+proptest! {
+    #![proptest_config(config(256))]
+
+    /// A box with `k` coordinates pinned (`y_i ≤ c`, `−y_i ≤ −c`): `NotFullDimensional` with
+    /// affine dimension `d − k` (a single point for `k = d`).
+    #[test]
+    fn pinned_box_is_lower_dimensional(
+        (rows, d, k) in (2usize..=5).prop_flat_map(|d| (1..=d).prop_flat_map(move |k| (
+            box_with_cuts(d).prop_flat_map(move |rows| {
+                (Just(rows), proptest::collection::vec(-1i64..=1, k))
+            }),
+            Just(d),
+            Just(k),
+        ))).prop_map(|((rows, pins), d, k)| {
+            let mut rows: Vec<(Vec<i64>, i64)> = rows
+                .into_iter()
+                .filter(|(a, _)| {
+                    // drop the box rows of the pinned coordinates
+                    !(a.iter().filter(|&&x| x != 0).count() == 1
+                        && (0..pins.len()).any(|i| a[i].abs() == 1))
+                })
+                .collect();
+            for (i, &c) in pins.iter().enumerate() {
+                let mut a = vec![0; d];
+                a[i] = 1;
+                rows.push((a.clone(), c));
+                a[i] = -1;
+                rows.push((a, -c));
+            }
+            (rows, d, k)
+        })
+    ) {
+        // the pins may violate a cut (then the set is empty) or the cuts may pin more
+        // coordinates: the oracle's vertices decide the expected affine dimension
+        let mut cons: Vec<V> = vec![{ let mut t = vec![0i128; d + 1]; t[0] = 1; t }];
+        cons.extend(rows.iter().map(|(a, b)| {
+            std::iter::once(*b as i128).chain(a.iter().map(|&x| -(x as i128))).collect::<V>()
+        }));
+        let ext = oracle::extreme_rays(&cons);
+        let got = Polytope::from_inequalities(&inequalities(&rows)).err();
+        if ext.iter().any(|r| r[0] > 0) {
+            let affine = oracle::rank(&ext.iter().cloned().collect::<Vec<_>>()) - 1;
+            prop_assert!(affine <= d - k);
+            prop_assert_eq!(got, Some(PolytopeError::NotFullDimensional { dim: d, affine_dim: affine }));
+        } else {
+            prop_assert_eq!(got, Some(PolytopeError::Infeasible));
+        }
+    }
+
+    /// Malformed rows are named: a row of the wrong length, a zero ray, a contradictory
+    /// inequality `0·y ≤ −1`; and dimension 1 is refused.
+    #[test]
+    fn malformed_rows_are_named(
+        (pts, at, extra) in any_dim(small_integer_set).prop_flat_map(|pts| {
+            let n = pts.len();
+            (Just(pts), 0..=n, 0usize..=1)
+        })
+    ) {
+        let d = pts[0].len();
+        let mut rows = points(&pts);
+        let len = if extra == 0 { d - 1 } else { d + 1 };
+        rows.insert(at, Generator::Point(vec![q(7); len]));
+        let expect = if at == 0 {
+            // the first row sets the dimension: every other row is then "wrong"
+            PolytopeError::WrongLength { row: 1, expected: len, got: d }
+        } else {
+            PolytopeError::WrongLength { row: at, expected: d, got: len }
+        };
+        if !(at == 0 && len < 2) {
+            prop_assert_eq!(Polytope::from_generators(&rows).err(), Some(expect));
+        }
+        let mut rows = points(&pts);
+        rows.insert(at, Generator::Ray(vec![q(0); d]));
+        prop_assert_eq!(Polytope::from_generators(&rows).err(), Some(PolytopeError::ZeroRay { row: at }));
+        let p = Polytope::from_vertices(&pts).unwrap();
+        let mut h = p.facets().to_vec();
+        h.insert(at.min(h.len()), Inequality { a: vec![q(0); d], b: q(-1) });
+        prop_assert_eq!(
+            Polytope::from_inequalities(&h).err(),
+            Some(PolytopeError::ContradictoryRow { row: at.min(p.facets().len()) })
+        );
+        let line: Vec<Vec<Rational>> = pts.iter().map(|v| vec![v[0].clone()]).collect();
+        prop_assert_eq!(Polytope::from_vertices(&line).err(), Some(PolytopeError::DimensionTooSmall { dim: 1 }));
+    }
+}
+
+/// The oracle is not vacuous: hand-known polytopes.
+#[test]
+fn oracle_on_known_polytopes() {
+    // the square [0,2]^2 with an interior point and a point on an edge (hand): 4 facets
+    // x ≥ 0, y ≥ 0, x ≤ 2, y ≤ 2; rows 2 and 4 are not vertices
+    let sq: Vec<Vec<Rational>> = [[0, 0], [2, 0], [1, 1], [2, 2], [1, 0], [0, 2]]
+        .iter()
+        .map(|r| r.iter().map(|&x| q(x)).collect())
+        .collect();
+    let o = hull_oracle(&points(&sq));
+    let ba: BTreeSet<V> = o.facets.iter().map(b_a).collect();
+    let expect: BTreeSet<V> = [[0, -1, 0], [0, 0, -1], [2, 1, 0], [2, 0, 1]]
+        .iter()
+        .map(|v| v.to_vec())
+        .collect();
+    assert_eq!(ba, expect);
+    assert_eq!(o.extreme, vec![true, true, false, true, false, true]);
+    // the 3-cube: 6 facets, f = (8, 12, 6) from the face oracle
+    let cube: Vec<Vec<Rational>> = (0..8)
+        .map(|m: i64| (0..3).map(|k| q(m >> k & 1)).collect())
+        .collect();
+    let o = hull_oracle(&points(&cube));
+    assert_eq!(o.facets.len(), 6);
+    let gens: Vec<V> = cube.iter().map(|v| hom_point(v)).collect();
+    let facets: Vec<V> = o.facets.iter().cloned().collect();
+    let faces = face_oracle(&gens, &facets, 8);
+    let f: Vec<usize> = (0..3).map(|k| faces[&k].len()).collect();
+    assert_eq!(f, vec![8, 12, 6]);
+    // the positive quadrant from (0,0) with rays (1,0), (0,1), (1,1): (1,1) is not extreme
+    let rows = vec![
+        Generator::Point(vec![q(0), q(0)]),
+        Generator::Ray(vec![q(1), q(0)]),
+        Generator::Ray(vec![q(1), q(1)]),
+        Generator::Ray(vec![q(0), q(1)]),
+    ];
+    let o = hull_oracle(&rows);
+    assert_eq!(o.extreme, vec![true, true, false, true]);
+    assert_eq!(o.facets.len(), 2);
+    check_generators(&rows).unwrap();
+}
+
+/// An empty polyhedron whose normals do not span `R^d` (`x ≤ −1` and `−x ≤ −1` in `R^2`:
+/// `x ≤ −1` and `x ≥ 1`) is reported as containing a line.
+#[test]
+#[ignore = "BUG: empty H-polyhedron with non-spanning normals gives Lineality, not Infeasible"]
+fn infeasible_with_non_spanning_normals() {
+    let rows = vec![
+        Inequality {
+            a: vec![q(1), q(0)],
+            b: q(-1),
+        },
+        Inequality {
+            a: vec![q(-1), q(0)],
+            b: q(-1),
+        },
+    ];
+    assert_eq!(
+        Polytope::from_inequalities(&rows).err(),
+        Some(PolytopeError::Infeasible)
+    );
 }

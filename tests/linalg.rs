@@ -37,7 +37,9 @@ fn mat(rows: &[&[i64]]) -> Vec<Vec<Rational>> {
         .collect()
 }
 fn to_q(m: &[Vec<i64>]) -> Vec<Vec<Rational>> {
-    m.iter().map(|r| r.iter().map(|&x| q(x)).collect()).collect()
+    m.iter()
+        .map(|r| r.iter().map(|&x| q(x)).collect())
+        .collect()
 }
 fn mat_vec(a: &[Vec<Rational>], x: &[Rational]) -> Vec<Rational> {
     a.iter().map(|r| dot(r, x)).collect()
@@ -199,10 +201,18 @@ fn rank_hand() {
     assert_eq!(rank(&mat(&[&[0, 0], &[0, 0]])), 0);
     assert_eq!(rank::<Rational>(&[]), 0);
     // hand: rank 1 (every row a multiple of (1, −1, 2, 0))
-    assert_eq!(rank(&mat(&[&[1, -1, 2, 0], &[-3, 3, -6, 0], &[0, 0, 0, 0]])), 1);
+    assert_eq!(
+        rank(&mat(&[&[1, -1, 2, 0], &[-3, 3, -6, 0], &[0, 0, 0, 0]])),
+        1
+    );
     // hand: the 4 × 4 identity with a zero column inserted
     assert_eq!(
-        rank(&mat(&[&[1, 0, 0, 0, 0], &[0, 0, 1, 0, 0], &[0, 0, 0, 1, 0], &[0, 0, 0, 0, 1]])),
+        rank(&mat(&[
+            &[1, 0, 0, 0, 0],
+            &[0, 0, 1, 0, 0],
+            &[0, 0, 0, 1, 0],
+            &[0, 0, 0, 0, 1]
+        ])),
         4
     );
 }
@@ -231,8 +241,10 @@ fn rank_by_minors(m: &[Vec<i64>]) -> usize {
         .find(|&k| {
             subsets(rows, k).iter().any(|rs| {
                 subsets(cols, k).iter().any(|cs| {
-                    let sub: Vec<Vec<i64>> =
-                        rs.iter().map(|&r| cs.iter().map(|&c| m[r][c]).collect()).collect();
+                    let sub: Vec<Vec<i64>> = rs
+                        .iter()
+                        .map(|&r| cs.iter().map(|&c| m[r][c]).collect())
+                        .collect();
                     laplace(&sub) != 0
                 })
             })
@@ -245,7 +257,11 @@ fn low_rank() -> impl Strategy<Value = Vec<Vec<i64>>> {
     (1usize..=5, 1usize..=5, 0usize..=4).prop_flat_map(|(r, n, k)| {
         (vec(vec(-3i64..=3, k), r), vec(vec(-3i64..=3, n), k)).prop_map(move |(b, c)| {
             (0..r)
-                .map(|i| (0..n).map(|j| (0..k).map(|l| b[i][l] * c[l][j]).sum()).collect())
+                .map(|i| {
+                    (0..n)
+                        .map(|j| (0..k).map(|l| b[i][l] * c[l][j]).sum())
+                        .collect()
+                })
                 .collect()
         })
     })
@@ -446,7 +462,10 @@ fn f64_smoke() {
     }
     // Vandermonde on 0.5, 1.5, 2.5, 4: Π (x_j − x_i) = 1·2·3.5·1·2.5·1.5 = 26.25
     let xs = [0.5f64, 1.5, 2.5, 4.0];
-    let v: Vec<Vec<f64>> = xs.iter().map(|&x| (0..4).map(|j| x.powi(j)).collect()).collect();
+    let v: Vec<Vec<f64>> = xs
+        .iter()
+        .map(|&x| (0..4).map(|j| x.powi(j)).collect())
+        .collect();
     assert!(close(det(&v), 26.25));
     // a singular matrix (second row = 2 × first) is detected exactly here
     assert_eq!(solve(&[vec![1.0, 2.0], vec![2.0, 4.0]], &[1.0, 1.0]), None);
