@@ -3,7 +3,7 @@
 //! The oracle (module `oracle` below) shares no code with the library: it works on
 //! homogeneous integer vectors in `i128` with *checked* arithmetic (an overflow panics, it
 //! never wraps), computes determinants by Laplace expansion and ranks by its own
-//! gcd-normalised integer elimination, and finds extreme rays of a pointed cone
+//! gcd-normalised integer elimination (on big integers, borrowing only their arithmetic), and finds extreme rays of a pointed cone
 //! `{x : A x ≥ 0} ⊂ R^D` by enumerating every `(D−1)`-subset of rows. Applied to the
 //! homogenised generators `(1, v)`, `(0, r)` this gives the facets of a polyhedron (a facet
 //! hyperplane is spanned by `d` affinely independent generators with all generators on
@@ -151,8 +151,15 @@ mod oracle {
             .collect()
     }
 
-    /// Rank by integer elimination `r_i ← p·r_i − q·r_piv`, each row kept primitive.
+    /// Rank by integer elimination `r_i ← p·r_i − q·r_piv`, each row kept primitive. In
+    /// big integers (`polardual::Int`, only its arithmetic is used): ranks of facet
+    /// normals of rational point sets overflow `i128` under this elimination.
     pub fn rank(rows: &[V]) -> usize {
+        rank_small(rows).unwrap_or_else(|| rank_big(rows))
+    }
+
+    /// The same elimination in `i128`; `None` on overflow.
+    fn rank_small(rows: &[V]) -> Option<usize> {
         let mut m: Vec<V> = rows.to_vec();
         let cols = m.first().map_or(0, Vec::len);
         let mut r = 0;
@@ -164,10 +171,39 @@ mod oracle {
             for i in r + 1..m.len() {
                 if m[i][c] != 0 {
                     let (a, b) = (m[r][c], m[i][c]);
-                    let row: V = (0..cols)
-                        .map(|k| add(mul(a, m[i][k]), -mul(b, m[r][k])))
+                    let row: Option<V> = (0..cols)
+                        .map(|k| a.checked_mul(m[i][k])?.checked_sub(b.checked_mul(m[r][k])?))
                         .collect();
-                    m[i] = primitive(row);
+                    m[i] = primitive(row?);
+                }
+            }
+            r += 1;
+        }
+        Some(r)
+    }
+
+    fn rank_big(rows: &[V]) -> usize {
+        use polardual::{ExactInt, Int};
+        let big = |x: &i128| Int::parse_decimal(&x.to_string()).expect("an integer");
+        let mut m: Vec<Vec<Int>> = rows.iter().map(|r| r.iter().map(big).collect()).collect();
+        let cols = m.first().map_or(0, Vec::len);
+        let mut r = 0;
+        for c in 0..cols {
+            let Some(p) = (r..m.len()).find(|&i| !m[i][c].is_zero()) else {
+                continue;
+            };
+            m.swap(p, r);
+            for i in r + 1..m.len() {
+                if !m[i][c].is_zero() {
+                    let (a, b) = (m[r][c].clone(), m[i][c].clone());
+                    let mut row: Vec<Int> = (0..cols)
+                        .map(|k| a.mul(&m[i][k]).sub(&b.mul(&m[r][k])))
+                        .collect();
+                    let g = row.iter().fold(Int::zero(), |g, x| g.gcd(x));
+                    if !g.is_zero() {
+                        row = row.iter().map(|x| x.div_exact(&g)).collect();
+                    }
+                    m[i] = row;
                 }
             }
             r += 1;
@@ -677,6 +713,26 @@ proptest! {
     fn unbounded_hull_matches_brute_force(rows in any_dim(unbounded_generators)) {
         let p = check_generators(&rows)?;
         prop_assert!(!p.is_bounded());
+    }
+
+    /// Rays given with rational entries (each scaled by a positive `k/3`): the same
+    /// oracle checks, and the library reports the primitive integer directions.
+    #[test]
+    fn rational_rays_match_brute_force(
+        (rows, scales) in any_dim(unbounded_generators).prop_flat_map(|rows| {
+            let n = rows.len();
+            (Just(rows), proptest::collection::vec(1i64..=5, n))
+        })
+    ) {
+        let rows: Vec<Generator<Rational>> = rows
+            .into_iter()
+            .zip(scales)
+            .map(|(g, k)| match g {
+                Generator::Ray(r) => Generator::Ray(r.iter().map(|x| x.mul(&qr(k, 3))).collect()),
+                pt => pt,
+            })
+            .collect();
+        check_generators(&rows)?;
     }
 
     /// Cones given by rays only: apex 0 is the single vertex, every facet passes through it.
