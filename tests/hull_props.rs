@@ -1385,9 +1385,9 @@ fn oracle_on_known_polytopes() {
 }
 
 /// An empty polyhedron whose normals do not span `R^d` (`x ≤ −1` and `−x ≤ −1` in `R^2`:
-/// `x ≤ −1` and `x ≥ 1`) is reported as containing a line.
+/// `x ≤ −1` and `x ≥ 1`) is infeasible, not "contains a line" (a regression test: the
+/// lineality test once ran before the feasibility test).
 #[test]
-#[ignore = "BUG: empty H-polyhedron with non-spanning normals gives Lineality, not Infeasible"]
 fn infeasible_with_non_spanning_normals() {
     let rows = vec![
         Inequality {

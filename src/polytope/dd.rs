@@ -16,7 +16,7 @@
 
 use super::bitset::BitSet;
 use super::{Generator, Inequality, Limits, Polytope, PolytopeError, RowRole};
-use crate::linalg::{det_int, rank_int, rank_int_of};
+use crate::linalg::{det_int, null_space_int, rank_int, rank_int_of};
 use crate::scalar::{make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
 use std::cmp::Ordering;
 use std::collections::HashMap;
@@ -498,8 +498,20 @@ pub(crate) fn from_inequalities<Q: ExactScalar>(
     }
     let rank = rank_int(&cons);
     if rank < d + 1 {
-        return Err(PolytopeError::Lineality {
-            lineality_dim: d + 1 - rank,
+        // the normals leave a lineality space L; the polyhedron is empty iff its section
+        // by L^⊥ is, and that section is pointed, so decide emptiness there
+        let lineality_dim = d + 1 - rank;
+        let mut pointed = cons.clone();
+        for l in null_space_int::<Q::Int, Q>(&cons, d + 1) {
+            pointed.push(l.iter().map(ExactInt::neg).collect());
+            pointed.push(l);
+        }
+        let order: Vec<usize> = (0..pointed.len()).collect();
+        let ext = extreme_rays(&pointed, &order, limits)?;
+        return Err(if ext.iter().all(|r| r[0].is_zero()) {
+            PolytopeError::Infeasible
+        } else {
+            PolytopeError::Lineality { lineality_dim }
         });
     }
     let order: Vec<usize> = (0..cons.len()).collect();
