@@ -604,10 +604,12 @@ fn coords_run<T: Print>(
     let single = match &a.at {
         Some(text) => match io::parse_row::<Rational>(text) {
             Ok(x) if x.len() == d => Some(x),
-            Ok(x) => return usage_error(&format!(
+            Ok(x) => {
+                return usage_error(&format!(
                 "--at: the point has {} coordinates, expected {d} (the dimension of the polytope)",
                 x.len()
-            )),
+            ))
+            }
             Err(e) => return usage_error(&format!("--at: {e}")),
         },
         None => None,
@@ -685,7 +687,7 @@ fn coords_run<T: Print>(
             break;
         }
         n += 1;
-        if n % 512 == 0 {
+        if n.is_multiple_of(512) {
             bar.set_position(reader.bytes_read());
             bar.set_message(format!("{n} points"));
         }

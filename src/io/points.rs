@@ -426,10 +426,7 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
                 let limit = self.limits.max_columns;
                 return Err(self.fail(Some(line), PointErrorKind::TooManyEntries { limit }));
             }
-            let token = match self.json_token() {
-                Ok(t) => t,
-                Err(e) => return Err(e),
-            };
+            let token = self.json_token()?;
             let entry = coords.len();
             match parse_number_with::<Q>(&token, &self.limits.number) {
                 Ok(q) => coords.push(q),
