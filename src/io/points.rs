@@ -7,7 +7,7 @@
 //!   by the longest row, never by the file): either one row per line (blank lines and
 //!   `#` comments skipped), or — when the first non-blank character is `[` — a JSON array
 //!   of arrays whose entries are JSON numbers or strings in the exact syntax
-//!   (`[[0.5, "1/3"], [1, 2]]`). Every number is read exactly ([`parse_number`]).
+//!   (`[[0.5, "1/3"], [1, 2]]`). Every number is read exactly ([`parse_number`](super::parse_number)).
 //!   Errors are [`PointsError`], whose `Display` is one line `FILE:LINE: cause`.
 //! - [`InputOrder`]: reports coordinates indexed by the polytope's vertices and rays against
 //!   the *input rows* of a V-representation (a point row that is not a vertex gets 0 and is
