@@ -743,47 +743,59 @@ impl<Q: ExactScalar> InputOrder<Q> {
         self.facet_rows.get(k).copied().flatten()
     }
 
-    /// Reports coordinates computed on the polytope (indexed by its vertices and rays) in
-    /// this order. Cost: linear in the size of the output.
-    pub fn report<T: Scalar>(&self, c: &Coordinates<T>) -> Reported<T> {
-        let pick = |v: &[T], slot: Option<usize>| {
-            slot.and_then(|i| v.get(i).cloned()).unwrap_or_else(T::zero)
-        };
-        let weights = self
-            .vertex_of
+    /// Values given per vertex of the polytope (in its order), reported per reported vertex
+    /// (`zero` for a redundant input row). Cost: linear in the number of rows.
+    pub fn by_vertex<T: Clone>(&self, per_vertex: &[T], zero: &T) -> Vec<T> {
+        self.vertex_of
             .iter()
-            .map(|&s| pick(&c.weights, s))
-            .collect();
-        let coordinates = self
-            .vertex_of
+            .map(|s| {
+                s.and_then(|i| per_vertex.get(i).cloned())
+                    .unwrap_or_else(|| zero.clone())
+            })
+            .collect()
+    }
+
+    /// Values given per extreme ray of the polytope that do not depend on how a ray is
+    /// scaled (e.g. vectors `μ_j r_j`), reported per reported ray (`zero` for a redundant
+    /// ray row).
+    pub fn by_ray<T: Clone>(&self, per_ray: &[T], zero: &T) -> Vec<T> {
+        self.ray_of
             .iter()
-            .map(|&s| pick(&c.coordinates, s))
-            .collect();
-        let ray_weights = self
-            .ray_of
+            .map(|s| {
+                s.as_ref()
+                    .and_then(|(j, _)| per_ray.get(*j).cloned())
+                    .unwrap_or_else(|| zero.clone())
+            })
+            .collect()
+    }
+
+    /// Ray weights `μ_j` (coefficients of the polytope's primitive rays `r_j`), reported as
+    /// coefficients of the rays **as written in the input**, so that `Σ μ_j r_j` is
+    /// unchanged (0 for a redundant ray row).
+    pub fn ray_weights<T: Scalar>(&self, mu: &[T]) -> Vec<T> {
+        self.ray_of
             .iter()
             .map(|s| match s {
-                Some((j, scale)) => c
-                    .ray_weights
+                Some((j, scale)) => mu
                     .get(*j)
                     .map_or_else(T::zero, |m| m.mul(&T::from_exact(scale))),
                 None => T::zero(),
             })
-            .collect();
+            .collect()
+    }
+
+    /// Reports coordinates computed on the polytope (indexed by its vertices and rays) in
+    /// this order. Cost: linear in the size of the output.
+    pub fn report<T: Scalar>(&self, c: &Coordinates<T>) -> Reported<T> {
+        let zero = T::zero();
         let gradients = c.gradients.as_ref().map(|g| {
             let d = g.first().map_or(0, Vec::len);
-            self.vertex_of
-                .iter()
-                .map(|&s| {
-                    s.and_then(|i| g.get(i).cloned())
-                        .unwrap_or_else(|| vec![T::zero(); d])
-                })
-                .collect()
+            self.by_vertex(g, &vec![T::zero(); d])
         });
         Reported {
-            weights,
-            coordinates,
-            ray_weights,
+            weights: self.by_vertex(&c.weights, &zero),
+            coordinates: self.by_vertex(&c.coordinates, &zero),
+            ray_weights: self.ray_weights(&c.ray_weights),
             gradients,
         }
     }
