@@ -71,6 +71,17 @@ pub fn extreme_rays<I: ExactInt>(
     order: &[usize],
     limits: &Limits,
 ) -> Result<Vec<Vec<I>>, PolytopeError> {
+    Ok(extreme_rays_with_incidence(a, order, limits)?.0)
+}
+
+/// [`extreme_rays`] together with, for each ray, the set of rows it is tight on (exact:
+/// a row processed before a ray was created is tight on it iff tight on both rays it was
+/// combined from, and later rows are tested directly).
+fn extreme_rays_with_incidence<I: ExactInt>(
+    a: &[Vec<I>],
+    order: &[usize],
+    limits: &Limits,
+) -> Result<(Vec<Vec<I>>, Vec<BitSet>), PolytopeError> {
     let m = a.len();
     let dd = a.first().map_or(0, Vec::len);
     // a greedy basis in insertion order
@@ -200,7 +211,7 @@ pub fn extreme_rays<I: ExactInt>(
         rays = next_rays;
         zeros = next_zeros;
     }
-    Ok(rays)
+    Ok((rays, zeros))
 }
 
 /// The homogeneous generators of a polyhedron, as given or derived.
@@ -318,14 +329,16 @@ fn build<Q: ExactScalar>(h: Homogeneous<Q>, limits: &Limits) -> Result<Built<Q>,
             .cmp(&h.is_ray[j])
             .then_with(|| h.coords[i].cmp(&h.coords[j]))
     });
-    let dual = extreme_rays(&h.gens, &order, limits)?;
-    // drop the face at infinity (1, 0, …, 0); sort the facets lexicographically
-    let mut facets: Vec<Vec<Q::Int>> = dual
+    let (dual, dual_zeros) = extreme_rays_with_incidence(&h.gens, &order, limits)?;
+    // drop the face at infinity (1, 0, …, 0); sort the facets lexicographically:
+    // (b, a), i.e. b ascending, then −a descending
+    let mut facet_data: Vec<(Vec<Q::Int>, BitSet)> = dual
         .into_iter()
-        .filter(|f| f[1..].iter().any(|x| !x.is_zero()))
+        .zip(dual_zeros)
+        .filter(|(f, _)| f[1..].iter().any(|x| !x.is_zero()))
         .collect();
-    // (b, a) lexicographically, i.e. b ascending, then −a descending
-    facets.sort_by(|x, y| x[0].cmp(&y[0]).then_with(|| y[1..].cmp(&x[1..])));
+    facet_data.sort_by(|(x, _), (y, _)| x[0].cmp(&y[0]).then_with(|| y[1..].cmp(&x[1..])));
+    let (facets, facet_gens): (Vec<Vec<Q::Int>>, Vec<BitSet>) = facet_data.into_iter().unzip();
     let normals: Vec<Vec<Q::Int>> = facets.iter().map(|f| f[1..].to_vec()).collect();
     let nrank = rank_int(&normals);
     if nrank < d {
@@ -334,12 +347,15 @@ fn build<Q: ExactScalar>(h: Homogeneous<Q>, limits: &Limits) -> Result<Built<Q>,
         });
     }
     let nf = facets.len();
-    // tight sets of every generator
-    let tight: Vec<BitSet> = h
-        .gens
-        .iter()
-        .map(|g| BitSet::from_indices(nf, (0..nf).filter(|&f| dot(&facets[f], g).is_zero())))
-        .collect();
+    // tight sets of every generator: the transpose of the double description's incidences
+    let mut tight: Vec<BitSet> = vec![BitSet::new(nf); ng];
+    for (f, gens) in facet_gens.iter().enumerate() {
+        for g in gens.iter() {
+            tight[g].insert(f);
+        }
+    }
+    debug_assert!((0..ng)
+        .all(|g| (0..nf).all(|f| tight[g].contains(f) == dot(&facets[f], &h.gens[g]).is_zero())));
     let extreme: Vec<bool> = (0..ng)
         .map(|g| {
             let need = if h.is_ray[g] { d - 1 } else { d };

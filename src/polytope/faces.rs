@@ -33,6 +33,7 @@ impl FaceLattice {
                 BitSet::from_indices(n, vs.iter().copied().chain(rs.iter().map(|r| nv + r)))
             })
             .collect();
+        let gen_facets: Vec<&Vec<usize>> = p.vertex_facets.iter().chain(&p.ray_facets).collect();
         let has_vertex = |s: &BitSet| s.iter().next().is_some_and(|i| i < nv);
         let mut levels: Vec<Vec<BitSet>> = vec![Vec::new(); d];
         if d == 0 {
@@ -43,9 +44,17 @@ impl FaceLattice {
             let mut next: HashSet<BitSet> = HashSet::new();
             for face in &levels[k] {
                 let size = face.count();
-                // a (k−1)-face has at least k generators: count before building the set
-                let mut cand: Vec<BitSet> = facets
+                // only facets through a generator of the face can meet it
+                let mut near: Vec<usize> = face
                     .iter()
+                    .flat_map(|g| gen_facets[g].iter().copied())
+                    .collect();
+                near.sort_unstable();
+                near.dedup();
+                // a (k−1)-face has at least k generators: count before building the set
+                let mut cand: Vec<BitSet> = near
+                    .iter()
+                    .map(|&t| &facets[t])
                     .filter(|g| (k..size).contains(&face.and_count(g)))
                     .map(|g| face.and(g))
                     .filter(has_vertex)
