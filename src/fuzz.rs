@@ -98,3 +98,68 @@ pub fn hull(data: &[u8]) {
         Err(_) => {}
     }
 }
+
+/// Wachspress coordinates at an interior point of a decoded bounded polytope: the exact
+/// values satisfy partition of unity, linear precision and positivity, and the `f64` path
+/// (same generic code, same exact combinatorics) stays within `1e-9` of them.
+///
+/// The point is a convex combination of the vertices with weights `1 + byte` taken from
+/// the tail of the input, so it is strictly inside; coordinates are in `[0, 1]` and the
+/// inputs are small integers, so an absolute bound is meaningful.
+///
+/// # Panics
+/// On any violated identity or an `f64` error beyond the bound.
+pub fn coords(data: &[u8]) {
+    let Some(CaseInput::Generators(g)) = decode_hull_case(data) else {
+        return;
+    };
+    if g.iter().any(Generator::is_ray) {
+        return;
+    }
+    let Ok(p) = Polytope::from_generators(&g) else {
+        return;
+    };
+    let nv = p.vertices().len();
+    let d = p.dim();
+    let tail = &data[data.len().saturating_sub(nv)..];
+    let lambda: Vec<Rational> = (0..nv)
+        .map(|i| Rational::from_i64(1 + *tail.get(i).unwrap_or(&0) as i64))
+        .collect();
+    let total = lambda.iter().fold(Rational::zero(), |s, x| s.add(x));
+    let x: Vec<Rational> = (0..d)
+        .map(|k| {
+            p.vertices()
+                .iter()
+                .zip(&lambda)
+                .fold(Rational::zero(), |s, (v, l)| s.add(&v[k].mul(l)))
+                .div(&total)
+        })
+        .collect();
+    let w = p.wachspress();
+    let opts = crate::wachspress::Options::default();
+    let exact = w.coordinates(&x, &opts).expect("an interior point");
+    let float = w.coordinates_f64(&x, &opts).expect("an interior point");
+    assert_eq!(
+        exact.location,
+        crate::wachspress::Location::Interior,
+        "{g:?}"
+    );
+    let sum = exact
+        .coordinates
+        .iter()
+        .fold(Rational::zero(), |s, b| s.add(b));
+    assert_eq!(sum, Rational::one(), "partition of unity on {g:?} at {x:?}");
+    for k in 0..d {
+        let s = exact
+            .coordinates
+            .iter()
+            .zip(p.vertices())
+            .fold(Rational::zero(), |s, (b, v)| s.add(&b.mul(&v[k])));
+        assert_eq!(s, x[k], "linear precision on {g:?} at {x:?}");
+    }
+    for (e, f) in exact.coordinates.iter().zip(&float.coordinates) {
+        assert!(*e > Rational::zero(), "positivity on {g:?} at {x:?}");
+        let err = (e.to_f64() - f).abs();
+        assert!(err <= 1e-9, "f64 error {err} on {g:?} at {x:?}");
+    }
+}

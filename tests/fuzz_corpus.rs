@@ -29,6 +29,11 @@ fn hull_corpus() {
 }
 
 #[test]
+fn coords_corpus() {
+    assert!(replay("coords", polardual::fuzz::coords) > 0);
+}
+
+#[test]
 fn hull_seeds_decode_to_the_intended_cases() {
     // the seed `square_centre`: head 0 = dimension 2, points; 5 rows
     let bytes =
