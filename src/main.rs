@@ -711,7 +711,7 @@ fn progress_bar(pts: &Path) -> ProgressBar {
         None => ProgressBar::no_length(),
     };
     if let Ok(style) =
-        ProgressStyle::with_template("{msg:>16} [{bar:40}] {bytes}/{total_bytes} eta {eta}")
+        ProgressStyle::with_template("{msg} [{wide_bar}] {bytes}/{total_bytes} eta {eta}")
     {
         bar.set_style(style.progress_chars("=> "));
     }
