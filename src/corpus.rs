@@ -4,9 +4,11 @@
 //! H-representation (inequalities `a·y ≤ b`) — with a note saying what it is and why it
 //! is there. `polardual verify` runs every identity of [`crate::check`] on every case.
 //!
-//! The corpus covers, in dimensions 2 to 6: simplices, cubes, cross-polytopes; the cyclic
-//! polytopes `C(12, 4)` and `C(10, 6)`; the 24-cell; prisms and pyramids over non-simplicial
-//! bases; point sets with redundant points (exact centres and midpoints, and pseudo-random
+//! The corpus covers, in dimensions 2 to 6: simplices, cubes, cross-polytopes (the
+//! octahedron `cross_3` and the 4-cross-polytope `cross_4` have non-simple vertices); boxes
+//! with unequal rational sides; the CGAL reference pentagon; random rational polytopes up to
+//! dimension 5; the cyclic polytopes `C(12, 4)` and `C(10, 6)`; the 24-cell; prisms and
+//! pyramids (the square pyramid's apex is non-simple) over non-simplicial bases; point sets with redundant points (exact centres and midpoints, and pseudo-random
 //! interior points from a fixed-seed LCG); H-representations with redundant and repeated
 //! rows; and unbounded pointed polyhedra given by points and rays.
 //!
@@ -160,6 +162,40 @@ pub fn corpus_in<Q: ExactScalar>() -> Vec<Case<Q>> {
         random_cloud(4, 30, 5, 1, 0x5eed_0004),
         "30 pseudo-random integer points in [-5,5]⁴ (fixed-seed LCG, duplicates dropped)".into(),
     ));
+    out.push(v_case(
+        "pentagon_cgal".into(),
+        vec![
+            qpoint(&[(0, 1), (0, 1)]),
+            qpoint(&[(1, 1), (0, 1)]),
+            qpoint(&[(5, 4), (3, 4)]),
+            qpoint(&[(1, 2), (3, 2)]),
+            qpoint(&[(-1, 4), (3, 4)]),
+        ],
+        "the pentagon of CGAL's Barycentric_coordinates_2 documentation and tests: (0,0), (1,0), (5/4,3/4), (1/2,3/2), (−1/4,3/4)".into(),
+    ));
+    out.push(v_case(
+        "box_3_rational".into(),
+        box_points(&[(-1, 2), (0, 1), (1, 3)], &[(3, 4), (5, 3), (2, 1)]),
+        "box [−1/2, 3/4] × [0, 5/3] × [1/3, 2]: unequal rational sides".into(),
+    ));
+    out.push(h_case(
+        "box_4_rational_h".into(),
+        box_h(
+            &[(-2, 3), (1, 1), (-3, 1), (0, 1)],
+            &[(1, 5), (7, 2), (-1, 4), (1, 7)],
+        ),
+        "box [−2/3, 1/5] × [1, 7/2] × [−3, −1/4] × [0, 1/7] by its 8 inequalities".into(),
+    ));
+    out.push(v_case(
+        "simplex_5_rational".into(),
+        random_cloud(5, 6, 9, 4, 0x5eed_0005),
+        "a 5-simplex with pseudo-random vertices p/4, |p| ≤ 9 (fixed-seed LCG)".into(),
+    ));
+    out.push(v_case(
+        "cloud_5_rational".into(),
+        random_cloud(5, 11, 6, 3, 0x5eed_0006),
+        "11 pseudo-random points in R^5 with coordinates p/3, |p| ≤ 6 (fixed-seed LCG, duplicates dropped)".into(),
+    ));
     out.push(h_case(
         "cube_3_h_redundant".into(),
         cube_h_redundant(),
@@ -240,6 +276,46 @@ fn point<Q: Scalar>(v: &[i64]) -> Generator<Q> {
 
 fn ray<Q: Scalar>(v: &[i64]) -> Generator<Q> {
     Generator::Ray(vq(v))
+}
+
+fn qpoint<Q: Scalar>(v: &[(i64, i64)]) -> Generator<Q> {
+    Generator::Point(v.iter().map(|&(p, q)| Q::from_ratio(p, q)).collect())
+}
+
+/// The `2^d` corners of the box `Π_k [lo_k, hi_k]` (bounds as `(p, q)` = `p/q`), in the
+/// lexicographic order of [`cube_raw`].
+fn box_points<Q: Scalar>(lo: &[(i64, i64)], hi: &[(i64, i64)]) -> Vec<Generator<Q>> {
+    cube_raw(lo.len(), 1)
+        .iter()
+        .map(|s| {
+            Generator::Point(
+                s.iter()
+                    .enumerate()
+                    .map(|(k, &e)| {
+                        let (p, q) = if e > 0 { hi[k] } else { lo[k] };
+                        Q::from_ratio(p, q)
+                    })
+                    .collect(),
+            )
+        })
+        .collect()
+}
+
+/// The box `Π_k [lo_k, hi_k]` by inequalities `x_k ≤ hi_k`, `−x_k ≤ −lo_k`.
+fn box_h<Q: Scalar>(lo: &[(i64, i64)], hi: &[(i64, i64)]) -> Vec<Inequality<Q>> {
+    let d = lo.len();
+    let mut rows = Vec::new();
+    for k in 0..d {
+        rows.push(Inequality {
+            a: vq(&unit(d, k)),
+            b: Q::from_ratio(hi[k].0, hi[k].1),
+        });
+        rows.push(Inequality {
+            a: vq(&neg_unit(d, k)),
+            b: Q::from_ratio(-lo[k].0, lo[k].1),
+        });
+    }
+    rows
 }
 
 fn ineq<Q: Scalar>(a: &[i64], b: i64) -> Inequality<Q> {
