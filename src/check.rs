@@ -33,7 +33,7 @@ use crate::corpus::{corpus, Case, CaseInput};
 use crate::linalg::{dot, null_space, rank, solve};
 use crate::polytope::{EdgeEnd, Generator, Inequality, Polytope, RowRole};
 use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Rational, Scalar};
-use crate::wachspress::{Coordinates, Location, Options, Wachspress};
+use crate::wachspress::{CoordError, Coordinates, Location, Options, Wachspress};
 use std::cmp::Ordering;
 use std::collections::BTreeSet;
 
@@ -1612,14 +1612,26 @@ const LIMIT_FINAL_RATIO: i64 = 5;
 ///   `β = (b_i, μ_j / Σ w)` strictly decreases over `t = 1/10, …, 1/10^6` (or stays 0),
 ///   and the last step shrinks it at least fivefold: `5 e(10^{-6}) ≤ e(10^{-5})`.
 pub fn check_boundary_agreement<Q: ExactScalar>(w: &Wachspress<Q>, samples: &[Sample<Q>]) -> Check {
-    Check::from_result(BOUNDARY_AGREEMENT, boundary_agreement(w, samples))
+    check_boundary_agreement_with(w.polytope(), samples, &|x| {
+        w.coordinates(x, &Options::default())
+    })
+}
+
+/// [`check_boundary_agreement`] with the interior evaluations `x_t ↦ b(x_t)` of the limit
+/// done by `eval` (so that tests can feed a wrong interior formula).
+pub fn check_boundary_agreement_with<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    samples: &[Sample<Q>],
+    eval: &dyn Fn(&[Q]) -> Result<Coordinates<Q>, CoordError>,
+) -> Check {
+    Check::from_result(BOUNDARY_AGREEMENT, boundary_agreement(p, samples, eval))
 }
 
 fn boundary_agreement<Q: ExactScalar>(
-    w: &Wachspress<Q>,
+    p: &Polytope<Q>,
     samples: &[Sample<Q>],
+    eval: &dyn Fn(&[Q]) -> Result<Coordinates<Q>, CoordError>,
 ) -> Result<(), String> {
-    let p = w.polytope();
     let centre = samples
         .iter()
         .find(|s| s.kind == SampleKind::Centroid)
@@ -1697,9 +1709,7 @@ fn boundary_agreement<Q: ExactScalar>(
                     .zip(&centre.x)
                     .map(|(b, c)| one_t.mul(b).add(&t.mul(c)))
                     .collect();
-            let ct = w
-                .coordinates(&xt, &Options::default())
-                .map_err(|e| format!("at {label}, t = 1/10^{k}: {e}"))?;
+            let ct = eval(&xt).map_err(|e| format!("at {label}, t = 1/10^{k}: {e}"))?;
             if ct.location != Location::Interior {
                 return Err(format!(
                     "at {label}: x_t for t = 1/10^{k} is reported {}",

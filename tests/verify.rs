@@ -515,3 +515,338 @@ fn facets_match_brute_force() {
     }
     assert!(compared >= 20, "only {compared} cases compared");
 }
+
+// ---------------------------------------------------------------------------------------
+// the Wachspress coordinate checks: each holds on good data and fails on corrupted data
+
+use polardual::check::{samples, Sample, SampleKind};
+use polardual::wachspress::{CoordError, Coordinates, Location};
+
+fn r(p: i64, d: i64) -> Rational {
+    Rational::from_ratio(p, d)
+}
+
+/// The CGAL pentagon (MATH.md) and its samples.
+fn pentagon() -> (Polytope<Rational>, Vec<Sample<Rational>>) {
+    let pts = vec![
+        vec![r(0, 1), r(0, 1)],
+        vec![r(1, 1), r(0, 1)],
+        vec![r(5, 4), r(3, 4)],
+        vec![r(1, 2), r(3, 2)],
+        vec![r(-1, 4), r(3, 4)],
+    ];
+    let p = Polytope::from_vertices(&pts).expect("pentagon");
+    let s = samples(&p.wachspress()).expect("samples");
+    (p, s)
+}
+
+/// A polytope from generator rows and its samples.
+fn sampled(rows: &[Generator<Rational>]) -> (Polytope<Rational>, Vec<Sample<Rational>>) {
+    let p = Polytope::from_generators(rows).expect("hull");
+    let s = samples(&p.wachspress()).expect("samples");
+    (p, s)
+}
+
+/// The box `[−1/2, 3/4] × [0, 5/3] × [1/3, 2]` and its samples.
+fn rational_box() -> (Polytope<Rational>, Vec<Sample<Rational>>) {
+    let mut rows = Vec::new();
+    for m in 0..8 {
+        let pick = |k: usize, lo: Rational, hi: Rational| if m >> k & 1 == 1 { hi } else { lo };
+        rows.push(Generator::Point(vec![
+            pick(0, r(-1, 2), r(3, 4)),
+            pick(1, r(0, 1), r(5, 3)),
+            pick(2, r(1, 3), r(2, 1)),
+        ]));
+    }
+    sampled(&rows)
+}
+
+/// A triangle × ray (unbounded) and its samples.
+fn prism_ray() -> (Polytope<Rational>, Vec<Sample<Rational>>) {
+    sampled(&[
+        Generator::Point(v(&[0, 0, 0])),
+        Generator::Point(v(&[1, 0, 0])),
+        Generator::Point(v(&[0, 1, 0])),
+        Generator::Ray(v(&[0, 0, 1])),
+    ])
+}
+
+fn index_of(s: &[Sample<Rational>], pred: impl Fn(&SampleKind) -> bool) -> usize {
+    s.iter().position(|x| pred(&x.kind)).expect("sample kind")
+}
+
+fn generic(s: &[Sample<Rational>]) -> usize {
+    index_of(s, |k| *k == SampleKind::Generic)
+}
+
+fn all_coordinate_checks_hold(p: &Polytope<Rational>) {
+    for c in check::coordinate_checks(p) {
+        assert!(c.holds, "{c:?}");
+    }
+}
+
+#[test]
+fn coordinate_checks_hold_on_good_data() {
+    let (p, _) = pentagon();
+    all_coordinate_checks_hold(&p);
+    let (p, _) = rational_box();
+    let cs = check::coordinate_checks(&p);
+    assert!(holds(&cs, check::BOX_MULTILINEAR));
+    let (p, _) = prism_ray();
+    all_coordinate_checks_hold(&p);
+}
+
+#[test]
+fn partition_of_unity_can_fail() {
+    let (_, s) = pentagon();
+    assert!(check::check_partition_of_unity(&s).holds);
+    let g = generic(&s);
+    let mut bad = s.clone();
+    bad[g].coords.coordinates[0].add_assign(&r(1, 1000));
+    assert!(!check::check_partition_of_unity(&bad).holds);
+    // weights that are not proportional to the coordinates
+    let mut bad = s.clone();
+    let w0 = bad[g].coords.weights[0].mul(&q(2));
+    bad[g].coords.weights[0] = w0;
+    assert!(!check::check_partition_of_unity(&bad).holds);
+}
+
+#[test]
+fn linear_precision_can_fail() {
+    let (p, s) = pentagon();
+    assert!(check::check_linear_precision(&p, &s).holds);
+    let g = generic(&s);
+    let mut bad = s.clone();
+    bad[g].coords.coordinates.swap(0, 2);
+    assert!(!check::check_linear_precision(&p, &bad).holds);
+    // unbounded: a wrong ray weight
+    let (p, s) = prism_ray();
+    assert!(check::check_linear_precision(&p, &s).holds);
+    let g = generic(&s);
+    let mut bad = s.clone();
+    let m = bad[g].coords.ray_weights[0].mul(&r(3, 2));
+    bad[g].coords.ray_weights[0] = m;
+    assert!(!check::check_linear_precision(&p, &bad).holds);
+}
+
+#[test]
+fn non_negative_inside_can_fail() {
+    let (p, s) = pentagon();
+    assert!(check::check_non_negative_inside(&p, &s).holds);
+    let g = generic(&s);
+    // zero at an interior point
+    let mut bad = s.clone();
+    bad[g].coords.coordinates[1] = q(0);
+    assert!(!check::check_non_negative_inside(&p, &bad).holds);
+    // negative on the boundary
+    let f = index_of(&s, |k| matches!(k, SampleKind::Facet(_)));
+    let mut bad = s.clone();
+    let i = (0..5)
+        .find(|i| bad[f].coords.coordinates[*i].is_zero())
+        .unwrap();
+    bad[f].coords.coordinates[i] = r(-1, 7);
+    assert!(!check::check_non_negative_inside(&p, &bad).holds);
+    // an interior point reported on the boundary
+    let mut bad = s.clone();
+    bad[g].coords.location = Location::Boundary;
+    assert!(!check::check_non_negative_inside(&p, &bad).holds);
+    // a negative ray weight
+    let (p, s) = prism_ray();
+    let g = generic(&s);
+    let mut bad = s.clone();
+    bad[g].coords.ray_weights[0] = bad[g].coords.ray_weights[0].neg();
+    assert!(!check::check_non_negative_inside(&p, &bad).holds);
+}
+
+#[test]
+fn delta_at_vertices_can_fail() {
+    let (p, s) = pentagon();
+    assert!(check::check_delta_at_vertices(&p, &s).holds);
+    let k = index_of(&s, |k| *k == SampleKind::Vertex(2));
+    let mut bad = s.clone();
+    bad[k].coords.coordinates.swap(2, 3);
+    assert!(!check::check_delta_at_vertices(&p, &bad).holds);
+    let mut bad = s.clone();
+    bad[k].coords.location = Location::Boundary;
+    assert!(!check::check_delta_at_vertices(&p, &bad).holds);
+    // a vertex that was not sampled
+    let mut bad = s.clone();
+    bad.remove(k);
+    assert!(!check::check_delta_at_vertices(&p, &bad).holds);
+}
+
+#[test]
+fn boundary_agreement_can_fail() {
+    let (p, s) = rational_box();
+    let w = p.wachspress();
+    assert!(check::check_boundary_agreement(&w, &s).holds);
+    let f = index_of(&s, |k| matches!(k, SampleKind::Facet(_)));
+    let face = s[f].coords.face.clone();
+    assert_eq!(face.len(), 4);
+    // on the face, two coordinates exchanged (still a partition of unity)
+    let mut bad = s.clone();
+    bad[f].coords.coordinates.swap(face[0], face[1]);
+    assert!(!check::check_boundary_agreement(&w, &bad).holds);
+    // mass moved off the face
+    let off = (0..8).find(|i| !face.contains(i)).unwrap();
+    let mut bad = s.clone();
+    let c = &mut bad[f].coords.coordinates;
+    let half = c[face[0]].div(&q(2));
+    c[face[0]] = half.clone();
+    c[off] = half;
+    assert!(!check::check_boundary_agreement(&w, &bad).holds);
+    // the wrong face reported
+    let mut bad = s.clone();
+    bad[f].coords.face.pop();
+    assert!(!check::check_boundary_agreement(&w, &bad).holds);
+    // an edge point with its interpolation reversed
+    let e = index_of(&s, |k| matches!(k, SampleKind::Edge { .. }));
+    let mut bad = s.clone();
+    let ends = bad[e].coords.face.clone();
+    bad[e].coords.coordinates.swap(ends[0], ends[1]);
+    assert!(!check::check_boundary_agreement(&w, &bad).holds);
+    // an interior formula whose limit is not the boundary value: right everywhere except
+    // a constant offset moved between two vertices
+    let shifted = |x: &[Rational]| -> Result<Coordinates<Rational>, CoordError> {
+        let mut c = w.coordinates(x, &Default::default())?;
+        c.coordinates[0].add_assign(&r(1, 100_000));
+        c.coordinates[1].sub_assign(&r(1, 100_000));
+        Ok(c)
+    };
+    assert!(
+        check::check_boundary_agreement_with(&p, &s, &|x| w.coordinates(x, &Default::default()))
+            .holds
+    );
+    assert!(!check::check_boundary_agreement_with(&p, &s, &shifted).holds);
+    // an interior formula that converges too slowly: at t = 10^-m the difference is scaled
+    // by 3^m, so it still shrinks at every step but only by ≈ 10/3 < 5
+    let (p2, s2) = pentagon();
+    let w2 = p2.wachspress();
+    let fb = index_of(&s2, |k| matches!(k, SampleKind::Facet(_)));
+    let xb = s2[fb].x.clone();
+    let bb = s2[fb].coords.coordinates.clone();
+    let centre = s2[index_of(&s2, |k| *k == SampleKind::Centroid)].x.clone();
+    let slow = |x: &[Rational]| -> Result<Coordinates<Rational>, CoordError> {
+        let mut c = w2.coordinates(x, &Default::default())?;
+        let k = (0..2).find(|&k| centre[k] != xb[k]).unwrap();
+        let mut t = x[k].sub(&xb[k]).div(&centre[k].sub(&xb[k]));
+        let mut scale = q(1);
+        while t < q(1) {
+            t = t.mul(&q(10));
+            scale = scale.mul(&q(3));
+        }
+        for (ci, bi) in c.coordinates.iter_mut().zip(&bb) {
+            *ci = bi.add(&ci.sub(bi).mul(&scale));
+        }
+        Ok(c)
+    };
+    assert!(!check::check_boundary_agreement_with(&p2, &s2, &slow).holds);
+}
+
+#[test]
+fn gradient_identities_can_fail() {
+    let (p, s) = pentagon();
+    assert!(check::check_gradient_identities(&p, &s).holds);
+    let g = generic(&s);
+    let mut bad = s.clone();
+    bad[g].coords.gradients.as_mut().unwrap()[0][1].add_assign(&r(1, 3));
+    assert!(!check::check_gradient_identities(&p, &bad).holds);
+    // Σ ∇b_i = 0 kept, Σ v_i ⊗ ∇b_i = I broken: move a gradient between two vertices
+    let mut bad = s.clone();
+    let gr = bad[g].coords.gradients.as_mut().unwrap();
+    gr.swap(0, 3);
+    assert!(!check::check_gradient_identities(&p, &bad).holds);
+    let mut bad = s.clone();
+    bad[g].coords.gradients = None;
+    assert!(!check::check_gradient_identities(&p, &bad).holds);
+}
+
+#[test]
+fn affine_invariance_can_fail() {
+    let (p, s) = pentagon();
+    assert!(check::check_affine_invariance(&p, &s).holds);
+    let g = generic(&s);
+    let mut bad = s.clone();
+    bad[g].coords.coordinates.swap(0, 1);
+    assert!(!check::check_affine_invariance(&p, &bad).holds);
+    // unbounded: the ray term
+    let (p, s) = prism_ray();
+    assert!(check::check_affine_invariance(&p, &s).holds);
+    let g = generic(&s);
+    let mut bad = s.clone();
+    let m = bad[g].coords.ray_weights[0].mul(&q(2));
+    bad[g].coords.ray_weights[0] = m;
+    assert!(!check::check_affine_invariance(&p, &bad).holds);
+    // the map is not a similarity and has det ≠ 0
+    let (a, _) = check::affine_map::<Rational>(3);
+    assert_ne!(polardual::linalg::det(&a), q(0));
+    assert_ne!(a[1][0], q(0));
+}
+
+#[test]
+fn simplex_barycentric_can_fail() {
+    let (p, s) = sampled(&[
+        Generator::Point(vec![r(1, 2), r(0, 1), r(-1, 3)]),
+        Generator::Point(v(&[3, 1, 0])),
+        Generator::Point(vec![r(0, 1), r(7, 4), r(1, 1)]),
+        Generator::Point(v(&[1, 1, 3])),
+    ]);
+    assert!(check::is_simplex(&p));
+    assert!(check::check_simplex_barycentric(&p, &s).holds);
+    let g = generic(&s);
+    let mut bad = s.clone();
+    bad[g].coords.coordinates.swap(1, 2);
+    assert!(!check::check_simplex_barycentric(&p, &bad).holds);
+    // not a simplex
+    let (p, s) = pentagon();
+    assert!(!check::is_simplex(&p));
+    assert!(!check::check_simplex_barycentric(&p, &s).holds);
+}
+
+#[test]
+fn box_multilinear_can_fail() {
+    let (p, s) = rational_box();
+    assert!(check::box_bounds(&p).is_some());
+    assert!(check::check_box_multilinear(&p, &s).holds);
+    let g = generic(&s);
+    let mut bad = s.clone();
+    bad[g].coords.coordinates.swap(0, 7);
+    assert!(!check::check_box_multilinear(&p, &bad).holds);
+    // not a box
+    let (p, s) = pentagon();
+    assert!(check::box_bounds(&p).is_none());
+    assert!(!check::check_box_multilinear(&p, &s).holds);
+}
+
+/// Every bounded corpus case in dimensions 2–5 gets the coordinate checks, simplices and
+/// boxes their closed-form comparison.
+#[test]
+fn corpus_has_the_coordinate_checks() {
+    let reports = check::verify_corpus();
+    let find = |n: &str| reports.iter().find(|r| r.name == n).unwrap();
+    for r in &reports {
+        let has = r
+            .checks
+            .iter()
+            .any(|c| c.identity == check::PARTITION_OF_UNITY);
+        assert_eq!(has, (2..=5).contains(&r.dimension), "{}", r.name);
+    }
+    for n in [
+        "simplex_2",
+        "simplex_5",
+        "simplex_4_h",
+        "simplex_5_rational",
+    ] {
+        assert!(holds(&find(n).checks, check::SIMPLEX_BARYCENTRIC), "{n}");
+    }
+    for n in [
+        "cube_3",
+        "cube_5",
+        "cube_3_redundant",
+        "cube_3_h_redundant",
+        "box_3_rational",
+        "box_4_rational_h",
+    ] {
+        assert!(holds(&find(n).checks, check::BOX_MULTILINEAR), "{n}");
+    }
+}
