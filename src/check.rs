@@ -28,6 +28,25 @@
 //! | [`INPUT_SATISFIES_FACETS`] | V input: every input point has `a·v ≤ b` and every input ray `a·r ≤ 0`, for every facet |
 //! | [`GENERATORS_SATISFY_INPUT`] | H input: every vertex has `a·v ≤ b` and every ray `a·r ≤ 0`, for every input row |
 //! | [`INPUT_ROLES_CONSISTENT`] | every row has a role of its kind; vertex/ray/facet roles point at an equal object, each object exactly once; redundant rows are independently not extreme |
+//!
+//! The Wachspress coordinate identities ([`coordinate_checks`], run on every corpus case of
+//! dimension 2 to [`COORDINATE_CHECKS_MAX_DIM`]) work on [`Sample`]s: the exact
+//! coordinates at deterministic points ([`sample_points`]: the centroid, a generic interior
+//! point, points in the relative interiors of the first and last facets and of the first
+//! edge, every vertex). Stable identifiers:
+//!
+//! | identity | definition |
+//! |---|---|
+//! | [`COORDINATES_EVALUATE`] | the exact coordinates are computed at every sample |
+//! | [`PARTITION_OF_UNITY`] | `Σ b_i = 1` and `b_i · Σ w = w_i`, `Σ w ≠ 0` |
+//! | [`LINEAR_PRECISION`] | `Σ b_i v_i + Σ_j (μ_j / Σ w) r_j = x` |
+//! | [`NON_NEGATIVE_INSIDE`] | `b_i, w_i, μ_j ≥ 0` at every sample; at interior samples location `interior` and all `> 0` |
+//! | [`DELTA_AT_VERTICES`] | at `v_j`: location `vertex`, face `{j}`, `b_i = δ_ij`, `μ = 0` |
+//! | [`BOUNDARY_AGREEMENT`] | on a facet / edge point: location `boundary`, face = the generators on it; 0 off it; on it the coordinates of the face as its own polytope in an affine chart built here (segment: linear interpolation); and `max |β(x_t) − β(x_b)|`, `β = (b, μ/Σw)`, `x_t = (1 − t) x_b + t c`, strictly decreases over `t = 10^{-1..6}` with a last step `≥ 5×` |
+//! | [`GRADIENT_IDENTITIES`] | at interior samples `Σ ∇b_i = 0`; bounded: `Σ v_i ⊗ ∇b_i = I` |
+//! | [`AFFINE_INVARIANCE`] | under the fixed `y ↦ A y + t` of [`affine_map`]: the image polytope's coordinates at the image points equal `b` (input order), `(μ'_j/Σw') r'_j = A (μ_j/Σw) r_j` |
+//! | [`SIMPLEX_BARYCENTRIC`] | simplices only: `b` = the solution of `Σ λ_i v_i = x`, `Σ λ_i = 1` |
+//! | [`BOX_MULTILINEAR`] | axis-parallel boxes only: `b_v = Π_k (x_k − lo_k or hi_k − x_k)/(hi_k − lo_k)` |
 
 use crate::corpus::{corpus, Case, CaseInput};
 use crate::linalg::{dot, null_space, rank, solve};
