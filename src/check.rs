@@ -1636,12 +1636,16 @@ pub fn check_boundary_agreement<Q: ExactScalar>(w: &Wachspress<Q>, samples: &[Sa
     })
 }
 
+/// An evaluator of exact coordinates at a point (normally
+/// `|x| w.coordinates(x, &Options::default())`).
+pub type Evaluator<'a, Q> = dyn Fn(&[Q]) -> Result<Coordinates<Q>, CoordError> + 'a;
+
 /// [`check_boundary_agreement`] with the interior evaluations `x_t ↦ b(x_t)` of the limit
 /// done by `eval` (so that tests can feed a wrong interior formula).
 pub fn check_boundary_agreement_with<Q: ExactScalar>(
     p: &Polytope<Q>,
     samples: &[Sample<Q>],
-    eval: &dyn Fn(&[Q]) -> Result<Coordinates<Q>, CoordError>,
+    eval: &Evaluator<'_, Q>,
 ) -> Check {
     Check::from_result(BOUNDARY_AGREEMENT, boundary_agreement(p, samples, eval))
 }
@@ -1649,7 +1653,7 @@ pub fn check_boundary_agreement_with<Q: ExactScalar>(
 fn boundary_agreement<Q: ExactScalar>(
     p: &Polytope<Q>,
     samples: &[Sample<Q>],
-    eval: &dyn Fn(&[Q]) -> Result<Coordinates<Q>, CoordError>,
+    eval: &Evaluator<'_, Q>,
 ) -> Result<(), String> {
     let centre = samples
         .iter()
@@ -1875,7 +1879,7 @@ pub fn affine_map<Q: ExactScalar>(d: usize) -> (Vec<Vec<Q>>, Vec<Q>) {
         match k.cmp(&j) {
             Ordering::Less => Q::from_ratio(1, (j - k + 2) as i64),
             Ordering::Equal => {
-                let s = if k % 2 == 0 { 1 } else { -1 };
+                let s = if k.is_multiple_of(2) { 1 } else { -1 };
                 Q::from_ratio(s * (k as i64 + 2), k as i64 + 1)
             }
             Ordering::Greater => Q::zero(),
@@ -1949,11 +1953,11 @@ fn affine_invariance<Q: ExactScalar>(p: &Polytope<Q>, samples: &[Sample<Q>]) -> 
         if s.coords.coordinates.len() != nv || s.coords.ray_weights.len() != p.rays().len() {
             return Err(format!("at {label}: wrong number of coordinates"));
         }
-        for i in 0..nv {
-            if c.coordinates[vmap[i]] != s.coords.coordinates[i] {
+        for (i, (b, &k)) in s.coords.coordinates.iter().zip(&vmap).enumerate() {
+            if c.coordinates[k] != *b {
                 return Err(format!(
-                    "at {label}: b_{i} = {} but {} at the image",
-                    s.coords.coordinates[i], c.coordinates[vmap[i]]
+                    "at {label}: b_{i} = {b} but {} at the image",
+                    c.coordinates[k]
                 ));
             }
         }
