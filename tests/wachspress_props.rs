@@ -21,7 +21,9 @@
 //! [`f64_path_accuracy`], 200 draws per dimension, integer vertices, random interior
 //! points with weights 1..=50; 2026-12): max |b_f64 − b| over all coordinates
 //! 2D 8.1e-16, 3D 5.3e-16, 4D 1.2e-15, 5D 9.0e-15; max relative error per coordinate
-//! 2D 2.9e-15, 3D 2.8e-15, 4D 4.1e-14, 5D 6.8e-14 (the test prints the current values).
+//! 2D 2.9e-15, 3D 2.8e-15, 4D 4.1e-14, 5D 6.8e-14. With `PROPTEST_CASES=1500`: max abs
+//! 2D 1.8e-15, 3D 2.2e-15, 4D 6.9e-15, 5D 1.4e-14; max relative 2D 2.8e-14, 3D 2.9e-14,
+//! 4D 1.5e-13, 5D 9.2e-14 (the test prints the current values with `--nocapture`).
 
 use polardual::check;
 use polardual::wachspress::{Location, Options};
