@@ -11,6 +11,7 @@
 
 pub mod check;
 pub mod corpus;
+pub mod dual;
 pub mod fuzz;
 pub mod io;
 pub mod linalg;

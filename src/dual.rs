@@ -1,0 +1,645 @@
+//! The polar dual of `P − x`, built geometrically: dual vertices, the dual polytope from the
+//! exact hull engine, area vectors of its facets, dual pyramids and the Stokes identity
+//! (eq. (1)) — route (a) to the Wachspress weights (eq. (2)).
+//!
+//! For `x` strictly inside `P` (facets `a_f·y ≤ b_f`, slacks `ℓ_f(x) = b_f − a_f·x > 0`),
+//! the polar dual `d[P − x] = {y : y·z ≤ 1 ∀ z ∈ P − x}` has
+//!
+//! - one vertex `p_f(x) = a_f / ℓ_f(x)` per facet `f` of `P` (and, when `P` is unbounded,
+//!   `0` lies on its boundary: `d[P − x] = conv({0} ∪ {p_f})`);
+//! - one facet `F*_i` per vertex `v_i`, in the hyperplane `y·(v_i − x) = 1`, with vertex set
+//!   `{p_f : f ∋ v_i}`;
+//! - one facet `R*_j` per extreme ray `r_j`, in the hyperplane `y·r_j = 0` (it contains 0).
+//!
+//! This module does **not** use [`crate::wachspress`] nor the vertex figures of `P`: the dual
+//! polytope is built by [`Polytope::from_vertices`] from the points `p_f` (and 0), its
+//! facets are matched to the vertices and rays of `P` by their normals, and each facet is
+//! triangulated by a pulling triangulation ([`Pull::Max`]) of the **dual polytope's own**
+//! face lattice. Each `(d − 1)`-simplex `(q_0, …, q_{d−1})` of a facet contributes
+//!
+//! - to the facet's area vector: `cof(q_1 − q_0, …, q_{d−1} − q_0) / (d − 1)!`, oriented
+//!   outward (the generalized cross product, see [`cofactor_vector`]);
+//! - to the dual-pyramid weight: `|det(q_0, …, q_{d−1})| / (d − 1)!`, which is
+//!   `d · vol(conv(0, q_0, …, q_{d−1}))`.
+//!
+//! Eq. (1) of the paper, `Σ_i α_i (v_i − x)/|v_i − x| + Σ_j β_j r_j/|r_j| = 0`, is then
+//! Stokes' theorem `Σ_i A_i + Σ_j B_j = 0` for the area vectors; with `A_i = w_i (v_i − x)`,
+//! `w_i = α_i / |v_i − x|` (eq. (2), the pyramid weight) and `B_j = μ_j r_j`,
+//! `μ_j = B_j·r_j / |r_j|²`, everything is rational and is checked with `==` by
+//! [`stokes`], [`area_vectors_are_weighted_normals`], [`canonical_function`] and, against
+//! Warren's closed form of [`crate::wachspress`] (route (b)), [`routes_agree`].
+//!
+//! Cost: one exact hull in dimension `d` of `#facets(P) (+ 1)` points, plus one pulling
+//! triangulation of each dual facet and one of the whole dual polytope.
+
+use crate::linalg::{cofactor_vector, det, dot};
+use crate::polytope::triangulation::{pulling_triangulation, Pull};
+use crate::polytope::{Polytope, PolytopeError, RowRole};
+use crate::scalar::{primitive_integer_vector, ExactScalar, Scalar};
+use crate::wachspress::Coordinates;
+use std::cmp::Ordering;
+use std::collections::HashMap;
+
+/// Why the polar dual of `P − x` cannot be built.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum DualError {
+    /// The point has the wrong number of coordinates.
+    #[error("the point has {got} coordinates, expected {expected}")]
+    WrongDimension {
+        /// The dimension of the polytope.
+        expected: usize,
+        /// The number of coordinates given.
+        got: usize,
+    },
+    /// The point is not strictly inside `P`: `ℓ_f(x) ≤ 0` for this facet (the first such
+    /// facet in facet order). The polar dual of `P − x` is only a polytope with the
+    /// vertices `a_f / ℓ_f(x)` when `x` is interior.
+    #[error("the point is not strictly inside the polytope: it is on or beyond facet {facet} ({inequality}); the polar dual needs an interior point")]
+    NotInterior {
+        /// The first facet with `ℓ_f(x) ≤ 0`.
+        facet: usize,
+        /// The facet inequality, in words.
+        inequality: String,
+    },
+    /// The hull engine rejected the dual vertices (an internal error; please report).
+    #[error("internal error: the hull of the dual vertices failed: {0}")]
+    DualHull(PolytopeError),
+    /// The dual polytope does not have the structure the theory predicts (an internal
+    /// error; please report).
+    #[error("internal error: {0}")]
+    Internal(String),
+}
+
+/// What a facet of the dual polytope is dual to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum DualFacet {
+    /// The facet `F*_i` dual to vertex `v_i` (outward normal a positive multiple of `v_i − x`).
+    Vertex(usize),
+    /// The facet `R*_j` dual to ray `r_j` (it contains 0; outward normal a positive multiple
+    /// of `r_j`).
+    Ray(usize),
+}
+
+/// The polar dual `d[P − x]` with its area vectors and dual-pyramid weights (eqs. (1), (2)).
+///
+/// Indices: `i` runs over the vertices of `P`, `j` over its rays, `f` over its facets (all
+/// in `P`'s order); "dual vertex" and "dual facet" indices refer to [`PolarDual::dual`].
+#[derive(Clone, Debug)]
+pub struct PolarDual<Q> {
+    /// The ambient dimension `d`.
+    pub dim: usize,
+    /// The point `x`.
+    pub x: Vec<Q>,
+    /// The vertices `v_i` of `P`.
+    pub vertices: Vec<Vec<Q>>,
+    /// The rays `r_j` of `P` (primitive integer directions).
+    pub rays: Vec<Vec<Q>>,
+    /// The slacks `ℓ_f(x) = b_f − a_f·x > 0`, one per facet of `P`.
+    pub slacks: Vec<Q>,
+    /// The dual vertices `p_f(x) = a_f / ℓ_f(x)`, one per facet of `P`, in facet order.
+    pub dual_vertices: Vec<Vec<Q>>,
+    /// The dual polytope `d[P − x]`, built by the exact hull engine from the points
+    /// `dual_vertices` (and the origin when `P` is unbounded).
+    pub dual: Polytope<Q>,
+    /// For each facet `f` of `P`, the index of `p_f` among `dual.vertices()`.
+    pub dual_vertex_of_facet: Vec<usize>,
+    /// The index of the origin among `dual.vertices()`, if it is a vertex of the dual
+    /// (only possible for unbounded `P`).
+    pub origin_vertex: Option<usize>,
+    /// For each vertex `v_i` of `P`, the index of its dual facet `F*_i` in `dual.facets()`.
+    pub vertex_facet_of_dual: Vec<usize>,
+    /// For each ray `r_j` of `P`, the index of its dual facet `R*_j` in `dual.facets()`.
+    pub ray_facet_of_dual: Vec<usize>,
+    /// For each facet of the dual, what it is dual to (the inverse of the two maps above).
+    pub dual_facet_kind: Vec<DualFacet>,
+    /// For each vertex `v_i`, the pulling triangulation ([`Pull::Max`]) of `F*_i` into
+    /// `(d − 1)`-simplices, as sorted lists of dual vertex indices.
+    pub triangulations: Vec<Vec<Vec<usize>>>,
+    /// For each ray `r_j`, the pulling triangulation of `R*_j`, likewise.
+    pub ray_triangulations: Vec<Vec<Vec<usize>>>,
+    /// The outward area vectors `A_i` of the dual facets `F*_i` (eq. (1): `α_i` times the
+    /// outward unit normal `(v_i − x)/|v_i − x|`), computed from the triangulation.
+    pub area_vectors: Vec<Vec<Q>>,
+    /// The outward area vectors `B_j` of the dual facets `R*_j` (`β_j r_j/|r_j|` in eq. (1)).
+    pub ray_area_vectors: Vec<Vec<Q>>,
+    /// The dual-pyramid weights `w_i = d · vol(conv(0, F*_i)) = α_i / |v_i − x|` (eq. (2)),
+    /// summed over the same simplices as `area_vectors`.
+    pub pyramid_weights: Vec<Q>,
+    /// The ray weights `μ_j = B_j·r_j / |r_j|² = β_j / |r_j|`.
+    pub ray_weights: Vec<Q>,
+    /// `vol(d[P − x])`, from a separate pulling triangulation ([`Pull::Min`]) of the whole
+    /// dual polytope.
+    pub volume: Q,
+}
+
+impl<Q: Scalar> PolarDual<Q> {
+    /// The dual vertices `p_f(x) = a_f / ℓ_f(x)`, in facet order of `P`.
+    pub fn dual_vertices(&self) -> &[Vec<Q>] {
+        &self.dual_vertices
+    }
+    /// The dual polytope `d[P − x]`.
+    pub fn dual(&self) -> &Polytope<Q> {
+        &self.dual
+    }
+    /// The area vectors `A_i` of the facets dual to the vertices (eq. (1)).
+    pub fn area_vectors(&self) -> &[Vec<Q>] {
+        &self.area_vectors
+    }
+    /// The area vectors `B_j` of the facets dual to the rays (eq. (1)).
+    pub fn ray_area_vectors(&self) -> &[Vec<Q>] {
+        &self.ray_area_vectors
+    }
+    /// The dual-pyramid weights `w_i` (eq. (2)).
+    pub fn pyramid_weights(&self) -> &[Q] {
+        &self.pyramid_weights
+    }
+    /// The ray weights `μ_j`.
+    pub fn ray_weights(&self) -> &[Q] {
+        &self.ray_weights
+    }
+    /// `vol(d[P − x])`.
+    pub fn volume(&self) -> &Q {
+        &self.volume
+    }
+    /// `Σ_i w_i`, which is `d · vol(d[P − x])`: the canonical function of `P` at `x`.
+    pub fn total_weight(&self) -> Q {
+        self.pyramid_weights.iter().fold(Q::zero(), |s, w| s.add(w))
+    }
+    /// The Wachspress coordinates `b_i = w_i / Σ_k w_k` (eq. (3)) from the pyramid weights.
+    pub fn coordinates(&self) -> Vec<Q> {
+        let total = self.total_weight();
+        self.pyramid_weights.iter().map(|w| w.div(&total)).collect()
+    }
+}
+
+fn factorial<Q: Scalar>(n: usize) -> Q {
+    (1..=n).fold(Q::one(), |acc, k| acc.mul(&Q::from_i64(k as i64)))
+}
+
+fn sub<Q: Scalar>(a: &[Q], b: &[Q]) -> Vec<Q> {
+    a.iter().zip(b).map(|(x, y)| x.sub(y)).collect()
+}
+
+fn fmt_vec<Q: Scalar>(v: &[Q]) -> String {
+    let s: Vec<String> = v.iter().map(Q::to_exact_string).collect();
+    format!("({})", s.join(", "))
+}
+
+fn fmt_ineq<Q: Scalar>(a: &[Q], b: &Q) -> String {
+    format!("{}·y ≤ {}", fmt_vec(a), b.to_exact_string())
+}
+
+/// Area vector and pyramid weight of one `(d − 1)`-simplex of a dual facet, the area vector
+/// oriented away from the interior point `c`.
+fn simplex_terms<Q: Scalar>(q: &[&Vec<Q>], c: &[Q], scale: &Q) -> Result<(Vec<Q>, Q), DualError> {
+    let q0 = q[0];
+    let rows: Vec<Vec<Q>> = q[1..].iter().map(|qk| sub(qk, q0)).collect();
+    let mut area: Vec<Q> = cofactor_vector(&rows)
+        .iter()
+        .map(|x| x.div(scale))
+        .collect();
+    match dot(&area, &sub(q0, c)).sign() {
+        Ordering::Less => area = area.iter().map(Q::neg).collect(),
+        Ordering::Greater => {}
+        Ordering::Equal => return Err(DualError::Internal(format!(
+            "a simplex of a dual facet is degenerate or its hyperplane meets the interior point {}",
+            fmt_vec(c)
+        ))),
+    }
+    let m: Vec<Vec<Q>> = q.iter().map(|v| v.to_vec()).collect();
+    let pyramid = det(&m).abs().div(scale);
+    Ok((area, pyramid))
+}
+
+impl<Q: ExactScalar> Polytope<Q> {
+    /// The polar dual of `P − x` with area vectors and dual pyramids; see [`polar_dual`].
+    pub fn polar_dual(&self, x: &[Q]) -> Result<PolarDual<Q>, DualError> {
+        polar_dual(self, x)
+    }
+}
+
+/// The polar dual `d[P − x]` of a full-dimensional pointed polyhedron `P` (bounded or with
+/// rays) at a strictly interior point `x`, with the area vectors of its facets and the
+/// dual-pyramid weights (eqs. (1), (2)); independent of [`crate::wachspress`].
+///
+/// Errors: [`DualError::WrongDimension`], [`DualError::NotInterior`] (naming the first facet
+/// with `ℓ_f(x) ≤ 0`); [`DualError::DualHull`] and [`DualError::Internal`] only on an
+/// internal bug (the dual polytope is checked against the correspondence vertex ↔ facet,
+/// ray ↔ facet through 0, facet ↔ vertex).
+///
+/// ```
+/// use polardual::{Polytope, Rational, Scalar};
+/// use polardual::dual::{polar_dual, stokes};
+/// // the square [−1,1]² at 0: the dual is the diamond conv{±e_1, ±e_2}, every pyramid
+/// // weight is 2 · area(conv(0, e_1, e_2)) = 1
+/// let sq: Vec<Vec<Rational>> = [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+///     .iter()
+///     .map(|v| v.iter().map(|&c| Rational::from_i64(c)).collect())
+///     .collect();
+/// let p = Polytope::from_vertices(&sq).unwrap();
+/// let d = polar_dual(&p, &[Rational::zero(), Rational::zero()]).unwrap();
+/// assert_eq!(d.pyramid_weights, vec![Rational::one(); 4]);
+/// assert_eq!(d.volume, Rational::from_i64(2));
+/// assert_eq!(stokes(&d), Ok(()));
+/// ```
+pub fn polar_dual<Q: ExactScalar>(p: &Polytope<Q>, x: &[Q]) -> Result<PolarDual<Q>, DualError> {
+    let d = p.dim();
+    if x.len() != d {
+        return Err(DualError::WrongDimension {
+            expected: d,
+            got: x.len(),
+        });
+    }
+    // slacks and dual vertices
+    let mut slacks = Vec::with_capacity(p.facets().len());
+    for (f, facet) in p.facets().iter().enumerate() {
+        let s = facet.b.sub(&dot(&facet.a, x));
+        if s.sign() != Ordering::Greater {
+            return Err(DualError::NotInterior {
+                facet: f,
+                inequality: fmt_ineq(&facet.a, &facet.b),
+            });
+        }
+        slacks.push(s);
+    }
+    let dual_vertices: Vec<Vec<Q>> = p
+        .facets()
+        .iter()
+        .zip(&slacks)
+        .map(|(facet, s)| facet.a.iter().map(|a| a.div(s)).collect())
+        .collect();
+    let nf = dual_vertices.len();
+    let unbounded = !p.is_bounded();
+    let mut points = dual_vertices.clone();
+    if unbounded {
+        points.push(vec![Q::zero(); d]);
+    }
+    let dual = Polytope::from_vertices(&points).map_err(DualError::DualHull)?;
+    if !dual.is_bounded() {
+        return Err(DualError::Internal(
+            "the hull of the dual vertices has rays".into(),
+        ));
+    }
+    let roles = dual.input_roles();
+    let mut dual_vertex_of_facet = Vec::with_capacity(nf);
+    for (f, role) in roles.iter().take(nf).enumerate() {
+        match *role {
+            RowRole::Vertex(k) => dual_vertex_of_facet.push(k),
+            _ => {
+                return Err(DualError::Internal(format!(
+                    "the dual point p_{f} = {} of facet {f} is not a vertex of the dual",
+                    fmt_vec(&dual_vertices[f])
+                )))
+            }
+        }
+    }
+    let origin_vertex = match roles.get(nf) {
+        Some(RowRole::Vertex(k)) => Some(*k),
+        _ => None,
+    };
+    let n_dual_vertices = nf + usize::from(origin_vertex.is_some());
+    if dual.vertices().len() != n_dual_vertices {
+        return Err(DualError::Internal(format!(
+            "the dual has {} vertices, expected {n_dual_vertices}",
+            dual.vertices().len()
+        )));
+    }
+
+    // match the dual facets to the vertices and rays of P by their normals
+    let key = |v: &[Q]| primitive_integer_vector(v);
+    let mut by_vertex: HashMap<Vec<Q::Int>, usize> = HashMap::new();
+    for (i, v) in p.vertices().iter().enumerate() {
+        by_vertex.insert(key(&sub(v, x)), i);
+    }
+    let by_ray: HashMap<Vec<Q::Int>, usize> = p
+        .rays()
+        .iter()
+        .enumerate()
+        .map(|(j, r)| (key(r), j))
+        .collect();
+    let nv = p.vertices().len();
+    let nr = p.rays().len();
+    let mut vertex_facet_of_dual = vec![usize::MAX; nv];
+    let mut ray_facet_of_dual = vec![usize::MAX; nr];
+    let mut dual_facet_kind = Vec::with_capacity(dual.facets().len());
+    for (k, g) in dual.facets().iter().enumerate() {
+        let dir = key(&g.a);
+        let mut expected: Vec<usize>;
+        let kind = match g.b.sign() {
+            Ordering::Greater => {
+                let Some(&i) = by_vertex.get(&dir) else {
+                    return Err(DualError::Internal(format!(
+                        "dual facet {k} ({}) has a normal parallel to no v_i − x",
+                        fmt_ineq(&g.a, &g.b)
+                    )));
+                };
+                if vertex_facet_of_dual[i] != usize::MAX {
+                    return Err(DualError::Internal(format!(
+                        "vertex {i} is dual to two facets of the dual"
+                    )));
+                }
+                vertex_facet_of_dual[i] = k;
+                expected = p.vertex_facets()[i]
+                    .iter()
+                    .map(|&f| dual_vertex_of_facet[f])
+                    .collect();
+                DualFacet::Vertex(i)
+            }
+            Ordering::Equal => {
+                let Some(&j) = by_ray.get(&dir) else {
+                    return Err(DualError::Internal(format!(
+                        "dual facet {k} ({}) contains 0 but its normal is parallel to no ray",
+                        fmt_ineq(&g.a, &g.b)
+                    )));
+                };
+                if ray_facet_of_dual[j] != usize::MAX {
+                    return Err(DualError::Internal(format!(
+                        "ray {j} is dual to two facets of the dual"
+                    )));
+                }
+                ray_facet_of_dual[j] = k;
+                expected = p.ray_facets()[j]
+                    .iter()
+                    .map(|&f| dual_vertex_of_facet[f])
+                    .chain(origin_vertex)
+                    .collect();
+                DualFacet::Ray(j)
+            }
+            Ordering::Less => {
+                return Err(DualError::Internal(format!(
+                    "dual facet {k} ({}) excludes the origin",
+                    fmt_ineq(&g.a, &g.b)
+                )))
+            }
+        };
+        expected.sort_unstable();
+        if dual.facet_vertices()[k] != expected {
+            return Err(DualError::Internal(format!(
+                "dual facet {k}, dual to {kind:?}, has vertices {:?}, expected {expected:?}",
+                dual.facet_vertices()[k]
+            )));
+        }
+        dual_facet_kind.push(kind);
+    }
+    if let Some(i) = vertex_facet_of_dual.iter().position(|&k| k == usize::MAX) {
+        return Err(DualError::Internal(format!(
+            "vertex {i} of P is dual to no facet of the dual"
+        )));
+    }
+    if let Some(j) = ray_facet_of_dual.iter().position(|&k| k == usize::MAX) {
+        return Err(DualError::Internal(format!(
+            "ray {j} of P is dual to no facet of the dual"
+        )));
+    }
+
+    // an interior point of the dual: the average of its vertices
+    let n = Q::from_i64(dual.vertices().len() as i64);
+    let mut c = vec![Q::zero(); d];
+    for v in dual.vertices() {
+        for (ck, vk) in c.iter_mut().zip(v) {
+            ck.add_assign(vk);
+        }
+    }
+    let c: Vec<Q> = c.iter().map(|ck| ck.div(&n)).collect();
+
+    let scale = factorial::<Q>(d - 1);
+    let facet_sets = dual.facet_vertices();
+    let facet_terms = |k: usize| -> Result<(Vec<Vec<usize>>, Vec<Q>, Q), DualError> {
+        let simplices = pulling_triangulation(&facet_sets[k], d - 1, facet_sets, Pull::Max);
+        let mut area = vec![Q::zero(); d];
+        let mut weight = Q::zero();
+        for s in &simplices {
+            if s.len() != d {
+                return Err(DualError::Internal(format!(
+                    "the triangulation of dual facet {k} has a cell {s:?} that is not a (d−1)-simplex"
+                )));
+            }
+            let q: Vec<&Vec<Q>> = s.iter().map(|&l| &dual.vertices()[l]).collect();
+            let (a, w) = simplex_terms(&q, &c, &scale)?;
+            for (ak, sk) in area.iter_mut().zip(&a) {
+                ak.add_assign(sk);
+            }
+            weight.add_assign(&w);
+        }
+        Ok((simplices, area, weight))
+    };
+
+    let mut triangulations = Vec::with_capacity(nv);
+    let mut area_vectors = Vec::with_capacity(nv);
+    let mut pyramid_weights = Vec::with_capacity(nv);
+    for &k in &vertex_facet_of_dual {
+        let (t, a, w) = facet_terms(k)?;
+        triangulations.push(t);
+        area_vectors.push(a);
+        pyramid_weights.push(w);
+    }
+    let mut ray_triangulations = Vec::with_capacity(nr);
+    let mut ray_area_vectors = Vec::with_capacity(nr);
+    let mut ray_weights = Vec::with_capacity(nr);
+    for (j, &k) in ray_facet_of_dual.iter().enumerate() {
+        let (t, b, _) = facet_terms(k)?;
+        let r = &p.rays()[j];
+        let mu = dot(&b, r).div(&dot(r, r));
+        ray_triangulations.push(t);
+        ray_area_vectors.push(b);
+        ray_weights.push(mu);
+    }
+
+    // the volume of the dual from its own triangulation, pulled from its first vertex
+    let all: Vec<usize> = (0..dual.vertices().len()).collect();
+    let dfact = factorial::<Q>(d);
+    let mut volume = Q::zero();
+    for s in pulling_triangulation(&all, d, facet_sets, Pull::Min) {
+        if s.len() != d + 1 {
+            return Err(DualError::Internal(format!(
+                "the triangulation of the dual has a cell {s:?} that is not a d-simplex"
+            )));
+        }
+        let q0 = &dual.vertices()[s[0]];
+        let rows: Vec<Vec<Q>> = s[1..]
+            .iter()
+            .map(|&l| sub(&dual.vertices()[l], q0))
+            .collect();
+        volume.add_assign(&det(&rows).abs().div(&dfact));
+    }
+
+    Ok(PolarDual {
+        dim: d,
+        x: x.to_vec(),
+        vertices: p.vertices().to_vec(),
+        rays: p.rays().to_vec(),
+        slacks,
+        dual_vertices,
+        dual,
+        dual_vertex_of_facet,
+        origin_vertex,
+        vertex_facet_of_dual,
+        ray_facet_of_dual,
+        dual_facet_kind,
+        triangulations,
+        ray_triangulations,
+        area_vectors,
+        ray_area_vectors,
+        pyramid_weights,
+        ray_weights,
+        volume,
+    })
+}
+
+/// Stokes' theorem on the dual polytope, eq. (1): `Σ_i A_i + Σ_j B_j = 0` exactly. On
+/// failure, names the first non-zero coordinate of the sum.
+pub fn stokes<Q: Scalar>(pd: &PolarDual<Q>) -> Result<(), String> {
+    let mut s = vec![Q::zero(); pd.dim];
+    for a in pd.area_vectors.iter().chain(&pd.ray_area_vectors) {
+        for (sk, ak) in s.iter_mut().zip(a) {
+            sk.add_assign(ak);
+        }
+    }
+    match s.iter().position(|v| !v.is_zero()) {
+        None => Ok(()),
+        Some(k) => Err(format!(
+            "Σ A_i + Σ B_j = {} ≠ 0 (coordinate {k} is {})",
+            fmt_vec(&s),
+            s[k].to_exact_string()
+        )),
+    }
+}
+
+/// The area vectors are the weighted normals: `A_i = w_i (v_i − x)` with `w_i` the
+/// dual-pyramid weight (eq. (2)), and `B_j = μ_j r_j`. On failure, names the first vertex or
+/// ray where the two sides differ.
+pub fn area_vectors_are_weighted_normals<Q: Scalar>(pd: &PolarDual<Q>) -> Result<(), String> {
+    for (i, ((a, w), v)) in pd
+        .area_vectors
+        .iter()
+        .zip(&pd.pyramid_weights)
+        .zip(&pd.vertices)
+        .enumerate()
+    {
+        let expect: Vec<Q> = sub(v, &pd.x).iter().map(|t| t.mul(w)).collect();
+        if *a != expect {
+            return Err(format!(
+                "vertex {i}: A_{i} = {} but w_{i} (v_{i} − x) = {} (w_{i} = {})",
+                fmt_vec(a),
+                fmt_vec(&expect),
+                w.to_exact_string()
+            ));
+        }
+    }
+    for (j, ((b, mu), r)) in pd
+        .ray_area_vectors
+        .iter()
+        .zip(&pd.ray_weights)
+        .zip(&pd.rays)
+        .enumerate()
+    {
+        let expect: Vec<Q> = r.iter().map(|t| t.mul(mu)).collect();
+        if *b != expect {
+            return Err(format!(
+                "ray {j}: B_{j} = {} but μ_{j} r_{j} = {} (μ_{j} = {})",
+                fmt_vec(b),
+                fmt_vec(&expect),
+                mu.to_exact_string()
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Eq. (1) in weight form: `Σ_i w_i (v_i − x) + Σ_j μ_j r_j = 0` exactly, with the
+/// pyramid weights and ray weights. On failure, names the first non-zero coordinate.
+pub fn weights_balance<Q: Scalar>(pd: &PolarDual<Q>) -> Result<(), String> {
+    let mut s = vec![Q::zero(); pd.dim];
+    for (w, v) in pd.pyramid_weights.iter().zip(&pd.vertices) {
+        for ((sk, vk), xk) in s.iter_mut().zip(v).zip(&pd.x) {
+            sk.add_assign(&w.mul(&vk.sub(xk)));
+        }
+    }
+    for (mu, r) in pd.ray_weights.iter().zip(&pd.rays) {
+        for (sk, rk) in s.iter_mut().zip(r) {
+            sk.add_mul_assign(mu, rk);
+        }
+    }
+    match s.iter().position(|v| !v.is_zero()) {
+        None => Ok(()),
+        Some(k) => Err(format!(
+            "Σ w_i (v_i − x) + Σ μ_j r_j = {} ≠ 0 (coordinate {k})",
+            fmt_vec(&s)
+        )),
+    }
+}
+
+/// The two routes agree exactly: the dual-pyramid weights `w_i = d · vol(conv(0, F*_i))`
+/// (route (a), eq. (2)) equal the Wachspress weights of Warren's closed form (route (b),
+/// [`crate::wachspress`]), and the ray weights are equal. `c` must be the interior
+/// coordinates at the same point `x`. On failure, names the first differing index.
+pub fn routes_agree<Q: Scalar>(pd: &PolarDual<Q>, c: &Coordinates<Q>) -> Result<(), String> {
+    if c.weights.len() != pd.pyramid_weights.len() {
+        return Err(format!(
+            "{} Wachspress weights but {} pyramid weights",
+            c.weights.len(),
+            pd.pyramid_weights.len()
+        ));
+    }
+    if c.ray_weights.len() != pd.ray_weights.len() {
+        return Err(format!(
+            "{} Wachspress ray weights but {} dual ray weights",
+            c.ray_weights.len(),
+            pd.ray_weights.len()
+        ));
+    }
+    for (i, (a, b)) in pd.pyramid_weights.iter().zip(&c.weights).enumerate() {
+        if a != b {
+            return Err(format!(
+                "vertex {i}: pyramid weight {} ≠ Wachspress weight {}",
+                a.to_exact_string(),
+                b.to_exact_string()
+            ));
+        }
+    }
+    for (j, (a, b)) in pd.ray_weights.iter().zip(&c.ray_weights).enumerate() {
+        if a != b {
+            return Err(format!(
+                "ray {j}: dual ray weight {} ≠ Wachspress ray weight {}",
+                a.to_exact_string(),
+                b.to_exact_string()
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The pyramids partition the dual: `Σ_i w_i = d · vol(d[P − x])` exactly, the canonical
+/// function of `P` at `x` (the volume from an independent triangulation of the whole dual).
+pub fn canonical_function<Q: Scalar>(pd: &PolarDual<Q>) -> Result<(), String> {
+    let total = pd.total_weight();
+    let dv = Q::from_i64(pd.dim as i64).mul(&pd.volume);
+    if total == dv {
+        Ok(())
+    } else {
+        Err(format!(
+            "Σ w_i = {} but d · vol(dual) = {}",
+            total.to_exact_string(),
+            dv.to_exact_string()
+        ))
+    }
+}
+
+/// All identities of this module that need nothing but the dual: [`stokes`],
+/// [`area_vectors_are_weighted_normals`], [`weights_balance`], [`canonical_function`]; the
+/// first failure, prefixed with the identity's name.
+pub fn check_all<Q: Scalar>(pd: &PolarDual<Q>) -> Result<(), String> {
+    let checks: [(&str, fn(&PolarDual<Q>) -> Result<(), String>); 4] = [
+        ("stokes", stokes),
+        (
+            "area_vectors_are_weighted_normals",
+            area_vectors_are_weighted_normals,
+        ),
+        ("weights_balance", weights_balance),
+        ("canonical_function", canonical_function),
+    ];
+    for (name, check) in checks {
+        check(pd).map_err(|e| format!("{name}: {e}"))?;
+    }
+    Ok(())
+}
