@@ -18,7 +18,7 @@
 //! face lattice. Each `(d − 1)`-simplex `(q_0, …, q_{d−1})` of a facet contributes
 //!
 //! - to the facet's area vector: `cof(q_1 − q_0, …, q_{d−1} − q_0) / (d − 1)!`, oriented
-//!   outward (the generalized cross product, see [`cofactor_vector`]);
+//!   outward (the generalized cross product, see [`crate::linalg::cofactor_vector`]);
 //! - to the dual-pyramid weight: `|det(q_0, …, q_{d−1})| / (d − 1)!`, which is
 //!   `d · vol(conv(0, q_0, …, q_{d−1}))`.
 //!
@@ -32,10 +32,12 @@
 //! Cost: one exact hull in dimension `d` of `#facets(P) (+ 1)` points, plus one pulling
 //! triangulation of each dual facet and one of the whole dual polytope.
 
-use crate::linalg::{cofactor_vector, det, dot};
+#[cfg(test)]
+use crate::linalg::{cofactor_vector, det};
+use crate::linalg::{det_int, dot, rank_int_of};
 use crate::polytope::triangulation::{pulling_triangulation, Pull};
 use crate::polytope::{Polytope, PolytopeError, RowRole};
-use crate::scalar::{primitive_integer_vector, ExactScalar, Scalar};
+use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Scalar};
 use crate::wachspress::Coordinates;
 use std::cmp::Ordering;
 use std::collections::HashMap;
@@ -172,6 +174,12 @@ impl<Q: Scalar> PolarDual<Q> {
     }
 }
 
+/// A facet's triangulation, area vector and pyramid weight.
+type FacetTerms<Q> = (Vec<Vec<usize>>, Vec<Q>, Q);
+
+/// An identity check on a polar dual.
+type Check<Q> = fn(&PolarDual<Q>) -> Result<(), String>;
+
 fn factorial<Q: Scalar>(n: usize) -> Q {
     (1..=n).fold(Q::one(), |acc, k| acc.mul(&Q::from_i64(k as i64)))
 }
@@ -189,9 +197,87 @@ fn fmt_ineq<Q: Scalar>(a: &[Q], b: &Q) -> String {
     format!("{}·y ≤ {}", fmt_vec(a), b.to_exact_string())
 }
 
-/// Area vector and pyramid weight of one `(d − 1)`-simplex of a dual facet, the area vector
-/// oriented away from the interior point `c`.
-fn simplex_terms<Q: Scalar>(q: &[&Vec<Q>], c: &[Q], scale: &Q) -> Result<(Vec<Q>, Q), DualError> {
+/// Homogeneous integer coordinates of a point: the primitive integer vector `(h_0, h')`
+/// with `h_0 > 0` and `q = h'/h_0`.
+fn homogeneous<Q: ExactScalar>(q: &[Q]) -> Vec<Q::Int> {
+    let mut v = Vec::with_capacity(q.len() + 1);
+    v.push(Q::one());
+    v.extend(q.iter().cloned());
+    primitive_integer_vector(&v)
+}
+
+/// The generalized cross product of `n − 1` integer rows of length `n`: `det[rows; y] = c·y`.
+fn int_cofactor<I: ExactInt>(rows: &[&Vec<I>]) -> Vec<I> {
+    let n = rows.len() + 1;
+    (0..n)
+        .map(|k| {
+            let minor: Vec<Vec<I>> = rows
+                .iter()
+                .map(|r| {
+                    r.iter()
+                        .enumerate()
+                        .filter(|&(j, _)| j != k)
+                        .map(|(_, x)| x.clone())
+                        .collect()
+                })
+                .collect();
+            let m = det_int(&minor);
+            if (n - 1 + k) % 2 == 1 {
+                m.neg()
+            } else {
+                m
+            }
+        })
+        .collect()
+}
+
+/// Area vector and pyramid weight of one `(d − 1)`-simplex `(q_0, …, q_{d−1})` of a dual
+/// facet: `A = cof(q_1 − q_0, …, q_{d−1} − q_0) / (d − 1)!`, oriented so that
+/// `A·(q_0 − c) > 0` for the interior point `c`, and `w = |det(q_0, …, q_{d−1})| / (d − 1)!`.
+///
+/// Evaluated on the homogeneous integer coordinates `h_k = h_{k0} (1, q_k)` of the points
+/// (fraction-free, so that huge rational coordinates stay cheap): with `C` the generalized
+/// cross product of `h_0, …, h_{d−1}` in `R^{d+1}`,
+/// `det[q_1 − q_0; …; q_{d−1} − q_0; y] = det[(1, q_0); …; (1, q_{d−1}); (0, y)]
+/// = (C_1, …, C_d)·y / Π h_{k0}`, and `det(q_0, …, q_{d−1}) = C_0 / Π h_{k0}` up to sign.
+/// The rational route ([`simplex_terms_rational`]) is the test oracle for this one.
+fn simplex_terms<Q: ExactScalar>(
+    h: &[&Vec<Q::Int>],
+    hc: &[Q::Int],
+    scale: &Q,
+) -> Result<(Vec<Q>, Q), DualError> {
+    let cof = int_cofactor(h);
+    // C·h_c = Π h_{k0} · h_{c0} · (d − 1)! · A·(c − q_0) before orientation
+    let side = cof.iter().zip(hc).fold(Q::Int::zero(), |mut acc, (a, b)| {
+        acc.add_mul_assign(a, b);
+        acc
+    });
+    let den = h.iter().fold(Q::Int::one(), |acc, hk| acc.mul(&hk[0]));
+    let den = Q::from_int(&den).mul(scale);
+    let den = match side.sign() {
+        Ordering::Less => den,
+        Ordering::Greater => den.neg(),
+        Ordering::Equal => return Err(degenerate()),
+    };
+    let area: Vec<Q> = cof[1..].iter().map(|x| Q::from_int(x).div(&den)).collect();
+    let pyramid = Q::from_int(&cof[0]).div(&den).abs();
+    Ok((area, pyramid))
+}
+
+fn degenerate() -> DualError {
+    DualError::Internal(
+        "a simplex of a dual facet is degenerate or its hyperplane meets the interior point".into(),
+    )
+}
+
+/// [`simplex_terms`] by rational Gaussian elimination on the points themselves: the naive
+/// reference the fraction-free version is tested against.
+#[cfg(test)]
+fn simplex_terms_rational<Q: Scalar>(
+    q: &[&Vec<Q>],
+    c: &[Q],
+    scale: &Q,
+) -> Result<(Vec<Q>, Q), DualError> {
     let q0 = q[0];
     let rows: Vec<Vec<Q>> = q[1..].iter().map(|qk| sub(qk, q0)).collect();
     let mut area: Vec<Q> = cofactor_vector(&rows)
@@ -201,10 +287,7 @@ fn simplex_terms<Q: Scalar>(q: &[&Vec<Q>], c: &[Q], scale: &Q) -> Result<(Vec<Q>
     match dot(&area, &sub(q0, c)).sign() {
         Ordering::Less => area = area.iter().map(Q::neg).collect(),
         Ordering::Greater => {}
-        Ordering::Equal => return Err(DualError::Internal(format!(
-            "a simplex of a dual facet is degenerate or its hyperplane meets the interior point {}",
-            fmt_vec(c)
-        ))),
+        Ordering::Equal => return Err(degenerate()),
     }
     let m: Vec<Vec<Q>> = q.iter().map(|v| v.to_vec()).collect();
     let pyramid = det(&m).abs().div(scale);
@@ -392,19 +475,38 @@ pub fn polar_dual<Q: ExactScalar>(p: &Polytope<Q>, x: &[Q]) -> Result<PolarDual<
         )));
     }
 
-    // an interior point of the dual: the average of its vertices
-    let n = Q::from_i64(dual.vertices().len() as i64);
+    // homogeneous integer coordinates of the dual vertices, and an interior point of the
+    // dual: the centroid of d + 1 affinely independent dual vertices (chosen greedily), which
+    // is interior to that simplex, hence to the dual
+    let hom: Vec<Vec<Q::Int>> = dual.vertices().iter().map(|v| homogeneous(v)).collect();
+    let mut basis: Vec<usize> = Vec::with_capacity(d + 1);
+    for k in 0..hom.len() {
+        basis.push(k);
+        if rank_int_of(&hom, basis.iter().copied()) < basis.len() {
+            basis.pop();
+        }
+        if basis.len() == d + 1 {
+            break;
+        }
+    }
+    if basis.len() != d + 1 {
+        return Err(DualError::Internal(
+            "the dual vertices are not affinely spanning".into(),
+        ));
+    }
+    let n = Q::from_i64(basis.len() as i64);
     let mut c = vec![Q::zero(); d];
-    for v in dual.vertices() {
-        for (ck, vk) in c.iter_mut().zip(v) {
+    for &k in &basis {
+        for (ck, vk) in c.iter_mut().zip(&dual.vertices()[k]) {
             ck.add_assign(vk);
         }
     }
     let c: Vec<Q> = c.iter().map(|ck| ck.div(&n)).collect();
+    let hc = homogeneous(&c);
 
     let scale = factorial::<Q>(d - 1);
     let facet_sets = dual.facet_vertices();
-    let facet_terms = |k: usize| -> Result<(Vec<Vec<usize>>, Vec<Q>, Q), DualError> {
+    let facet_terms = |k: usize| -> Result<FacetTerms<Q>, DualError> {
         let simplices = pulling_triangulation(&facet_sets[k], d - 1, facet_sets, Pull::Max);
         let mut area = vec![Q::zero(); d];
         let mut weight = Q::zero();
@@ -414,8 +516,8 @@ pub fn polar_dual<Q: ExactScalar>(p: &Polytope<Q>, x: &[Q]) -> Result<PolarDual<
                     "the triangulation of dual facet {k} has a cell {s:?} that is not a (d−1)-simplex"
                 )));
             }
-            let q: Vec<&Vec<Q>> = s.iter().map(|&l| &dual.vertices()[l]).collect();
-            let (a, w) = simplex_terms(&q, &c, &scale)?;
+            let h: Vec<&Vec<Q::Int>> = s.iter().map(|&l| &hom[l]).collect();
+            let (a, w) = simplex_terms::<Q>(&h, &hc, &scale)?;
             for (ak, sk) in area.iter_mut().zip(&a) {
                 ak.add_assign(sk);
             }
@@ -455,12 +557,11 @@ pub fn polar_dual<Q: ExactScalar>(p: &Polytope<Q>, x: &[Q]) -> Result<PolarDual<
                 "the triangulation of the dual has a cell {s:?} that is not a d-simplex"
             )));
         }
-        let q0 = &dual.vertices()[s[0]];
-        let rows: Vec<Vec<Q>> = s[1..]
-            .iter()
-            .map(|&l| sub(&dual.vertices()[l], q0))
-            .collect();
-        volume.add_assign(&det(&rows).abs().div(&dfact));
+        // det[q_1 − q_0; …; q_d − q_0] = det[(1, q_k)]_k = det[h_k]_k / Π h_{k0}
+        let rows: Vec<Vec<Q::Int>> = s.iter().map(|&l| hom[l].clone()).collect();
+        let den = s.iter().fold(Q::Int::one(), |acc, &l| acc.mul(&hom[l][0]));
+        let den = Q::from_int(&den).mul(&dfact);
+        volume.add_assign(&Q::from_int(&det_int(&rows).abs()).div(&den));
     }
 
     Ok(PolarDual {
@@ -629,7 +730,7 @@ pub fn canonical_function<Q: Scalar>(pd: &PolarDual<Q>) -> Result<(), String> {
 /// [`area_vectors_are_weighted_normals`], [`weights_balance`], [`canonical_function`]; the
 /// first failure, prefixed with the identity's name.
 pub fn check_all<Q: Scalar>(pd: &PolarDual<Q>) -> Result<(), String> {
-    let checks: [(&str, fn(&PolarDual<Q>) -> Result<(), String>); 4] = [
+    let checks: [(&str, Check<Q>); 4] = [
         ("stokes", stokes),
         (
             "area_vectors_are_weighted_normals",
@@ -642,4 +743,49 @@ pub fn check_all<Q: Scalar>(pd: &PolarDual<Q>) -> Result<(), String> {
         check(pd).map_err(|e| format!("{name}: {e}"))?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scalar::Rational;
+
+    /// The fraction-free simplex terms equal the naive rational ones, on simplices with
+    /// awkward rational vertices in 2..5 dimensions (a fixed pseudo-random sequence).
+    #[test]
+    fn fraction_free_simplex_terms_match_rational_elimination() {
+        let mut s: u64 = 7;
+        let mut next = |m: u64| {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 33) % m
+        };
+        let mut tested = 0;
+        for d in 2..=5usize {
+            for _ in 0..40 {
+                let pts: Vec<Vec<Rational>> = (0..d)
+                    .map(|_| {
+                        (0..d)
+                            .map(|_| {
+                                Rational::from_ratio(next(41) as i64 - 20, next(17) as i64 + 1)
+                            })
+                            .collect()
+                    })
+                    .collect();
+                let c: Vec<Rational> = (0..d)
+                    .map(|_| Rational::from_ratio(next(9) as i64 - 4, next(5) as i64 + 1))
+                    .collect();
+                let scale = factorial::<Rational>(d - 1);
+                let q: Vec<&Vec<Rational>> = pts.iter().collect();
+                let hom: Vec<Vec<_>> = pts.iter().map(|p| homogeneous(p)).collect();
+                let h: Vec<&Vec<_>> = hom.iter().collect();
+                let naive = simplex_terms_rational(&q, &c, &scale);
+                let fast = simplex_terms::<Rational>(&h, &homogeneous(&c), &scale);
+                assert_eq!(naive, fast, "d = {d}, points {pts:?}");
+                tested += usize::from(naive.is_ok());
+            }
+        }
+        assert!(tested > 150);
+    }
 }

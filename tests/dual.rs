@@ -396,7 +396,9 @@ fn not_interior_names_the_facet() {
     }
     // the error message names the facet
     let e = polar_dual(&p, &[r(1, 1), r(1, 2)]).unwrap_err();
-    assert!(e.to_string().contains(&format!("facet {right} ((1, 0)·y ≤ 1)")));
+    assert!(e
+        .to_string()
+        .contains(&format!("facet {right} ((1, 0)·y ≤ 1)")));
 }
 
 #[test]
@@ -431,7 +433,9 @@ fn checks_catch_corruption() {
     assert!(weights_balance(&bad).is_err());
     let mut bad = pd;
     bad.volume = bad.volume.add(&r(1, 1));
-    assert!(check_all(&bad).unwrap_err().starts_with("canonical_function"));
+    assert!(check_all(&bad)
+        .unwrap_err()
+        .starts_with("canonical_function"));
 }
 
 fn point_sets() -> impl Strategy<Value = Vec<Vec<i64>>> {
@@ -458,4 +462,145 @@ proptest! {
         let c = p.wachspress().coordinates(&x, &Options::default()).unwrap();
         prop_assert_eq!(routes_agree(&pd, &c), Ok(()));
     }
+}
+
+/// Random pointed unbounded polyhedra: points in `[−3,3]^d` plus rays whose last coordinate
+/// is at least 1 (so the recession cone is pointed), `d` = 2..4.
+fn unbounded_sets() -> impl Strategy<Value = (Vec<Vec<i64>>, Vec<Vec<i64>>)> {
+    (2usize..=4).prop_flat_map(|d| {
+        let ray = (proptest::collection::vec(-2i64..=2, d - 1), 1i64..=3).prop_map(|(mut v, t)| {
+            v.push(t);
+            v
+        });
+        (
+            proptest::collection::vec(proptest::collection::vec(-3i64..=3, d), 1..=8),
+            proptest::collection::vec(ray, 1..=5),
+        )
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    #[test]
+    fn random_unbounded_polyhedra_identities_and_routes_agree(sets in unbounded_sets()) {
+        let (points, rays) = sets;
+        let mut g: Vec<Generator<Rational>> =
+            points.iter().map(|v| Generator::Point(vector(v))).collect();
+        g.extend(rays.iter().map(|v| Generator::Ray(vector(v))));
+        let p = Polytope::from_generators(&g);
+        prop_assume!(p.is_ok());
+        let p = p.unwrap();
+        prop_assume!(!p.is_bounded());
+        // the vertex centroid plus the sum of the extreme rays is interior: a facet through
+        // it would contain every vertex and be parallel to every ray
+        let mut x = centroid(&p);
+        for ray in p.rays() {
+            for (xk, rk) in x.iter_mut().zip(ray) {
+                xk.add_assign(rk);
+            }
+        }
+        let pd = polar_dual(&p, &x).unwrap();
+        prop_assert_eq!(check_all(&pd), Ok(()));
+        let c = p.wachspress().coordinates(&x, &Options::default()).unwrap();
+        prop_assert_eq!(routes_agree(&pd, &c), Ok(()));
+    }
+
+    #[test]
+    fn random_interior_points_routes_agree(
+        points in point_sets(),
+        mix in proptest::collection::vec(1i64..=9, 12),
+    ) {
+        // x = a convex combination of the vertices with positive weights: strictly interior
+        let p = Polytope::from_vertices(&ints(&points));
+        prop_assume!(p.is_ok());
+        let p = p.unwrap();
+        let total: i64 = mix.iter().take(p.vertices().len()).sum::<i64>()
+            + (p.vertices().len().saturating_sub(mix.len())) as i64;
+        let mut x = vec![Rational::zero(); p.dim()];
+        for (i, v) in p.vertices().iter().enumerate() {
+            let t = r(mix.get(i).copied().unwrap_or(1), total);
+            for (xk, vk) in x.iter_mut().zip(v) {
+                xk.add_assign(&t.mul(vk));
+            }
+        }
+        let pd = polar_dual(&p, &x).unwrap();
+        prop_assert_eq!(check_all(&pd), Ok(()));
+        let c = p.wachspress().coordinates(&x, &Options::default()).unwrap();
+        prop_assert_eq!(routes_agree(&pd, &c), Ok(()));
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+    #[test]
+    fn degenerate_lattice_polytopes_routes_agree(
+        points in (3usize..=5).prop_flat_map(|d| {
+            proptest::collection::vec(proptest::collection::vec(-1i64..=1, d), d + 1..=16)
+        }),
+    ) {
+        // points of {−1,0,1}^d: many coplanar points, non-simple vertices, non-simplicial facets
+        let p = Polytope::from_vertices(&ints(&points));
+        prop_assume!(p.is_ok());
+        let p = p.unwrap();
+        let x = centroid(&p);
+        let pd = polar_dual(&p, &x).unwrap();
+        prop_assert_eq!(check_all(&pd), Ok(()));
+        let c = p.wachspress().coordinates(&x, &Options::default()).unwrap();
+        prop_assert_eq!(routes_agree(&pd, &c), Ok(()));
+    }
+}
+
+#[test]
+fn hull_data_files_at_their_vertex_centroid() {
+    // the exact-hull golden files (tests/data/hull, cdd format): every full-dimensional one
+    // except cyclic_30_6 (its dual has 3250 vertices in 6D: too slow for a unit test) and
+    // sphere4_100 (its own test below)
+    use polardual::io::{read_file, Rows};
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/hull");
+    let mut names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| matches!(p.extension().and_then(|e| e.to_str()), Some("ext" | "ine")))
+        .collect();
+    names.sort();
+    let mut done = 0;
+    for path in names {
+        let stem = path.file_stem().unwrap().to_str().unwrap();
+        if ["lowdim_square3", "cyclic_30_6", "sphere4_100"].contains(&stem) {
+            continue;
+        }
+        let parsed = read_file::<Rational>(&path).unwrap();
+        let p = match parsed.rows {
+            Rows::Generators(g) => Polytope::from_generators(&g).unwrap(),
+            Rows::Inequalities(h) => Polytope::from_inequalities(&h).unwrap(),
+        };
+        let mut x = centroid(&p);
+        for ray in p.rays() {
+            for (xk, rk) in x.iter_mut().zip(ray) {
+                xk.add_assign(rk);
+            }
+        }
+        let pd = polar_dual(&p, &x).unwrap_or_else(|e| panic!("{stem}: {e}"));
+        check_all(&pd).unwrap_or_else(|e| panic!("{stem}: {e}"));
+        let c = p.wachspress().coordinates(&x, &Options::default()).unwrap();
+        routes_agree(&pd, &c).unwrap_or_else(|e| panic!("{stem}: {e}"));
+        done += 1;
+    }
+    assert_eq!(done, 12);
+}
+
+#[test]
+fn sphere4_100_at_its_vertex_centroid() {
+    // 100 rational points on S^3 (tests/data/hull/sphere4_100.ext): 99 vertices, 564 facets,
+    // so the dual has 564 vertices with ~200-digit coordinates at the vertex centroid
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/hull/sphere4_100.ext");
+    let g = polardual::io::read_file::<Rational>(&path)
+        .unwrap()
+        .into_generators()
+        .unwrap();
+    let p = Polytope::from_generators(&g).unwrap();
+    let x = centroid(&p);
+    let pd = dual_checked(&p, &x);
+    assert_eq!(pd.dual.vertices().len(), 564);
 }
