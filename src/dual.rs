@@ -26,11 +26,14 @@
 //! Stokes' theorem `Σ_i A_i + Σ_j B_j = 0` for the area vectors; with `A_i = w_i (v_i − x)`,
 //! `w_i = α_i / |v_i − x|` (eq. (2), the pyramid weight) and `B_j = μ_j r_j`,
 //! `μ_j = B_j·r_j / |r_j|²`, everything is rational and is checked with `==` by
-//! [`stokes`], [`area_vectors_are_weighted_normals`], [`canonical_function`] and, against
-//! Warren's closed form of [`crate::wachspress`] (route (b)), [`routes_agree`].
+//! [`stokes`], [`area_vectors_are_weighted_normals`], [`weights_balance`],
+//! [`canonical_function`] (all four: [`check_all`]) and, against Warren's closed form of
+//! [`crate::wachspress`] (route (b)), [`routes_agree`].
 //!
-//! Cost: one exact hull in dimension `d` of `#facets(P) (+ 1)` points, plus one pulling
-//! triangulation of each dual facet and one of the whole dual polytope.
+//! Cost: one exact hull in dimension `d` of `#facets(P) (+ 1)` points, one pulling
+//! triangulation of each dual facet and one of the whole dual polytope, and per simplex
+//! `d + 1` integer determinants of size `d` on the homogeneous integer coordinates of the
+//! dual vertices (fraction-free; the rational formula above is the test oracle).
 
 #[cfg(test)]
 use crate::linalg::{cofactor_vector, det};
@@ -63,8 +66,9 @@ pub enum DualError {
         /// The facet inequality, in words.
         inequality: String,
     },
-    /// The hull engine rejected the dual vertices (an internal error; please report).
-    #[error("internal error: the hull of the dual vertices failed: {0}")]
+    /// The hull engine rejected the dual vertices: a size limit of the hull engine was
+    /// exceeded (e.g. a dimension above the default limit), or an internal error.
+    #[error("the hull of the dual vertices failed: {0}")]
     DualHull(PolytopeError),
     /// The dual polytope does not have the structure the theory predicts (an internal
     /// error; please report).
