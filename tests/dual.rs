@@ -450,7 +450,7 @@ fn point_sets() -> impl Strategy<Value = Vec<Vec<i64>>> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(ProptestConfig::with_cases(256))]
     #[test]
     fn random_polytopes_identities_and_routes_agree(points in point_sets()) {
         let p = Polytope::from_vertices(&ints(&points));
@@ -465,9 +465,9 @@ proptest! {
 }
 
 /// Random pointed unbounded polyhedra: points in `[−3,3]^d` plus rays whose last coordinate
-/// is at least 1 (so the recession cone is pointed), `d` = 2..4.
+/// is at least 1 (so the recession cone is pointed), `d` = 2..5.
 fn unbounded_sets() -> impl Strategy<Value = (Vec<Vec<i64>>, Vec<Vec<i64>>)> {
-    (2usize..=4).prop_flat_map(|d| {
+    (2usize..=5).prop_flat_map(|d| {
         let ray = (proptest::collection::vec(-2i64..=2, d - 1), 1i64..=3).prop_map(|(mut v, t)| {
             v.push(t);
             v
@@ -480,7 +480,7 @@ fn unbounded_sets() -> impl Strategy<Value = (Vec<Vec<i64>>, Vec<Vec<i64>>)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(ProptestConfig::with_cases(128))]
     #[test]
     fn random_unbounded_polyhedra_identities_and_routes_agree(sets in unbounded_sets()) {
         let (points, rays) = sets;
@@ -531,7 +531,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(ProptestConfig::with_cases(128))]
     #[test]
     fn degenerate_lattice_polytopes_routes_agree(
         points in (3usize..=5).prop_flat_map(|d| {
