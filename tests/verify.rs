@@ -850,3 +850,42 @@ fn corpus_has_the_coordinate_checks() {
         assert!(holds(&find(n).checks, check::BOX_MULTILINEAR), "{n}");
     }
 }
+
+#[test]
+fn dual_checks_can_fail() {
+    let (p, s) = pentagon();
+    let duals = check::dual_samples(&p, &s).expect("duals");
+    assert_eq!(duals.len(), 2);
+    assert!(check::check_stokes(&duals).holds);
+    assert!(check::check_weighted_normals(&duals).holds);
+    assert!(check::check_canonical_function(&duals).holds);
+    assert!(check::check_routes_agree(&duals, &s).holds);
+    // an area vector off by a little
+    let mut bad = duals.clone();
+    bad[1].dual.area_vectors[0][0].add_assign(&r(1, 97));
+    assert!(!check::check_stokes(&bad).holds);
+    assert!(!check::check_weighted_normals(&bad).holds);
+    // a pyramid weight off: the volume no longer matches, the routes disagree
+    let mut bad = duals.clone();
+    let w = bad[0].dual.pyramid_weights[2].mul(&r(5, 4));
+    bad[0].dual.pyramid_weights[2] = w;
+    assert!(!check::check_canonical_function(&bad).holds);
+    assert!(!check::check_routes_agree(&bad, &s).holds);
+    assert!(!check::check_weighted_normals(&bad).holds);
+    // the closed-form weights off (route (b) corrupted)
+    let g = generic(&s);
+    let mut bads = s.clone();
+    let w = bads[g].coords.weights[0].mul(&q(2));
+    bads[g].coords.weights[0] = w;
+    assert!(!check::check_routes_agree(&duals, &bads).holds);
+    // no duals at all
+    assert!(!check::check_stokes::<Rational>(&[]).holds);
+    // unbounded: a ray area vector off
+    let (p, s) = prism_ray();
+    let duals = check::dual_samples(&p, &s).expect("duals");
+    assert!(check::check_stokes(&duals).holds);
+    let mut bad = duals.clone();
+    bad[0].dual.ray_area_vectors[0][2].add_assign(&r(1, 3));
+    assert!(!check::check_stokes(&bad).holds);
+    assert!(!check::check_weighted_normals(&bad).holds);
+}

@@ -8,7 +8,9 @@
 //! - boxes in 2–4D: the tensor-product multilinear interpolant;
 //! - simplices in 2–5D: the barycentric coordinates `λ` that generated the point;
 //! - random integer polytopes in 3–5D: partition of unity, linear precision, positivity,
-//!   `Σ ∇b_i = 0`, `Σ v_i ⊗ ∇b_i = I`; and every check of `polardual::check`'s coordinate
+//!   `Σ ∇b_i = 0`, `Σ v_i ⊗ ∇b_i = I`, both routes agree (the dual-pyramid weights of
+//!   `polardual::dual` equal Warren's closed form) with Stokes and the canonical function;
+//!   and every check of `polardual::check`'s coordinate
 //!   suite (boundary agreement, affine invariance, …) on random polytopes;
 //! - the `f64` path against the exact one: the observed maximum errors are printed (run
 //!   with `--nocapture`) and bounded.
@@ -23,6 +25,7 @@
 //! 2D 2.9e-15, 3D 2.8e-15, 4D 4.1e-14, 5D 6.8e-14 (the test prints the current values).
 
 use polardual::check;
+use polardual::dual::{self, polar_dual};
 use polardual::wachspress::{Location, Options};
 use polardual::{Polytope, Rational, Scalar};
 use proptest::collection::vec;
@@ -239,6 +242,12 @@ fn assert_identities(p: &Polytope<Rational>, x: &[Rational]) -> Result<(), TestC
     prop_assert_eq!(sum(&c.coordinates), q(1));
     prop_assert_eq!(combine(&c.coordinates, p.vertices()), x.to_vec());
     prop_assert!(c.coordinates.iter().all(|b| *b > q(0)));
+    // route (a): the dual-pyramid weights of the actual polar dual
+    let pd = polar_dual(p, x).unwrap();
+    let agree = dual::routes_agree(&pd, &c);
+    prop_assert!(agree.is_ok(), "{:?}", agree);
+    let all = dual::check_all(&pd);
+    prop_assert!(all.is_ok(), "{:?}", all);
     let g = c.gradients.unwrap();
     for l in 0..d {
         prop_assert_eq!(
