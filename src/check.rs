@@ -28,6 +28,25 @@
 //! | [`INPUT_SATISFIES_FACETS`] | V input: every input point has `a·v ≤ b` and every input ray `a·r ≤ 0`, for every facet |
 //! | [`GENERATORS_SATISFY_INPUT`] | H input: every vertex has `a·v ≤ b` and every ray `a·r ≤ 0`, for every input row |
 //! | [`INPUT_ROLES_CONSISTENT`] | every row has a role of its kind; vertex/ray/facet roles point at an equal object, each object exactly once; redundant rows are independently not extreme |
+//!
+//! The Wachspress coordinate identities ([`coordinate_checks`], run on every corpus case of
+//! dimension 2 to [`COORDINATE_CHECKS_MAX_DIM`]) work on [`Sample`]s: the exact
+//! coordinates at deterministic points ([`sample_points`]: the centroid, a generic interior
+//! point, points in the relative interiors of the first and last facets and of the first
+//! edge, every vertex). Stable identifiers:
+//!
+//! | identity | definition |
+//! |---|---|
+//! | [`COORDINATES_EVALUATE`] | the exact coordinates are computed at every sample |
+//! | [`PARTITION_OF_UNITY`] | `Σ b_i = 1` and `b_i · Σ w = w_i`, `Σ w ≠ 0` |
+//! | [`LINEAR_PRECISION`] | `Σ b_i v_i + Σ_j (μ_j / Σ w) r_j = x` |
+//! | [`NON_NEGATIVE_INSIDE`] | `b_i, w_i, μ_j ≥ 0` at every sample; at interior samples location `interior` and all `> 0` |
+//! | [`DELTA_AT_VERTICES`] | at `v_j`: location `vertex`, face `{j}`, `b_i = δ_ij`, `μ = 0` |
+//! | [`BOUNDARY_AGREEMENT`] | on a facet / edge point: location `boundary`, face = the generators on it; 0 off it; on it the coordinates of the face as its own polytope in an affine chart built here (segment: linear interpolation); and `max |β(x_t) − β(x_b)|`, `β = (b, μ/Σw)`, `x_t = (1 − t) x_b + t c`, strictly decreases over `t = 10^{-1..6}` with a last step `≥ 5×` |
+//! | [`GRADIENT_IDENTITIES`] | at interior samples `Σ ∇b_i = 0`; bounded: `Σ v_i ⊗ ∇b_i = I` |
+//! | [`AFFINE_INVARIANCE`] | under the fixed `y ↦ A y + t` of [`affine_map`]: the image polytope's coordinates at the image points equal `b` (input order), `(μ'_j/Σw') r'_j = A (μ_j/Σw) r_j` |
+//! | [`SIMPLEX_BARYCENTRIC`] | simplices only: `b` = the solution of `Σ λ_i v_i = x`, `Σ λ_i = 1` |
+//! | [`BOX_MULTILINEAR`] | axis-parallel boxes only: `b_v = Π_k (x_k − lo_k or hi_k − x_k)/(hi_k − lo_k)` |
 
 use crate::corpus::{corpus, Case, CaseInput};
 use crate::dual::{self, polar_dual, PolarDual};
@@ -1621,12 +1640,16 @@ pub fn check_boundary_agreement<Q: ExactScalar>(w: &Wachspress<Q>, samples: &[Sa
     })
 }
 
+/// An evaluator of exact coordinates at a point (normally
+/// `|x| w.coordinates(x, &Options::default())`).
+pub type Evaluator<'a, Q> = dyn Fn(&[Q]) -> Result<Coordinates<Q>, CoordError> + 'a;
+
 /// [`check_boundary_agreement`] with the interior evaluations `x_t ↦ b(x_t)` of the limit
 /// done by `eval` (so that tests can feed a wrong interior formula).
 pub fn check_boundary_agreement_with<Q: ExactScalar>(
     p: &Polytope<Q>,
     samples: &[Sample<Q>],
-    eval: &dyn Fn(&[Q]) -> Result<Coordinates<Q>, CoordError>,
+    eval: &Evaluator<'_, Q>,
 ) -> Check {
     Check::from_result(BOUNDARY_AGREEMENT, boundary_agreement(p, samples, eval))
 }
@@ -1634,7 +1657,7 @@ pub fn check_boundary_agreement_with<Q: ExactScalar>(
 fn boundary_agreement<Q: ExactScalar>(
     p: &Polytope<Q>,
     samples: &[Sample<Q>],
-    eval: &dyn Fn(&[Q]) -> Result<Coordinates<Q>, CoordError>,
+    eval: &Evaluator<'_, Q>,
 ) -> Result<(), String> {
     let centre = samples
         .iter()
@@ -1860,7 +1883,7 @@ pub fn affine_map<Q: ExactScalar>(d: usize) -> (Vec<Vec<Q>>, Vec<Q>) {
         match k.cmp(&j) {
             Ordering::Less => Q::from_ratio(1, (j - k + 2) as i64),
             Ordering::Equal => {
-                let s = if k % 2 == 0 { 1 } else { -1 };
+                let s = if k.is_multiple_of(2) { 1 } else { -1 };
                 Q::from_ratio(s * (k as i64 + 2), k as i64 + 1)
             }
             Ordering::Greater => Q::zero(),
@@ -1934,11 +1957,11 @@ fn affine_invariance<Q: ExactScalar>(p: &Polytope<Q>, samples: &[Sample<Q>]) -> 
         if s.coords.coordinates.len() != nv || s.coords.ray_weights.len() != p.rays().len() {
             return Err(format!("at {label}: wrong number of coordinates"));
         }
-        for i in 0..nv {
-            if c.coordinates[vmap[i]] != s.coords.coordinates[i] {
+        for (i, (b, &k)) in s.coords.coordinates.iter().zip(&vmap).enumerate() {
+            if c.coordinates[k] != *b {
                 return Err(format!(
-                    "at {label}: b_{i} = {} but {} at the image",
-                    s.coords.coordinates[i], c.coordinates[vmap[i]]
+                    "at {label}: b_{i} = {b} but {} at the image",
+                    c.coordinates[k]
                 ));
             }
         }
