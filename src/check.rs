@@ -47,6 +47,10 @@
 //! | [`AFFINE_INVARIANCE`] | under the fixed `y ↦ A y + t` of [`affine_map`]: the image polytope's coordinates at the image points equal `b` (input order), `(μ'_j/Σw') r'_j = A (μ_j/Σw) r_j` |
 //! | [`SIMPLEX_BARYCENTRIC`] | simplices only: `b` = the solution of `Σ λ_i v_i = x`, `Σ λ_i = 1` |
 //! | [`BOX_MULTILINEAR`] | axis-parallel boxes only: `b_v = Π_k (x_k − lo_k or hi_k − x_k)/(hi_k − lo_k)` |
+//! | [`STOKES`] | at interior samples, the polar dual of `P − x` ([`crate::dual`]): `Σ_i A_i + Σ_j B_j = 0` for its area vectors (eq. (1)) |
+//! | [`WEIGHTED_NORMALS`] | `A_i = w_i (v_i − x)` with `w_i` the dual-pyramid weight, `B_j = μ_j r_j` |
+//! | [`ROUTES_AGREE`] | the dual-pyramid weights and ray weights (route (a)) equal Warren's closed form (route (b)), and so do the coordinates |
+//! | [`CANONICAL_FUNCTION`] | `Σ_i w_i = d · vol(d[P − x])` (the volume from an independent triangulation of the dual) |
 
 use crate::corpus::{corpus, Case, CaseInput};
 use crate::dual::{self, polar_dual, PolarDual};
