@@ -27,7 +27,7 @@
 use polardual::check;
 use polardual::dual::{self, polar_dual};
 use polardual::wachspress::{Location, Options};
-use polardual::{Polytope, Rational, Scalar};
+use polardual::{Generator, Polytope, Rational, Scalar};
 use proptest::collection::vec;
 use proptest::prelude::*;
 use proptest::test_runner::{FileFailurePersistence, RngAlgorithm, TestRng, TestRunner};
@@ -318,6 +318,40 @@ proptest! {
         let p = hull(&pts);
         prop_assume!(p.is_some());
         let p = p.unwrap();
+        for c in check::coordinate_checks(&p) {
+            prop_assert!(c.holds, "{:?}", c);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config(64))]
+
+    /// The same suite on random unbounded pointed polyhedra in 2–4D: `conv(points) +
+    /// cone(rays)` with every ray in the open half-space `y_d > 0` (so the recession cone
+    /// is pointed).
+    #[test]
+    fn verify_suite_on_random_unbounded(
+        d in 2usize..=4,
+        pts in int_points(4, 1..=5, 3),
+        rays in vec((vec(-3i64..=3, 3), 1i64..=3), 1..=4),
+    ) {
+        let mut rows: Vec<Generator<Rational>> = Vec::new();
+        for p in &pts {
+            let g = Generator::Point(qv(&p[..d]));
+            if !rows.contains(&g) {
+                rows.push(g);
+            }
+        }
+        for (head, last) in &rays {
+            let mut r = head[..d - 1].to_vec();
+            r.push(*last);
+            rows.push(Generator::Ray(qv(&r)));
+        }
+        let p = Polytope::from_generators(&rows);
+        prop_assume!(p.is_ok());
+        let p = p.unwrap();
+        prop_assume!(!p.is_bounded());
         for c in check::coordinate_checks(&p) {
             prop_assert!(c.holds, "{:?}", c);
         }
