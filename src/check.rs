@@ -42,7 +42,7 @@
 //! | [`LINEAR_PRECISION`] | `Σ b_i v_i + Σ_j (μ_j / Σ w) r_j = x` |
 //! | [`NON_NEGATIVE_INSIDE`] | `b_i, w_i, μ_j ≥ 0` at every sample; at interior samples location `interior` and all `> 0` |
 //! | [`DELTA_AT_VERTICES`] | at `v_j`: location `vertex`, face `{j}`, `b_i = δ_ij`, `μ = 0` |
-//! | [`BOUNDARY_AGREEMENT`] | on a facet / edge point: location `boundary`, face = the generators on it; 0 off it; on it the coordinates of the face as its own polytope in an affine chart built here (segment: linear interpolation); and `max |β(x_t) − β(x_b)|`, `β = (b, μ/Σw)`, `x_t = (1 − t) x_b + t c`, strictly decreases over `t = 10^{-1..6}` with a last step `≥ 5×` |
+//! | [`BOUNDARY_AGREEMENT`] | on a facet / edge point: location `boundary`, face = the generators on it; 0 off it; on it the coordinates of the face as its own polytope in an affine chart built here (segment: linear interpolation); and `max |β(x_t) − β(x_b)|`, `β = (b, μ/Σw)`, `x_t = (1 − t) x_b + t c`, strictly decreases over `t = 10^{-3..8}` with a last step `≥ 5×` |
 //! | [`GRADIENT_IDENTITIES`] | at interior samples `Σ ∇b_i = 0`; bounded: `Σ v_i ⊗ ∇b_i = I` |
 //! | [`AFFINE_INVARIANCE`] | under the fixed `y ↦ A y + t` of [`affine_map`]: the image polytope's coordinates at the image points equal `b` (input order), `(μ'_j/Σw') r'_j = A (μ_j/Σw) r_j` |
 //! | [`SIMPLEX_BARYCENTRIC`] | simplices only: `b` = the solution of `Σ λ_i v_i = x`, `Σ λ_i = 1` |
@@ -1618,11 +1618,16 @@ fn max_abs_diff<Q: ExactScalar>(a: &[Q], b: &[Q]) -> Q {
         .unwrap_or_else(Q::zero)
 }
 
-/// The parameters `t = 10^{-k}`, `k = 1..=LIMIT_STEPS`, of the approach to a boundary point.
-const LIMIT_STEPS: u32 = 6;
-/// The last step of the approach must shrink the difference by at least this factor (the
-/// coordinates are smooth up to the boundary, so it shrinks by ≈ 10 per step once `t` is
-/// small against the polytope's shape; `t = 1/10` need not be).
+/// The parameters `t = 10^{-k}`, `k = LIMIT_FIRST..=LIMIT_LAST`, of the approach to a
+/// boundary point. The coordinates are smooth up to the boundary, so the difference
+/// behaves like `|∂b| t` once `t` is small against the polytope's shape; larger `t` need
+/// not give a monotone sequence (random 4-polytopes with non-monotone steps at `t = 1/10`
+/// and `1/100` exist), hence the first step `10^{-3}`.
+const LIMIT_FIRST: u32 = 3;
+/// See [`LIMIT_FIRST`].
+const LIMIT_LAST: u32 = 8;
+/// The last step of the approach must shrink the difference by at least this factor (≈ 10
+/// in the asymptotic regime).
 const LIMIT_FINAL_RATIO: i64 = 5;
 
 /// On every facet and edge sample `x_b`:
@@ -1636,8 +1641,8 @@ const LIMIT_FINAL_RATIO: i64 = 5;
 ///   unbounded edge `b = 1` at its vertex;
 /// - the interior formula tends to `b(x_b)`: with `c` the centroid sample and
 ///   `x_t = (1 − t) x_b + t c`, `e(t) = max |β(x_t) − β(x_b)|` over the entries of
-///   `β = (b_i, μ_j / Σ w)` strictly decreases over `t = 1/10, …, 1/10^6` (or stays 0),
-///   and the last step shrinks it at least fivefold: `5 e(10^{-6}) ≤ e(10^{-5})`.
+///   `β = (b_i, μ_j / Σ w)` strictly decreases over `t = 1/10^3, …, 1/10^8` (or stays 0),
+///   and the last step shrinks it at least fivefold: `5 e(10^{-8}) ≤ e(10^{-7})`.
 pub fn check_boundary_agreement<Q: ExactScalar>(w: &Wachspress<Q>, samples: &[Sample<Q>]) -> Check {
     check_boundary_agreement_with(w.polytope(), samples, &|x| {
         w.coordinates(x, &Options::default())
@@ -1732,7 +1737,7 @@ fn boundary_agreement<Q: ExactScalar>(
         };
         let at_b = scaled(c);
         let mut errs: Vec<Q> = Vec::new();
-        for k in 1..=LIMIT_STEPS {
+        for k in LIMIT_FIRST..=LIMIT_LAST {
             let t = Q::from_ratio(1, 10i64.pow(k));
             let one_t = Q::one().sub(&t);
             let xt: Vec<Q> =
@@ -1762,8 +1767,8 @@ fn boundary_agreement<Q: ExactScalar>(
         let before = &errs[errs.len() - 2];
         if last.mul(&Q::from_i64(LIMIT_FINAL_RATIO)) > *before {
             return Err(format!(
-                "at {label}: |b(x_t) − b(x_b)| = {last} at t = 1/10^{LIMIT_STEPS} is not below 1/{LIMIT_FINAL_RATIO} of {before} at t = 1/10^{}",
-                LIMIT_STEPS - 1
+                "at {label}: |b(x_t) − b(x_b)| = {last} at t = 1/10^{LIMIT_LAST} is not below 1/{LIMIT_FINAL_RATIO} of {before} at t = 1/10^{}",
+                LIMIT_LAST - 1
             ));
         }
     }

@@ -12,6 +12,7 @@
 //!   `polardual::dual` equal Warren's closed form) with Stokes and the canonical function;
 //!   and every check of `polardual::check`'s coordinate
 //!   suite (boundary agreement, affine invariance, …) on random polytopes;
+//! - the exterior extension: partition of unity, linear precision, gradient identities;
 //! - the `f64` path against the exact one: the observed maximum errors are printed (run
 //!   with `--nocapture`) and bounded.
 //!
@@ -354,6 +355,52 @@ proptest! {
         prop_assume!(!p.is_bounded());
         for c in check::coordinate_checks(&p) {
             prop_assert!(c.holds, "{:?}", c);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config(128))]
+
+    /// The exterior extension (MATH.md: the same rational function with signed `ℓ_f`) keeps
+    /// the partition of unity, linear precision and the gradient identities, in 2–4D, at
+    /// `x = c + s (v_0 − c) + (rational jitter)`, `s ∈ {2, 3}`, `c` an interior point (points
+    /// on a facet hyperplane or at a pole are skipped: there it is undefined).
+    #[test]
+    fn exterior_extension_identities(
+        d in 2usize..=4,
+        pts in int_points(4, 5..=10, 3),
+        w in vec(1i64..=20, 10),
+        s in 2i64..=3,
+        jitter in vec((-5i64..=5, 7i64..=13), 4),
+    ) {
+        let pts: Vec<Vec<i64>> = pts.iter().map(|p| p[..d].to_vec()).collect();
+        let p = hull(&pts);
+        prop_assume!(p.is_some());
+        let p = p.unwrap();
+        let c = interior_point(&p, &w);
+        let x: Vec<Rational> = (0..d)
+            .map(|k| {
+                c[k].add(&q(s).mul(&p.vertices()[0][k].sub(&c[k])))
+                    .add(&Rational::from_ratio(jitter[k].0, jitter[k].1))
+            })
+            .collect();
+        let opts = Options { gradient: true, extend: true };
+        let r = p.wachspress().coordinates(&x, &opts);
+        prop_assume!(r.as_ref().is_ok_and(|c| c.location == Location::Exterior));
+        let e = r.unwrap();
+        prop_assert_eq!(sum(&e.coordinates), q(1));
+        prop_assert_eq!(combine(&e.coordinates, p.vertices()), x.clone());
+        let g = e.gradients.unwrap();
+        for l in 0..d {
+            prop_assert_eq!(sum(&g.iter().map(|gi| gi[l].clone()).collect::<Vec<_>>()), q(0));
+            for k in 0..d {
+                let t = g
+                    .iter()
+                    .zip(p.vertices())
+                    .fold(q(0), |t, (gi, vi)| t.add(&vi[k].mul(&gi[l])));
+                prop_assert_eq!(t, if k == l { q(1) } else { q(0) });
+            }
         }
     }
 }
