@@ -14,7 +14,10 @@ fn r(p: i64, q: i64) -> Rational {
     Rational::from_ratio(p, q)
 }
 
-fn cases() -> Vec<(&'static str, Vec<Vec<Rational>>, Vec<Rational>)> {
+/// A named polytope (its vertices) with an interior point.
+type Case = (&'static str, Vec<Vec<Rational>>, Vec<Rational>);
+
+fn cases() -> Vec<Case> {
     let pentagon = vec![
         vec![r(0, 1), r(0, 1)],
         vec![r(1, 1), r(0, 1)],

@@ -157,7 +157,7 @@ fn main() -> ExitCode {
     match cli.command {
         Command::Verify { json } => verify(json),
         Command::Hull { file, out } => hull(&file, out),
-        Command::Dual { .. } => not_yet("dual"),
+        Command::Dual { file, at, out } => dual(&file, at.as_deref(), out),
         Command::Coords {
             file,
             at,
@@ -222,6 +222,62 @@ fn hull(file: &Path, out: Option<HullOut>) -> ExitCode {
         HullOut::Ine => emit(&io::write_ine(&p)),
         HullOut::Ext => emit(&io::write_ext(&p)),
         HullOut::Json => emit(&format!("{:#}\n", io::write_json(&p))),
+    }
+    ExitCode::SUCCESS
+}
+
+/// `dual FILE [--at X] [--out ext|json]`: the polar dual of `P − x` (x default 0, which
+/// must be interior): its vertices `a_f/ℓ_f(x)` (one per facet of P, in facet order), the
+/// pyramid weights and area vectors of the dual facets (one per vertex of P, in vertex
+/// order), the ray weights and ray area vectors (one per ray), and the dual volume.
+fn dual(file: &Path, at: Option<&str>, out: Option<DualOut>) -> ExitCode {
+    let (_, p) = match load(file) {
+        Ok(x) => x,
+        Err(code) => return code,
+    };
+    let d = p.dim();
+    let x = match at {
+        None => vec![Rational::zero(); d],
+        Some(text) => match io::parse_row::<Rational>(text) {
+            Ok(x) if x.len() == d => x,
+            Ok(x) => return usage_error(&format!(
+                "--at: the point has {} coordinates, expected {d} (the dimension of the polytope)",
+                x.len()
+            )),
+            Err(e) => return usage_error(&format!("--at: {e}")),
+        },
+    };
+    let pd = match polardual::dual::polar_dual(&p, &x) {
+        Ok(pd) => pd,
+        Err(e) => return usage_error(&format!("{}: {e}", file.display())),
+    };
+    match out.unwrap_or(DualOut::Ext) {
+        DualOut::Ext => {
+            let rows: Vec<polardual::Generator<Rational>> = pd
+                .dual_vertices
+                .iter()
+                .cloned()
+                .map(polardual::Generator::Point)
+                .collect();
+            emit(&io::write_ext_rows(d, &rows));
+        }
+        DualOut::Json => {
+            let vec = |v: &[Rational]| Value::Array(v.iter().map(Print::json).collect());
+            let mat = |m: &[Vec<Rational>]| Value::Array(m.iter().map(|r| vec(r)).collect());
+            let json = serde_json::json!({
+                "dimension": d,
+                "x": vec(&x),
+                "vertices": mat(p.vertices()),
+                "rays": mat(p.rays()),
+                "dual_vertices": mat(&pd.dual_vertices),
+                "pyramid_weights": vec(&pd.pyramid_weights),
+                "area_vectors": mat(&pd.area_vectors),
+                "ray_weights": vec(&pd.ray_weights),
+                "ray_area_vectors": mat(&pd.ray_area_vectors),
+                "volume": pd.volume.json(),
+            });
+            emit(&format!("{json:#}\n"));
+        }
     }
     ExitCode::SUCCESS
 }

@@ -566,3 +566,49 @@ fn two_hundred_thousand_points_stream_in_bounded_memory() {
         assert!(peak < 32 * 1024, "peak resident memory {peak} kB");
     }
 }
+
+#[test]
+fn dual_of_the_square() {
+    // by hand: the polar dual of [−1,1]² is the diamond conv{±e_k} (area 2); each vertex's
+    // pyramid is a right triangle of area 1/2, so w = 2·(1/2) = 1 and A_i = v_i
+    let f = write_temp(
+        "dual_square.ext",
+        "V-representation\nbegin\n4 3 integer\n1 -1 -1\n1 1 -1\n1 1 1\n1 -1 1\nend\n",
+    );
+    let o = run(&["dual", &f, "--out", "json"]);
+    let j = json_ok(&o);
+    assert_eq!(strs(&j["pyramid_weights"]), vec!["1", "1", "1", "1"]);
+    assert_eq!(q(&j["volume"]), r(2, 1));
+    let mut dv: Vec<Vec<&str>> = j["dual_vertices"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(strs)
+        .collect();
+    dv.sort();
+    assert_eq!(
+        dv,
+        vec![
+            vec!["-1", "0"],
+            vec!["0", "-1"],
+            vec!["0", "1"],
+            vec!["1", "0"]
+        ]
+    );
+    // at (1/2, 1/3) Stokes holds: the area vectors sum to 0
+    let j = json_ok(&run(&["dual", &f, "--at", "1/2,1/3", "--out", "json"]));
+    for k in 0..2 {
+        let s = j["area_vectors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .fold(Rational::zero(), |s, a| s.add(&q(&a[k])));
+        assert_eq!(s, Rational::zero());
+    }
+    // a boundary point is not allowed: exit 2, naming the facet
+    assert_one_line_error(&run(&["dual", &f, "--at", "1,0"]), &["facet", "interior"]);
+    // the default output is a cdd V-representation
+    let o = run(&["dual", &f]);
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stdout).contains("V-representation"));
+}
