@@ -240,10 +240,12 @@ fn dual(file: &Path, at: Option<&str>, out: Option<DualOut>) -> ExitCode {
         None => vec![Rational::zero(); d],
         Some(text) => match io::parse_row::<Rational>(text) {
             Ok(x) if x.len() == d => x,
-            Ok(x) => return usage_error(&format!(
+            Ok(x) => {
+                return usage_error(&format!(
                 "--at: the point has {} coordinates, expected {d} (the dimension of the polytope)",
                 x.len()
-            )),
+            ))
+            }
             Err(e) => return usage_error(&format!("--at: {e}")),
         },
     };

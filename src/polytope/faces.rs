@@ -42,15 +42,25 @@ impl FaceLattice {
         levels[d - 1] = facets.clone();
         for k in (1..d).rev() {
             let mut next: HashSet<BitSet> = HashSet::new();
+            let mut seen = vec![0u32; facets.len()];
+            let mut stamp = 0u32;
             for face in &levels[k] {
                 let size = face.count();
-                // only facets through a generator of the face can meet it
-                let mut near: Vec<usize> = face
-                    .iter()
-                    .flat_map(|g| gen_facets[g].iter().copied())
-                    .collect();
-                near.sort_unstable();
-                near.dedup();
+                // a facet cutting a (k−1)-face out of this face contains at least k of its
+                // `size` generators, hence one of any `size − k + 1` of them: take the
+                // generators on the fewest facets
+                let mut gens: Vec<usize> = face.iter().collect();
+                gens.sort_by_key(|&g| gen_facets[g].len());
+                stamp += 1;
+                let mut near: Vec<usize> = Vec::new();
+                for &g in &gens[..size + 1 - k.min(size)] {
+                    for &t in gen_facets[g] {
+                        if seen[t] != stamp {
+                            seen[t] = stamp;
+                            near.push(t);
+                        }
+                    }
+                }
                 // a (k−1)-face has at least k generators: count before building the set
                 let mut cand: Vec<BitSet> = near
                     .iter()
