@@ -234,3 +234,29 @@ fn unbounded_quadrant_with_apex() {
         assert_eq!(s.div(w0), x[k]);
     }
 }
+
+#[test]
+fn pole_of_the_exterior_extension() {
+    // The trapezoid (0,0),(4,0),(3,1),(1,1): its legs y = x and y = 4 − x meet at (2,2) and
+    // its other sides are horizontal, so its adjoint (the conic through the meeting points
+    // of non-adjacent edge lines, here degenerate to a line) is y = 2. Σw = adjoint/Πℓ
+    // vanishes there: (5, 2) is off every edge line, outside, and a pole.
+    let p =
+        Polytope::from_vertices(&ints(&[vec![0, 0], vec![4, 0], vec![3, 1], vec![1, 1]])).unwrap();
+    let ext = Options {
+        gradient: false,
+        extend: true,
+    };
+    let e = p
+        .wachspress()
+        .coordinates(&[r(5, 1), r(2, 1)], &ext)
+        .unwrap_err();
+    assert_eq!(e, CoordError::Pole);
+    // just off the adjoint line the extension is defined
+    let c = p
+        .wachspress()
+        .coordinates(&[r(5, 1), r(3, 1)], &ext)
+        .unwrap();
+    assert_eq!(c.location, Location::Exterior);
+    assert_identities(&p, &[r(5, 1), r(3, 1)], &c.coordinates);
+}
