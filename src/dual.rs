@@ -37,7 +37,7 @@
 
 #[cfg(test)]
 use crate::linalg::{cofactor_vector, det};
-use crate::linalg::{det_int, dot, rank_int_of};
+use crate::linalg::{cofactor_vector_int, det_int, dot, rank_int_of};
 use crate::polytope::triangulation::{pulling_triangulation, Pull};
 use crate::polytope::{Polytope, PolytopeError, RowRole};
 use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Scalar};
@@ -210,31 +210,6 @@ fn homogeneous<Q: ExactScalar>(q: &[Q]) -> Vec<Q::Int> {
     primitive_integer_vector(&v)
 }
 
-/// The generalized cross product of `n − 1` integer rows of length `n`: `det[rows; y] = c·y`.
-fn int_cofactor<I: ExactInt>(rows: &[&Vec<I>]) -> Vec<I> {
-    let n = rows.len() + 1;
-    (0..n)
-        .map(|k| {
-            let minor: Vec<Vec<I>> = rows
-                .iter()
-                .map(|r| {
-                    r.iter()
-                        .enumerate()
-                        .filter(|&(j, _)| j != k)
-                        .map(|(_, x)| x.clone())
-                        .collect()
-                })
-                .collect();
-            let m = det_int(&minor);
-            if (n - 1 + k) % 2 == 1 {
-                m.neg()
-            } else {
-                m
-            }
-        })
-        .collect()
-}
-
 /// Area vector and pyramid weight of one `(d − 1)`-simplex `(q_0, …, q_{d−1})` of a dual
 /// facet: `A = cof(q_1 − q_0, …, q_{d−1} − q_0) / (d − 1)!`, oriented so that
 /// `A·(q_0 − c) > 0` for the interior point `c`, and `w = |det(q_0, …, q_{d−1})| / (d − 1)!`.
@@ -250,7 +225,7 @@ fn simplex_terms<Q: ExactScalar>(
     hc: &[Q::Int],
     scale: &Q,
 ) -> Result<(Vec<Q>, Q), DualError> {
-    let cof = int_cofactor(h);
+    let cof = cofactor_vector_int(h);
     // C·h_c = Π h_{k0} · h_{c0} · (d − 1)! · A·(c − q_0) before orientation
     let side = cof.iter().zip(hc).fold(Q::Int::zero(), |mut acc, (a, b)| {
         acc.add_mul_assign(a, b);

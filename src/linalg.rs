@@ -208,6 +208,34 @@ pub fn dot<T: Scalar>(a: &[T], b: &[T]) -> T {
     s
 }
 
+/// The generalized cross product of `n − 1` integer rows of length `n` (see
+/// [`cofactor_vector`]), by fraction-free determinants: `det[rows; y] = c · y`.
+pub fn cofactor_vector_int<I: ExactInt, R: AsRef<[I]>>(rows: &[R]) -> Vec<I> {
+    let n = rows.len() + 1;
+    (0..n)
+        .map(|k| {
+            let minor: Vec<Vec<I>> = rows
+                .iter()
+                .map(|r| {
+                    r.as_ref()
+                        .iter()
+                        .enumerate()
+                        .filter(|&(j, _)| j != k)
+                        .map(|(_, x)| x.clone())
+                        .collect()
+                })
+                .collect();
+            let d = det_int(&minor);
+            // the cofactor of entry (n-1, k): sign (-1)^(n-1+k)
+            if (n - 1 + k) % 2 == 1 {
+                d.neg()
+            } else {
+                d
+            }
+        })
+        .collect()
+}
+
 /// Fraction-free (Bareiss) elimination of an integer matrix in place; returns the pivot
 /// columns and the permutation parity. Every intermediate entry is a minor of the input,
 /// so entries stay as small as the data allow.

@@ -16,7 +16,7 @@
 
 use super::bitset::BitSet;
 use super::{Generator, Inequality, Limits, Polytope, PolytopeError, RowRole};
-use crate::linalg::{det_int, null_space_int, rank_int, rank_int_of};
+use crate::linalg::{cofactor_vector_int, null_space_int, rank_int, rank_int_of};
 use crate::scalar::{make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
 use std::cmp::Ordering;
 use std::collections::HashMap;
@@ -30,32 +30,6 @@ fn dot<I: ExactInt>(a: &[I], b: &[I]) -> I {
         s.add_mul_assign(x, y);
     }
     s
-}
-
-/// The integer null vector of `D − 1` independent rows of length `D` (the generalized
-/// cross product), by fraction-free determinants.
-fn int_cofactor<I: ExactInt>(rows: &[&Vec<I>]) -> Vec<I> {
-    let n = rows.len() + 1;
-    (0..n)
-        .map(|k| {
-            let minor: Vec<Vec<I>> = rows
-                .iter()
-                .map(|r| {
-                    r.iter()
-                        .enumerate()
-                        .filter(|&(j, _)| j != k)
-                        .map(|(_, x)| x.clone())
-                        .collect()
-                })
-                .collect();
-            let d = det_int(&minor);
-            if (n - 1 + k) % 2 == 1 {
-                d.neg()
-            } else {
-                d
-            }
-        })
-        .collect()
 }
 
 /// The extreme rays of the pointed cone `{x ∈ R^D : a_i · x ≥ 0 for every row i}`, as
@@ -106,7 +80,7 @@ fn extreme_rays_with_incidence<I: ExactInt>(
     let mut zeros: Vec<BitSet> = Vec::with_capacity(dd);
     for j in 0..dd {
         let others: Vec<&Vec<I>> = (0..dd).filter(|&k| k != j).map(|k| &a[basis[k]]).collect();
-        let mut r = int_cofactor(&others);
+        let mut r = cofactor_vector_int(&others);
         if dot(&a[basis[j]], &r).sign() == Ordering::Less {
             r = r.iter().map(ExactInt::neg).collect();
         }
