@@ -21,7 +21,10 @@
 //! smallest face `G ∋ x` in its own affine hull, 0 off `G`); vertex (`δ_ij`); exterior,
 //! only when asked ([`Options::extend`]): the same rational function with signed `ℓ_f`.
 //! `f64` evaluation ([`Wachspress::coordinates_f64`]) uses the same generic code with the
-//! combinatorics and the location decided exactly.
+//! combinatorics and the location decided exactly. Observed accuracy against the exact
+//! path on random integer polytopes at random interior points (`tests/wachspress_props.rs`,
+//! recorded in `BENCHMARKS.md`): absolute error of a coordinate at most 1.8e-15 in 2D,
+//! 2.2e-15 in 3D, 6.9e-15 in 4D, 1.4e-14 in 5D.
 
 use crate::linalg::{det_int, rank};
 use crate::polytope::triangulation::{pulling_triangulation, Pull};

@@ -604,3 +604,43 @@ fn sphere4_100_at_its_vertex_centroid() {
     let pd = dual_checked(&p, &x);
     assert_eq!(pd.dual.vertices().len(), 564);
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(96))]
+    /// Issue 3, "done when": in 4D and 5D both routes agree on random **rational**
+    /// polytopes (vertex coordinates p/q, q ≤ 7) at random rational interior points.
+    #[test]
+    fn random_rational_polytopes_4d_5d_routes_agree(
+        points in (4usize..=5).prop_flat_map(|d| {
+            proptest::collection::vec(
+                proptest::collection::vec((-9i64..=9, 1i64..=7), d),
+                d + 1..=9,
+            )
+        }),
+        mix in proptest::collection::vec(1i64..=9, 9),
+    ) {
+        let rows: Vec<Vec<Rational>> = points
+            .iter()
+            .map(|v| v.iter().map(|&(p, q)| r(p, q)).collect())
+            .collect();
+        let mut rows = rows;
+        rows.sort();
+        rows.dedup();
+        let p = Polytope::from_vertices(&rows);
+        prop_assume!(p.is_ok());
+        let p = p.unwrap();
+        let n = p.vertices().len();
+        let total: i64 = (0..n).map(|i| mix.get(i).copied().unwrap_or(1)).sum();
+        let mut x = vec![Rational::zero(); p.dim()];
+        for (i, v) in p.vertices().iter().enumerate() {
+            let t = r(mix.get(i).copied().unwrap_or(1), total);
+            for (xk, vk) in x.iter_mut().zip(v) {
+                xk.add_assign(&t.mul(vk));
+            }
+        }
+        let pd = polar_dual(&p, &x).unwrap();
+        prop_assert_eq!(check_all(&pd), Ok(()));
+        let c = p.wachspress().coordinates(&x, &Options::default()).unwrap();
+        prop_assert_eq!(routes_agree(&pd, &c), Ok(()));
+    }
+}
