@@ -255,8 +255,11 @@ fn dual(file: &Path, at: Option<&str>, out: Option<DualOut>) -> ExitCode {
     };
     match out.unwrap_or(DualOut::Ext) {
         DualOut::Ext => {
+            // the vertices of the dual polytope itself: one per facet of P, and the origin
+            // when P is unbounded
             let rows: Vec<polardual::Generator<Rational>> = pd
-                .dual_vertices
+                .dual
+                .vertices()
                 .iter()
                 .cloned()
                 .map(polardual::Generator::Point)
@@ -272,6 +275,7 @@ fn dual(file: &Path, at: Option<&str>, out: Option<DualOut>) -> ExitCode {
                 "vertices": mat(p.vertices()),
                 "rays": mat(p.rays()),
                 "dual_vertices": mat(&pd.dual_vertices),
+                "origin_is_dual_vertex": pd.origin_vertex.is_some(),
                 "pyramid_weights": vec(&pd.pyramid_weights),
                 "area_vectors": mat(&pd.area_vectors),
                 "ray_weights": vec(&pd.ray_weights),

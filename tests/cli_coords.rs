@@ -6,7 +6,7 @@ use polardual::io::parse_number;
 use polardual::{Rational, Scalar};
 use serde_json::Value;
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -611,4 +611,35 @@ fn dual_of_the_square() {
     let o = run(&["dual", &f]);
     assert!(o.status.success());
     assert!(String::from_utf8_lossy(&o.stdout).contains("V-representation"));
+}
+
+#[test]
+fn rays_only_input_reports_the_apex() {
+    // the quadrant given by its rays only is the cone with apex 0 (a vertex without an
+    // input row): at (2,1) the apex has coordinate 1 and eq. (1) reads −w·x + Σ μ r = 0,
+    // as for the same cone given by inequalities
+    let f = write_temp("rays_only.json", r#"{"rays": [[1,0],[0,1]]}"#);
+    let j = json_ok(&run(&["coords", &f, "--at", "2,1", "--json"]));
+    assert_eq!(j["vertices"], serde_json::json!([["0", "0"]]));
+    let pt = &j["points"][0];
+    assert_eq!(strs(&pt["coordinates"]), vec!["1"]);
+    let w = q(&pt["weights"][0]);
+    let mu = qs(&pt["ray_weights"]);
+    assert_eq!(mu[0].div(&w), r(2, 1));
+    assert_eq!(mu[1].div(&w), r(1, 1));
+}
+
+#[test]
+fn dual_of_an_unbounded_polyhedron_includes_the_origin() {
+    // P = conv{0, e1, e2} + cone{e3, e1+e3, e2+e3}: 3 vertices and 3 rays, so the dual of
+    // P − x has 3 facets dual to vertices and 3 through the origin (dual to rays); the
+    // printed V-representation must be the whole dual, origin included
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/hull/unbounded3.ext");
+    let o = run(&["dual", p.to_str().unwrap(), "--at", "1/4,1/4,1"]);
+    assert!(o.status.success());
+    let d = write_temp("dual_unbounded3.ext", &String::from_utf8_lossy(&o.stdout));
+    let j = json_ok(&run(&["hull", &d, "--out", "json"]));
+    let facets = j["inequalities"].as_array().unwrap();
+    assert_eq!(facets.len(), 6);
+    assert_eq!(facets.iter().filter(|f| f[0] == "0").count(), 3);
 }

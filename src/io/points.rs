@@ -711,6 +711,15 @@ impl<Q: ExactScalar> InputOrder<Q> {
                         }
                     }
                 }
+                // a list of rays only is a cone with apex 0, a vertex without an input row:
+                // report it (and say so by reporting in vertex order, not by input rows)
+                for i in 0..p.vertices().len() {
+                    if !o.vertex_of.contains(&Some(i)) {
+                        o.vertices.push(p.vertices()[i].clone());
+                        o.vertex_of.push(Some(i));
+                        o.vertex_rows = None;
+                    }
+                }
                 o
             }
         }
