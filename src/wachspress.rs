@@ -99,6 +99,10 @@ pub enum CoordError {
         "the point is a pole of the exterior extension: the Wachspress weights sum to 0 there"
     )]
     Pole,
+    /// The `f64` path was asked for, but the data (or the result) does not survive rounding
+    /// to `f64`: a value overflows, underflows to 0, or the result is not finite.
+    #[error("the polytope or the point is not representable in f64 ({0}); use the exact path")]
+    NotRepresentableInF64(&'static str),
     /// A face could not be built (an internal error; please report).
     #[error("internal error while building a face: {0}")]
     Face(#[from] PolytopeError),
@@ -150,6 +154,13 @@ pub struct Wachspress<Q: ExactScalar> {
     p: Polytope<Q>,
     exact: Terms<Q>,
     float: Terms<f64>,
+    /// `true` if every value of `float` is finite and non-zero exactly where `exact` is.
+    float_ok: bool,
+}
+
+/// `true` if `f` is finite and is zero exactly when `q` is.
+fn survives<Q: ExactScalar>(q: &Q, f: f64) -> bool {
+    f.is_finite() && (f == 0.0) == q.is_zero()
 }
 
 fn factorial<Q: Scalar>(n: usize) -> Q {
@@ -324,11 +335,27 @@ impl<Q: ExactScalar> Polytope<Q> {
     /// The per-polytope precomputation for Wachspress coordinates (eq. (3), Warren's form).
     pub fn wachspress(&self) -> Wachspress<Q> {
         let exact = closed_form(self);
-        let float = exact.convert();
+        let float: Terms<f64> = exact.convert();
+        let rows_ok = exact
+            .a
+            .iter()
+            .zip(&float.a)
+            .all(|(e, f)| e.iter().zip(f).all(|(q, x)| survives(q, *x)))
+            && exact.b.iter().zip(&float.b).all(|(q, x)| survives(q, *x));
+        let terms_ok = |e: &[Vec<Term<Q>>], f: &[Vec<Term<f64>>]| {
+            e.iter()
+                .flatten()
+                .zip(f.iter().flatten())
+                .all(|(q, x)| survives(&q.coef, x.coef))
+        };
+        let float_ok = rows_ok
+            && terms_ok(&exact.vertex_terms, &float.vertex_terms)
+            && terms_ok(&exact.ray_terms, &float.ray_terms);
         Wachspress {
             p: self.clone(),
             exact,
             float,
+            float_ok,
         }
     }
 }
@@ -360,13 +387,26 @@ impl<Q: ExactScalar> Wachspress<Q> {
     /// smallest face are decided exactly from `x`, the formula is evaluated in floating
     /// point from the rounded data.
     pub fn coordinates_f64(&self, x: &[Q], opts: &Options) -> Result<Coordinates<f64>, CoordError> {
-        self.evaluate(
+        if !self.float_ok {
+            return Err(CoordError::NotRepresentableInF64("the facet data"));
+        }
+        if !x.iter().all(|q| survives(q, q.to_f64())) {
+            return Err(CoordError::NotRepresentableInF64("the point"));
+        }
+        let c = self.evaluate(
             x,
             opts,
             &self.float,
             &|v: &[Q]| v.iter().map(Q::to_f64).collect(),
             &|p, y, o| p.wachspress().coordinates_f64(y, o),
-        )
+        )?;
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if !(finite(&c.weights) && finite(&c.ray_weights) && finite(&c.coordinates))
+            || !c.gradients.iter().flatten().all(|g| finite(g))
+        {
+            return Err(CoordError::NotRepresentableInF64("the result"));
+        }
+        Ok(c)
     }
 
     #[allow(clippy::type_complexity)]

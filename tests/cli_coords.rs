@@ -643,3 +643,21 @@ fn dual_of_an_unbounded_polyhedron_includes_the_origin() {
     assert_eq!(facets.len(), 6);
     assert_eq!(facets.iter().filter(|f| f[0] == "0").count(), 3);
 }
+
+#[test]
+fn f64_path_refuses_data_that_does_not_survive_rounding() {
+    // the triangle (0,0), (1e-400, 0), (0, 1e-400): exact coordinates at (1e-401, 1e-401)
+    // are 4/5, 1/10, 1/10 (barycentric, by hand); in f64 every vertex rounds to 0 and the
+    // facet x + y ≤ 10^-400 has the primitive integer normal (10^400, 10^400), beyond f64
+    let f = write_temp(
+        "tiny.ext",
+        "begin\n3 3 rational\n1 0 0\n1 1e-400 0\n1 0 1e-400\nend\n",
+    );
+    let o = run(&["coords", &f, "--at", "1e-401,1e-401", "--json"]);
+    assert_eq!(
+        strs(&json_ok(&o)["points"][0]["coordinates"]),
+        vec!["4/5", "1/10", "1/10"]
+    );
+    let o = run(&["coords", &f, "--at", "1e-401,1e-401", "--f64"]);
+    assert_one_line_error(&o, &["not representable in f64"]);
+}

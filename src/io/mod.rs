@@ -387,7 +387,13 @@ pub fn read_bytes_with<Q: ExactScalar>(
     limits: &ReadLimits,
 ) -> Result<Parsed<Q>, IoError> {
     match std::str::from_utf8(bytes) {
-        Ok(text) => read_str_with(file, text, format, limits),
+        // a UTF-8 byte order mark is not part of the text
+        Ok(text) => read_str_with(
+            file,
+            text.strip_prefix('\u{feff}').unwrap_or(text),
+            format,
+            limits,
+        ),
         Err(e) => {
             let valid = bytes.get(..e.valid_up_to()).unwrap_or(&[]);
             let line = 1 + valid.iter().filter(|&&b| b == b'\n').count();

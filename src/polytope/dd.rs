@@ -157,6 +157,12 @@ fn extreme_rays_with_incidence<I: ExactInt>(
                 z.insert(i);
                 new_rays.push(r);
                 new_zeros.push(z);
+                if pos.len() + zer.len() + new_rays.len() > limits.max_dd_rays {
+                    return Err(PolytopeError::LimitExceeded {
+                        what: "the number of intermediate rays of the double description",
+                        limit: limits.max_dd_rays,
+                    });
+                }
             }
         }
         let kept = pos.len() + zer.len() + new_rays.len();
