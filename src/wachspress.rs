@@ -401,9 +401,11 @@ impl<Q: ExactScalar> Wachspress<Q> {
             &|p, y, o| p.wachspress().coordinates_f64(y, o),
         )?;
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        if !(finite(&c.weights) && finite(&c.ray_weights) && finite(&c.coordinates))
-            || !c.gradients.iter().flatten().all(|g| finite(g))
-        {
+        let all_finite = finite(&c.weights)
+            && finite(&c.ray_weights)
+            && finite(&c.coordinates)
+            && c.gradients.iter().flatten().all(|g| finite(g));
+        if !all_finite {
             return Err(CoordError::NotRepresentableInF64("the result"));
         }
         Ok(c)
