@@ -438,6 +438,21 @@ fn checks_catch_corruption() {
         .starts_with("canonical_function"));
 }
 
+/// The convex combination of the vertices with weights `mix[i]` (1 past the end of
+/// `mix`), all positive: a strictly interior point.
+fn mixed_point(p: &Polytope<Rational>, mix: &[i64]) -> Vec<Rational> {
+    let n = p.vertices().len();
+    let total: i64 = (0..n).map(|i| mix.get(i).copied().unwrap_or(1)).sum();
+    let mut x = vec![Rational::zero(); p.dim()];
+    for (i, v) in p.vertices().iter().enumerate() {
+        let t = r(mix.get(i).copied().unwrap_or(1), total);
+        for (xk, vk) in x.iter_mut().zip(v) {
+            xk.add_assign(&t.mul(vk));
+        }
+    }
+    x
+}
+
 fn point_sets() -> impl Strategy<Value = Vec<Vec<i64>>> {
     (2usize..=5).prop_flat_map(|d| {
         let max = match d {
@@ -514,15 +529,7 @@ proptest! {
         let p = Polytope::from_vertices(&ints(&points));
         prop_assume!(p.is_ok());
         let p = p.unwrap();
-        let total: i64 = mix.iter().take(p.vertices().len()).sum::<i64>()
-            + (p.vertices().len().saturating_sub(mix.len())) as i64;
-        let mut x = vec![Rational::zero(); p.dim()];
-        for (i, v) in p.vertices().iter().enumerate() {
-            let t = r(mix.get(i).copied().unwrap_or(1), total);
-            for (xk, vk) in x.iter_mut().zip(v) {
-                xk.add_assign(&t.mul(vk));
-            }
-        }
+        let x = mixed_point(&p, &mix);
         let pd = polar_dual(&p, &x).unwrap();
         prop_assert_eq!(check_all(&pd), Ok(()));
         let c = p.wachspress().coordinates(&x, &Options::default()).unwrap();
@@ -629,15 +636,7 @@ proptest! {
         let p = Polytope::from_vertices(&rows);
         prop_assume!(p.is_ok());
         let p = p.unwrap();
-        let n = p.vertices().len();
-        let total: i64 = (0..n).map(|i| mix.get(i).copied().unwrap_or(1)).sum();
-        let mut x = vec![Rational::zero(); p.dim()];
-        for (i, v) in p.vertices().iter().enumerate() {
-            let t = r(mix.get(i).copied().unwrap_or(1), total);
-            for (xk, vk) in x.iter_mut().zip(v) {
-                xk.add_assign(&t.mul(vk));
-            }
-        }
+        let x = mixed_point(&p, &mix);
         let pd = polar_dual(&p, &x).unwrap();
         prop_assert_eq!(check_all(&pd), Ok(()));
         let c = p.wachspress().coordinates(&x, &Options::default()).unwrap();
