@@ -44,13 +44,21 @@ fn word_is(line: &str, w: &str) -> bool {
     first_word(line).is_some_and(|f| f.eq_ignore_ascii_case(w))
 }
 
-/// Parses a count: a positive integer within `limit`.
-fn parse_count(
+/// Parses a count within `limit`: decimal digits (a leading `+` only if `plus_ok`; the
+/// value 0 only if `zero_ok`). Shared by the cdd header and the OFF counts.
+pub(super) fn parse_count(
     text: &str,
     what: &'static str,
-    limit: usize,
     line: usize,
+    limit: usize,
+    zero_ok: bool,
+    plus_ok: bool,
 ) -> Result<usize, ParseError> {
+    let tok = if plus_ok {
+        text.strip_prefix('+').unwrap_or(text)
+    } else {
+        text
+    };
     let bad = || {
         ParseError::at(
             line,
@@ -60,12 +68,11 @@ fn parse_count(
             },
         )
     };
-    let digits = text.strip_prefix('+').unwrap_or(text);
-    if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+    if tok.is_empty() || !tok.bytes().all(|b| b.is_ascii_digit()) {
         return Err(bad());
     }
-    let significant = digits.trim_start_matches('0');
-    if significant.is_empty() {
+    let significant = tok.trim_start_matches('0');
+    if significant.is_empty() && !zero_ok {
         return Err(bad());
     }
     let too_large = || {
@@ -81,7 +88,11 @@ fn parse_count(
     if significant.len() > 19 {
         return Err(too_large());
     }
-    let v: u64 = significant.parse().map_err(|_| too_large())?;
+    let v: u64 = if significant.is_empty() {
+        0
+    } else {
+        significant.parse().map_err(|_| too_large())?
+    };
     match usize::try_from(v) {
         Ok(v) if v <= limit => Ok(v),
         _ => Err(too_large()),
@@ -205,8 +216,22 @@ pub fn read_cdd_with<Q: ExactScalar>(
             },
         ));
     }
-    let m = parse_count(tokens[0], "m (the row count)", limits.max_rows, hno)?;
-    let n = parse_count(tokens[1], "n (the column count)", limits.max_columns, hno)?;
+    let m = parse_count(
+        tokens[0],
+        "m (the row count)",
+        hno,
+        limits.max_rows,
+        false,
+        true,
+    )?;
+    let n = parse_count(
+        tokens[1],
+        "n (the column count)",
+        hno,
+        limits.max_columns,
+        false,
+        true,
+    )?;
     if n < 2 {
         return Err(ParseError::at(hno, ErrorKind::TooFewColumns { n }));
     }

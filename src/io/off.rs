@@ -14,6 +14,7 @@
 //! ([`parse_number`](super::parse_number)). Variants with colours, normals or texture
 //! coordinates per vertex (`COFF`, `NOFF`, `STOFF`, …) and `OFF BINARY` are rejected.
 
+use super::cdd::parse_count;
 use super::error::{ErrorKind, ParseError};
 use super::number::{parse_number_with, snippet};
 use super::{Parsed, ReadLimits, Rows};
@@ -23,53 +24,6 @@ use crate::scalar::ExactScalar;
 /// Reads an OFF file with the default [`ReadLimits`]: all vertices as points.
 pub fn read_off<Q: ExactScalar>(text: &str) -> Result<Parsed<Q>, ParseError> {
     read_off_with(text, &ReadLimits::default())
-}
-
-fn count(
-    tok: &str,
-    what: &'static str,
-    line: usize,
-    limit: usize,
-    zero_ok: bool,
-) -> Result<usize, ParseError> {
-    let bad = || {
-        ParseError::at(
-            line,
-            ErrorKind::BadCount {
-                what,
-                text: snippet(tok, 40),
-            },
-        )
-    };
-    if tok.is_empty() || !tok.bytes().all(|b| b.is_ascii_digit()) {
-        return Err(bad());
-    }
-    let significant = tok.trim_start_matches('0');
-    if significant.is_empty() && !zero_ok {
-        return Err(bad());
-    }
-    let too_large = || {
-        ParseError::at(
-            line,
-            ErrorKind::LimitExceeded {
-                what,
-                value: snippet(significant, 40),
-                limit,
-            },
-        )
-    };
-    if significant.len() > 19 {
-        return Err(too_large());
-    }
-    let v: u64 = if significant.is_empty() {
-        0
-    } else {
-        significant.parse().map_err(|_| too_large())?
-    };
-    match usize::try_from(v) {
-        Ok(v) if v <= limit => Ok(v),
-        _ => Err(too_large()),
-    }
 }
 
 /// [`read_off`] with explicit limits.
@@ -140,11 +94,12 @@ pub fn read_off_with<Q: ExactScalar>(
         }
         if header_word == "nOFF" {
             // The dimension is the first word after the header.
-            let d = count(
+            let d = parse_count(
                 toks.first().copied().unwrap_or(""),
                 "the dimension of nOFF",
                 count_no,
                 limits.max_columns.saturating_sub(1),
+                false,
                 false,
             )?;
             dim = d;
@@ -177,16 +132,24 @@ pub fn read_off_with<Q: ExactScalar>(
             },
         ));
     }
-    let nv = count(
+    let nv = parse_count(
         toks[0],
         "the vertex count",
         count_no,
         limits.max_rows,
         false,
+        false,
     )?;
-    let nf = count(toks[1], "the face count", count_no, limits.max_rows, true)?;
+    let nf = parse_count(
+        toks[1],
+        "the face count",
+        count_no,
+        limits.max_rows,
+        true,
+        false,
+    )?;
     if let Some(ne) = toks.get(2) {
-        count(ne, "the edge count", count_no, usize::MAX, true)?;
+        parse_count(ne, "the edge count", count_no, usize::MAX, true, false)?;
     }
 
     let mut gens = Vec::new();
