@@ -164,6 +164,24 @@ pub fn cofactor_vector<T: Scalar>(rows: &[Vec<T>]) -> Vec<T> {
         .collect()
 }
 
+/// The lexicographically first set of columns of `rows` that are linearly independent and
+/// span the column space: the pivot columns of a row echelon form (one elimination pass).
+///
+/// The coordinate projection onto these columns is injective on the row space of `rows`,
+/// so it is a chart of the linear span of the rows (used to rebuild a face of a polytope in
+/// its own affine hull). Cost: one Gaussian elimination.
+///
+/// ```
+/// use polardual::linalg::independent_columns;
+/// // rows spanning {y : y_0 = y_1}: columns 0 and 2 suffice (column 1 repeats column 0)
+/// let rows = vec![vec![1.0, 1.0, 0.0], vec![2.0, 2.0, 1.0]];
+/// assert_eq!(independent_columns(&rows), vec![0, 2]);
+/// ```
+pub fn independent_columns<T: Scalar>(rows: &[Vec<T>]) -> Vec<usize> {
+    let mut m = rows.to_vec();
+    echelon(&mut m).0
+}
+
 /// Solves `A x = b` for a square non-singular `A`; `None` if `A` is singular.
 ///
 /// # Panics

@@ -26,7 +26,7 @@
 //! recorded in `BENCHMARKS.md`): absolute error of a coordinate at most 1.8e-15 in 2D,
 //! 2.2e-15 in 3D, 6.9e-15 in 4D, 1.4e-14 in 5D.
 
-use crate::linalg::{det_int, rank};
+use crate::linalg::{det_int, independent_columns};
 use crate::polytope::triangulation::{pulling_triangulation, Pull};
 use crate::polytope::{EdgeEnd, Generator, Polytope, PolytopeError};
 use crate::scalar::{ExactInt, ExactScalar, Scalar};
@@ -497,21 +497,8 @@ impl<Q: ExactScalar> Wachspress<Q> {
             })
             .collect();
         dirs.extend(face_rays.iter().map(|&r| self.p.rays()[r].clone()));
-        let k = rank(&dirs);
-        let mut cols: Vec<usize> = Vec::new();
-        for c in 0..d {
-            cols.push(c);
-            let sub: Vec<Vec<Q>> = dirs
-                .iter()
-                .map(|v| cols.iter().map(|&j| v[j].clone()).collect())
-                .collect();
-            if rank(&sub) < cols.len() {
-                cols.pop();
-            }
-            if cols.len() == k {
-                break;
-            }
-        }
+        let cols = independent_columns(&dirs);
+        let k = cols.len();
         let proj = |v: &[Q]| cols.iter().map(|&j| v[j].clone()).collect::<Vec<Q>>();
         let (mut w, mut mu) = (zero(), vec![T::zero(); nr]);
         let xk = proj(x);
