@@ -10,6 +10,7 @@
 #![warn(missing_docs)]
 
 pub mod check;
+pub mod cone;
 pub mod corpus;
 pub mod dual;
 pub mod fuzz;
