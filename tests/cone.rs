@@ -49,10 +49,6 @@ fn qv(v: &[i64]) -> Vec<Rational> {
     v.iter().map(|&x| q(x)).collect()
 }
 
-fn rays_of(rows: &[Generator<Rational>]) -> Vec<Vec<Rational>> {
-    rows.iter().map(|g| g.coords().to_vec()).collect()
-}
-
 /// `Σ_k c_k r_k` for the given rays.
 fn combination(rays: &[Vec<Rational>], c: &[i64]) -> Vec<Rational> {
     let d = rays[0].len();
