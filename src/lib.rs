@@ -9,6 +9,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod cdv;
 pub mod check;
 pub mod cone;
 pub mod corpus;

@@ -1,0 +1,519 @@
+//! Colin de Verdière matrices of convex polytopes by the cone construction (eqs. (7), (8)).
+//!
+//! For a bounded full-dimensional polytope `P` with 0 in its interior, vertices `v_i` and
+//! edge graph `E`: at each vertex the cone of `P` at `v_i` (rays `v_j − v_i`, `ij ∈ E`)
+//! contains `−v_i` in its interior, and the vector coordinates of [`crate::cone`] give
+//! `Σ_j μ_ij (v_j − v_i) = −ω_i v_i` (eq. (7)). Then
+//!
+//! ```text
+//! M_ij = μ_ij (ij ∈ E),   M_ij = 0 (i ≠ j, ij ∉ E),   M_ii = ω_i − Σ_j μ_ij     (eq. (8))
+//! ```
+//!
+//! and `M V = 0` (V the vertex matrix), row sums `ω_i = w_i(0)` (the Wachspress weights at
+//! 0), `1ᵀ M 1 = d · vol(d[P])`, `M = Mᵀ` and, by Lovász (d = 3) and Izmestiev (any d),
+//! exactly one positive eigenvalue and corank exactly `d`. This paper's sign convention has
+//! **positive** off-diagonal entries (`M_paper = −M_Lovász / 2` in 3D).
+//!
+//! Independent routes for the off-diagonal entries, tested equal to the cone route:
+//! - [`dual_wall_weights`] (any d): `M_ij = d · vol_d(conv(0, G*_ij, v_j − v_i)) / |v_j − v_i|²`,
+//!   `G*_ij` the dual vertices `a_f / b_f` of the facets through both ends (the wall
+//!   shared by the dual pyramids of `v_i` and `v_j`);
+//! - [`lovasz_weights`] (d = 3): `M_ij = |p_f − p_g| / (2 |v_i × v_j|)` for the two facets
+//!   `f, g` at the edge, a ratio of parallel vectors;
+//! - [`closed_form_2d`] (d = 2): the paper's tridiagonal (cyclic) formula, diagonal included.
+//!
+//! The checks ([`CdvMatrix::checks`]) are exact `==`.
+
+use crate::cone::{Cone, ConeError};
+use crate::dual::polar_dual;
+use crate::linalg::{det, dot};
+use crate::polytope::triangulation::{pulling_triangulation, Pull};
+use crate::polytope::Polytope;
+use crate::scalar::{ExactScalar, Scalar};
+use crate::wachspress::Options;
+use std::cmp::Ordering;
+
+/// Why the Colin de Verdière matrix of a polytope cannot be built.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum CdvError {
+    /// `P` has rays.
+    #[error("the polyhedron is unbounded ({rays} rays): a Colin de Verdière matrix needs a bounded polytope")]
+    Unbounded {
+        /// The number of extreme rays.
+        rays: usize,
+    },
+    /// The origin is not strictly inside `P`.
+    #[error("the origin is not in the interior of the polytope: it is {where_} facet {facet} ({inequality}); translate the polytope so that 0 is interior")]
+    OriginNotInterior {
+        /// "on" or "outside".
+        where_: &'static str,
+        /// The first facet with `b_f ≤ 0`.
+        facet: usize,
+        /// The facet inequality, in words.
+        inequality: String,
+    },
+    /// An internal inconsistency (please report).
+    #[error("internal error: {0}")]
+    Internal(String),
+}
+
+impl From<ConeError> for CdvError {
+    fn from(e: ConeError) -> Self {
+        CdvError::Internal(format!("the cone at a vertex: {e}"))
+    }
+}
+
+/// The outcome of the exact checks of a [`CdvMatrix`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CdvChecks {
+    /// `μ_ij = μ_ji` for every edge (the two cones computed them independently).
+    pub symmetric: Result<(), String>,
+    /// `M_ij > 0` on every edge and `M_ij = 0` off the edges.
+    pub edge_pattern: Result<(), String>,
+    /// `M V = 0`.
+    pub mv_zero: Result<(), String>,
+    /// `Σ_j M_ij = w_i(0)`, the Wachspress weights at 0 by Warren's closed form.
+    pub row_sums: Result<(), String>,
+    /// `1ᵀ M 1 = d · vol(d[P])`, the volume from a triangulation of the polar dual.
+    pub total: Result<(), String>,
+}
+
+impl CdvChecks {
+    /// `true` if every check held.
+    pub fn all_hold(&self) -> bool {
+        [
+            &self.symmetric,
+            &self.edge_pattern,
+            &self.mv_zero,
+            &self.row_sums,
+            &self.total,
+        ]
+        .iter()
+        .all(|c| c.is_ok())
+    }
+}
+
+/// The Colin de Verdière matrix of a polytope, as built by the cone construction.
+#[derive(Clone, Debug)]
+pub struct CdvMatrix<Q> {
+    p: Polytope<Q>,
+    /// The edges `(i, j)`, `i < j`, sorted (as [`Polytope::edges`]).
+    pub edges: Vec<(usize, usize)>,
+    /// `μ_ij`, from the cone at `v_i`, one per edge.
+    pub mu_ij: Vec<Q>,
+    /// `μ_ji`, from the cone at `v_j`, one per edge.
+    pub mu_ji: Vec<Q>,
+    /// `ω_i`, the dual-pyramid weight of the cone at `v_i`.
+    pub omega: Vec<Q>,
+}
+
+fn fmt_ineq<Q: Scalar>(a: &[Q], b: &Q) -> String {
+    let lhs: Vec<String> = a.iter().map(Q::to_exact_string).collect();
+    format!("({})·y ≤ {}", lhs.join(", "), b.to_exact_string())
+}
+
+fn sub<Q: Scalar>(a: &[Q], b: &[Q]) -> Vec<Q> {
+    a.iter().zip(b).map(|(x, y)| x.sub(y)).collect()
+}
+
+fn factorial<Q: Scalar>(n: usize) -> Q {
+    (1..=n).fold(Q::one(), |acc, k| acc.mul(&Q::from_i64(k as i64)))
+}
+
+/// Checks that `P` is bounded with 0 strictly inside.
+fn validate<Q: ExactScalar>(p: &Polytope<Q>) -> Result<(), CdvError> {
+    if !p.is_bounded() {
+        return Err(CdvError::Unbounded {
+            rays: p.rays().len(),
+        });
+    }
+    for (f, facet) in p.facets().iter().enumerate() {
+        let where_ = match facet.b.sign() {
+            Ordering::Greater => continue,
+            Ordering::Equal => "on",
+            Ordering::Less => "outside",
+        };
+        return Err(CdvError::OriginNotInterior {
+            where_,
+            facet: f,
+            inequality: fmt_ineq(&facet.a, &facet.b),
+        });
+    }
+    Ok(())
+}
+
+impl<Q: ExactScalar> Polytope<Q> {
+    /// The Colin de Verdière matrix by the cone construction; see [`cdv_matrix`].
+    pub fn cdv_matrix(&self) -> Result<CdvMatrix<Q>, CdvError> {
+        cdv_matrix(self)
+    }
+}
+
+/// The Colin de Verdière matrix of a bounded polytope with 0 in its interior, by the cone
+/// construction at every vertex (eqs. (7), (8)).
+///
+/// Errors: [`CdvError::Unbounded`], [`CdvError::OriginNotInterior`]. Cost: per vertex of
+/// degree `k`, two exact hulls of `k + 1` points in dimension `d` (the cone and its polar
+/// dual): linear in the number of vertices for bounded degree.
+///
+/// ```
+/// use polardual::{Polytope, Rational, Scalar};
+/// // the octahedron ±e_k: M = A, the adjacency matrix (MATH.md)
+/// let mut pts = Vec::new();
+/// for k in 0..3 {
+///     for s in [1, -1] {
+///         let mut v = vec![Rational::zero(); 3];
+///         v[k] = Rational::from_i64(s);
+///         pts.push(v);
+///     }
+/// }
+/// let m = Polytope::from_vertices(&pts).unwrap().cdv_matrix().unwrap();
+/// let dense = m.dense();
+/// assert_eq!(dense[0][2], Rational::one());  // e_1 and e_2 are adjacent
+/// assert_eq!(dense[0][1], Rational::zero()); // e_1 and −e_1 are not
+/// assert_eq!(dense[0][0], Rational::zero());
+/// assert!(m.checks().all_hold());
+/// ```
+pub fn cdv_matrix<Q: ExactScalar>(p: &Polytope<Q>) -> Result<CdvMatrix<Q>, CdvError> {
+    validate(p)?;
+    let n = p.vertices().len();
+    let edges = p.edges().to_vec();
+    let mut nbrs: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n];
+    for (e, &(i, j)) in edges.iter().enumerate() {
+        nbrs[i].push((j, e));
+        nbrs[j].push((i, e));
+    }
+    let mut mu_ij = vec![Q::zero(); edges.len()];
+    let mut mu_ji = vec![Q::zero(); edges.len()];
+    let mut omega = Vec::with_capacity(n);
+    for i in 0..n {
+        let vi = &p.vertices()[i];
+        let rays: Vec<Vec<Q>> = nbrs[i]
+            .iter()
+            .map(|&(j, _)| sub(&p.vertices()[j], vi))
+            .collect();
+        let cone = Cone::from_rays(&rays)?;
+        if !cone.redundant().is_empty() {
+            return Err(CdvError::Internal(format!(
+                "an edge direction at vertex {i} is not an extreme ray of its cone"
+            )));
+        }
+        let minus: Vec<Q> = vi.iter().map(Q::neg).collect();
+        let vc = cone.vector_coordinates(&minus)?;
+        for (k, &(j, e)) in nbrs[i].iter().enumerate() {
+            if i < j {
+                mu_ij[e] = vc.mu[k].clone();
+            } else {
+                mu_ji[e] = vc.mu[k].clone();
+            }
+        }
+        omega.push(vc.omega);
+    }
+    Ok(CdvMatrix {
+        p: p.clone(),
+        edges,
+        mu_ij,
+        mu_ji,
+        omega,
+    })
+}
+
+impl<Q: ExactScalar> CdvMatrix<Q> {
+    /// The polytope.
+    pub fn polytope(&self) -> &Polytope<Q> {
+        &self.p
+    }
+
+    /// The number of vertices `n`.
+    pub fn n(&self) -> usize {
+        self.p.vertices().len()
+    }
+
+    /// The diagonal `M_ii = ω_i − Σ_j μ_ij` (eq. (8)), with `μ_ij` from the cone at `v_i`.
+    pub fn diagonal(&self) -> Vec<Q> {
+        let mut diag = self.omega.clone();
+        for (e, &(i, j)) in self.edges.iter().enumerate() {
+            diag[i] = diag[i].sub(&self.mu_ij[e]);
+            diag[j] = diag[j].sub(&self.mu_ji[e]);
+        }
+        diag
+    }
+
+    /// Row `i` of `M` as computed at vertex `i`: sorted `(column, value)` pairs, the
+    /// diagonal included (entry `(i, j)` is `μ_ij` from the cone at `v_i`).
+    pub fn rows(&self) -> Vec<Vec<(usize, Q)>> {
+        let diag = self.diagonal();
+        let mut rows: Vec<Vec<(usize, Q)>> = diag
+            .into_iter()
+            .enumerate()
+            .map(|(i, d)| vec![(i, d)])
+            .collect();
+        for (e, &(i, j)) in self.edges.iter().enumerate() {
+            rows[i].push((j, self.mu_ij[e].clone()));
+            rows[j].push((i, self.mu_ji[e].clone()));
+        }
+        for r in &mut rows {
+            r.sort_by_key(|(c, _)| *c);
+            r.retain(|(_, v)| !v.is_zero());
+        }
+        rows
+    }
+
+    /// `M` as a dense `n × n` matrix (rows as computed at each vertex).
+    pub fn dense(&self) -> Vec<Vec<Q>> {
+        let n = self.n();
+        let mut m = vec![vec![Q::zero(); n]; n];
+        for (i, row) in self.rows().into_iter().enumerate() {
+            for (j, v) in row {
+                m[i][j] = v;
+            }
+        }
+        m
+    }
+
+    fn check_symmetric(&self) -> Result<(), String> {
+        for (e, &(i, j)) in self.edges.iter().enumerate() {
+            if self.mu_ij[e] != self.mu_ji[e] {
+                return Err(format!(
+                    "M[{i}][{j}] = {} but M[{j}][{i}] = {}",
+                    self.mu_ij[e].to_exact_string(),
+                    self.mu_ji[e].to_exact_string()
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Every exact check of the module documentation.
+    pub fn checks(&self) -> CdvChecks {
+        CdvChecks {
+            symmetric: self.check_symmetric(),
+            edge_pattern: self.check_edge_pattern(),
+            mv_zero: self.check_mv_zero(),
+            row_sums: self.check_row_sums(),
+            total: self.check_total(),
+        }
+    }
+
+    fn check_edge_pattern(&self) -> Result<(), String> {
+        let n = self.n();
+        let mut adjacent = vec![Vec::new(); n];
+        for &(i, j) in &self.edges {
+            adjacent[i].push(j);
+            adjacent[j].push(i);
+        }
+        for (i, row) in self.rows().iter().enumerate() {
+            for (j, _) in row {
+                if *j == i {
+                    continue;
+                }
+                if !adjacent[i].contains(j) {
+                    return Err(format!("M[{i}][{j}] ≠ 0 but v_{i}v_{j} is not an edge"));
+                }
+            }
+            for &j in &adjacent[i] {
+                match row.iter().find(|(c, _)| *c == j) {
+                    Some((_, v)) if v.sign() == Ordering::Greater => {}
+                    _ => {
+                        return Err(format!(
+                            "M[{i}][{j}] is not positive on the edge v_{i}v_{j}"
+                        ))
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn check_mv_zero(&self) -> Result<(), String> {
+        let d = self.p.dim();
+        for (i, row) in self.rows().iter().enumerate() {
+            for k in 0..d {
+                let s = row.iter().fold(Q::zero(), |s, (j, m)| {
+                    s.add(&m.mul(&self.p.vertices()[*j][k]))
+                });
+                if !s.is_zero() {
+                    return Err(format!("(M V)[{i}][{k}] = {}", s.to_exact_string()));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn check_row_sums(&self) -> Result<(), String> {
+        let zero = vec![Q::zero(); self.p.dim()];
+        let w = self
+            .p
+            .wachspress()
+            .coordinates(&zero, &Options::default())
+            .map_err(|e| e.to_string())?
+            .weights;
+        for (i, row) in self.rows().iter().enumerate() {
+            let s = row.iter().fold(Q::zero(), |s, (_, m)| s.add(m));
+            if s != w[i] {
+                return Err(format!(
+                    "row {i} sums to {} but the Wachspress weight w_{i}(0) is {}",
+                    s.to_exact_string(),
+                    w[i].to_exact_string()
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn check_total(&self) -> Result<(), String> {
+        let zero = vec![Q::zero(); self.p.dim()];
+        let pd = polar_dual(&self.p, &zero).map_err(|e| e.to_string())?;
+        let expected = Q::from_i64(self.p.dim() as i64).mul(&pd.volume);
+        let total = self
+            .rows()
+            .iter()
+            .flatten()
+            .fold(Q::zero(), |s, (_, m)| s.add(m));
+        if total != expected {
+            return Err(format!(
+                "1ᵀM1 = {} but d·vol(d[P]) = {}",
+                total.to_exact_string(),
+                expected.to_exact_string()
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The off-diagonal entries by the dual-wall formula (any d), one per edge of
+/// [`Polytope::edges`]: `M_ij = d · vol_d(conv(0, G*_ij, r)) / |r|²`, `r = v_j − v_i`,
+/// `G*_ij = {a_f / b_f : f through v_i and v_j}`. The volume comes from a pulling
+/// triangulation of the hull of those points.
+pub fn dual_wall_weights<Q: ExactScalar>(p: &Polytope<Q>) -> Result<Vec<Q>, CdvError> {
+    validate(p)?;
+    let d = p.dim();
+    let dual: Vec<Vec<Q>> = p
+        .facets()
+        .iter()
+        .map(|f| f.a.iter().map(|a| a.div(&f.b)).collect())
+        .collect();
+    let mut out = Vec::with_capacity(p.edges().len());
+    for &(i, j) in p.edges() {
+        let r = sub(&p.vertices()[j], &p.vertices()[i]);
+        let wall: Vec<usize> = p.vertex_facets()[i]
+            .iter()
+            .copied()
+            .filter(|f| p.vertex_facets()[j].binary_search(f).is_ok())
+            .collect();
+        let mut pts = vec![vec![Q::zero(); d], r.clone()];
+        pts.extend(wall.iter().map(|&f| dual[f].clone()));
+        let pyramid = Polytope::from_vertices(&pts)
+            .map_err(|e| CdvError::Internal(format!("the dual wall of edge {i}-{j}: {e}")))?;
+        let vol = volume(&pyramid);
+        out.push(Q::from_i64(d as i64).mul(&vol).div(&dot(&r, &r)));
+    }
+    Ok(out)
+}
+
+/// The volume of a bounded polytope, from a pulling triangulation of its face lattice.
+pub fn volume<Q: ExactScalar>(p: &Polytope<Q>) -> Q {
+    let d = p.dim();
+    let all: Vec<usize> = (0..p.vertices().len()).collect();
+    let scale = factorial::<Q>(d);
+    let mut vol = Q::zero();
+    for s in pulling_triangulation(&all, d, p.facet_vertices(), Pull::Min) {
+        let v0 = &p.vertices()[s[0]];
+        let rows: Vec<Vec<Q>> = s[1..].iter().map(|&k| sub(&p.vertices()[k], v0)).collect();
+        vol.add_assign(&det(&rows).abs());
+    }
+    vol.div(&scale)
+}
+
+/// The off-diagonal entries by Lovász's formula (d = 3 only; `None` otherwise), one per
+/// edge: `M_ij = |p_f − p_g| / (2 |v_i × v_j|)` with `p_f = a_f / b_f` for the two facets
+/// `f, g` at the edge; since `p_f − p_g ∥ v_i × v_j`, this is the ratio of any non-zero
+/// component, in absolute value.
+pub fn lovasz_weights<Q: ExactScalar>(p: &Polytope<Q>) -> Result<Option<Vec<Q>>, CdvError> {
+    validate(p)?;
+    if p.dim() != 3 {
+        return Ok(None);
+    }
+    let pf = |f: usize| -> Vec<Q> {
+        let facet = &p.facets()[f];
+        facet.a.iter().map(|a| a.div(&facet.b)).collect()
+    };
+    let mut out = Vec::with_capacity(p.edges().len());
+    for &(i, j) in p.edges() {
+        let (a, b) = (&p.vertices()[i], &p.vertices()[j]);
+        let cross = [
+            a[1].mul(&b[2]).sub(&a[2].mul(&b[1])),
+            a[2].mul(&b[0]).sub(&a[0].mul(&b[2])),
+            a[0].mul(&b[1]).sub(&a[1].mul(&b[0])),
+        ];
+        let wall: Vec<usize> = p.vertex_facets()[i]
+            .iter()
+            .copied()
+            .filter(|f| p.vertex_facets()[j].binary_search(f).is_ok())
+            .collect();
+        if wall.len() != 2 {
+            return Err(CdvError::Internal(format!(
+                "edge {i}-{j} of a 3-polytope lies on {} facets",
+                wall.len()
+            )));
+        }
+        let diff = sub(&pf(wall[0]), &pf(wall[1]));
+        let k = (0..3)
+            .find(|&k| !cross[k].is_zero())
+            .ok_or_else(|| CdvError::Internal("v_i × v_j = 0".into()))?;
+        let ratio = diff[k].div(&cross[k]);
+        for c in 0..3 {
+            if diff[c] != ratio.mul(&cross[c]) {
+                return Err(CdvError::Internal(format!(
+                    "p_f − p_g is not parallel to v_i × v_j at edge {i}-{j}"
+                )));
+            }
+        }
+        out.push(ratio.abs().div(&Q::from_i64(2)));
+    }
+    Ok(Some(out))
+}
+
+/// The paper's 2D closed form (d = 2 only; `None` otherwise), as a dense matrix: with the
+/// vertices in counter-clockwise order around 0, `M_{i,i±1} = 1/Det[…]` (the two
+/// consecutive vertices, in order) and
+/// `M_ii = −Det[v_{i−1}, v_{i+1}] / (Det[v_{i−1}, v_i] Det[v_i, v_{i+1}])`.
+pub fn closed_form_2d<Q: ExactScalar>(p: &Polytope<Q>) -> Result<Option<Vec<Vec<Q>>>, CdvError> {
+    validate(p)?;
+    if p.dim() != 2 {
+        return Ok(None);
+    }
+    let n = p.vertices().len();
+    let v = p.vertices();
+    let det2 = |a: &[Q], b: &[Q]| a[0].mul(&b[1]).sub(&a[1].mul(&b[0]));
+    // the cycle of the polygon from its edges
+    let mut nb = vec![Vec::new(); n];
+    for &(i, j) in p.edges() {
+        nb[i].push(j);
+        nb[j].push(i);
+    }
+    let mut cycle = vec![0usize];
+    let mut prev = usize::MAX;
+    while cycle.len() < n {
+        let cur = cycle[cycle.len() - 1];
+        let next = *nb[cur]
+            .iter()
+            .find(|&&j| j != prev)
+            .ok_or_else(|| CdvError::Internal("the polygon's edges are not a cycle".into()))?;
+        prev = cur;
+        cycle.push(next);
+    }
+    if det2(&v[cycle[0]], &v[cycle[1]]).sign() == Ordering::Less {
+        cycle.reverse();
+    }
+    let mut m = vec![vec![Q::zero(); n]; n];
+    for k in 0..n {
+        let (a, b, c) = (cycle[(k + n - 1) % n], cycle[k], cycle[(k + 1) % n]);
+        let dab = det2(&v[a], &v[b]);
+        let dbc = det2(&v[b], &v[c]);
+        m[b][a] = dab.recip();
+        m[b][c] = dbc.recip();
+        m[b][b] = det2(&v[a], &v[c]).neg().div(&dab.mul(&dbc));
+    }
+    Ok(Some(m))
+}

@@ -1,0 +1,246 @@
+//! Colin de Verdière matrices (eqs. (7), (8)), exact (`==` on rationals): the reference
+//! matrices of MATH.md, the independent routes (2D closed form, Lovász's 3D formula, the
+//! dual-wall formula in any dimension) against the cone construction, and the exact checks.
+
+use polardual::cdv::{closed_form_2d, dual_wall_weights, lovasz_weights, CdvError};
+use polardual::{Generator, Polytope, Rational, Scalar};
+use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
+
+#[cfg(not(feature = "proptest"))]
+#[allow(dead_code)]
+#[path = "../src/strategies.rs"]
+mod strategies;
+#[cfg(not(feature = "proptest"))]
+use polardual::linalg;
+#[cfg(feature = "proptest")]
+use polardual::strategies;
+
+use strategies::{polytope_with_interior_point, rational_point_set};
+
+fn config(cases: u32) -> ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(cases);
+    ProptestConfig {
+        cases,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(
+            "proptest-regressions/cdv.txt",
+        ))),
+        ..ProptestConfig::default()
+    }
+}
+
+fn q(n: i64) -> Rational {
+    Rational::from_i64(n)
+}
+
+fn qr(n: i64, d: i64) -> Rational {
+    Rational::from_ratio(n, d)
+}
+
+fn qv(v: &[i64]) -> Vec<Rational> {
+    v.iter().map(|&x| q(x)).collect()
+}
+
+/// The points translated so that their centroid (an interior point of their hull) is 0.
+fn centred(points: &[Vec<Rational>]) -> Vec<Vec<Rational>> {
+    let d = points[0].len();
+    let n = q(points.len() as i64);
+    let c: Vec<Rational> = (0..d)
+        .map(|k| points.iter().fold(q(0), |s, p| s.add(&p[k])).div(&n))
+        .collect();
+    points
+        .iter()
+        .map(|p| p.iter().zip(&c).map(|(a, b)| a.sub(b)).collect())
+        .collect()
+}
+
+/// The adjacency matrix of the polytope's edge graph.
+fn adjacency(p: &Polytope<Rational>) -> Vec<Vec<Rational>> {
+    let n = p.vertices().len();
+    let mut a = vec![vec![q(0); n]; n];
+    for &(i, j) in p.edges() {
+        a[i][j] = q(1);
+        a[j][i] = q(1);
+    }
+    a
+}
+
+fn cube() -> Polytope<Rational> {
+    let pts: Vec<Vec<Rational>> = (0..8)
+        .map(|m| {
+            (0..3)
+                .map(|k| q(if (m >> k) & 1 == 1 { 1 } else { -1 }))
+                .collect()
+        })
+        .collect();
+    Polytope::from_vertices(&pts).unwrap()
+}
+
+fn octahedron() -> Polytope<Rational> {
+    let mut pts = Vec::new();
+    for k in 0..3 {
+        for s in [1, -1] {
+            let mut v = qv(&[0, 0, 0]);
+            v[k] = q(s);
+            pts.push(v);
+        }
+    }
+    Polytope::from_vertices(&pts).unwrap()
+}
+
+fn tetrahedron() -> Polytope<Rational> {
+    let pts = [[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]];
+    Polytope::from_vertices(&pts.iter().map(|v| qv(v)).collect::<Vec<_>>()).unwrap()
+}
+
+#[test]
+fn reference_matrices() {
+    // MATH.md, "Public reference values": cube [−1,1]³: M = (A − I)/4
+    let p = cube();
+    let a = adjacency(&p);
+    let m = p.cdv_matrix().unwrap();
+    let expected: Vec<Vec<Rational>> = (0..8)
+        .map(|i| {
+            (0..8)
+                .map(|j| a[i][j].sub(&q(if i == j { 1 } else { 0 })).div(&q(4)))
+                .collect()
+        })
+        .collect();
+    assert_eq!(m.dense(), expected);
+    assert!(m.checks().all_hold());
+    // octahedron ±e_k: M = A
+    let p = octahedron();
+    let m = p.cdv_matrix().unwrap();
+    assert_eq!(m.dense(), adjacency(&p));
+    assert!(m.checks().all_hold());
+    // tetrahedron (1,1,1),(1,−1,−1),(−1,1,−1),(−1,−1,1): every entry 1/2
+    let m = tetrahedron().cdv_matrix().unwrap();
+    assert_eq!(m.dense(), vec![vec![qr(1, 2); 4]; 4]);
+    assert!(m.checks().all_hold());
+}
+
+#[test]
+fn square_by_hand() {
+    // the square [−1,1]²: by the paper's 2D formula, consecutive vertices v_i, v_{i+1}
+    // have Det = 2, so M_{i,i±1} = 1/2, and v_{i−1}, v_{i+1} are opposite (Det = 0), so
+    // M_ii = 0; the row sums 1 are the Wachspress weights at 0 (= 2·area(conv(0, e_1, e_2)) = 1).
+    let pts: Vec<Vec<Rational>> = [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+        .iter()
+        .map(|v| qv(v))
+        .collect();
+    let p = Polytope::from_vertices(&pts).unwrap();
+    let m = p.cdv_matrix().unwrap();
+    let h = qr(1, 2);
+    let z = q(0);
+    let expected = vec![
+        vec![z.clone(), h.clone(), z.clone(), h.clone()],
+        vec![h.clone(), z.clone(), h.clone(), z.clone()],
+        vec![z.clone(), h.clone(), z.clone(), h.clone()],
+        vec![h.clone(), z.clone(), h.clone(), z.clone()],
+    ];
+    assert_eq!(m.dense(), expected);
+    assert_eq!(closed_form_2d(&p).unwrap().unwrap(), expected);
+}
+
+#[test]
+fn closed_form_2d_route() {
+    proptest!(config(128), |(pts in rational_point_set(2, 3..12))| {
+        let p = Polytope::from_vertices(&centred(&pts)).unwrap();
+        let m = p.cdv_matrix().unwrap();
+        prop_assert_eq!(m.dense(), closed_form_2d(&p).unwrap().unwrap());
+        prop_assert!(m.checks().all_hold(), "{:?}", m.checks());
+    });
+}
+
+#[test]
+fn lovasz_route_3d() {
+    proptest!(config(48), |(pts in rational_point_set(3, 4..20))| {
+        let p = Polytope::from_vertices(&centred(&pts)).unwrap();
+        let m = p.cdv_matrix().unwrap();
+        let lov = lovasz_weights(&p).unwrap().unwrap();
+        prop_assert_eq!(&m.mu_ij, &lov);
+        prop_assert_eq!(&m.mu_ji, &lov);
+        prop_assert_eq!(&dual_wall_weights(&p).unwrap(), &lov);
+        prop_assert!(m.checks().all_hold(), "{:?}", m.checks());
+    });
+}
+
+#[test]
+fn dual_wall_route_any_dimension() {
+    for dim in [2usize, 3, 4, 5] {
+        proptest!(config(if dim < 5 { 24 } else { 8 }), |((pts, _) in polytope_with_interior_point(dim))| {
+            let p = Polytope::from_vertices(&centred(&pts)).unwrap();
+            let m = p.cdv_matrix().unwrap();
+            let wall = dual_wall_weights(&p).unwrap();
+            prop_assert_eq!(&m.mu_ij, &wall);
+            prop_assert_eq!(&m.mu_ji, &wall);
+        });
+    }
+}
+
+#[test]
+fn symmetric_and_mv_zero() {
+    for dim in [2usize, 3, 4] {
+        proptest!(config(16), |((pts, _) in polytope_with_interior_point(dim))| {
+            let p = Polytope::from_vertices(&centred(&pts)).unwrap();
+            let m = p.cdv_matrix().unwrap();
+            let c = m.checks();
+            prop_assert!(c.all_hold(), "{:?}", c);
+            // each check can fail: perturb one μ, then symmetry, M V = 0 fail; the row sums
+            // fail because ω no longer matches; perturbing ω breaks the row sums and M V = 0
+            let mut bad = m.clone();
+            bad.mu_ij[0] = bad.mu_ij[0].add(&q(1));
+            let c = bad.checks();
+            prop_assert!(c.symmetric.is_err() && c.mv_zero.is_err(), "{:?}", c);
+            let mut bad = m.clone();
+            bad.omega[0] = bad.omega[0].add(&q(1));
+            let c = bad.checks();
+            prop_assert!(c.row_sums.is_err() && c.mv_zero.is_err() && c.total.is_err(), "{:?}", c);
+            let mut bad = m.clone();
+            bad.mu_ij[0] = q(0);
+            bad.mu_ji[0] = q(0);
+            prop_assert!(bad.checks().edge_pattern.is_err());
+        });
+    }
+}
+
+#[test]
+fn bad_polytopes() {
+    // origin on a facet: the square [0,1]²
+    let sq: Vec<Vec<Rational>> = [[0, 0], [1, 0], [1, 1], [0, 1]]
+        .iter()
+        .map(|v| qv(v))
+        .collect();
+    let p = Polytope::from_vertices(&sq).unwrap();
+    assert!(matches!(
+        p.cdv_matrix(),
+        Err(CdvError::OriginNotInterior { where_: "on", .. })
+    ));
+    // origin outside
+    let sq: Vec<Vec<Rational>> = [[1, 1], [2, 1], [2, 2], [1, 2]]
+        .iter()
+        .map(|v| qv(v))
+        .collect();
+    let p = Polytope::from_vertices(&sq).unwrap();
+    assert!(matches!(
+        p.cdv_matrix(),
+        Err(CdvError::OriginNotInterior {
+            where_: "outside",
+            ..
+        })
+    ));
+    // unbounded
+    let rows = vec![
+        Generator::Point(qv(&[-1, -1])),
+        Generator::Ray(qv(&[1, 0])),
+        Generator::Ray(qv(&[0, 1])),
+    ];
+    let p = Polytope::from_generators(&rows).unwrap();
+    assert!(matches!(
+        p.cdv_matrix(),
+        Err(CdvError::Unbounded { rays: 2 })
+    ));
+}
