@@ -186,9 +186,9 @@ pub fn cdv_matrix<Q: ExactScalar>(p: &Polytope<Q>) -> Result<CdvMatrix<Q>, CdvEr
     let mut mu_ij = vec![Q::zero(); edges.len()];
     let mut mu_ji = vec![Q::zero(); edges.len()];
     let mut omega = Vec::with_capacity(n);
-    for i in 0..n {
+    for (i, nb) in nbrs.iter().enumerate() {
         let vi = &p.vertices()[i];
-        let rays: Vec<Vec<Q>> = nbrs[i]
+        let rays: Vec<Vec<Q>> = nb
             .iter()
             .map(|&(j, _)| sub(&p.vertices()[j], vi))
             .collect();
@@ -200,7 +200,7 @@ pub fn cdv_matrix<Q: ExactScalar>(p: &Polytope<Q>) -> Result<CdvMatrix<Q>, CdvEr
         }
         let minus: Vec<Q> = vi.iter().map(Q::neg).collect();
         let vc = cone.vector_coordinates(&minus)?;
-        for (k, &(j, e)) in nbrs[i].iter().enumerate() {
+        for (k, &(j, e)) in nb.iter().enumerate() {
             if i < j {
                 mu_ij[e] = vc.mu[k].clone();
             } else {
