@@ -188,10 +188,7 @@ pub fn cdv_matrix<Q: ExactScalar>(p: &Polytope<Q>) -> Result<CdvMatrix<Q>, CdvEr
     let mut omega = Vec::with_capacity(n);
     for (i, nb) in nbrs.iter().enumerate() {
         let vi = &p.vertices()[i];
-        let rays: Vec<Vec<Q>> = nb
-            .iter()
-            .map(|&(j, _)| sub(&p.vertices()[j], vi))
-            .collect();
+        let rays: Vec<Vec<Q>> = nb.iter().map(|&(j, _)| sub(&p.vertices()[j], vi)).collect();
         let cone = Cone::from_rays(&rays)?;
         if !cone.redundant().is_empty() {
             return Err(CdvError::Internal(format!(

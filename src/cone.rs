@@ -173,16 +173,22 @@ impl<Q: ExactScalar> Cone<Q> {
                 }
             }
         }
-        let ray_rows: Vec<Generator<Q>> = rows.iter().filter(|g| g.is_ray()).cloned().collect();
-        if ray_rows.is_empty() {
+        if !rows.iter().any(Generator::is_ray) {
             return Err(ConeError::Polytope(PolytopeError::Empty));
         }
-        let p = Polytope::from_generators(&ray_rows)?;
-        let rays: Vec<Vec<Q>> = ray_rows.iter().map(|g| g.coords().to_vec()).collect();
-        let extreme: Vec<Option<usize>> = p
-            .input_roles()
+        // the apex rows (if any) go to the hull engine too, so that its row indices are the
+        // input's
+        let p = Polytope::from_generators(rows)?;
+        let rays: Vec<Vec<Q>> = rows
             .iter()
-            .map(|r| match r {
+            .filter(|g| g.is_ray())
+            .map(|g| g.coords().to_vec())
+            .collect();
+        let extreme: Vec<Option<usize>> = rows
+            .iter()
+            .zip(p.input_roles())
+            .filter(|(g, _)| g.is_ray())
+            .map(|(_, r)| match r {
                 RowRole::Ray(j) => Some(*j),
                 _ => None,
             })
