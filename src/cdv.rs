@@ -25,7 +25,6 @@
 //! The checks ([`CdvMatrix::checks`]) are exact `==`.
 
 use crate::cone::{Cone, ConeError};
-use crate::dual::polar_dual;
 use crate::linalg::{det, dot};
 use crate::polytope::triangulation::{pulling_triangulation, Pull};
 use crate::polytope::Polytope;
@@ -359,9 +358,7 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
     }
 
     fn check_total(&self) -> Result<(), String> {
-        let zero = vec![Q::zero(); self.p.dim()];
-        let pd = polar_dual(&self.p, &zero).map_err(|e| e.to_string())?;
-        let expected = Q::from_i64(self.p.dim() as i64).mul(&pd.volume);
+        let expected = Q::from_i64(self.p.dim() as i64).mul(&dual_volume(&self.p));
         let total = self
             .rows()
             .iter()
@@ -376,6 +373,27 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
         }
         Ok(())
     }
+}
+
+/// `vol(d[P])` for a bounded `P` with 0 inside: the polar dual has the vertices
+/// `p_f = a_f / b_f` and one facet `{p_f : f ∋ v_i}` per vertex of `P`, so a pulling
+/// triangulation ([`Pull::Min`], pulling a dual vertex, not the origin) of that face
+/// structure gives the volume without a new hull and without the dual pyramids.
+pub fn dual_volume<Q: ExactScalar>(p: &Polytope<Q>) -> Q {
+    let d = p.dim();
+    let dual: Vec<Vec<Q>> = p
+        .facets()
+        .iter()
+        .map(|f| f.a.iter().map(|a| a.div(&f.b)).collect())
+        .collect();
+    let all: Vec<usize> = (0..dual.len()).collect();
+    let mut vol = Q::zero();
+    for s in pulling_triangulation(&all, d, p.vertex_facets(), Pull::Min) {
+        let q0 = &dual[s[0]];
+        let rows: Vec<Vec<Q>> = s[1..].iter().map(|&k| sub(&dual[k], q0)).collect();
+        vol.add_assign(&det(&rows).abs());
+    }
+    vol.div(&factorial::<Q>(d))
 }
 
 /// The off-diagonal entries by the dual-wall formula (any d), one per edge of

@@ -2,7 +2,8 @@
 //! matrices of MATH.md, the independent routes (2D closed form, Lovász's 3D formula, the
 //! dual-wall formula in any dimension) against the cone construction, and the exact checks.
 
-use polardual::cdv::{closed_form_2d, dual_wall_weights, lovasz_weights, CdvError};
+use polardual::cdv::{closed_form_2d, dual_volume, dual_wall_weights, lovasz_weights, CdvError};
+use polardual::dual::polar_dual;
 use polardual::{Generator, Polytope, Rational, Scalar};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
@@ -189,6 +190,10 @@ fn symmetric_and_mv_zero() {
             let m = p.cdv_matrix().unwrap();
             let c = m.checks();
             prop_assert!(c.all_hold(), "{:?}", c);
+            // the dual volume of the `total` check against the polar dual's own hull and
+            // triangulation
+            let zero = vec![q(0); dim];
+            prop_assert_eq!(dual_volume(&p), polar_dual(&p, &zero).unwrap().volume);
             // each check can fail: perturb one μ, then symmetry, M V = 0 fail; the row sums
             // fail because ω no longer matches; perturbing ω breaks the row sums and M V = 0
             let mut bad = m.clone();
