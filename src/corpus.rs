@@ -89,6 +89,17 @@ pub fn corpus_in<Q: ExactScalar>() -> Vec<Case<Q>> {
         ));
     }
     out.push(v_case(
+        "tetrahedron_alt".into(),
+        to_points(ipts(&[
+            &[1, 1, 1],
+            &[1, -1, -1],
+            &[-1, 1, -1],
+            &[-1, -1, 1],
+        ])),
+        "regular tetrahedron of alternate cube vertices; MATH.md's CdV reference: every entry 1/2"
+            .into(),
+    ));
+    out.push(v_case(
         "cyclic_12_4".into(),
         cyclic_points(12, 4),
         "cyclic polytope C(12,4): moment curve (t, t², t³, t⁴), t = 1..12; 54 facets by Gale's evenness".into(),
@@ -150,6 +161,12 @@ pub fn corpus_in<Q: ExactScalar>() -> Vec<Case<Q>> {
         "cloud_3".into(),
         random_cloud(3, 40, 6, 1, 0x5eed_0002),
         "40 pseudo-random integer points in [-6,6]³ (fixed-seed LCG, duplicates dropped)".into(),
+    ));
+    out.push(v_case(
+        "cloud_3_rational".into(),
+        random_cloud(3, 40, 20, 7, 0x5eed_0007),
+        "40 pseudo-random points with coordinates p/7, |p| ≤ 20 (fixed-seed LCG, duplicates dropped): a random rational 3-polytope"
+            .into(),
     ));
     out.push(v_case(
         "cloud_2_rational".into(),

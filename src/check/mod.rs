@@ -52,6 +52,9 @@
 //! | [`ROUTES_AGREE`] | the dual-pyramid weights and ray weights (route (a)) equal Warren's closed form (route (b)), and so do the coordinates |
 //! | [`CANONICAL_FUNCTION`] | `Σ_i w_i = d · vol(d[P − x])` (the volume from an independent triangulation of the dual) |
 
+mod cone_cdv;
+pub use cone_cdv::*;
+
 use crate::corpus::{corpus, Case, CaseInput};
 use crate::dual::{self, polar_dual, PolarDual};
 use crate::linalg::{dot, null_space, rank, solve};
@@ -253,6 +256,10 @@ pub fn check_case<Q: ExactScalar>(case: &Case<Q>) -> CaseReport {
             checks.extend(view_checks(&case.input, &h));
             if h.dim <= COORDINATE_CHECKS_MAX_DIM {
                 checks.extend(coordinate_checks(&p));
+                checks.extend(cone_checks(&p));
+                if p.is_bounded() {
+                    checks.extend(cdv_checks(&case.name, &p));
+                }
             }
             CaseReport {
                 name: case.name.clone(),
