@@ -1,0 +1,43 @@
+//! `polardual-checker FILE...`: one line per file, exit 0 (all ok), 1 (a check failed),
+//! 2 (a file unreadable or malformed, or bad usage).
+
+#![forbid(unsafe_code)]
+
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let files: Vec<String> = std::env::args().skip(1).collect();
+    if files.is_empty() || files.iter().any(|f| f == "-h" || f == "--help") {
+        eprintln!("error: usage: polardual-checker FILE... (each a polardual JSON document: cdv certificate, coords --json or cone --json output)");
+        return ExitCode::from(2);
+    }
+    let mut failed = false;
+    let mut malformed = false;
+    for f in &files {
+        let text = match std::fs::read_to_string(f) {
+            Ok(t) => t,
+            Err(e) => {
+                eprintln!("error: {f}: cannot read: {e}");
+                malformed = true;
+                continue;
+            }
+        };
+        match polardual_checker::check_str(&text) {
+            Ok(o) => {
+                println!("{f}: {}", o.line());
+                failed |= !o.ok();
+            }
+            Err(e) => {
+                eprintln!("error: {f}: {e}");
+                malformed = true;
+            }
+        }
+    }
+    ExitCode::from(if malformed {
+        2
+    } else if failed {
+        1
+    } else {
+        0
+    })
+}
