@@ -572,3 +572,618 @@ pub fn distinct(xs: &[usize]) -> bool {
     let mut seen = HashSet::new();
     xs.iter().all(|x| seen.insert(*x))
 }
+
+#[cfg(test)]
+mod tests {
+    //! Hand-made certificates. Provenance of every expected value is stated; the
+    //! factorizations are produced by `ldl`, a dense textbook elimination written here for
+    //! the tests (not polardual's), and are re-checked by the code under test.
+    use super::*;
+    use crate::check_value;
+    use crate::json::parse_rational;
+    use serde_json::json;
+
+    fn q(p: i64, r: i64) -> BigRational {
+        BigRational::new(p.into(), r.into())
+    }
+
+    /// Symmetric elimination over Q: a nonzero diagonal pivot if one remains (1×1),
+    /// else a nonzero off-diagonal pair (2×2 block with zero diagonal, det < 0), else the
+    /// rest is zero. Returns (permutation, strictly lower L entries, blocks).
+    #[allow(clippy::type_complexity, clippy::needless_range_loop)]
+    fn ldl(
+        a: &[Vec<BigRational>],
+    ) -> (
+        Vec<usize>,
+        Vec<(usize, usize, BigRational)>,
+        Vec<(usize, Block)>,
+    ) {
+        let n = a.len();
+        let mut perm: Vec<usize> = (0..n).collect();
+        let mut s = a.to_vec(); // the working (permuted) matrix, Schur complements below
+        let mut l = vec![vec![BigRational::zero(); n]; n];
+        let mut blocks = Vec::new();
+        let swap = |s: &mut Vec<Vec<BigRational>>,
+                    l: &mut Vec<Vec<BigRational>>,
+                    perm: &mut Vec<usize>,
+                    i: usize,
+                    j: usize| {
+            s.swap(i, j);
+            for row in s.iter_mut() {
+                row.swap(i, j);
+            }
+            l.swap(i, j); // only the already computed columns (< current k) are nonzero
+            perm.swap(i, j);
+        };
+        let mut k = 0;
+        while k < n {
+            if let Some(p) = (k..n).find(|&p| !s[p][p].is_zero()) {
+                swap(&mut s, &mut l, &mut perm, k, p);
+                let a = s[k][k].clone();
+                for i in k + 1..n {
+                    l[i][k] = &s[i][k] / &a;
+                }
+                for i in k + 1..n {
+                    for j in k + 1..n {
+                        let t = &l[i][k] * &s[k][j];
+                        s[i][j] -= t;
+                    }
+                }
+                blocks.push((k, Block::One(a)));
+                k += 1;
+            } else if let Some((p, r)) = (k..n)
+                .flat_map(|p| (p + 1..n).map(move |r| (p, r)))
+                .find(|&(p, r)| !s[p][r].is_zero())
+            {
+                swap(&mut s, &mut l, &mut perm, k, p);
+                swap(&mut s, &mut l, &mut perm, k + 1, r);
+                let (a, b, c) = (
+                    s[k][k].clone(),
+                    s[k][k + 1].clone(),
+                    s[k + 1][k + 1].clone(),
+                );
+                let det = &a * &c - &b * &b;
+                for i in k + 2..n {
+                    // [l_ik, l_i,k+1] = [s_ik, s_i,k+1] · inverse([[a,b],[b,c]])
+                    let (x, y) = (s[i][k].clone(), s[i][k + 1].clone());
+                    l[i][k] = (&x * &c - &y * &b) / &det;
+                    l[i][k + 1] = (&y * &a - &x * &b) / &det;
+                }
+                for i in k + 2..n {
+                    for j in k + 2..n {
+                        let t = &l[i][k] * &s[k][j] + &l[i][k + 1] * &s[k + 1][j];
+                        s[i][j] -= t;
+                    }
+                }
+                blocks.push((k, Block::Two(a, b, c)));
+                k += 2;
+            } else {
+                for r in k..n {
+                    blocks.push((r, Block::One(BigRational::zero())));
+                }
+                k = n;
+            }
+        }
+        let mut entries = Vec::new();
+        for (i, row) in l.iter().enumerate() {
+            for (j, v) in row.iter().enumerate().take(i) {
+                if !v.is_zero() {
+                    entries.push((i, j, v.clone()));
+                }
+            }
+        }
+        (perm, entries, blocks)
+    }
+
+    fn s(x: &BigRational) -> Value {
+        Value::String(show(x))
+    }
+
+    /// The certificate document of a dense symmetric matrix, factorized by `ldl`.
+    fn certificate(
+        d: usize,
+        vertices: Option<&[Vec<BigRational>]>,
+        m: &[Vec<BigRational>],
+        inertia: (usize, usize, usize),
+    ) -> Value {
+        let (perm, l, blocks) = ldl(m);
+        let mut matrix = Vec::new();
+        for (i, row) in m.iter().enumerate() {
+            for (j, v) in row.iter().enumerate() {
+                if !v.is_zero() {
+                    matrix.push(json!([i, j, s(v)]));
+                }
+            }
+        }
+        let mut doc = json!({
+            "format": crate::CDV_FORMAT,
+            "dimension": d,
+            "n": m.len(),
+            "matrix": matrix,
+            "permutation": perm,
+            "l": l.iter().map(|(i, j, v)| json!([i, j, s(v)])).collect::<Vec<_>>(),
+            "d": blocks.iter().map(|(start, b)| match b {
+                Block::One(a) => json!({"start": start, "entries": [s(a)]}),
+                Block::Two(a, b, c) => json!({"start": start, "entries": [s(a), s(b), s(c)]}),
+            }).collect::<Vec<_>>(),
+            "inertia": {"positive": inertia.0, "zero": inertia.1, "negative": inertia.2},
+        });
+        if let Some(v) = vertices {
+            doc["vertices"] = json!(v
+                .iter()
+                .map(|r| r.iter().map(s).collect::<Vec<_>>())
+                .collect::<Vec<_>>());
+        }
+        doc
+    }
+
+    /// The cube [−1,1]³ in binary order (vertex k has coordinate t equal to +1 iff bit t
+    /// of k is set) and its CdV matrix (A − I)/4 from MATH.md's reference values: edges
+    /// join vertices differing in one bit. The eigenvalues of the 3-cube's adjacency A
+    /// are 3, 1 (×3), −1 (×3), −3, so (A − I)/4 has 1/2, 0 (×3), −1/2 (×3), −1: inertia
+    /// (1, 3, 4).
+    fn cube() -> (Vec<Vec<BigRational>>, Vec<Vec<BigRational>>) {
+        let v: Vec<Vec<BigRational>> = (0..8)
+            .map(|k| {
+                (0..3)
+                    .map(|t| q(if k >> t & 1 == 1 { 1 } else { -1 }, 1))
+                    .collect()
+            })
+            .collect();
+        let m = (0..8)
+            .map(|i: usize| {
+                (0..8)
+                    .map(|j: usize| match (i ^ j).count_ones() {
+                        0 => q(-1, 4),
+                        1 => q(1, 4),
+                        _ => q(0, 1),
+                    })
+                    .collect()
+            })
+            .collect();
+        (v, m)
+    }
+
+    /// The square (1,−1), (1,1), (−1,1), (−1,−1), counter-clockwise around 0. By the
+    /// paper's 2D closed form M_{i,i±1} = 1/Det[v_i, v_{i+1}] = 1/2 and
+    /// M_ii = −Det[v_{i−1}, v_{i+1}]/(2·2) = 0 (v_{i−1} = −v_{i+1}); so M = C₄/2 with C₄
+    /// the 4-cycle, eigenvalues 1, 0, 0, −1: inertia (1, 2, 1).
+    fn square() -> (Vec<Vec<BigRational>>, Vec<Vec<BigRational>>) {
+        let v = [(1, -1), (1, 1), (-1, 1), (-1, -1)]
+            .iter()
+            .map(|&(a, b)| vec![q(a, 1), q(b, 1)])
+            .collect();
+        let m = (0..4)
+            .map(|i: usize| {
+                (0..4)
+                    .map(|j: usize| {
+                        if (i + 4 - j) % 4 == 1 || (j + 4 - i) % 4 == 1 {
+                            q(1, 2)
+                        } else {
+                            q(0, 1)
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        (v, m)
+    }
+
+    fn run(doc: &Value) -> Outcome {
+        check_value(doc).expect("readable")
+    }
+
+    fn failures_mention(doc: &Value, what: &str) {
+        let o = run(doc);
+        assert!(!o.ok(), "tampered certificate accepted");
+        assert!(
+            o.failures.iter().any(|f| f.contains(what)),
+            "no failure mentions {what:?}: {:?}",
+            o.failures
+        );
+    }
+
+    #[test]
+    fn two_by_two_swap_matrix() {
+        // [[0,1],[1,0]] = L D Lᵀ with L = I, D one 2×2 block (no diagonal pivot exists);
+        // eigenvalues ±1: inertia (1, 0, 1). With d = 0 the CdV pattern (1, d, n − d − 1)
+        // is (1, 0, 1), so the whole certificate holds; with d = 1 only the theorem fails.
+        let m = vec![vec![q(0, 1), q(1, 1)], vec![q(1, 1), q(0, 1)]];
+        let doc = certificate(0, None, &m, (1, 0, 1));
+        assert_eq!(doc["d"], json!([{"start": 0, "entries": ["0", "1", "0"]}]));
+        assert_eq!(doc["l"], json!([]));
+        let o = run(&doc);
+        assert!(o.ok(), "{:?}", o.failures);
+        // the same matrix claimed as a 1-dimensional CdV matrix: inertia right, theorem not
+        let mut doc1 = doc.clone();
+        doc1["dimension"] = json!(1);
+        failures_mention(&doc1, "CdV inertia theorem");
+        assert_eq!(run(&doc1).failures.len(), 1);
+    }
+
+    #[test]
+    fn block_inertia_rules() {
+        // sign rules, each against the eigenvalues of the block
+        let one = |a| Block::One(q(a, 1)).inertia();
+        let two = |a, b, c| Block::Two(q(a, 1), q(b, 1), q(c, 1)).inertia();
+        let i = |p, z, n| Inertia {
+            positive: p,
+            zero: z,
+            negative: n,
+        };
+        assert_eq!(one(3), i(1, 0, 0));
+        assert_eq!(one(0), i(0, 1, 0));
+        assert_eq!(one(-2), i(0, 0, 1));
+        assert_eq!(two(0, 1, 0), i(1, 0, 1)); // eigenvalues ±1
+        assert_eq!(two(2, 1, 2), i(2, 0, 0)); // 3, 1
+        assert_eq!(two(-2, 1, -2), i(0, 0, 2)); // −1, −3
+        assert_eq!(two(1, 1, 1), i(1, 1, 0)); // 2, 0
+        assert_eq!(two(-1, 1, -1), i(0, 1, 1)); // 0, −2
+        assert_eq!(two(0, 0, 0), i(0, 2, 0));
+    }
+
+    #[test]
+    fn cube_certificate_holds() {
+        let (v, m) = cube();
+        let doc = certificate(3, Some(&v), &m, (1, 3, 4));
+        let o = run(&doc);
+        assert!(o.ok(), "{:?}", o.failures);
+        assert!(o.summary.contains("M V = 0"), "{}", o.summary);
+        // without vertices it still holds, and says M V = 0 was not checked
+        let mut nv = doc.clone();
+        nv.as_object_mut().unwrap().remove("vertices");
+        let o = run(&nv);
+        assert!(o.ok() && o.summary.contains("not checked"), "{o:?}");
+    }
+
+    #[test]
+    fn octahedron_needs_two_by_two_pivots_and_a_permutation() {
+        // Octahedron ±e_k in the order e1, −e1, e2, −e2, e3, −e3; MATH.md: M = A, the
+        // adjacency (all pairs but antipodes), eigenvalues 4, 0 (×3), −2 (×2): inertia
+        // (1, 3, 2). The diagonal is 0, so elimination must use 2×2 pivots.
+        let v: Vec<Vec<BigRational>> = (0..6)
+            .map(|k| {
+                (0..3)
+                    .map(|t| {
+                        q(
+                            if t == k / 2 {
+                                1 - 2 * (k as i64 % 2)
+                            } else {
+                                0
+                            },
+                            1,
+                        )
+                    })
+                    .collect()
+            })
+            .collect();
+        let m: Vec<Vec<BigRational>> = (0..6)
+            .map(|i: usize| {
+                (0..6)
+                    .map(|j: usize| q(i64::from(i / 2 != j / 2), 1))
+                    .collect()
+            })
+            .collect();
+        let doc = certificate(3, Some(&v), &m, (1, 3, 2));
+        let blocks = doc["d"].as_array().unwrap();
+        assert!(blocks
+            .iter()
+            .any(|b| b["entries"].as_array().unwrap().len() == 3));
+        assert_ne!(doc["permutation"], json!([0, 1, 2, 3, 4, 5]));
+        let o = run(&doc);
+        assert!(o.ok(), "{:?}", o.failures);
+        // a wrong permutation (two rows exchanged) breaks the product
+        let mut bad = doc.clone();
+        let p = bad["permutation"].as_array_mut().unwrap();
+        p.swap(0, 5);
+        failures_mention(&bad, "P M Pᵀ ≠ L D Lᵀ");
+    }
+
+    #[test]
+    fn square_certificate_holds() {
+        let (v, m) = square();
+        let doc = certificate(2, Some(&v), &m, (1, 2, 1));
+        let o = run(&doc);
+        assert!(o.ok(), "{:?}", o.failures);
+    }
+
+    #[test]
+    fn changed_l_entry_fails() {
+        let (v, m) = cube();
+        let mut doc = certificate(3, Some(&v), &m, (1, 3, 4));
+        let l = doc["l"].as_array_mut().unwrap();
+        assert!(!l.is_empty());
+        let old = parse_rational(l[0][2].as_str().unwrap()).unwrap();
+        l[0][2] = s(&(old + q(1, 7)));
+        failures_mention(&doc, "P M Pᵀ ≠ L D Lᵀ");
+    }
+
+    #[test]
+    fn dropped_l_entry_and_extra_l_entry_fail() {
+        let (v, m) = cube();
+        let good = certificate(3, Some(&v), &m, (1, 3, 4));
+        let mut doc = good.clone();
+        doc["l"].as_array_mut().unwrap().pop();
+        failures_mention(&doc, "P M Pᵀ ≠ L D Lᵀ");
+        let mut doc = good.clone();
+        doc["l"].as_array_mut().unwrap().push(json!([7, 0, "1/3"]));
+        // (7, 0) may already be present: then it is a duplicate, otherwise a wrong product
+        let o = run(&doc);
+        assert!(!o.ok());
+        let mut doc = good;
+        doc["l"].as_array_mut().unwrap().push(json!([0, 5, "1"]));
+        failures_mention(&doc, "not strictly lower");
+    }
+
+    #[test]
+    fn changed_d_entry_fails() {
+        let (v, m) = cube();
+        let mut doc = certificate(3, Some(&v), &m, (1, 3, 4));
+        doc["d"][0]["entries"][0] = json!("17");
+        failures_mention(&doc, "P M Pᵀ ≠ L D Lᵀ");
+    }
+
+    #[test]
+    fn wrong_inertia_claim_fails() {
+        let (v, m) = cube();
+        let doc = certificate(3, Some(&v), &m, (2, 2, 4));
+        failures_mention(&doc, "claimed inertia (+2, 0×2, −4)");
+    }
+
+    #[test]
+    fn mv_nonzero_fails() {
+        // a vertex moved: the factorization is still right, M V is not 0
+        let (mut v, m) = cube();
+        v[0][0] = q(-2, 1);
+        let doc = certificate(3, Some(&v), &m, (1, 3, 4));
+        failures_mention(&doc, "M V ≠ 0");
+        assert_eq!(run(&doc).failures.len(), 1);
+    }
+
+    #[test]
+    fn asymmetric_matrix_fails() {
+        let (v, m) = cube();
+        let mut doc = certificate(3, Some(&v), &m, (1, 3, 4));
+        let e = doc["matrix"].as_array_mut().unwrap();
+        let k = e
+            .iter()
+            .position(|t| t[0] == json!(0) && t[1] == json!(1))
+            .unwrap();
+        e[k][2] = json!("1/3");
+        failures_mention(&doc, "not symmetric");
+    }
+
+    #[test]
+    fn non_cdv_inertia_fails_the_theorem_only() {
+        // diag(1, 1, −1) is its own factorization (P = L = I, D = three 1×1 blocks);
+        // inertia (2, 0, 1) is right, but a d = 1 CdV matrix on 3 vertices needs (1, 1, 1)
+        let m = vec![
+            vec![q(1, 1), q(0, 1), q(0, 1)],
+            vec![q(0, 1), q(1, 1), q(0, 1)],
+            vec![q(0, 1), q(0, 1), q(-1, 1)],
+        ];
+        let doc = certificate(1, None, &m, (2, 0, 1));
+        let o = run(&doc);
+        assert_eq!(o.failures.len(), 1, "{:?}", o.failures);
+        assert!(o.failures[0].contains("CdV inertia theorem"));
+    }
+
+    #[test]
+    fn structural_faults_fail() {
+        let (v, m) = cube();
+        let good = certificate(3, Some(&v), &m, (1, 3, 4));
+        let mut doc = good.clone();
+        doc["permutation"][0] = doc["permutation"][1].clone();
+        failures_mention(&doc, "not a permutation");
+        let mut doc = good.clone();
+        doc["d"].as_array_mut().unwrap().pop();
+        failures_mention(&doc, "cover");
+        let mut doc = good.clone();
+        doc["d"][1]["start"] = json!(5);
+        failures_mention(&doc, "do not tile");
+        let mut doc = good.clone();
+        doc["matrix"]
+            .as_array_mut()
+            .unwrap()
+            .push(json!([8, 0, "1"]));
+        failures_mention(&doc, "outside");
+        let mut doc = good;
+        let first = doc["matrix"][0].clone();
+        doc["matrix"].as_array_mut().unwrap().push(first);
+        failures_mention(&doc, "given twice");
+    }
+
+    #[test]
+    fn l_inside_a_two_by_two_block_fails() {
+        let m = vec![vec![q(0, 1), q(1, 1)], vec![q(1, 1), q(0, 1)]];
+        let mut doc = certificate(0, None, &m, (1, 0, 1));
+        doc["l"] = json!([[1, 0, "2"]]);
+        failures_mention(&doc, "inside the 2×2 block");
+    }
+
+    #[test]
+    fn malformed_certificates_are_errors() {
+        let (v, m) = cube();
+        let good = certificate(3, Some(&v), &m, (1, 3, 4));
+        let mut doc = good.clone();
+        doc["matrix"][0][2] = json!(0.25);
+        let e = check_value(&doc).unwrap_err();
+        assert!(
+            e.0.contains("matrix[0][2]") && e.0.contains("JSON number"),
+            "{e}"
+        );
+        let mut doc = good.clone();
+        doc["l"][0][2] = json!("2/4");
+        assert!(check_value(&doc).unwrap_err().0.contains("lowest terms"));
+        let mut doc = good.clone();
+        doc.as_object_mut().unwrap().remove("inertia");
+        assert!(check_value(&doc).unwrap_err().0.contains("\"inertia\""));
+        let mut doc = good.clone();
+        doc["d"][0]["entries"] = json!(["1", "2"]);
+        assert!(check_value(&doc).is_err());
+        let mut doc = good;
+        doc["format"] = json!("polardual-cdv-certificate-9");
+        assert!(check_value(&doc).unwrap_err().0.contains("unknown format"));
+    }
+
+    #[test]
+    fn large_sparse_certificate_is_checked_quickly() {
+        // n = 10 000: L bidiagonal (L_{i,i−1} = 1/i), D alternating 1×1 and 2×2 blocks;
+        // M = L D Lᵀ is formed here entry by entry from the definition (banded, width 2).
+        let n = 10_000usize;
+        let mut blocks = Vec::new();
+        let mut k = 0;
+        while k < n {
+            if k % 3 == 0 && k + 1 < n {
+                blocks.push((k, Block::Two(q(1, 1), q(2, 1), q(-1, 3))));
+                k += 2;
+            } else {
+                blocks.push((k, Block::One(q(if k % 2 == 0 { 2 } else { -5 }, 7))));
+                k += 1;
+            }
+        }
+        let mut dm = vec![
+            [
+                BigRational::zero(),
+                BigRational::zero(),
+                BigRational::zero()
+            ];
+            n
+        ]; // D[i][i−1], D[i][i], D[i][i+1]
+        for (start, b) in &blocks {
+            match b {
+                Block::One(a) => dm[*start][1] = a.clone(),
+                Block::Two(a, bb, c) => {
+                    dm[*start][1] = a.clone();
+                    dm[*start][2] = bb.clone();
+                    dm[start + 1][0] = bb.clone();
+                    dm[start + 1][1] = c.clone();
+                }
+            }
+        }
+        let lv = |i: usize, j: usize| -> BigRational {
+            if i == j {
+                q(1, 1)
+            } else if i == j + 1
+                && !matches!(blocks.iter().find(|b| b.0 == j), Some((_, Block::Two(..))))
+            {
+                q(1, i as i64)
+            } else {
+                q(0, 1)
+            }
+        };
+        let dv = |i: usize, j: usize| -> BigRational {
+            if i == j {
+                dm[i][1].clone()
+            } else if j + 1 == i {
+                dm[i][0].clone()
+            } else if i + 1 == j {
+                dm[i][2].clone()
+            } else {
+                q(0, 1)
+            }
+        };
+        let mut matrix = Vec::new();
+        let mut l = Vec::new();
+        for i in 0..n {
+            if i > 0 && !lv(i, i - 1).is_zero() {
+                l.push(json!([i, i - 1, s(&lv(i, i - 1))]));
+            }
+            for j in i.saturating_sub(3)..(i + 4).min(n) {
+                // (L D Lᵀ)_ij = Σ_{a,b} L_ia D_ab L_jb, L_ia ≠ 0 only for a ∈ {i−1, i}
+                let mut t = BigRational::zero();
+                for a in i.saturating_sub(1)..=i {
+                    for b in j.saturating_sub(1)..=j {
+                        t += lv(i, a) * dv(a, b) * lv(j, b);
+                    }
+                }
+                if !t.is_zero() {
+                    matrix.push(json!([i, j, s(&t)]));
+                }
+            }
+        }
+        let counted = blocks.iter().fold(Inertia::default(), |mut acc, (_, b)| {
+            let i = b.inertia();
+            acc.positive += i.positive;
+            acc.zero += i.zero;
+            acc.negative += i.negative;
+            acc
+        });
+        let doc = json!({
+            "format": crate::CDV_FORMAT, "dimension": 3, "n": n, "matrix": matrix,
+            "permutation": (0..n).collect::<Vec<_>>(), "l": l,
+            "d": blocks.iter().map(|(start, b)| match b {
+                Block::One(a) => json!({"start": start, "entries": [s(a)]}),
+                Block::Two(a, b, c) => json!({"start": start, "entries": [s(a), s(b), s(c)]}),
+            }).collect::<Vec<_>>(),
+            "inertia": {"positive": counted.positive, "zero": counted.zero, "negative": counted.negative},
+        });
+        let t = std::time::Instant::now();
+        let o = run(&doc);
+        // the factorization and the inertia check out; it is no CdV matrix
+        assert_eq!(
+            o.failures.len(),
+            1,
+            "{:?}",
+            &o.failures[..o.failures.len().min(3)]
+        );
+        assert!(o.failures[0].contains("CdV inertia theorem"));
+        assert!(t.elapsed().as_secs() < 30, "took {:?}", t.elapsed());
+    }
+}
+
+#[cfg(test)]
+mod timing {
+    //! `cargo test --release -- --ignored banded`: a certificate of the size the brief
+    //! names (n = 10 000, 300 000 nonzeros below the diagonal of L), checked once.
+    use serde_json::json;
+
+    #[test]
+    #[ignore = "timing: a few seconds in release mode"]
+    fn banded_300k() {
+        let (n, w) = (10_000usize, 30usize);
+        // L_ij = ((i + 2j) mod 5) − 2 for 0 < i − j ≤ w (zeros skipped), D = diag(±1, ±2)
+        let lij = |i: usize, j: usize| -> i64 {
+            if i == j {
+                1
+            } else if j < i && i - j <= w {
+                ((i + 2 * j) % 5) as i64 - 2
+            } else {
+                0
+            }
+        };
+        let dj = |j: usize| -> i64 { [1, -1, 2, -2][j % 4] };
+        let mut matrix = Vec::new();
+        let mut l = Vec::new();
+        for i in 0..n {
+            for j in i.saturating_sub(w)..i {
+                if lij(i, j) != 0 {
+                    l.push(json!([i, j, lij(i, j).to_string()]));
+                }
+            }
+            for k in i.saturating_sub(w)..(i + w + 1).min(n) {
+                // (L D Lᵀ)_ik = Σ_j L_ij D_j L_kj over j ≤ min(i, k)
+                let lo = i.max(k).saturating_sub(w);
+                let t: i64 = (lo..=i.min(k)).map(|j| lij(i, j) * dj(j) * lij(k, j)).sum();
+                if t != 0 {
+                    matrix.push(json!([i, k, t.to_string()]));
+                }
+            }
+        }
+        let doc = json!({
+            "format": crate::CDV_FORMAT, "dimension": 3, "n": n, "matrix": matrix,
+            "permutation": (0..n).collect::<Vec<_>>(), "l": l,
+            "d": (0..n).map(|j| json!({"start": j, "entries": [dj(j).to_string()]})).collect::<Vec<_>>(),
+            "inertia": {"positive": n / 2, "zero": 0, "negative": n / 2},
+        });
+        let t = std::time::Instant::now();
+        let o = crate::check_value(&doc).unwrap();
+        eprintln!(
+            "nnz(L) = {}, checked in {:?}",
+            doc["l"].as_array().unwrap().len(),
+            t.elapsed()
+        );
+        assert_eq!(o.failures.len(), 1, "{:?}", o.failures);
+        assert!(o.failures[0].contains("CdV inertia theorem"));
+    }
+}

@@ -94,3 +94,58 @@ pub fn verify(c: &ConeCoords) -> (String, Vec<String>) {
     );
     (summary, failures)
 }
+
+#[cfg(test)]
+mod tests {
+    //! Provenance: MATH.md's 2D closed form. Rays r₁ = (1,0), r₂ = (0,1) (counter-
+    //! clockwise), v = (1,2): Det[r₁,v] = 2, Det[v,r₂] = 1, Det[r₁,r₂] = 1, so μ₁ = 1/2,
+    //! μ₂ = 1, ω = 1/2; check: (1/2)(1,0) + 1·(0,1) = (1/2)(1,2).
+    use crate::check_value;
+    use serde_json::{json, Value};
+
+    fn quadrant() -> Value {
+        json!({"rays": [["1","0"],["0","1"]], "vector": ["1","2"], "mu": ["1/2","1"], "omega": "1/2"})
+    }
+
+    fn fails_with(doc: &Value, what: &str) {
+        let f = check_value(doc).unwrap().failures;
+        assert!(
+            f.iter().any(|m| m.contains(what)),
+            "no failure with {what:?}: {f:?}"
+        );
+    }
+
+    #[test]
+    fn quadrant_passes() {
+        let o = check_value(&quadrant()).unwrap();
+        assert!(o.ok(), "{:?}", o.failures);
+        assert_eq!(o.kind, crate::Kind::Cone);
+    }
+
+    #[test]
+    fn tampered_cone_output_fails() {
+        let mut d = quadrant();
+        d["mu"][1] = json!("2");
+        fails_with(&d, "component 1");
+        let mut d = quadrant();
+        d["omega"] = json!("0");
+        fails_with(&d, "not positive");
+        // negate everything: the identity still holds, the signs do not
+        let d = json!({"rays": [["1","0"],["0","1"]], "vector": ["1","2"], "mu": ["-1/2","-1"], "omega": "-1/2"});
+        fails_with(&d, "negative");
+        fails_with(&d, "not positive");
+        let mut d = quadrant();
+        d["mu"] = json!(["1"]);
+        fails_with(&d, "values of mu");
+    }
+
+    #[test]
+    fn malformed_cone_output_is_an_error() {
+        let mut d = quadrant();
+        d["omega"] = json!(0.5);
+        assert!(check_value(&d).unwrap_err().0.contains("omega"));
+        let mut d = quadrant();
+        d.as_object_mut().unwrap().remove("vector");
+        assert!(check_value(&d).is_err());
+    }
+}

@@ -362,3 +362,176 @@ pub fn verify(c: &Coords) -> (String, Vec<String>) {
     );
     (summary, failures)
 }
+
+#[cfg(test)]
+mod tests {
+    //! Documents in the exact shape `polardual coords --json` prints (copied from real
+    //! runs of `polardual coords`, then checked by hand as stated), and tampered copies.
+    use crate::check_value;
+    use serde_json::{json, Value};
+
+    /// Triangle (0,0), (1,0), (0,1) at x = (1/4, 1/4): barycentric coordinates are
+    /// (1 − x − y, x, y) = (1/2, 1/4, 1/4); the weights 16, 8, 8 are proportional.
+    fn triangle() -> Value {
+        json!({"dimension": 2, "vertices": [["0","0"],["1","0"],["0","1"]], "redundant": [],
+          "points": [{"x": ["1/4","1/4"], "location": "interior", "weights": ["16","8","8"],
+                      "coordinates": ["1/2","1/4","1/4"]}]})
+    }
+
+    /// Unit square with the redundant centre row 4, at an interior point, a vertex, a
+    /// boundary point and an exterior point (the box's Wachspress coordinates are
+    /// bilinear: b = ((1−x)(1−y), x(1−y), xy, (1−x)y); at (1/3, 1/5) that is
+    /// (8/15, 4/15, 1/15, 2/15), gradients by differentiating; at (2, 3): (2, −4, 6, −3)).
+    fn square() -> Value {
+        json!({"dimension": 2,
+          "vertices": [["0","0"],["1","0"],["1","1"],["0","1"],["1/2","1/2"]], "redundant": [4],
+          "points": [
+            {"x": ["1/3","1/5"], "location": "interior", "weights": ["15","15/2","15/8","15/4","0"],
+             "coordinates": ["8/15","4/15","1/15","2/15","0"],
+             "gradients": [["-4/5","-2/3"],["4/5","-1/3"],["1/5","1/3"],["-1/5","2/3"],["0","0"]]},
+            {"x": ["0","0"], "location": "vertex", "weights": ["1","0","0","0","0"], "coordinates": ["1","0","0","0","0"]},
+            {"x": ["1/2","1"], "location": "boundary", "weights": ["0","0","1/2","1/2","0"],
+             "coordinates": ["0","0","1/2","1/2","0"], "gradients": null},
+            {"x": ["2","3"], "location": "exterior", "weights": ["1/6","-1/3","1/2","-1/4","0"],
+             "coordinates": ["2","-4","6","-3","0"],
+             "gradients": [["2","1"],["-2","-2"],["3","2"],["-3","-1"],["0","0"]]}]})
+    }
+
+    /// Apex 0 with rays (1,0), (1,1) at x = (1, 1/2): 0 + (2/4)(1,0) + (2/4)(1,1) = x.
+    /// Exterior (2, −1): Σw = −1/3, (−1)/(−1/3)(1,0) + (1/3)/(−1/3)(1,1) = (2, −1).
+    fn wedge() -> Value {
+        json!({"dimension": 2, "vertices": [["0","0"]], "rays": [["1","0"],["1","1"]], "redundant": [],
+          "points": [
+            {"x": ["1","1/2"], "location": "interior", "weights": ["4"], "coordinates": ["1"], "ray_weights": ["2","2"]},
+            {"x": ["1","0"], "location": "boundary", "weights": ["1"], "coordinates": ["1"], "ray_weights": ["1","0"]},
+            {"x": ["2","-1"], "location": "exterior", "weights": ["-1/3"], "coordinates": ["1"], "ray_weights": ["-1","1/3"]}]})
+    }
+
+    fn failures(doc: &Value) -> Vec<String> {
+        check_value(doc).expect("readable").failures
+    }
+
+    fn fails_with(doc: &Value, what: &str) {
+        let f = failures(doc);
+        assert!(
+            f.iter().any(|m| m.contains(what)),
+            "no failure with {what:?}: {f:?}"
+        );
+    }
+
+    #[test]
+    fn valid_documents_pass() {
+        for doc in [triangle(), square(), wedge()] {
+            let o = check_value(&doc).unwrap();
+            assert!(o.ok(), "{:?}", o.failures);
+        }
+        assert!(check_value(&square())
+            .unwrap()
+            .summary
+            .contains("Σ v ⊗ ∇b = I"));
+    }
+
+    #[test]
+    fn coordinates_not_summing_to_one_fail() {
+        let mut d = triangle();
+        d["points"][0]["coordinates"][0] = json!("1/3");
+        fails_with(&d, "sum to 5/6");
+    }
+
+    #[test]
+    fn linear_precision_failure() {
+        // (1/2, 1/4, 1/4) → (1/2, 1/2, 0): still sums to 1, but reproduces (1/2, 0)
+        let mut d = triangle();
+        d["points"][0]["coordinates"] = json!(["1/2", "1/2", "0"]);
+        d["points"][0]["weights"] = json!(["1", "1", "0"]);
+        fails_with(&d, "linear precision");
+        // the rays matter: dropping a ray weight breaks it too
+        let mut d = wedge();
+        d["points"][0]["ray_weights"] = json!(["2", "1"]);
+        fails_with(&d, "linear precision");
+    }
+
+    #[test]
+    fn weights_not_proportional_fail() {
+        let mut d = triangle();
+        d["points"][0]["weights"][1] = json!("9");
+        fails_with(&d, "not proportional");
+    }
+
+    #[test]
+    fn negative_coordinate_inside_fails_and_is_fine_outside() {
+        // exterior point, labelled boundary: its negative coordinates are now an error
+        let mut d = square();
+        d["points"][3]["location"] = json!("boundary");
+        fails_with(&d, "negative coordinate");
+        let mut d = wedge();
+        d["points"][2]["location"] = json!("interior");
+        fails_with(&d, "negative");
+    }
+
+    #[test]
+    fn redundant_rows_must_be_zero() {
+        // claim the corner row 3 redundant instead of the centre row 4: its coordinate
+        // 2/15 at the interior point is then a nonzero redundant entry
+        let mut d = square();
+        d["redundant"] = json!([3]);
+        fails_with(&d, "redundant row 3");
+    }
+
+    #[test]
+    fn location_claims_are_checked() {
+        let mut d = square();
+        d["points"][0]["location"] = json!("boundary");
+        fails_with(&d, "boundary point");
+        let mut d = square();
+        d["points"][2]["location"] = json!("interior");
+        fails_with(&d, "interior point");
+        let mut d = square();
+        d["points"][2]["location"] = json!("vertex");
+        fails_with(&d, "unit vector");
+    }
+
+    #[test]
+    fn gradients_are_checked() {
+        let mut d = square();
+        d["points"][0]["gradients"][0] = json!(["-4/5", "-1/3"]);
+        fails_with(&d, "Σ_i ∇b_i");
+        let mut d = square();
+        // keep Σ ∇b = 0 (shift two gradients oppositely) but break Σ v ⊗ ∇b = I
+        d["points"][0]["gradients"][1] = json!(["1", "-1/3"]);
+        d["points"][0]["gradients"][0] = json!(["-1", "-2/3"]);
+        let f = failures(&d);
+        assert!(
+            f.iter().any(|m| m.contains("≠ I")) && !f.iter().any(|m| m.contains("Σ_i ∇b_i")),
+            "{f:?}"
+        );
+    }
+
+    #[test]
+    fn wrong_lengths_fail() {
+        let mut d = triangle();
+        d["points"][0]["x"] = json!(["1/4"]);
+        fails_with(&d, "lengths");
+    }
+
+    #[test]
+    fn malformed_documents_are_errors() {
+        let mut d = triangle();
+        d["points"][0]["x"][0] = json!(0.25);
+        assert!(check_value(&d).unwrap_err().0.contains("points[0].x[0]"));
+        let mut d = triangle();
+        d["points"][0]["location"] = json!("inside");
+        assert!(check_value(&d).unwrap_err().0.contains("location"));
+        let mut d = wedge();
+        d["points"][0]
+            .as_object_mut()
+            .unwrap()
+            .remove("ray_weights");
+        assert!(check_value(&d).unwrap_err().0.contains("ray_weights"));
+        let mut d = triangle();
+        d.as_object_mut().unwrap().remove("vertices");
+        assert!(check_value(&d).is_err());
+        assert!(crate::check_str("{\"points\": [").is_err());
+        assert!(check_value(&json!({"hello": 1})).is_err());
+    }
+}

@@ -225,7 +225,7 @@ mod tests {
         assert_eq!(parse_rational("-7"), Ok(q(-7, 1)));
         assert_eq!(parse_rational("3/4"), Ok(q(3, 4)));
         assert_eq!(parse_rational("-1/3"), Ok(q(-1, 3)));
-        let big = "123456789012345678901234567890/7";
+        let big = "123456789012345678901234567891/2";
         assert!(parse_rational(big).is_ok());
     }
 
