@@ -9,6 +9,8 @@
 // Index loops over rows and columns read best in elimination code.
 #![allow(clippy::needless_range_loop)]
 
+pub mod inertia;
+
 use crate::scalar::{ExactInt, Scalar};
 use std::cmp::Ordering;
 
