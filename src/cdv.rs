@@ -25,6 +25,7 @@
 //! The checks ([`CdvMatrix::checks`]) are exact `==`.
 
 use crate::cone::{Cone, ConeError};
+use crate::linalg::inertia::{inertia_certificate, InertiaCertificate, SymmetricMatrix};
 use crate::linalg::{det, dot};
 use crate::polytope::triangulation::{pulling_triangulation, Pull};
 use crate::polytope::Polytope;
@@ -265,6 +266,25 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
             }
         }
         m
+    }
+
+    /// `M` as a sparse symmetric matrix; an error if `μ_ij ≠ μ_ji` for some edge.
+    pub fn symmetric_matrix(&self) -> Result<SymmetricMatrix<Q>, CdvError> {
+        self.check_symmetric().map_err(CdvError::Internal)?;
+        let entries: Vec<(usize, usize, Q)> = self
+            .rows()
+            .into_iter()
+            .enumerate()
+            .flat_map(|(i, r)| r.into_iter().map(move |(j, v)| (i, j, v)))
+            .collect();
+        SymmetricMatrix::from_entries(self.n(), entries)
+            .map_err(|e| CdvError::Internal(e.to_string()))
+    }
+
+    /// The exact inertia of `M` with a certificate `P M Pᵀ = L D Lᵀ` (see
+    /// [`crate::linalg::inertia`]). The Colin de Verdière theorem says it is `(1, d, n − d − 1)`.
+    pub fn inertia(&self) -> Result<InertiaCertificate<Q>, CdvError> {
+        Ok(inertia_certificate(&self.symmetric_matrix()?))
     }
 
     fn check_symmetric(&self) -> Result<(), String> {

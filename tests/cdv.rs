@@ -249,3 +249,47 @@ fn bad_polytopes() {
         Err(CdvError::Unbounded { rays: 2 })
     ));
 }
+
+#[test]
+fn inertia_cdv_theorem() {
+    use polardual::linalg::inertia::{characteristic_polynomial, descartes_inertia, Inertia};
+    // MATH.md's reference spectra: cube (A − I)/4: A has eigenvalues 3, 1 (×3), −1 (×3),
+    // −3, so (A − I)/4 has 1/2, 0 (×3), −1/2 (×3), −1: inertia (1, 3, 4); octahedron A:
+    // 4, 0 (×3), −2 (×2): (1, 3, 2); tetrahedron J/2: 2, 0 (×3): (1, 3, 0).
+    for (p, want) in [
+        (cube(), Inertia::new(1, 3, 4)),
+        (octahedron(), Inertia::new(1, 3, 2)),
+        (tetrahedron(), Inertia::new(1, 3, 0)),
+    ] {
+        let m = p.cdv_matrix().unwrap();
+        let cert = m.inertia().unwrap();
+        assert_eq!(cert.inertia, want);
+        assert_eq!(cert.verify(&m.symmetric_matrix().unwrap()), Ok(()));
+        assert_eq!(
+            descartes_inertia(&characteristic_polynomial(&m.dense())),
+            want
+        );
+    }
+    // the theorem (Lovász d = 3, Izmestiev any d) on random polytopes: (1, d, n − d − 1),
+    // the certificate re-multiplies exactly, and Descartes' rule on the characteristic
+    // polynomial (an independent exact computation) gives the same counts
+    for dim in [2usize, 3, 4, 5] {
+        proptest!(config(if dim < 5 { 16 } else { 6 }), |((pts, _) in polytope_with_interior_point(dim))| {
+            let p = Polytope::from_vertices(&centred(&pts)).unwrap();
+            let m = p.cdv_matrix().unwrap();
+            let n = p.vertices().len();
+            let cert = m.inertia().unwrap();
+            prop_assert_eq!(cert.inertia, Inertia::new(1, dim, n - dim - 1));
+            prop_assert_eq!(cert.verify(&m.symmetric_matrix().unwrap()), Ok(()));
+            if n <= 16 {
+                prop_assert_eq!(descartes_inertia(&characteristic_polynomial(&m.dense())), cert.inertia);
+            }
+        });
+    }
+    proptest!(config(16), |(pts in rational_point_set(3, 4..24))| {
+        let p = Polytope::from_vertices(&centred(&pts)).unwrap();
+        let m = p.cdv_matrix().unwrap();
+        let n = p.vertices().len();
+        prop_assert_eq!(m.inertia().unwrap().inertia, Inertia::new(1, 3, n - 4));
+    });
+}

@@ -24,11 +24,13 @@
 //! | [`CDV_ROW_SUMS`] | `Σ_j M_ij = w_i(0)` (Warren's closed form) |
 //! | [`CDV_TOTAL`] | `1ᵀ M 1 = d · vol(d[P])` |
 //! | [`CDV_ROUTES_AGREE`] | off-diagonal entries equal the dual-wall formula; in 3D Lovász's formula; in 2D the paper's closed form (diagonal included) |
+//! | [`CDV_INERTIA`] | the exact `L D Lᵀ` certificate of [`crate::linalg::inertia`] re-multiplies to `P M Pᵀ`, and the inertia is `(1, d, n − d − 1)` (Lovász, Izmestiev) |
 //! | [`CDV_REFERENCE`] | `cube_3`: `M = (A − I)/4`; `cross_3`: `M = A`; `tetrahedron_alt`: every entry `1/2` (MATH.md) |
 
 use super::Check;
 use crate::cdv::{closed_form_2d, dual_wall_weights, lovasz_weights, CdvMatrix};
 use crate::cone::{Cone, VectorCoordinates};
+use crate::linalg::inertia::Inertia;
 use crate::polytope::{EdgeEnd, Polytope};
 use crate::scalar::ExactScalar;
 use crate::wachspress::Location;
@@ -52,6 +54,8 @@ pub const CDV_ROW_SUMS: &str = "cdv_row_sums";
 pub const CDV_TOTAL: &str = "cdv_total";
 /// `cdv_routes_agree`: the independent formulas give the same entries.
 pub const CDV_ROUTES_AGREE: &str = "cdv_routes_agree";
+/// `cdv_inertia`: certified inertia `(1, d, n − d − 1)`.
+pub const CDV_INERTIA: &str = "cdv_inertia";
 /// `cdv_reference`: the reference matrices of MATH.md.
 pub const CDV_REFERENCE: &str = "cdv_reference";
 
@@ -234,11 +238,30 @@ pub fn cdv_checks<Q: ExactScalar>(name: &str, p: &Polytope<Q>) -> Vec<Check> {
         Check::from_result(CDV_ROW_SUMS, c.row_sums),
         Check::from_result(CDV_TOTAL, c.total),
         Check::from_result(CDV_ROUTES_AGREE, routes_agree(&m)),
+        Check::from_result(CDV_INERTIA, inertia(&m)),
     ];
     if let Some(r) = reference(name, &m) {
         out.push(Check::from_result(CDV_REFERENCE, r));
     }
     out
+}
+
+fn inertia<Q: ExactScalar>(m: &CdvMatrix<Q>) -> Result<(), String> {
+    let sym = m.symmetric_matrix().map_err(|e| e.to_string())?;
+    let cert = m.inertia().map_err(|e| e.to_string())?;
+    cert.verify(&sym)?;
+    let (n, d) = (m.n(), m.polytope().dim());
+    let want = Inertia::new(1, d, n - d - 1);
+    if cert.inertia != want {
+        return Err(format!(
+            "inertia (+{}, 0×{}, −{}), expected (+1, 0×{d}, −{})",
+            cert.inertia.positive,
+            cert.inertia.zero,
+            cert.inertia.negative,
+            n - d - 1
+        ));
+    }
+    Ok(())
 }
 
 fn routes_agree<Q: ExactScalar>(m: &CdvMatrix<Q>) -> Result<(), String> {
