@@ -176,7 +176,11 @@ fn main() -> ExitCode {
             json,
         }),
         Command::Cone { file, vector, json } => cone(&file, &vector, json),
-        Command::Cdv { .. } => not_yet("cdv"),
+        Command::Cdv {
+            file,
+            json,
+            certificate,
+        } => cdv(&file, json, certificate.as_deref()),
         Command::Check { .. } => not_yet("check"),
         Command::Draw { .. } => not_yet("draw"),
     }
@@ -368,6 +372,143 @@ fn cone(file: &Path, vector: &str, json: bool) -> ExitCode {
         emit(&s);
     }
     ExitCode::SUCCESS
+}
+
+/// `cdv FILE [--json] [--certificate OUT]`: the Colin de Verdière matrix by the cone
+/// construction (eqs. (7), (8)), its exact checks and its certified inertia. Indices are
+/// vertex indices (vertices in the order of their input rows; for an H-representation,
+/// hull order). Exit 1 if a check fails or the inertia is not `(1, d, n − d − 1)`.
+fn cdv(file: &Path, json: bool, certificate: Option<&Path>) -> ExitCode {
+    let (parsed, p) = match load(file) {
+        Ok(x) => x,
+        Err(code) => return code,
+    };
+    let m = match p.cdv_matrix() {
+        Ok(m) => m,
+        Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
+    };
+    let (n, d) = (m.n(), p.dim());
+    let checks = m.checks();
+    let sym = m.symmetric_matrix().ok();
+    let cert = sym
+        .as_ref()
+        .map(|s| (s, polardual::linalg::inertia::inertia_certificate(s)));
+    let verified = cert.as_ref().map(|(s, c)| c.verify(s));
+    let inertia = cert.as_ref().map(|(_, c)| c.inertia);
+    let theorem = inertia.is_some_and(|i| (i.positive, i.zero, i.negative) == (1, d, n - d - 1))
+        && matches!(verified, Some(Ok(())));
+    let all_ok = checks.all_hold() && theorem;
+    if let Some(out) = certificate {
+        match &cert {
+            Some((s, c)) => {
+                let text = io::write_cdv_certificate(p.vertices(), s, c);
+                if let Err(e) = std::fs::write(out, text) {
+                    return usage_error(&format!(
+                        "{}: cannot write the certificate: {e}",
+                        out.display()
+                    ));
+                }
+            }
+            None => {
+                eprintln!(
+                    "error: {}: M is not symmetric, so no inertia certificate was written",
+                    parsed.file
+                );
+                return ExitCode::from(1);
+            }
+        }
+    }
+    let vertex_rows: Option<Vec<usize>> = match parsed.kind() {
+        Kind::V => {
+            let mut rows = vec![0; n];
+            for (r, role) in p.input_roles().iter().enumerate() {
+                if let polardual::polytope::RowRole::Vertex(i) = role {
+                    rows[*i] = r;
+                }
+            }
+            Some(rows)
+        }
+        Kind::H => None,
+    };
+    let check_list = [
+        ("symmetric", checks.symmetric.is_ok()),
+        ("edge_pattern", checks.edge_pattern.is_ok()),
+        ("mv_zero", checks.mv_zero.is_ok()),
+        ("row_sums", checks.row_sums.is_ok()),
+        ("total", checks.total.is_ok()),
+        ("cdv_theorem", theorem),
+    ];
+    if json {
+        let vec = |v: &[Rational]| Value::Array(v.iter().map(Print::json).collect());
+        let dense = m.dense();
+        let mut checks_obj = serde_json::Map::new();
+        for (k, v) in check_list {
+            checks_obj.insert(k.to_string(), Value::Bool(v));
+        }
+        let out = serde_json::json!({
+            "dimension": d,
+            "vertices": p.vertices().iter().map(|v| vec(v)).collect::<Vec<_>>(),
+            "vertex_rows": vertex_rows,
+            "redundant": p.redundant_rows(),
+            "edges": m.edges.iter().map(|&(i, j)| [i, j]).collect::<Vec<_>>(),
+            "matrix": dense.iter().map(|r| vec(r)).collect::<Vec<_>>(),
+            "omega": vec(&m.omega),
+            "inertia": inertia.map(|i| serde_json::json!({
+                "positive": i.positive, "zero": i.zero, "negative": i.negative
+            })),
+            "checks": Value::Object(checks_obj),
+        });
+        emit(&format!("{out}\n"));
+    } else {
+        let mut s = format!(
+            "# polardual cdv: dimension {d}, {n} vertices ({}), {} edges; entries `M i j value` for j >= i, zeros omitted\n",
+            match &vertex_rows {
+                Some(r) => format!(
+                    "input point rows {}",
+                    r.iter().map(usize::to_string).collect::<Vec<_>>().join(" ")
+                ),
+                None => "in hull order".to_string(),
+            },
+            m.edges.len()
+        );
+        for (i, row) in m.rows().iter().enumerate() {
+            for (j, x) in row.iter().filter(|(j, _)| *j >= i) {
+                s.push_str(&format!("M {i} {j} {}\n", x.text()));
+            }
+        }
+        match inertia {
+            Some(i) => s.push_str(&format!(
+                "inertia positive {} zero {} negative {}\n",
+                i.positive, i.zero, i.negative
+            )),
+            None => s.push_str("inertia not computed (M is not symmetric)\n"),
+        }
+        s.push_str("checks");
+        for (k, v) in check_list {
+            s.push_str(&format!(" {k} {v}"));
+        }
+        s.push('\n');
+        emit(&s);
+    }
+    if all_ok {
+        ExitCode::SUCCESS
+    } else {
+        for (k, r) in [
+            ("symmetric", &checks.symmetric),
+            ("edge_pattern", &checks.edge_pattern),
+            ("mv_zero", &checks.mv_zero),
+            ("row_sums", &checks.row_sums),
+            ("total", &checks.total),
+        ] {
+            if let Err(e) = r {
+                eprintln!("{k} failed: {e}");
+            }
+        }
+        if let Some(Err(e)) = &verified {
+            eprintln!("the inertia certificate does not verify: {e}");
+        }
+        ExitCode::from(1)
+    }
 }
 
 /// One line `FILE:LINE: problem` for a polytope-level error, the 0-based row index mapped

@@ -165,7 +165,6 @@ fn unimplemented_subcommands_exit_2_with_one_line() {
     let f = write_temp("cube.ext", CUBE_EXT);
     let f = f.to_str().expect("utf-8 path");
     for args in [
-        vec!["cdv", f, "--json"],
         vec!["check", f, "--points", f, "--values", f, "--tol", "1e-9"],
         vec!["draw", f, "-o", "out.svg"],
     ] {

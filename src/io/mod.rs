@@ -36,7 +36,9 @@ pub use points::{
     parse_row, parse_row_with, InputOrder, Point, PointErrorKind, PointReader, PointsError,
     PointsLimits, Reported,
 };
-pub use write::{write_ext, write_ext_rows, write_ine, write_ine_rows, write_json};
+pub use write::{
+    write_cdv_certificate, write_ext, write_ext_rows, write_ine, write_ine_rows, write_json,
+};
 
 use crate::polytope::{Generator, Inequality};
 use crate::scalar::{ExactScalar, Rational};

@@ -5,6 +5,7 @@
 //! (A value read from a long exponent, e.g. `1e10000`, is written with all its digits and
 //! may exceed the default [`NumberLimits::max_digits`](super::NumberLimits) on re-reading.)
 
+use crate::linalg::inertia::{InertiaCertificate, Pivot, SymmetricMatrix};
 use crate::polytope::{Generator, Inequality, Polytope};
 use crate::scalar::{ExactScalar, Scalar};
 use serde_json::{json, Value};
@@ -147,4 +148,75 @@ pub fn write_json<Q: ExactScalar>(p: &Polytope<Q>) -> Value {
         "f_vector": p.f_vector(),
         "redundant": p.redundant_rows(),
     })
+}
+
+/// A Colin de Verdière inertia certificate as JSON (format `polardual-cdv-certificate-1`,
+/// read by `proofs/checker`):
+///
+/// - `dimension`, `n`, `vertices` (the `n` vertices in order, so that `M V = 0` can be
+///   re-checked);
+/// - `matrix`: every non-zero entry `[i, j, "value"]` of the symmetric `M`, both triangles,
+///   row-major, 0-based vertex indices;
+/// - `permutation`: row `k` of `P M Pᵀ` is row `permutation[k]` of `M`;
+/// - `l`: the non-zero strictly-lower entries `[i, j, "value"]` (`i > j`, permuted indices)
+///   of the unit lower-triangular `L`, column by column;
+/// - `d`: the blocks of `D` in order, `{"start": k, "entries": ["a"]}` or
+///   `{"start": k, "entries": ["a", "b", "c"]}` for `[[a, b], [b, c]]`;
+/// - `inertia`: `{"positive", "zero", "negative"}`.
+///
+/// Written directly into a string (no intermediate JSON tree), so that certificates of
+/// matrices with 10⁴ rows stay cheap.
+pub fn write_cdv_certificate<Q: Scalar>(
+    vertices: &[Vec<Q>],
+    m: &SymmetricMatrix<Q>,
+    cert: &InertiaCertificate<Q>,
+) -> String {
+    let s = |x: &Q| format!("\"{}\"", x.to_exact_string());
+    let mut out = String::new();
+    let d = vertices.first().map_or(0, Vec::len);
+    let _ = write!(
+        out,
+        "{{\n  \"format\": \"polardual-cdv-certificate-1\",\n  \"dimension\": {d},\n  \"n\": {},\n  \"vertices\": [",
+        m.n()
+    );
+    for (k, v) in vertices.iter().enumerate() {
+        let row: Vec<String> = v.iter().map(s).collect();
+        let _ = write!(out, "{}[{}]", if k == 0 { "" } else { "," }, row.join(","));
+    }
+    out.push_str("],\n  \"matrix\": [");
+    for (k, (i, j, x)) in m.entries().enumerate() {
+        let _ = write!(out, "{}[{i},{j},{}]", if k == 0 { "" } else { "," }, s(x));
+    }
+    let perm: Vec<String> = cert.permutation.iter().map(usize::to_string).collect();
+    let _ = write!(
+        out,
+        "],\n  \"permutation\": [{}],\n  \"l\": [",
+        perm.join(",")
+    );
+    let mut first = true;
+    for (j, col) in cert.l.iter().enumerate() {
+        for (i, x) in col {
+            let _ = write!(out, "{}[{i},{j},{}]", if first { "" } else { "," }, s(x));
+            first = false;
+        }
+    }
+    out.push_str("],\n  \"d\": [");
+    for (k, (start, piv)) in cert.blocks.iter().enumerate() {
+        let entries: Vec<String> = match piv {
+            Pivot::One(a) => vec![s(a)],
+            Pivot::Two(a, b, c) => vec![s(a), s(b), s(c)],
+        };
+        let _ = write!(
+            out,
+            "{}{{\"start\":{start},\"entries\":[{}]}}",
+            if k == 0 { "" } else { "," },
+            entries.join(",")
+        );
+    }
+    let _ = writeln!(
+        out,
+        "],\n  \"inertia\": {{\"positive\": {}, \"zero\": {}, \"negative\": {}}}\n}}",
+        cert.inertia.positive, cert.inertia.zero, cert.inertia.negative
+    );
+    out
 }
