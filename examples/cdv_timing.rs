@@ -48,6 +48,21 @@ fn main() {
         let t = Instant::now();
         let c = m.checks();
         let tc = t.elapsed();
+        let t = Instant::now();
+        let cert = m.inertia().unwrap();
+        let ti = t.elapsed();
+        let lbits = cert
+            .l
+            .iter()
+            .flatten()
+            .map(|(_, x)| x.to_exact_string().len())
+            .max()
+            .unwrap_or(0);
+        let lnnz: usize = cert.l.iter().map(|c| c.len()).sum();
+        println!(
+            "inertia {:?} in {:?}; L nnz {} max digits {}",
+            cert.inertia, ti, lnnz, lbits
+        );
         let maxlen = m
             .mu_ij
             .iter()

@@ -53,6 +53,10 @@ enum Command {
         /// Print a JSON report instead of the table.
         #[arg(long)]
         json: bool,
+        /// Also write the corpus as files into DIR (inputs, sample points, cones, centred
+        /// polytopes) for re-checking the CLI's output with proofs/checker.
+        #[arg(long, value_name = "DIR")]
+        emit: Option<PathBuf>,
     },
     /// Exact V <-> H conversion of a polyhedron.
     Hull {
@@ -156,7 +160,14 @@ fn main() -> ExitCode {
         Err(e) => e.exit(),
     };
     match cli.command {
-        Command::Verify { json } => verify(json),
+        Command::Verify { json, emit } => {
+            if let Some(dir) = emit {
+                if let Err(e) = polardual::check::emit_corpus(&dir) {
+                    return usage_error(&e);
+                }
+            }
+            verify(json)
+        }
         Command::Hull { file, out } => hull(&file, out),
         Command::Dual { file, at, out } => dual(&file, at.as_deref(), out),
         Command::Coords {

@@ -123,7 +123,7 @@ fn normalized<Q: ExactScalar>(vc: &VectorCoordinates<Q>) -> Vec<Q> {
 }
 
 /// The tangent cone of `P` at vertex `i`: rays along the edges and the rays of `P` there.
-fn tangent_cone<Q: ExactScalar>(p: &Polytope<Q>, i: usize) -> Result<Cone<Q>, String> {
+pub fn tangent_cone<Q: ExactScalar>(p: &Polytope<Q>, i: usize) -> Result<Cone<Q>, String> {
     let vi = &p.vertices()[i];
     let rays: Vec<Vec<Q>> = p.vertex_neighbours()[i]
         .iter()

@@ -53,7 +53,9 @@
 //! | [`CANONICAL_FUNCTION`] | `Σ_i w_i = d · vol(d[P − x])` (the volume from an independent triangulation of the dual) |
 
 mod cone_cdv;
+mod emit;
 pub use cone_cdv::*;
+pub use emit::emit_corpus;
 
 use crate::corpus::{corpus, Case, CaseInput};
 use crate::dual::{self, polar_dual, PolarDual};
