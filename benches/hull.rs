@@ -6,7 +6,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use polardual::io::read_file;
-use polardual::{Generator, Polytope, Rational, Scalar};
+use polardual::{Generator, Polytope, Rational};
 use std::hint::black_box;
 use std::path::Path;
 use std::time::Duration;
@@ -21,33 +21,9 @@ fn load(name: &str) -> Vec<Generator<Rational>> {
         .expect("a V-representation")
 }
 
-/// `n` distinct rational points on the unit 2-sphere, by the inverse stereographic
-/// projection of grid points `(a, b)/97` (a small LCG picks them; deterministic).
-fn sphere3(n: usize) -> Vec<Generator<Rational>> {
-    let mut seen = std::collections::HashSet::new();
-    let mut out = Vec::new();
-    let mut s: u64 = 0x2545_f491_4f6c_dd1d;
-    while out.len() < n {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        let a = ((s >> 33) % 401) as i64 - 200;
-        let b = ((s >> 13) % 401) as i64 - 200;
-        if !seen.insert((a, b)) {
-            continue;
-        }
-        let (qa, qb) = (Rational::from_ratio(a, 97), Rational::from_ratio(b, 97));
-        let r2 = qa.mul(&qa).add(&qb.mul(&qb));
-        let den = Rational::one().add(&r2);
-        let two = Rational::from_i64(2);
-        out.push(Generator::Point(vec![
-            two.mul(&qa).div(&den),
-            two.mul(&qb).div(&den),
-            Rational::one().sub(&r2).div(&den),
-        ]));
-    }
-    out
-}
+#[path = "common/sphere.rs"]
+mod sphere;
+use sphere::sphere3;
 
 fn hull(c: &mut Criterion) {
     let mut g = c.benchmark_group("hull");

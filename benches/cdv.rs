@@ -1,0 +1,42 @@
+//! Colin de Verdière matrices on hulls of rational points on the 2-sphere
+//! (`common/sphere.rs`): the matrix by the cone construction (two small exact hulls per
+//! vertex) against Lovász's closed formula on the same polytope (the baseline: one
+//! rational division per edge), and the exact inertia certificate (sparse `L D Lᵀ`).
+//!
+//! Run with `cargo bench --bench cdv`. The one-shot scaling table up to 10 000 vertices is
+//! `cargo run --release --example cdv_scaling` (see BENCHMARKS.md).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use polardual::cdv::lovasz_weights;
+use polardual::Polytope;
+use std::hint::black_box;
+use std::time::Duration;
+
+#[path = "common/sphere.rs"]
+mod sphere;
+use sphere::sphere3;
+
+fn cdv(c: &mut Criterion) {
+    let mut g = c.benchmark_group("cdv");
+    g.sample_size(10).measurement_time(Duration::from_secs(4));
+    for n in [100usize, 1000] {
+        let p = Polytope::from_generators(&sphere3(n)).expect("sphere points span R^3");
+        g.bench_function(format!("matrix_cone_sphere3_{n}"), |b| {
+            b.iter(|| black_box(p.cdv_matrix().expect("0 is interior")))
+        });
+        g.bench_function(format!("matrix_lovasz_sphere3_{n}"), |b| {
+            b.iter(|| black_box(lovasz_weights(&p).expect("0 is interior")))
+        });
+    }
+    for n in [100usize, 200] {
+        let p = Polytope::from_generators(&sphere3(n)).expect("sphere points span R^3");
+        let m = p.cdv_matrix().expect("0 is interior");
+        g.bench_function(format!("inertia_sphere3_{n}"), |b| {
+            b.iter(|| black_box(m.inertia().expect("M is symmetric")))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, cdv);
+criterion_main!(benches);
