@@ -14,7 +14,9 @@ mod sphere;
 use sphere::sphere3;
 
 fn sizes(s: &str) -> Vec<usize> {
-    s.split(',').map(|x| x.trim().parse().expect("a size")).collect()
+    s.split(',')
+        .map(|x| x.trim().parse().expect("a size"))
+        .collect()
 }
 
 fn exponent(a: (usize, f64), b: (usize, f64)) -> f64 {
@@ -47,7 +49,10 @@ fn main() {
         let t = Instant::now();
         let lov = lovasz_weights(&p).expect("bounded").expect("3D");
         let lovasz = t.elapsed().as_secs_f64();
-        assert_eq!(m.mu_ij, lov, "the cone construction equals Lovász's formula");
+        assert_eq!(
+            m.mu_ij, lov,
+            "the cone construction equals Lovász's formula"
+        );
         let t = Instant::now();
         let ok = m.checks().all_hold();
         let checks = t.elapsed().as_secs_f64();
@@ -57,7 +62,10 @@ fn main() {
             cone / lovasz
         );
         if let Some(a) = prev {
-            println!("  growth exponent of the cone construction: {:.2}", exponent(a, (n, cone)));
+            println!(
+                "  growth exponent of the cone construction: {:.2}",
+                exponent(a, (n, cone))
+            );
         }
         prev = Some((n, cone));
     }
@@ -87,7 +95,10 @@ fn main() {
             i.positive, i.zero, i.negative
         );
         if let Some(a) = prev {
-            println!("  growth exponent of the inertia certificate: {:.2}", exponent(a, (n, ti)));
+            println!(
+                "  growth exponent of the inertia certificate: {:.2}",
+                exponent(a, (n, ti))
+            );
         }
         prev = Some((n, ti));
     }

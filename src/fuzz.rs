@@ -163,3 +163,49 @@ pub fn coords(data: &[u8]) {
         assert!(err <= 1e-9, "f64 error {err} on {g:?} at {x:?}");
     }
 }
+
+/// Cones and Colin de Verdière matrices of a decoded bounded polytope (translated so that
+/// its vertex centroid is 0): every CdV identity of [`crate::cdv::CdvMatrix::checks`], the
+/// dual-wall route, the exact inertia certificate re-multiplied and equal to
+/// `(1, d, n − d − 1)` (the Colin de Verdière theorem; Descartes' rule on the
+/// characteristic polynomial for `n ≤ 10` as an independent count), and at every vertex the
+/// two routes to the vector coordinates of the tangent cone.
+///
+/// # Panics
+/// On any violated identity.
+pub fn cdv(data: &[u8]) {
+    use crate::check::{centred, cone_checks, tangent_cone};
+    use crate::linalg::inertia::{characteristic_polynomial, descartes_inertia, Inertia};
+    let Some(CaseInput::Generators(g)) = decode_hull_case(data) else {
+        return;
+    };
+    if g.iter().any(Generator::is_ray) {
+        return;
+    }
+    let Ok(p) = Polytope::from_generators(&g) else {
+        return;
+    };
+    for c in cone_checks(&p) {
+        assert!(c.holds, "{} fails ({:?}) on {g:?}", c.identity, c.detail);
+    }
+    let _ = tangent_cone(&p, 0).expect("the tangent cone at a vertex");
+    let p = centred(&p).expect("the centred polytope");
+    let m = p.cdv_matrix().expect("0 is interior");
+    let checks = m.checks();
+    assert!(checks.all_hold(), "{checks:?} on {g:?}");
+    let wall = crate::cdv::dual_wall_weights(&p).expect("0 is interior");
+    assert_eq!(m.mu_ij, wall, "the dual-wall route on {g:?}");
+    let sym = m.symmetric_matrix().expect("symmetric");
+    let cert = m.inertia().expect("symmetric");
+    assert_eq!(cert.verify(&sym), Ok(()), "the certificate on {g:?}");
+    let (n, d) = (m.n(), p.dim());
+    assert_eq!(
+        cert.inertia,
+        Inertia::new(1, d, n - d - 1),
+        "CdV inertia on {g:?}"
+    );
+    if n <= 10 {
+        let descartes = descartes_inertia(&characteristic_polynomial(&m.dense()));
+        assert_eq!(descartes, cert.inertia, "Descartes on {g:?}");
+    }
+}

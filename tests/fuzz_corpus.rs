@@ -44,3 +44,8 @@ fn hull_seeds_decode_to_the_intended_cases() {
         other => panic!("unexpected decoding {other:?}"),
     }
 }
+
+#[test]
+fn cdv_corpus() {
+    assert!(replay("cdv", polardual::fuzz::cdv) > 0);
+}

@@ -1,0 +1,66 @@
+//! Helpers shared by the end-to-end tests of the `polardual` binary.
+#![allow(dead_code)]
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The binary under test.
+pub fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_polardual"))
+}
+
+/// Runs the binary with `args`.
+pub fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("the binary runs")
+}
+
+static SEQ: AtomicUsize = AtomicUsize::new(0);
+
+/// A fresh unique temp directory.
+pub fn temp_dir() -> PathBuf {
+    let n = SEQ.fetch_add(1, Ordering::SeqCst);
+    let dir = std::env::temp_dir().join(format!("polardual-test-{}-{n}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+/// Writes `text` to a fresh file named `name`; returns its path as a string.
+pub fn write_temp(name: &str, text: &str) -> String {
+    let p = temp_dir().join(name);
+    std::fs::write(&p, text).expect("write temp file");
+    p.display().to_string()
+}
+
+/// Standard error as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Standard output as text.
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Asserts exit status 0 and parses stdout as JSON.
+pub fn json_ok(o: &Output) -> Value {
+    assert_eq!(o.status.code(), Some(0), "stderr: {}", stderr(o));
+    serde_json::from_slice(&o.stdout).expect("stdout is JSON")
+}
+
+/// Asserts exit status 2 and exactly one stderr line `error: …` containing every needle
+/// (case-insensitively).
+pub fn assert_one_line_error(o: &Output, needles: &[&str]) {
+    let e = stderr(o);
+    assert_eq!(o.status.code(), Some(2), "stderr: {e}");
+    let lines: Vec<&str> = e.lines().collect();
+    assert_eq!(lines.len(), 1, "expected one line on stderr, got: {e:?}");
+    assert!(lines[0].starts_with("error: "), "{e:?}");
+    for n in needles {
+        assert!(
+            lines[0].to_lowercase().contains(&n.to_lowercase()),
+            "{e:?} should mention {n:?}"
+        );
+    }
+}
