@@ -740,8 +740,9 @@ fn grid_case(r: usize, c: usize) {
     let tv = t.elapsed();
     assert_eq!(cert.inertia, inr(0, 1, n - 1));
     let fill: usize = cert.l.iter().map(Vec::len).sum();
+    let work: usize = cert.l.iter().map(|col| col.len() * col.len()).sum();
     eprintln!(
-        "grid {r}x{c} (n = {n}, nnz = {}): factor {tf:?}, verify {tv:?}, nnz(L) = {fill}, max entry {} chars / {} bits",
+        "grid {r}x{c} (n = {n}, nnz = {}): factor {tf:?}, verify {tv:?}, nnz(L) = {fill}, Σ|L col|² = {work}, max entry {} chars / {} bits",
         m.nnz(),
         max_digits(&cert),
         max_bits(&cert)
@@ -777,6 +778,12 @@ fn grid_laplacian_small() {
 #[ignore = "timing run: n = 1000 (cargo test --release --test inertia -- --ignored)"]
 fn grid_laplacian_1000() {
     grid_case(25, 40);
+}
+
+#[test]
+#[ignore = "timing run: n = 2500 (cargo test --release --test inertia -- --ignored)"]
+fn grid_laplacian_2500() {
+    grid_case(50, 50);
 }
 
 #[test]
