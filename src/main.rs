@@ -120,8 +120,12 @@ enum Command {
         #[arg(long)]
         json: bool,
         /// Write a re-checkable inertia certificate here.
-        #[arg(long, value_name = "OUT")]
+        #[arg(long, value_name = "OUT", conflicts_with = "no_inertia")]
         certificate: Option<PathBuf>,
+        /// Skip the certified inertia (its exact factorization grows superlinearly: about
+        /// 25 s at 1 000 vertices, hours at 10 000; see BENCHMARKS.md).
+        #[arg(long)]
+        no_inertia: bool,
     },
     /// Compare values computed elsewhere against the exact coordinates.
     Check {
@@ -191,7 +195,8 @@ fn main() -> ExitCode {
             file,
             json,
             certificate,
-        } => cdv(&file, json, certificate.as_deref()),
+            no_inertia,
+        } => cdv(&file, json, certificate.as_deref(), !no_inertia),
         Command::Check { .. } => not_yet("check"),
         Command::Draw { .. } => not_yet("draw"),
     }
@@ -389,7 +394,7 @@ fn cone(file: &Path, vector: &str, json: bool) -> ExitCode {
 /// construction (eqs. (7), (8)), its exact checks and its certified inertia. Indices are
 /// vertex indices (vertices in the order of their input rows; for an H-representation,
 /// hull order). Exit 1 if a check fails or the inertia is not `(1, d, n − d − 1)`.
-fn cdv(file: &Path, json: bool, certificate: Option<&Path>) -> ExitCode {
+fn cdv(file: &Path, json: bool, certificate: Option<&Path>, with_inertia: bool) -> ExitCode {
     let (parsed, p) = match load(file) {
         Ok(x) => x,
         Err(code) => return code,
@@ -408,7 +413,7 @@ fn cdv(file: &Path, json: bool, certificate: Option<&Path>) -> ExitCode {
     let inertia = cert.as_ref().map(|(_, c)| c.inertia);
     let theorem = inertia.is_some_and(|i| (i.positive, i.zero, i.negative) == (1, d, n - d - 1))
         && matches!(verified, Some(Ok(())));
-    let all_ok = checks.all_hold() && theorem;
+    let all_ok = checks.all_hold() && (theorem || !with_inertia);
     if let Some(out) = certificate {
         match &cert {
             Some((s, c)) => {
@@ -447,8 +452,8 @@ fn cdv(file: &Path, json: bool, certificate: Option<&Path>) -> ExitCode {
         ("mv_zero", checks.mv_zero.is_ok()),
         ("row_sums", checks.row_sums.is_ok()),
         ("total", checks.total.is_ok()),
-        ("cdv_theorem", theorem),
     ];
+    let theorem_value = with_inertia.then_some(theorem);
     if json {
         let vec = |v: &[Rational]| Value::Array(v.iter().map(Print::json).collect());
         let dense = m.dense();
@@ -456,6 +461,7 @@ fn cdv(file: &Path, json: bool, certificate: Option<&Path>) -> ExitCode {
         for (k, v) in check_list {
             checks_obj.insert(k.to_string(), Value::Bool(v));
         }
+        checks_obj.insert("cdv_theorem".to_string(), serde_json::json!(theorem_value));
         let out = serde_json::json!({
             "dimension": d,
             "vertices": p.vertices().iter().map(|v| vec(v)).collect::<Vec<_>>(),
@@ -492,11 +498,15 @@ fn cdv(file: &Path, json: bool, certificate: Option<&Path>) -> ExitCode {
                 "inertia positive {} zero {} negative {}\n",
                 i.positive, i.zero, i.negative
             )),
+            None if !with_inertia => s.push_str("inertia not computed (--no-inertia)\n"),
             None => s.push_str("inertia not computed (M is not symmetric)\n"),
         }
         s.push_str("checks");
         for (k, v) in check_list {
             s.push_str(&format!(" {k} {v}"));
+        }
+        if let Some(t) = theorem_value {
+            s.push_str(&format!(" cdv_theorem {t}"));
         }
         s.push('\n');
         emit(&s);

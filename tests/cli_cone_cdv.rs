@@ -200,6 +200,11 @@ fn cdv_square_text() {
         "{s}"
     );
     assert!(s.contains("inertia positive 1 zero 2 negative 1"), "{s}");
+    // --no-inertia: the same checks, no inertia, cdv_theorem null
+    let j = json_ok(&run(&["cdv", &f, "--json", "--no-inertia"]));
+    assert_eq!(j["inertia"], Value::Null);
+    assert_eq!(j["checks"]["cdv_theorem"], Value::Null);
+    assert_eq!(j["checks"]["mv_zero"], true);
 }
 
 #[test]
