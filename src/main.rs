@@ -408,6 +408,7 @@ fn cdv(file: &Path, json: bool, certificate: Option<&Path>, with_inertia: bool) 
     let sym = m.symmetric_matrix().ok();
     let cert = sym
         .as_ref()
+        .filter(|_| with_inertia)
         .map(|s| (s, polardual::linalg::inertia::inertia_certificate(s)));
     let verified = cert.as_ref().map(|(s, c)| c.verify(s));
     let inertia = cert.as_ref().map(|(_, c)| c.inertia);
