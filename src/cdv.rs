@@ -37,7 +37,7 @@ use std::cmp::Ordering;
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum CdvError {
     /// `P` has rays.
-    #[error("the polyhedron is unbounded ({rays} rays): a Colin de Verdière matrix needs a bounded polytope")]
+    #[error("the polyhedron is unbounded (it has {rays} extreme ray(s)): a Colin de Verdière matrix needs a bounded polytope")]
     Unbounded {
         /// The number of extreme rays.
         rays: usize,
@@ -51,6 +51,12 @@ pub enum CdvError {
         facet: usize,
         /// The facet inequality, in words.
         inequality: String,
+    },
+    /// The origin is a vertex of `P`.
+    #[error("the origin is vertex {vertex} of the polytope, not an interior point; translate the polytope so that 0 is interior")]
+    OriginIsVertex {
+        /// The vertex at 0.
+        vertex: usize,
     },
     /// An internal inconsistency (please report).
     #[error("internal error: {0}")]
@@ -126,6 +132,9 @@ fn validate<Q: ExactScalar>(p: &Polytope<Q>) -> Result<(), CdvError> {
         return Err(CdvError::Unbounded {
             rays: p.rays().len(),
         });
+    }
+    if let Some(vertex) = p.vertices().iter().position(|v| v.iter().all(Q::is_zero)) {
+        return Err(CdvError::OriginIsVertex { vertex });
     }
     for (f, facet) in p.facets().iter().enumerate() {
         let where_ = match facet.b.sign() {

@@ -161,7 +161,27 @@ fn main() -> ExitCode {
     // clap prints help/version with status 0 and usage errors with status 2
     let cli = match Cli::try_parse() {
         Ok(c) => c,
-        Err(e) => e.exit(),
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(
+                e.kind(),
+                ErrorKind::DisplayHelp
+                    | ErrorKind::DisplayVersion
+                    | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+            ) {
+                e.exit()
+            }
+            // one `error:` line (DESIGN.md), without clap's usage block
+            let text = e.to_string();
+            let lines: Vec<&str> = text
+                .lines()
+                .take_while(|l| !l.trim().is_empty() && !l.starts_with("Usage:"))
+                .map(str::trim)
+                .collect();
+            let msg = lines.join(" ");
+            eprintln!("error: {}", msg.trim_start_matches("error: "));
+            return ExitCode::from(2);
+        }
     };
     match cli.command {
         Command::Verify { json, emit } => {
@@ -379,6 +399,9 @@ fn cone(file: &Path, vector: &str, json: bool) -> ExitCode {
                     .join(" ")
             ));
         }
+        for (j, r) in cone.rays().iter().enumerate() {
+            s.push_str(&format!("ray {j} {}\n", text_vec(r, " ")));
+        }
         s.push_str(&format!(
             "location {}\nomega {}\nmu {}\n",
             vc.location.name(),
@@ -563,10 +586,18 @@ fn polytope_error_message(parsed: &Parsed<Rational>, e: &PolytopeError) -> Strin
 }
 
 /// Writes to stdout, treating a closed pipe as success.
+/// Writes to stdout, treating a closed pipe as success; any other write error (a full
+/// disk, say) is reported with status 2, so that a truncated output is never taken for a
+/// complete one.
 fn emit(text: &str) {
     let mut out = std::io::stdout().lock();
-    let _ = out.write_all(text.as_bytes());
-    let _ = out.flush();
+    let r = out.write_all(text.as_bytes()).and_then(|()| out.flush());
+    if let Err(e) = r {
+        if e.kind() != std::io::ErrorKind::BrokenPipe {
+            eprintln!("error: cannot write to standard output: {e}");
+            std::process::exit(2);
+        }
+    }
 }
 
 fn verify(json: bool) -> ExitCode {

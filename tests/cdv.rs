@@ -214,12 +214,22 @@ fn symmetric_and_mv_zero() {
 
 #[test]
 fn bad_polytopes() {
-    // origin on a facet: the square [0,1]²
+    // origin at a vertex: the square [0,1]²
     let sq: Vec<Vec<Rational>> = [[0, 0], [1, 0], [1, 1], [0, 1]]
         .iter()
         .map(|v| qv(v))
         .collect();
     let p = Polytope::from_vertices(&sq).unwrap();
+    assert!(matches!(
+        p.cdv_matrix(),
+        Err(CdvError::OriginIsVertex { vertex: 0 })
+    ));
+    // origin inside an edge: [−1,1] × [0,1]
+    let r: Vec<Vec<Rational>> = [[-1, 0], [1, 0], [1, 1], [-1, 1]]
+        .iter()
+        .map(|v| qv(v))
+        .collect();
+    let p = Polytope::from_vertices(&r).unwrap();
     assert!(matches!(
         p.cdv_matrix(),
         Err(CdvError::OriginNotInterior { where_: "on", .. })

@@ -213,8 +213,13 @@ fn cdv_bad_input_exit_2() {
         "sq01.ext",
         "V-representation\nbegin\n4 3 integer\n1 0 0\n1 1 0\n1 1 1\n1 0 1\nend\n",
     );
+    assert_one_line_error(&run(&["cdv", &sq01]), &["origin is vertex 0"]);
+    let edge = write_temp(
+        "edge.ext",
+        "V-representation\nbegin\n4 3 integer\n1 -1 0\n1 1 0\n1 1 1\n1 -1 1\nend\n",
+    );
     assert_one_line_error(
-        &run(&["cdv", &sq01]),
+        &run(&["cdv", &edge]),
         &["origin is not in the interior", "on facet"],
     );
     let out = write_temp(
