@@ -58,10 +58,27 @@ pub enum CdvError {
         /// The vertex at 0.
         vertex: usize,
     },
+    /// A vertex lies on more facets than [`MAX_FACETS_AT_A_VERTEX`]: the cone at that
+    /// vertex has a polar dual too large to triangulate in reasonable time and memory
+    /// (e.g. the 9-dimensional cross-polytope, 256 facets at every vertex).
+    #[error("vertex {vertex} lies on {facets} facets, above the limit of {limit}: the cone construction would triangulate a dual polytope with that many vertices at every vertex")]
+    TooLarge {
+        /// The vertex.
+        vertex: usize,
+        /// The number of facets through it.
+        facets: usize,
+        /// The limit.
+        limit: usize,
+    },
     /// An internal inconsistency (please report).
     #[error("internal error: {0}")]
     Internal(String),
 }
+
+/// The largest number of facets through one vertex that [`cdv_matrix`] accepts (the
+/// 8-cross-polytope, 128 facets at a vertex, takes 13 s; the 9-cross-polytope, 256, takes
+/// 3 minutes: the cost grows exponentially with the dimension of such vertices).
+pub const MAX_FACETS_AT_A_VERTEX: usize = 128;
 
 impl From<ConeError> for CdvError {
     fn from(e: ConeError) -> Self {
@@ -185,6 +202,15 @@ impl<Q: ExactScalar> Polytope<Q> {
 /// ```
 pub fn cdv_matrix<Q: ExactScalar>(p: &Polytope<Q>) -> Result<CdvMatrix<Q>, CdvError> {
     validate(p)?;
+    for (vertex, f) in p.vertex_facets().iter().enumerate() {
+        if f.len() > MAX_FACETS_AT_A_VERTEX {
+            return Err(CdvError::TooLarge {
+                vertex,
+                facets: f.len(),
+                limit: MAX_FACETS_AT_A_VERTEX,
+            });
+        }
+    }
     let n = p.vertices().len();
     let edges = p.edges().to_vec();
     let mut nbrs: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n];

@@ -90,10 +90,23 @@ pub enum ConeError {
         /// The facet inequality, in words.
         inequality: String,
     },
+    /// The cone has more facets than [`MAX_CONE_FACETS`]: its polar dual would have that
+    /// many vertices to triangulate.
+    #[error("the cone has {facets} facets, above the limit of {limit}")]
+    TooLarge {
+        /// The number of facets.
+        facets: usize,
+        /// The limit.
+        limit: usize,
+    },
     /// An internal inconsistency (please report).
     #[error("internal error: {0}")]
     Internal(String),
 }
+
+/// The largest number of facets of a cone that [`Cone`] accepts (same bound as
+/// [`crate::cdv::MAX_FACETS_AT_A_VERTEX`]).
+pub const MAX_CONE_FACETS: usize = 128;
 
 impl From<PolytopeError> for ConeError {
     fn from(e: PolytopeError) -> Self {
@@ -219,6 +232,12 @@ impl<Q: ExactScalar> Cone<Q> {
         rays: Vec<Vec<Q>>,
         extreme: Vec<Option<usize>>,
     ) -> Result<Self, ConeError> {
+        if p.facets().len() > MAX_CONE_FACETS {
+            return Err(ConeError::TooLarge {
+                facets: p.facets().len(),
+                limit: MAX_CONE_FACETS,
+            });
+        }
         if p.vertices().len() != 1 || p.vertices()[0].iter().any(|c| !c.is_zero()) {
             return Err(ConeError::Internal(
                 "a pointed cone must have the origin as its only vertex".into(),

@@ -303,3 +303,27 @@ fn inertia_cdv_theorem() {
         prop_assert_eq!(m.inertia().unwrap().inertia, Inertia::new(1, 3, n - 4));
     });
 }
+
+#[test]
+fn too_many_facets_at_a_vertex() {
+    // the 9-cross-polytope: each vertex lies on 2^8 = 256 facets, above the limit of 128
+    // (the 8-cross-polytope, 128 facets per vertex, is accepted)
+    let d = 9;
+    let mut pts = Vec::new();
+    for k in 0..d {
+        for s in [1, -1] {
+            let mut v = vec![q(0); d];
+            v[k] = q(s);
+            pts.push(v);
+        }
+    }
+    let p = Polytope::from_vertices(&pts).unwrap();
+    assert!(matches!(
+        p.cdv_matrix(),
+        Err(CdvError::TooLarge {
+            facets: 256,
+            limit: 128,
+            ..
+        })
+    ));
+}
