@@ -143,6 +143,14 @@ fn factorial<Q: Scalar>(n: usize) -> Q {
     (1..=n).fold(Q::one(), |acc, k| acc.mul(&Q::from_i64(k as i64)))
 }
 
+/// The vertices `p_f = a_f / b_f` of the polar dual `d[P]` (0 inside `P`), in facet order.
+fn dual_points<Q: ExactScalar>(p: &Polytope<Q>) -> Vec<Vec<Q>> {
+    p.facets()
+        .iter()
+        .map(|f| f.a.iter().map(|a| a.div(&f.b)).collect())
+        .collect()
+}
+
 /// Checks that `P` is bounded with 0 strictly inside.
 fn validate<Q: ExactScalar>(p: &Polytope<Q>) -> Result<(), CdvError> {
     if !p.is_bounded() {
@@ -436,11 +444,7 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
 /// structure gives the volume without a new hull and without the dual pyramids.
 pub fn dual_volume<Q: ExactScalar>(p: &Polytope<Q>) -> Q {
     let d = p.dim();
-    let dual: Vec<Vec<Q>> = p
-        .facets()
-        .iter()
-        .map(|f| f.a.iter().map(|a| a.div(&f.b)).collect())
-        .collect();
+    let dual = dual_points(p);
     let all: Vec<usize> = (0..dual.len()).collect();
     let mut vol = Q::zero();
     for s in pulling_triangulation(&all, d, p.vertex_facets(), Pull::Min) {
@@ -458,11 +462,7 @@ pub fn dual_volume<Q: ExactScalar>(p: &Polytope<Q>) -> Q {
 pub fn dual_wall_weights<Q: ExactScalar>(p: &Polytope<Q>) -> Result<Vec<Q>, CdvError> {
     validate(p)?;
     let d = p.dim();
-    let dual: Vec<Vec<Q>> = p
-        .facets()
-        .iter()
-        .map(|f| f.a.iter().map(|a| a.div(&f.b)).collect())
-        .collect();
+    let dual = dual_points(p);
     let mut out = Vec::with_capacity(p.edges().len());
     for &(i, j) in p.edges() {
         let r = sub(&p.vertices()[j], &p.vertices()[i]);
@@ -504,10 +504,8 @@ pub fn lovasz_weights<Q: ExactScalar>(p: &Polytope<Q>) -> Result<Option<Vec<Q>>,
     if p.dim() != 3 {
         return Ok(None);
     }
-    let pf = |f: usize| -> Vec<Q> {
-        let facet = &p.facets()[f];
-        facet.a.iter().map(|a| a.div(&facet.b)).collect()
-    };
+    let dual = dual_points(p);
+    let pf = |f: usize| -> Vec<Q> { dual[f].clone() };
     let mut out = Vec::with_capacity(p.edges().len());
     for &(i, j) in p.edges() {
         let (a, b) = (&p.vertices()[i], &p.vertices()[j]);

@@ -6,7 +6,6 @@ use polardual::cdv::{closed_form_2d, dual_volume, dual_wall_weights, lovasz_weig
 use polardual::dual::polar_dual;
 use polardual::{Generator, Polytope, Rational, Scalar};
 use proptest::prelude::*;
-use proptest::test_runner::FileFailurePersistence;
 
 #[cfg(not(feature = "proptest"))]
 #[allow(dead_code)]
@@ -19,30 +18,11 @@ use polardual::strategies;
 
 use strategies::{polytope_with_interior_point, rational_point_set};
 
+mod common;
+use common::{q, qr, qv};
+
 fn config(cases: u32) -> ProptestConfig {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(cases);
-    ProptestConfig {
-        cases,
-        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(
-            "proptest-regressions/cdv.txt",
-        ))),
-        ..ProptestConfig::default()
-    }
-}
-
-fn q(n: i64) -> Rational {
-    Rational::from_i64(n)
-}
-
-fn qr(n: i64, d: i64) -> Rational {
-    Rational::from_ratio(n, d)
-}
-
-fn qv(v: &[i64]) -> Vec<Rational> {
-    v.iter().map(|&x| q(x)).collect()
+    common::config(cases, "proptest-regressions/cdv.txt")
 }
 
 /// The points translated so that their centroid (an interior point of their hull) is 0.

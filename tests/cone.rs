@@ -10,7 +10,6 @@ use polardual::cone::{Cone, ConeError, VectorCoordinates};
 use polardual::wachspress::Location;
 use polardual::{Generator, Inequality, Rational, Scalar};
 use proptest::prelude::*;
-use proptest::test_runner::FileFailurePersistence;
 
 #[cfg(not(feature = "proptest"))]
 #[allow(dead_code)]
@@ -23,30 +22,11 @@ use polardual::strategies;
 use polardual::linalg;
 use strategies::pointed_cone;
 
+mod common;
+use common::{q, qr, qv};
+
 fn config(cases: u32) -> ProptestConfig {
-    let cases = std::env::var("PROPTEST_CASES")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(cases);
-    ProptestConfig {
-        cases,
-        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(
-            "proptest-regressions/cone.txt",
-        ))),
-        ..ProptestConfig::default()
-    }
-}
-
-fn q(n: i64) -> Rational {
-    Rational::from_i64(n)
-}
-
-fn qr(n: i64, d: i64) -> Rational {
-    Rational::from_ratio(n, d)
-}
-
-fn qv(v: &[i64]) -> Vec<Rational> {
-    v.iter().map(|&x| q(x)).collect()
+    common::config(cases, "proptest-regressions/cone.txt")
 }
 
 /// `Σ_k c_k r_k` for the given rays.

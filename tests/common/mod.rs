@@ -1,6 +1,8 @@
 //! Helpers shared by the end-to-end tests of the `polardual` binary.
 #![allow(dead_code)]
 
+use polardual::{Rational, Scalar};
+use proptest::test_runner::{Config as ProptestConfig, FileFailurePersistence};
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -63,4 +65,33 @@ pub fn assert_one_line_error(o: &Output, needles: &[&str]) {
             "{e:?} should mention {n:?}"
         );
     }
+}
+
+/// A proptest config of `cases` cases (`PROPTEST_CASES` overrides it) whose failures are
+/// persisted to `proptest-regressions/FILE`.
+pub fn config(cases: u32, file: &'static str) -> ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(cases);
+    ProptestConfig {
+        cases,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(file))),
+        ..ProptestConfig::default()
+    }
+}
+
+/// The integer `n` as a rational.
+pub fn q(n: i64) -> Rational {
+    Rational::from_i64(n)
+}
+
+/// The rational `n/d`.
+pub fn qr(n: i64, d: i64) -> Rational {
+    Rational::from_ratio(n, d)
+}
+
+/// A vector of integers as rationals.
+pub fn qv(v: &[i64]) -> Vec<Rational> {
+    v.iter().map(|&x| q(x)).collect()
 }
