@@ -480,7 +480,6 @@ fn cdv(file: &Path, json: bool, certificate: Option<&Path>, with_inertia: bool) 
     let theorem_value = with_inertia.then_some(theorem);
     if json {
         let vec = |v: &[Rational]| Value::Array(v.iter().map(Print::json).collect());
-        let dense = m.dense();
         let mut checks_obj = serde_json::Map::new();
         for (k, v) in check_list {
             checks_obj.insert(k.to_string(), Value::Bool(v));
@@ -492,14 +491,36 @@ fn cdv(file: &Path, json: bool, certificate: Option<&Path>, with_inertia: bool) 
             "vertex_rows": vertex_rows,
             "redundant": p.redundant_rows(),
             "edges": m.edges.iter().map(|&(i, j)| [i, j]).collect::<Vec<_>>(),
-            "matrix": dense.iter().map(|r| vec(r)).collect::<Vec<_>>(),
             "omega": vec(&m.omega),
             "inertia": inertia.map(|i| serde_json::json!({
                 "positive": i.positive, "zero": i.zero, "negative": i.negative
             })),
             "checks": Value::Object(checks_obj),
         });
-        emit(&format!("{out}\n"));
+        // the dense matrix is written row by row from the sparse rows (n² strings would
+        // not fit a JSON tree in memory for large n)
+        let rest = out.to_string();
+        emit("{\"matrix\":[");
+        for (i, row) in m.rows().iter().enumerate() {
+            let mut line = String::with_capacity(4 * n + 2);
+            line.push_str(if i == 0 { "[" } else { ",[" });
+            let mut next = row.iter().peekable();
+            for j in 0..n {
+                if j > 0 {
+                    line.push(',');
+                }
+                match next.peek() {
+                    Some((c, x)) if *c == j => {
+                        line.push_str(&x.json().to_string());
+                        next.next();
+                    }
+                    _ => line.push_str("\"0\""),
+                }
+            }
+            line.push(']');
+            emit(&line);
+        }
+        emit(&format!("],{}\n", &rest[1..]));
     } else {
         let mut s = format!(
             "# polardual cdv: dimension {d}, {n} vertices ({}), {} edges; entries `M i j value` for j >= i, zeros omitted\n",
