@@ -174,7 +174,7 @@ pub fn coords(data: &[u8]) {
 /// # Panics
 /// On any violated identity.
 pub fn cdv(data: &[u8]) {
-    use crate::check::{centred, cone_checks, tangent_cone};
+    use crate::check::{centred, cone_checks};
     use crate::linalg::inertia::{characteristic_polynomial, descartes_inertia, Inertia};
     let Some(CaseInput::Generators(g)) = decode_hull_case(data) else {
         return;
@@ -188,7 +188,6 @@ pub fn cdv(data: &[u8]) {
     for c in cone_checks(&p) {
         assert!(c.holds, "{} fails ({:?}) on {g:?}", c.identity, c.detail);
     }
-    let _ = tangent_cone(&p, 0).expect("the tangent cone at a vertex");
     let p = centred(&p).expect("the centred polytope");
     let m = p.cdv_matrix().expect("0 is interior");
     let checks = m.checks();

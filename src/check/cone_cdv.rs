@@ -124,8 +124,17 @@ fn normalized<Q: ExactScalar>(vc: &VectorCoordinates<Q>) -> Vec<Q> {
 
 /// The tangent cone of `P` at vertex `i`: rays along the edges and the rays of `P` there.
 pub fn tangent_cone<Q: ExactScalar>(p: &Polytope<Q>, i: usize) -> Result<Cone<Q>, String> {
+    tangent_cone_from(p, i, &p.vertex_neighbours()[i])
+}
+
+/// [`tangent_cone`] with the neighbours of `v_i` already known.
+fn tangent_cone_from<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    i: usize,
+    neighbours: &[EdgeEnd],
+) -> Result<Cone<Q>, String> {
     let vi = &p.vertices()[i];
-    let rays: Vec<Vec<Q>> = p.vertex_neighbours()[i]
+    let rays: Vec<Vec<Q>> = neighbours
         .iter()
         .map(|e| match *e {
             EdgeEnd::Vertex(j) => sub(&p.vertices()[j], vi),
@@ -160,8 +169,8 @@ fn cone_run<Q: ExactScalar>(p: &Polytope<Q>) -> Result<(Outcome, Outcome), Strin
     let c = interior_point(p);
     let mut identity = Ok(());
     let mut routes = Ok(());
-    for i in 0..p.vertices().len() {
-        let cone = tangent_cone(p, i)?;
+    for (i, nb) in p.vertex_neighbours().iter().enumerate() {
+        let cone = tangent_cone_from(p, i, nb)?;
         let cp = cone.polyhedron();
         let inside = sub(&c, &p.vertices()[i]);
         let on_ray: Vec<Q> = cone.rays()[0].iter().map(|x| x.add(x)).collect();
