@@ -33,7 +33,7 @@ use crate::dual::polar_dual;
 use crate::linalg::{det, dot, independent_columns};
 use crate::polytope::{Generator, Inequality, Polytope, PolytopeError, RowRole};
 use crate::scalar::{ExactScalar, Scalar};
-use crate::wachspress::{Location, Options};
+use crate::wachspress::{Location, Options, Wachspress};
 use std::cmp::Ordering;
 
 /// Why a cone or a vector cannot be used.
@@ -125,13 +125,16 @@ impl From<PolytopeError> for ConeError {
 
 /// A full-dimensional pointed polyhedral cone with apex 0.
 #[derive(Clone, Debug)]
-pub struct Cone<Q> {
+pub struct Cone<Q: ExactScalar> {
     p: Polytope<Q>,
     apex: usize,
     rays: Vec<Vec<Q>>,
     extreme: Vec<Option<usize>>,
     /// `rays[k] = scale[k] · p.rays()[extreme[k]]` (1 for non-extreme rows).
     scale: Vec<Q>,
+    /// Warren's closed form of the cone, built on first use by
+    /// [`Cone::vector_coordinates_warren`].
+    warren: std::sync::OnceLock<Wachspress<Q>>,
 }
 
 /// Vector coordinates `Σ_j μ_j r_j = ω v` of one vector (eq. (4)).
@@ -261,6 +264,7 @@ impl<Q: ExactScalar> Cone<Q> {
             rays,
             extreme,
             scale,
+            warren: std::sync::OnceLock::new(),
         })
     }
 
@@ -399,8 +403,8 @@ impl<Q: ExactScalar> Cone<Q> {
     pub fn vector_coordinates_warren(&self, v: &[Q]) -> Result<VectorCoordinates<Q>, ConeError> {
         let on = self.locate(v)?;
         let c = self
-            .p
-            .wachspress()
+            .warren
+            .get_or_init(|| self.p.wachspress())
             .coordinates(v, &Options::default())
             .map_err(|e| ConeError::Internal(e.to_string()))?;
         let location = if on.is_empty() {
