@@ -99,6 +99,18 @@ pub fn hull(data: &[u8]) {
     }
 }
 
+/// A decoded point set (no rays) and its hull, if it builds.
+fn decode_bounded(data: &[u8]) -> Option<(Vec<Generator<Rational>>, Polytope<Rational>)> {
+    let Some(CaseInput::Generators(g)) = decode_hull_case(data) else {
+        return None;
+    };
+    if g.iter().any(Generator::is_ray) {
+        return None;
+    }
+    let p = Polytope::from_generators(&g).ok()?;
+    Some((g, p))
+}
+
 /// Wachspress coordinates at an interior point of a decoded bounded polytope: the exact
 /// values satisfy partition of unity, linear precision and positivity, and the `f64` path
 /// (same generic code, same exact combinatorics) stays within `1e-9` of them.
@@ -110,13 +122,7 @@ pub fn hull(data: &[u8]) {
 /// # Panics
 /// On any violated identity or an `f64` error beyond the bound.
 pub fn coords(data: &[u8]) {
-    let Some(CaseInput::Generators(g)) = decode_hull_case(data) else {
-        return;
-    };
-    if g.iter().any(Generator::is_ray) {
-        return;
-    }
-    let Ok(p) = Polytope::from_generators(&g) else {
+    let Some((g, p)) = decode_bounded(data) else {
         return;
     };
     let nv = p.vertices().len();
@@ -176,13 +182,7 @@ pub fn coords(data: &[u8]) {
 pub fn cdv(data: &[u8]) {
     use crate::check::{centred, cone_checks};
     use crate::linalg::inertia::{characteristic_polynomial, descartes_inertia, Inertia};
-    let Some(CaseInput::Generators(g)) = decode_hull_case(data) else {
-        return;
-    };
-    if g.iter().any(Generator::is_ray) {
-        return;
-    }
-    let Ok(p) = Polytope::from_generators(&g) else {
+    let Some((g, p)) = decode_bounded(data) else {
         return;
     };
     for c in cone_checks(&p) {

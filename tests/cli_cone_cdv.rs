@@ -9,22 +9,6 @@ use serde_json::Value;
 
 const ORTHANT_EXT: &str = "V-representation\nbegin\n3 4 integer\n0 1 0 0\n0 0 1 0\n0 0 0 1\nend\n";
 
-const CUBE_EXT: &str = "* the cube [-1,1]^3 and its centre (a redundant row)
-V-representation
-begin
-9 4 integer
-1 -1 -1 -1
-1 -1 -1 1
-1 -1 1 -1
-1 0 0 0
-1 -1 1 1
-1 1 -1 -1
-1 1 -1 1
-1 1 1 -1
-1 1 1 1
-end
-";
-
 fn strings(v: &Value) -> Vec<String> {
     v.as_array()
         .expect("an array")
@@ -119,7 +103,7 @@ fn cone_bad_input_exit_2() {
 fn cdv_cube_matrix_inertia_and_certificate() {
     // MATH.md: the cube [−1,1]³ has M = (A − I)/4 and inertia (1, 3, 4); the centre row is
     // redundant, so vertex k is input row k (k < 3) or k + 1 (k ≥ 3)
-    let f = write_temp("cube.ext", CUBE_EXT);
+    let f = write_temp("cube.ext", common::CUBE_REDUNDANT_EXT);
     let cert = temp_dir().join("cube.cert.json");
     let cert_s = cert.display().to_string();
     let j = json_ok(&run(&["cdv", &f, "--json", "--certificate", &cert_s]));

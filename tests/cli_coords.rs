@@ -10,6 +10,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+mod common;
+use common::CUBE_REDUNDANT_EXT;
+
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_polardual"))
 }
@@ -88,22 +91,6 @@ begin
 1 5/4 3/4
 1 1/2 3/2
 1 -1/4 3/4
-end
-";
-
-/// The cube [-1,1]^3 with the interior point (0,0,0) as row 3 (line 8).
-const CUBE_REDUNDANT_EXT: &str = "V-representation
-begin
-9 4 integer
-1 -1 -1 -1
-1 -1 -1 1
-1 -1 1 -1
-1 0 0 0
-1 -1 1 1
-1 1 -1 -1
-1 1 -1 1
-1 1 1 -1
-1 1 1 1
 end
 ";
 

@@ -95,3 +95,19 @@ pub fn qr(n: i64, d: i64) -> Rational {
 pub fn qv(v: &[i64]) -> Vec<Rational> {
     v.iter().map(|&x| q(x)).collect()
 }
+
+/// The cube [-1,1]^3 with the interior point (0,0,0) as row 3 (line 8).
+pub const CUBE_REDUNDANT_EXT: &str = "V-representation
+begin
+9 4 integer
+1 -1 -1 -1
+1 -1 -1 1
+1 -1 1 -1
+1 0 0 0
+1 -1 1 1
+1 1 -1 -1
+1 1 -1 1
+1 1 1 -1
+1 1 1 1
+end
+";
