@@ -25,12 +25,8 @@ fn config(cases: u32) -> ProptestConfig {
     }
 }
 
-fn q(n: i64) -> Rational {
-    Rational::from_i64(n)
-}
-fn qr(p: i64, d: i64) -> Rational {
-    Rational::from_ratio(p, d)
-}
+mod common;
+use common::{q, qr};
 fn mat(rows: &[&[i64]]) -> Vec<Vec<Rational>> {
     rows.iter()
         .map(|r| r.iter().map(|&x| q(x)).collect())
