@@ -10,6 +10,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod inertia;
+pub mod schur;
 
 use crate::scalar::{ExactInt, Scalar};
 use std::cmp::Ordering;

@@ -391,6 +391,14 @@ fn subtract<Q: Scalar>(rows: &mut [BTreeMap<usize, Q>], i: usize, j: usize, delt
 /// assert_eq!(c.verify(&m), Ok(()));
 /// ```
 pub fn inertia_certificate<Q: ExactScalar>(m: &SymmetricMatrix<Q>) -> InertiaCertificate<Q> {
+    factor(m)
+}
+
+/// The elimination of [`inertia_certificate`] over any [`Scalar`]. Over `f64` it is an
+/// unpivoted sparse `L D Lᵀ` in minimum-degree order, backward stable for positive
+/// definite matrices (used as the numerical guide of [`crate::linalg::schur`]); its
+/// inertia is only meaningful over an exact field.
+pub(crate) fn factor<Q: Scalar>(m: &SymmetricMatrix<Q>) -> InertiaCertificate<Q> {
     let n = m.n();
     let mut rows: Vec<BTreeMap<usize, Q>> =
         m.rows.iter().map(|r| r.iter().cloned().collect()).collect();
