@@ -18,22 +18,12 @@ fn main() {
         let c = schur_certificate(&sm, p.vertices());
         let el = t.elapsed().as_secs_f64();
         match c {
-            Ok(c) => println!(
-                "n={n} setup {setup:.2}s cert {el:.2}s |S|={} inertia {:?} tau {:e} {:e}",
-                c.separator.len(),
-                c.inertia,
-                c.tau_solve.to_f64_lossy(),
-                c.tau_round.to_f64_lossy()
-            ),
+            Ok(c) => {
+                let t = Instant::now();
+                let v = c.verify(&sm, p.vertices());
+                println!("n={n} setup {setup:.2}s cert {el:.2}s verify {:.2}s {:?} |S|={} inertia {:?} tau {:e} {:e} shift {:e}", t.elapsed().as_secs_f64(), v, c.separator.len(), c.inertia, c.tau_solve, c.tau_round, c.shift)
+            }
             Err(e) => println!("n={n} {e} after {el:.2}s"),
         }
-    }
-}
-trait L {
-    fn to_f64_lossy(&self) -> f64;
-}
-impl<T: polardual::Scalar> L for T {
-    fn to_f64_lossy(&self) -> f64 {
-        self.to_f64()
     }
 }

@@ -237,7 +237,7 @@ impl Inertia {
     }
 
     /// The inertia of a direct sum.
-    fn plus(self, o: Inertia) -> Inertia {
+    pub(crate) fn plus(self, o: Inertia) -> Inertia {
         Inertia::new(
             self.positive + o.positive,
             self.zero + o.zero,
@@ -246,7 +246,7 @@ impl Inertia {
     }
 
     /// The inertia of the 1×1 matrix `[x]`.
-    fn of_sign(s: Ordering) -> Inertia {
+    pub(crate) fn of_sign(s: Ordering) -> Inertia {
         match s {
             Ordering::Greater => Inertia::new(1, 0, 0),
             Ordering::Equal => Inertia::new(0, 1, 0),

@@ -39,7 +39,7 @@ use crate::linalg::det;
 use crate::linalg::inertia::{
     factor, inertia, Inertia, InertiaCertificate, Pivot, SymmetricMatrix,
 };
-use crate::scalar::{ExactScalar, Scalar};
+use crate::scalar::{ExactInt, ExactScalar, Scalar};
 use std::collections::VecDeque;
 use thiserror::Error;
 
@@ -57,7 +57,7 @@ pub enum SchurError {
 /// A certificate of the inertia of `M` with `M V = 0` (module documentation). Indices are
 /// rows of `M`; `interior` and `separator` are sorted.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SchurCertificate<Q> {
+pub struct SchurCertificate {
     /// `S₀`: `d` rows with `det V[S₀] ≠ 0`.
     pub kernel_rows: Vec<usize>,
     /// `S`: the rows of the Schur complement.
@@ -68,12 +68,15 @@ pub struct SchurCertificate<Q> {
     pub x: Vec<f64>,
     /// `Y ≈ (−M[T, T])⁻¹ M[T, S]`, row-major `|T| × |S|` (dyadic).
     pub y: Vec<f64>,
-    /// `C_r`, the dyadic rounding of `M[S, S] + M[S, T] Y`, row-major `|S| × |S|`.
+    /// `C_r`, a symmetric dyadic rounding of `C_a = M[S, S] + M[S, T] Y`, row-major
+    /// `|S| × |S|`.
     pub schur: Vec<f64>,
     /// `τ₁ ≥ ‖g‖ ‖h‖ / ν`, the bound on the solve error.
-    pub tau_solve: Q,
+    pub tau_solve: f64,
     /// `τ₂ ≥ ‖C_a − C_r‖_F`, the bound on the rounding.
-    pub tau_round: Q,
+    pub tau_round: f64,
+    /// The shift `≥ τ₁ + τ₂` (on the grid of `C_r`, so that `C_r ∓ shift·I` is exact).
+    pub shift: f64,
     /// The inertia of `M`.
     pub inertia: Inertia,
 }
@@ -192,6 +195,107 @@ fn farthest_order<Q: Scalar>(m: &SymmetricMatrix<Q>, seeds: &[usize]) -> Vec<usi
     order
 }
 
+/// `v = m · 2^e` exactly, `m` odd (or `v = 0`, `m = 0`). `None` for NaN and infinities.
+fn dyadic(v: f64) -> Option<(i64, i32)> {
+    if !v.is_finite() {
+        return None;
+    }
+    if v == 0.0 {
+        return Some((0, 0));
+    }
+    let bits = v.to_bits();
+    let neg = bits >> 63 == 1;
+    let exp = ((bits >> 52) & 0x7ff) as i32;
+    let frac = (bits & ((1u64 << 52) - 1)) as i64;
+    let (mut m, mut e) = if exp == 0 {
+        (frac, -1074)
+    } else {
+        (frac | (1i64 << 52), exp - 1075)
+    };
+    let tz = m.trailing_zeros() as i32;
+    m >>= tz;
+    e += tz;
+    Some((if neg { -m } else { m }, e))
+}
+
+/// Powers of two as big integers, built on demand.
+struct Pow2<I>(Vec<I>);
+
+impl<I: ExactInt> Pow2<I> {
+    fn new() -> Self {
+        Pow2(vec![I::one()])
+    }
+    fn get(&mut self, k: usize) -> &I {
+        let two = I::from_i64(2);
+        while self.0.len() <= k {
+            let next = self.0.last().expect("not empty").mul(&two);
+            self.0.push(next);
+        }
+        &self.0[k]
+    }
+}
+
+/// Dyadic values as integers over one power of two: `vals[k] = num[k] / 2^shift`.
+struct Fixed<I> {
+    num: Vec<I>,
+    shift: usize,
+}
+
+fn fixed<I: ExactInt>(
+    vals: impl IntoIterator<Item = f64>,
+    pow2: &mut Pow2<I>,
+) -> Result<Fixed<I>, String> {
+    let parts: Vec<(i64, i32)> = vals
+        .into_iter()
+        .map(|v| dyadic(v).ok_or_else(|| format!("{v} is not finite")))
+        .collect::<Result<_, _>>()?;
+    let low = parts
+        .iter()
+        .filter(|p| p.0 != 0)
+        .map(|p| p.1)
+        .min()
+        .unwrap_or(0)
+        .min(0);
+    let num = parts
+        .iter()
+        .map(|&(m, e)| I::from_i64(m).mul(pow2.get((e - low) as usize)))
+        .collect();
+    Ok(Fixed {
+        num,
+        shift: (-low) as usize,
+    })
+}
+
+/// A row of `M` over a common denominator: `M_ij = num_j / den`, `den > 0`.
+struct IntRow<I> {
+    den: I,
+    num: Vec<(usize, I)>,
+}
+
+fn int_rows<Q: ExactScalar>(m: &SymmetricMatrix<Q>, rows: &[usize]) -> Vec<IntRow<Q::Int>> {
+    rows.iter()
+        .map(|&i| {
+            let mut den = Q::Int::one();
+            for (_, v) in m.row(i) {
+                let d = v.denom();
+                let g = den.gcd(&d);
+                den = den.mul(&d.div_exact(&g));
+            }
+            let num = m
+                .row(i)
+                .iter()
+                .map(|(j, v)| (*j, v.numer().mul(&den.div_exact(&v.denom()))))
+                .collect();
+            IntRow { den, num }
+        })
+        .collect()
+}
+
+/// `a/b < c/d` for `b, d > 0`.
+fn frac_lt<I: ExactInt>(a: &I, b: &I, c: &I, d: &I) -> bool {
+    a.mul(d) < c.mul(b)
+}
+
 /// The exact quantities of the certificate that do not depend on the rounding of `C`.
 struct Exact<Q> {
     /// `C_a = M[S, S] + M[S, T] Y`, row-major.
@@ -209,6 +313,8 @@ fn positions(n: usize, rows: &[usize]) -> Vec<usize> {
     pos
 }
 
+/// Checks that `−M[T, T]` is a Z-matrix with `x > 0`, `−M[T, T] x > 0`, and computes `C_a`
+/// and the solve bound, in integer arithmetic over the rows' common denominators.
 fn exact_part<Q: ExactScalar>(
     m: &SymmetricMatrix<Q>,
     interior: &[usize],
@@ -218,62 +324,80 @@ fn exact_part<Q: ExactScalar>(
 ) -> Result<Exact<Q>, String> {
     let n = m.n();
     let (nt, ns) = (interior.len(), separator.len());
+    if x.len() != nt || y.len() != nt * ns {
+        return Err(format!(
+            "x has {} entries and Y {}, expected {nt} and {nt}×{ns}",
+            x.len(),
+            y.len()
+        ));
+    }
     let tpos = positions(n, interior);
     let spos = positions(n, separator);
-    let dy = |v: f64| Q::from_f64(v).ok_or_else(|| format!("{v} is not finite"));
-    let xq: Vec<Q> = x.iter().map(|&v| dy(v)).collect::<Result<_, _>>()?;
-    // K = −M[T, T] is a Z-matrix, x > 0, K x > 0.
-    let mut nu: Option<Q> = None;
-    for (a, &i) in interior.iter().enumerate() {
-        if xq[a].sign().is_le() {
-            return Err(format!("x[{a}] (row {i}) is not positive"));
+    let rows = int_rows(m, interior);
+    let mut pow2 = Pow2::<Q::Int>::new();
+    // K = −M[T, T] is a Z-matrix, x > 0, K x > 0; ν = min K x.
+    let xf = fixed(x.iter().copied(), &mut pow2)?;
+    let mut nu: Option<(Q::Int, Q::Int)> = None;
+    for (a, row) in rows.iter().enumerate() {
+        let i = interior[a];
+        if xf.num[a].sign().is_le() {
+            return Err(format!("x at row {i} is not positive"));
         }
-        let mut kx = Q::zero();
-        for (j, v) in m.row(i) {
-            let b = tpos[*j];
-            if b == usize::MAX {
+        let mut kx = Q::Int::zero();
+        for (j, v) in &row.num {
+            let t = tpos[*j];
+            if t == usize::MAX {
                 continue;
             }
             if *j != i && v.sign().is_lt() {
-                return Err(format!("M[{i}][{j}] < 0 inside the interior rows"));
+                return Err(format!("M[{i}][{j}] < 0 between two interior rows"));
             }
-            kx.sub_assign(&v.mul(&xq[b]));
+            kx.sub_mul_assign(v, &xf.num[t]);
         }
         if kx.sign().is_le() {
-            return Err(format!("(K x) at row {i} is not positive"));
+            return Err(format!("(−M[T, T] x) at row {i} is not positive"));
         }
-        if nu.as_ref().is_none_or(|n| kx < *n) {
-            nu = Some(kx);
+        if nu
+            .as_ref()
+            .is_none_or(|(a, b)| frac_lt(&kx, &row.den, a, b))
+        {
+            nu = Some((kx, row.den.clone()));
         }
     }
     // h_b = ‖K Y_b − M[T, b]‖∞, one column at a time.
     let mut h_sq = Q::zero();
-    let mut col: Vec<Q> = Vec::with_capacity(nt);
     for b in 0..ns {
-        col.clear();
-        for a in 0..nt {
-            col.push(dy(y[a * ns + b])?);
-        }
-        let mut hb = Q::zero();
-        for (a, &i) in interior.iter().enumerate() {
-            let mut r = Q::zero();
-            for (j, v) in m.row(i) {
+        let yf = fixed((0..nt).map(|a| y[a * ns + b]), &mut pow2)?;
+        let scale = pow2.get(yf.shift).clone();
+        let mut best: Option<(Q::Int, Q::Int)> = None;
+        for row in &rows {
+            let mut r = Q::Int::zero();
+            for (j, v) in &row.num {
                 let t = tpos[*j];
                 if t != usize::MAX {
-                    r.sub_assign(&v.mul(&col[t]));
+                    r.sub_mul_assign(v, &yf.num[t]);
                 } else if spos[*j] == b {
-                    r.sub_assign(v);
+                    r.sub_mul_assign(v, &scale);
                 }
             }
-            let _ = a;
             let r = r.abs();
-            if r > hb {
-                hb = r;
+            if best
+                .as_ref()
+                .is_none_or(|(a, d)| frac_lt(a, d, &r, &row.den))
+            {
+                best = Some((r, row.den.clone()));
             }
         }
-        h_sq.add_mul_assign(&hb, &hb);
+        if let Some((r, d)) = best {
+            let hb = Q::from_ints(&r, &d.mul(&scale));
+            h_sq.add_mul_assign(&hb, &hb);
+        }
     }
     // g_a = Σ_t |M_at| x_t and C_a = M[S, S] + M[S, T] Y.
+    let xq: Vec<Q> = x
+        .iter()
+        .map(|&v| Q::from_f64(v).expect("finite, checked"))
+        .collect();
     let mut g_sq = Q::zero();
     let mut schur = vec![Q::zero(); ns * ns];
     for (a, &i) in separator.iter().enumerate() {
@@ -285,7 +409,8 @@ fn exact_part<Q: ExactScalar>(
                 for b in 0..ns {
                     let yv = y[t * ns + b];
                     if yv != 0.0 {
-                        schur[a * ns + b].add_assign(&v.mul(&dy(yv)?));
+                        let yq = Q::from_f64(yv).expect("finite, checked");
+                        schur[a * ns + b].add_assign(&v.mul(&yq));
                     }
                 }
             } else if spos[*j] != usize::MAX {
@@ -295,25 +420,28 @@ fn exact_part<Q: ExactScalar>(
         g_sq.add_mul_assign(&g, &g);
     }
     let solve_sq = match nu {
-        Some(nu) => g_sq.mul(&h_sq).div(&nu.mul(&nu)),
+        Some((k, d)) => {
+            let nu = Q::from_ints(&k, &d.mul(pow2.get(xf.shift)));
+            g_sq.mul(&h_sq).div(&nu.mul(&nu))
+        }
         None => Q::zero(),
     };
     Ok(Exact { schur, solve_sq })
 }
 
-/// A dyadic `t ≥ √a` close to it (`a ≥ 0`).
-fn sqrt_up<Q: ExactScalar>(a: &Q) -> Q {
+/// A dyadic `t ≥ √a`, close to it (`a ≥ 0`).
+fn sqrt_up<Q: ExactScalar>(a: &Q) -> f64 {
     if a.is_zero() {
-        return Q::zero();
+        return 0.0;
     }
     let mut t = a.to_f64().sqrt() * (1.0 + 1e-12);
-    if t.is_nan() || t <= 0.0 || !t.is_finite() {
+    if t.is_nan() || t <= 0.0 {
         t = f64::MIN_POSITIVE;
     }
     loop {
         let tq = Q::from_f64(t).expect("finite");
         if tq.mul(&tq) >= *a {
-            return tq;
+            return t;
         }
         t *= 2.0;
     }
@@ -329,31 +457,124 @@ fn frobenius_sq<Q: ExactScalar>(a: &[Q], b: &[f64]) -> Q {
     s
 }
 
-/// The exact inertia of `C_r + shift · I` (row-major `C_r`, dyadic).
-fn shifted_inertia<Q: ExactScalar>(c: &[f64], ns: usize, shift: &Q) -> Inertia {
-    let rows: Vec<Vec<Q>> = (0..ns)
-        .map(|a| {
-            (0..ns)
-                .map(|b| {
-                    let v = Q::from_f64(c[a * ns + b]).expect("finite");
-                    if a == b {
-                        v.add(shift)
-                    } else {
-                        v
-                    }
-                })
-                .collect()
-        })
-        .collect();
-    inertia(&SymmetricMatrix::from_dense(&rows).expect("C_r is symmetric"))
+/// The exact inertia of the symmetric integer matrix `a` (row-major, `s × s`) by
+/// fraction-free (Bareiss) elimination with diagonal pivoting: the pivots are leading
+/// principal minors `Δ_k` of a symmetric permutation, and `sign(Δ_k / Δ_{k−1})` are the
+/// signs of `D` in `L D Lᵀ` (Jacobi). `None` if every remaining diagonal entry is zero
+/// while the remaining block is not (a 2×2 pivot would be needed).
+fn bareiss_inertia<I: ExactInt>(mut a: Vec<I>, s: usize) -> Option<Inertia> {
+    let mut prev = I::one();
+    let mut out = Inertia::default();
+    for k in 0..s {
+        let p = match (k..s).find(|&p| !a[p * s + p].is_zero()) {
+            Some(p) => p,
+            None => {
+                let zero_block = (k..s).all(|i| (k..s).all(|j| a[i * s + j].is_zero()));
+                return zero_block.then(|| out.plus(Inertia::new(0, s - k, 0)));
+            }
+        };
+        if p != k {
+            for j in 0..s {
+                a.swap(k * s + j, p * s + j);
+            }
+            for i in 0..s {
+                a.swap(i * s + k, i * s + p);
+            }
+        }
+        let piv = a[k * s + k].clone();
+        out = out.plus(Inertia::of_sign(if piv.sign() == prev.sign() {
+            std::cmp::Ordering::Greater
+        } else {
+            std::cmp::Ordering::Less
+        }));
+        for i in k + 1..s {
+            for j in i..s {
+                let mut v = a[i * s + j].mul(&piv);
+                v.sub_mul_assign(&a[i * s + k], &a[k * s + j]);
+                let v = v.div_exact(&prev);
+                a[j * s + i] = v.clone();
+                a[i * s + j] = v;
+            }
+        }
+        prev = piv;
+    }
+    Some(out)
 }
 
-/// The inertia of `C` from `C_r` and `τ` (Weyl), or `None` if an eigenvalue of `C_r` may
-/// lie in `[−τ, τ]`.
-fn schur_inertia<Q: ExactScalar>(c: &[f64], ns: usize, tau: &Q) -> Option<Inertia> {
-    let above = shifted_inertia(c, ns, &tau.neg()).positive;
-    let below = shifted_inertia(c, ns, tau).negative;
-    (above + below == ns).then(|| Inertia::new(above, 0, below))
+/// The exact inertia of `C_r + shift · I` (row-major `C_r`, all dyadic).
+fn shifted_inertia<Q: ExactScalar>(c: &[f64], ns: usize, shift: f64) -> Result<Inertia, String> {
+    let vals = (0..ns * ns).map(|e| if e / ns == e % ns { c[e] + shift } else { c[e] });
+    // `c[e] + shift` must be exact: checked below against the exact sum.
+    let mut pow2 = Pow2::<Q::Int>::new();
+    let f = fixed(vals, &mut pow2)?;
+    for a in 0..ns {
+        let exact = Q::from_f64(c[a * ns + a])
+            .and_then(|v| Q::from_f64(shift).map(|s| v.add(&s)))
+            .ok_or("not finite")?;
+        if Q::from_f64(c[a * ns + a] + shift) != Some(exact) {
+            return Err("the shifted diagonal is not exact in f64".into());
+        }
+    }
+    match bareiss_inertia(f.num, ns) {
+        Some(i) => Ok(i),
+        None => {
+            let rows: Vec<Vec<Q>> = (0..ns)
+                .map(|a| {
+                    (0..ns)
+                        .map(|b| {
+                            let v = Q::from_f64(c[a * ns + b]).expect("finite");
+                            if a == b {
+                                v.add(&Q::from_f64(shift).expect("finite"))
+                            } else {
+                                v
+                            }
+                        })
+                        .collect()
+                })
+                .collect();
+            let m = SymmetricMatrix::from_dense(&rows).map_err(|e| e.to_string())?;
+            Ok(inertia(&m))
+        }
+    }
+}
+
+/// The inertia of `C` from `C_r` and `shift ≥ τ` (Weyl), or `None` if an eigenvalue of
+/// `C_r` may lie in `[−shift, shift]`.
+fn schur_inertia<Q: ExactScalar>(
+    c: &[f64],
+    ns: usize,
+    shift: f64,
+) -> Result<Option<Inertia>, String> {
+    let above = shifted_inertia::<Q>(c, ns, -shift)?.positive;
+    let below = shifted_inertia::<Q>(c, ns, shift)?.negative;
+    Ok((above + below == ns).then(|| Inertia::new(above, 0, below)))
+}
+
+/// `C_a` rounded to `bits` significant bits of its largest entry, on a common grid, and
+/// symmetrized from the upper triangle; plus a shift `≥ τ₁ + ‖C_a − C_r‖_F` on that grid.
+fn round_schur<Q: ExactScalar>(
+    ca: &[Q],
+    ns: usize,
+    tau_solve: f64,
+    bits: i32,
+) -> (Vec<f64>, f64, f64) {
+    let cf: Vec<f64> = ca.iter().map(Scalar::to_f64).collect();
+    let top = cf.iter().fold(0.0f64, |a, &b| a.max(b.abs()));
+    let grid = if top > 0.0 {
+        2f64.powi(top.log2().ceil() as i32 - bits)
+    } else {
+        1.0
+    };
+    let cr: Vec<f64> = (0..ns * ns)
+        .map(|e| {
+            let (a, b) = (e / ns, e % ns);
+            let v = if a <= b { cf[e] } else { cf[b * ns + a] };
+            (v / grid).round() * grid
+        })
+        .collect();
+    let tau_round = sqrt_up(&frobenius_sq(ca, &cr));
+    let shift = ((tau_solve + tau_round) * (1.0 + 1e-9) / grid).ceil() * grid;
+    (cr, tau_round, shift)
 }
 
 /// Proposes (in `f64`) and proves (exactly) a [`SchurCertificate`] for the inertia of `m`,
@@ -368,7 +589,7 @@ fn schur_inertia<Q: ExactScalar>(c: &[f64], ns: usize, tau: &Q) -> Option<Inerti
 pub fn schur_certificate<Q: ExactScalar>(
     m: &SymmetricMatrix<Q>,
     v: &[Vec<Q>],
-) -> Result<SchurCertificate<Q>, SchurError> {
+) -> Result<SchurCertificate, SchurError> {
     let n = m.n();
     if v.len() != n {
         return Err(SchurError::NotApplicable(format!(
@@ -440,38 +661,120 @@ pub fn schur_certificate<Q: ExactScalar>(
             }
         }
         let exact = exact_part(m, &interior, &separator, &x, &y).map_err(SchurError::NotFound)?;
-        let schur: Vec<f64> = exact.schur.iter().map(Scalar::to_f64).collect();
-        // Symmetrize the rounding (C_a is only symmetric up to the solve error).
-        let schur: Vec<f64> = (0..ns * ns)
-            .map(|e| {
-                let (a, b) = (e / ns, e % ns);
-                if a <= b {
-                    schur[e]
-                } else {
-                    schur[b * ns + a]
-                }
-            })
-            .collect();
         let tau_solve = sqrt_up(&exact.solve_sq);
-        let tau_round = sqrt_up(&frobenius_sq(&exact.schur, &schur));
-        let tau = tau_solve.add(&tau_round);
-        let Some(c_inertia) = schur_inertia(&schur, ns, &tau) else {
-            return Err(SchurError::NotFound(format!(
-                "an eigenvalue of the {ns}×{ns} Schur complement is within τ = {:e} of 0",
-                tau.to_f64()
-            )));
+        for bits in [30, 52] {
+            let (schur, tau_round, shift) = round_schur(&exact.schur, ns, tau_solve, bits);
+            let c = schur_inertia::<Q>(&schur, ns, shift).map_err(SchurError::NotFound)?;
+            if let Some(c) = c {
+                return Ok(SchurCertificate {
+                    kernel_rows: s0,
+                    separator,
+                    interior,
+                    x,
+                    y,
+                    schur,
+                    tau_solve,
+                    tau_round,
+                    shift,
+                    inertia: Inertia::new(c.positive, d, nt + c.negative),
+                });
+            }
+        }
+        return Err(SchurError::NotFound(format!(
+            "an eigenvalue of the {ns}×{ns} Schur complement is within {tau_solve:e} of 0"
+        )));
+    }
+}
+
+impl SchurCertificate {
+    /// Re-checks the certificate against `m` and `v` exactly (module documentation) and
+    /// returns the inertia it proves; `Err` names the first thing that fails.
+    ///
+    /// Checks: the three row sets partition `0..n`; `M V = 0`; `det V[S₀] ≠ 0`; the
+    /// off-diagonal entries of `M[T, T]` are `≥ 0`, `x > 0` and `−M[T, T] x > 0`;
+    /// `τ₁² ≥ ‖g‖²‖h‖²/ν²` and `τ₂² ≥ ‖C_a − C_r‖_F²` with `C_a` recomputed from `Y`;
+    /// `C_r` symmetric and `shift ≥ τ₁ + τ₂`; the exact inertias of `C_r ∓ shift·I`
+    /// account for all of `S`. Same cost as building it, without the floating point.
+    pub fn verify<Q: ExactScalar>(
+        &self,
+        m: &SymmetricMatrix<Q>,
+        v: &[Vec<Q>],
+    ) -> Result<Inertia, String> {
+        let n = m.n();
+        let d = v.first().map_or(0, Vec::len);
+        if v.len() != n || v.iter().any(|r| r.len() != d) {
+            return Err(format!("V must have {n} rows of equal length"));
+        }
+        let mut seen = vec![false; n];
+        for &i in self
+            .kernel_rows
+            .iter()
+            .chain(&self.separator)
+            .chain(&self.interior)
+        {
+            if i >= n || std::mem::replace(&mut seen[i], true) {
+                return Err(format!("row {i} is out of range or in two sets"));
+            }
+        }
+        if seen.iter().any(|s| !s) || self.kernel_rows.len() != d {
+            return Err(format!(
+                "the row sets must partition 0..{n} with {d} kernel rows"
+            ));
+        }
+        if !self.separator.is_sorted() || !self.interior.is_sorted() {
+            return Err("the separator and interior rows must be sorted".into());
+        }
+        for i in 0..n {
+            for k in 0..d {
+                let s = m
+                    .row(i)
+                    .iter()
+                    .fold(Q::zero(), |s, (j, x)| s.add(&x.mul(&v[*j][k])));
+                if !s.is_zero() {
+                    return Err(format!("(M V)[{i}][{k}] ≠ 0"));
+                }
+            }
+        }
+        let sub: Vec<Vec<Q>> = self.kernel_rows.iter().map(|&i| v[i].clone()).collect();
+        if d > 0 && det(&sub).is_zero() {
+            return Err("det V[kernel rows] = 0".into());
+        }
+        let ns = self.separator.len();
+        let nt = self.interior.len();
+        let exact = exact_part(m, &self.interior, &self.separator, &self.x, &self.y)?;
+        let sq = |t: f64| {
+            Q::from_f64(t)
+                .map(|q| q.mul(&q))
+                .ok_or("a bound is not finite")
         };
-        let inertia = Inertia::new(c_inertia.positive, d, nt + c_inertia.negative);
-        return Ok(SchurCertificate {
-            kernel_rows: s0,
-            separator,
-            interior,
-            x,
-            y,
-            schur,
-            tau_solve,
-            tau_round,
-            inertia,
-        });
+        if sq(self.tau_solve)? < exact.solve_sq {
+            return Err("τ₁² < ‖g‖²‖h‖²/ν²".into());
+        }
+        if self.schur.len() != ns * ns {
+            return Err(format!("C_r must have {ns}×{ns} entries"));
+        }
+        if (0..ns).any(|a| (0..a).any(|b| self.schur[a * ns + b] != self.schur[b * ns + a])) {
+            return Err("C_r is not symmetric".into());
+        }
+        if sq(self.tau_round)? < frobenius_sq(&exact.schur, &self.schur) {
+            return Err("τ₂² < ‖C_a − C_r‖_F²".into());
+        }
+        let bound = Q::from_f64(self.tau_solve)
+            .zip(Q::from_f64(self.tau_round))
+            .map(|(a, b)| a.add(&b))
+            .ok_or("a bound is not finite")?;
+        if self.shift.is_nan() || Q::from_f64(self.shift).is_none_or(|s| s < bound) {
+            return Err("shift < τ₁ + τ₂".into());
+        }
+        let c = schur_inertia::<Q>(&self.schur, ns, self.shift)?
+            .ok_or("an eigenvalue of C_r lies within the shift of 0")?;
+        let found = Inertia::new(c.positive, d, nt + c.negative);
+        if found != self.inertia {
+            return Err(format!(
+                "the certificate proves {found:?}, not {:?}",
+                self.inertia
+            ));
+        }
+        Ok(found)
     }
 }
