@@ -155,9 +155,10 @@ fn kernel_rows<Q: ExactScalar>(v: &[Vec<Q>], d: usize) -> Result<Vec<usize>, Sch
     Ok(cols)
 }
 
-/// Vertices in farthest-point order (hops in the graph of `M`) from the seeds, seeds
-/// excluded; ties to the smallest index. Unreachable rows come last.
-fn farthest_order<Q: Scalar>(m: &SymmetricMatrix<Q>, seeds: &[usize]) -> Vec<usize> {
+/// The first `count` rows in farthest-point order (hops in the graph of `M`) from the
+/// seeds, seeds excluded; ties to the smallest index; unreachable rows first. Cost
+/// `O(count · (n + nnz))`.
+fn farthest_order<Q: Scalar>(m: &SymmetricMatrix<Q>, seeds: &[usize], count: usize) -> Vec<usize> {
     let n = m.n();
     let mut dist = vec![usize::MAX; n];
     let mut queue = VecDeque::new();
@@ -181,7 +182,7 @@ fn farthest_order<Q: Scalar>(m: &SymmetricMatrix<Q>, seeds: &[usize]) -> Vec<usi
     for &s in seeds {
         taken[s] = true;
     }
-    while order.len() + seeds.len() < n {
+    while order.len() < count.min(n - seeds.len()) {
         let mut best = usize::MAX;
         for i in 0..n {
             if !taken[i] && (best == usize::MAX || dist[i] > dist[best]) {
@@ -577,12 +578,38 @@ fn round_schur<Q: ExactScalar>(
     (cr, tau_round, shift)
 }
 
+/// `V` has `n` rows of one length `d` and `M V = 0`, exactly.
+fn check_kernel<Q: ExactScalar>(m: &SymmetricMatrix<Q>, v: &[Vec<Q>]) -> Result<(), String> {
+    let n = m.n();
+    let d = v.first().map_or(0, Vec::len);
+    if v.len() != n || v.iter().any(|r| r.len() != d) {
+        return Err(format!("V must have {n} rows of equal length"));
+    }
+    for i in 0..n {
+        for k in 0..d {
+            let s = m
+                .row(i)
+                .iter()
+                .fold(Q::zero(), |s, (j, x)| s.add(&x.mul(&v[*j][k])));
+            if !s.is_zero() {
+                return Err(format!("(M V)[{i}][{k}] ≠ 0: V is not in the kernel"));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Proposes (in `f64`) and proves (exactly) a [`SchurCertificate`] for the inertia of `m`,
 /// given `v` (`n` rows of length `d`) with `m v = 0`.
 ///
-/// Errors: [`SchurError::NotApplicable`] if `v` has the wrong shape or rank, or
-/// [`SchurError::NotFound`] if no separator of at most `n / 2` rows gives a certificate
-/// (then use [`crate::linalg::inertia::inertia_certificate`]). Cost: `O(|S| · nnz(L))`
+/// The separator starts at `⌊√n⌋` rows and grows by half until `−M[T, T]` is positive
+/// definite in `f64`; at worst it is everything but the kernel rows (then the certificate
+/// is the exact inertia of a rounded `M[R, R]`).
+///
+/// Errors: [`SchurError::NotApplicable`] if `v` has the wrong shape or rank or
+/// `m v ≠ 0`, or [`SchurError::NotFound`] if the floating-point proposal does not hold
+/// exactly, e.g. `M` has negative off-diagonal entries, or `M[R, R]` is singular or
+/// nearly so (then use [`crate::linalg::inertia::inertia_certificate`]). Cost: `O(|S| · nnz(L))`
 /// floating point for the solves, `O(|S| · nnz(M))` exact operations on numbers of the
 /// size of the entries of `M` times 53 bits, and the exact inertia of two dense `|S| × |S|`
 /// matrices.
@@ -597,20 +624,16 @@ pub fn schur_certificate<Q: ExactScalar>(
             v.len()
         )));
     }
+    check_kernel(m, v).map_err(SchurError::NotApplicable)?;
     let d = v.first().map_or(0, Vec::len);
     let s0 = kernel_rows(v, d)?;
-    let order = farthest_order(m, &s0);
     let mf: Vec<Vec<(usize, f64)>> = (0..n)
         .map(|i| m.row(i).iter().map(|(j, v)| (*j, v.to_f64())).collect())
         .collect();
-    let limit = n / 2;
-    let mut size = ((n as f64).sqrt() as usize).clamp(1, limit.max(1));
+    let limit = n - d;
+    let mut size = ((n as f64).sqrt() as usize).min(limit);
     loop {
-        if size > limit {
-            return Err(SchurError::NotFound(format!(
-                "−M stays indefinite off every farthest-point separator of up to {limit} rows"
-            )));
-        }
+        let order = farthest_order(m, &s0, size);
         let mut separator: Vec<usize> = order[..size].to_vec();
         separator.sort_unstable();
         let mut in_s = vec![false; n];
@@ -639,7 +662,12 @@ pub fn schur_certificate<Q: ExactScalar>(
             })
             .collect();
         let Some(diag) = diag else {
-            size = size * 3 / 2 + 1;
+            if size == limit {
+                return Err(SchurError::NotFound(
+                    "the f64 factorization of an empty interior failed".into(),
+                ));
+            }
+            size = (size * 3 / 2 + 1).min(limit);
             continue;
         };
         let nt = interior.len();
@@ -724,17 +752,7 @@ impl SchurCertificate {
         if !self.separator.is_sorted() || !self.interior.is_sorted() {
             return Err("the separator and interior rows must be sorted".into());
         }
-        for i in 0..n {
-            for k in 0..d {
-                let s = m
-                    .row(i)
-                    .iter()
-                    .fold(Q::zero(), |s, (j, x)| s.add(&x.mul(&v[*j][k])));
-                if !s.is_zero() {
-                    return Err(format!("(M V)[{i}][{k}] ≠ 0"));
-                }
-            }
-        }
+        check_kernel(m, v)?;
         let sub: Vec<Vec<Q>> = self.kernel_rows.iter().map(|&i| v[i].clone()).collect();
         if d > 0 && det(&sub).is_zero() {
             return Err("det V[kernel rows] = 0".into());
