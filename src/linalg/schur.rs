@@ -43,6 +43,10 @@ use crate::scalar::{ExactInt, ExactScalar, Scalar};
 use std::collections::VecDeque;
 use thiserror::Error;
 
+/// The largest separator [`schur_certificate`] tries: the Schur complement is dense and
+/// its exact inertia costs `O(|S|³)` operations on numbers of up to `30·|S|` bits.
+pub const MAX_SEPARATOR: usize = 300;
+
 /// Why [`schur_certificate`] gave up (the exact [`crate::linalg::inertia`] still applies).
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 pub enum SchurError {
@@ -603,8 +607,9 @@ fn check_kernel<Q: ExactScalar>(m: &SymmetricMatrix<Q>, v: &[Vec<Q>]) -> Result<
 /// given `v` (`n` rows of length `d`) with `m v = 0`.
 ///
 /// The separator starts at `⌊√n⌋` rows and grows by half until `−M[T, T]` is positive
-/// definite in `f64`; at worst it is everything but the kernel rows (then the certificate
-/// is the exact inertia of a rounded `M[R, R]`).
+/// definite in `f64`, up to [`MAX_SEPARATOR`] rows; on small matrices it may become
+/// everything but the kernel rows (then the certificate is the exact inertia of a rounded
+/// `M[R, R]`).
 ///
 /// Errors: [`SchurError::NotApplicable`] if `v` has the wrong shape or rank or
 /// `m v ≠ 0`, or [`SchurError::NotFound`] if the floating-point proposal does not hold
@@ -630,7 +635,7 @@ pub fn schur_certificate<Q: ExactScalar>(
     let mf: Vec<Vec<(usize, f64)>> = (0..n)
         .map(|i| m.row(i).iter().map(|(j, v)| (*j, v.to_f64())).collect())
         .collect();
-    let limit = n - d;
+    let limit = (n - d).min(MAX_SEPARATOR);
     let mut size = ((n as f64).sqrt() as usize).min(limit);
     loop {
         let order = farthest_order(m, &s0, size);
@@ -663,9 +668,9 @@ pub fn schur_certificate<Q: ExactScalar>(
             .collect();
         let Some(diag) = diag else {
             if size == limit {
-                return Err(SchurError::NotFound(
-                    "the f64 factorization of an empty interior failed".into(),
-                ));
+                return Err(SchurError::NotFound(format!(
+                    "−M[T, T] is not positive definite in f64 off any separator of up to {limit} rows"
+                )));
             }
             size = (size * 3 / 2 + 1).min(limit);
             continue;
