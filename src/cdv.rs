@@ -25,7 +25,8 @@
 //! The checks ([`CdvMatrix::checks`]) are exact `==`.
 
 use crate::cone::{Cone, ConeError};
-use crate::linalg::inertia::{inertia_certificate, InertiaCertificate, SymmetricMatrix};
+use crate::linalg::inertia::{inertia_certificate, Inertia, InertiaCertificate, SymmetricMatrix};
+use crate::linalg::schur::{schur_certificate, SchurCertificate, SchurError};
 use crate::linalg::{det, dot};
 use crate::polytope::triangulation::{pulling_triangulation, Pull};
 use crate::polytope::Polytope;
@@ -73,6 +74,9 @@ pub enum CdvError {
     /// An internal inconsistency (please report).
     #[error("internal error: {0}")]
     Internal(String),
+    /// No Schur certificate of the inertia was found (the exact `L D Lᵀ` still applies).
+    #[error("{0}")]
+    NoSchurCertificate(SchurError),
 }
 
 /// The largest number of facets through one vertex that [`cdv_matrix`] accepts (the
@@ -113,6 +117,58 @@ impl CdvChecks {
         ]
         .iter()
         .all(|c| c.is_ok())
+    }
+}
+
+/// Up to this many vertices [`InertiaMethod::Auto`] certifies the inertia by the exact
+/// `L D Lᵀ` (fast there, and checked by `proofs/checker` in seconds).
+pub const LDL_MAX_VERTICES: usize = 64;
+
+/// How [`CdvMatrix::certified_inertia`] certifies the inertia.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InertiaMethod {
+    /// `L D Lᵀ` up to [`LDL_MAX_VERTICES`] vertices, the Schur certificate above.
+    #[default]
+    Auto,
+    /// The exact `L D Lᵀ` ([`crate::linalg::inertia`]).
+    Ldl,
+    /// The Schur certificate ([`crate::linalg::schur`]).
+    Schur,
+}
+
+/// A certified inertia of a Colin de Verdière matrix.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CdvInertia<Q> {
+    /// `P M Pᵀ = L D Lᵀ`.
+    Ldl(InertiaCertificate<Q>),
+    /// Kernel, M-matrix block and bounded Schur complement.
+    Schur(SchurCertificate),
+}
+
+impl<Q: ExactScalar> CdvInertia<Q> {
+    /// The inertia the certificate claims.
+    pub fn inertia(&self) -> Inertia {
+        match self {
+            CdvInertia::Ldl(c) => c.inertia,
+            CdvInertia::Schur(c) => c.inertia,
+        }
+    }
+
+    /// Re-checks the certificate exactly against `m` and its kernel basis `v` (the vertex
+    /// matrix; used by the Schur certificate only).
+    pub fn verify(&self, m: &SymmetricMatrix<Q>, v: &[Vec<Q>]) -> Result<(), String> {
+        match self {
+            CdvInertia::Ldl(c) => c.verify(m),
+            CdvInertia::Schur(c) => c.verify(m, v).map(|_| ()),
+        }
+    }
+
+    /// `"ldl"` or `"schur"`.
+    pub fn method(&self) -> &'static str {
+        match self {
+            CdvInertia::Ldl(_) => "ldl",
+            CdvInertia::Schur(_) => "schur",
+        }
     }
 }
 
@@ -326,8 +382,41 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
 
     /// The exact inertia of `M` with a certificate `P M Pᵀ = L D Lᵀ` (see
     /// [`crate::linalg::inertia`]). The Colin de Verdière theorem says it is `(1, d, n − d − 1)`.
+    ///
+    /// Cost: the entries of `L` grow to `c · n` bits; about 25 s at 1 000 vertices of a
+    /// 3-polytope, hours at 10 000 (BENCHMARKS.md). [`CdvMatrix::schur_inertia`] scales.
     pub fn inertia(&self) -> Result<InertiaCertificate<Q>, CdvError> {
         Ok(inertia_certificate(&self.symmetric_matrix()?))
+    }
+
+    /// The inertia of `M` with a [`SchurCertificate`] (see [`crate::linalg::schur`]): the
+    /// kernel `V` (the vertex matrix, `M V = 0`) is split off exactly, `−M` is certified an
+    /// M-matrix off a small separator, and the separator's Schur complement is bounded
+    /// exactly. About 5 s at 10 000 vertices of a 3-polytope.
+    ///
+    /// Errors: [`CdvError::Internal`] if `M` is not symmetric; [`CdvError::NoSchurCertificate`]
+    /// if floating point does not find a certificate that holds exactly.
+    pub fn schur_inertia(&self) -> Result<SchurCertificate, CdvError> {
+        let m = self.symmetric_matrix()?;
+        schur_certificate(&m, self.p.vertices()).map_err(CdvError::NoSchurCertificate)
+    }
+
+    /// The certified inertia by `method`: [`InertiaMethod::Auto`] takes the exact
+    /// `L D Lᵀ` up to [`LDL_MAX_VERTICES`] vertices and the Schur certificate above, falling
+    /// back to `L D Lᵀ` if no Schur certificate is found.
+    pub fn certified_inertia(&self, method: InertiaMethod) -> Result<CdvInertia<Q>, CdvError> {
+        match method {
+            InertiaMethod::Ldl => Ok(CdvInertia::Ldl(self.inertia()?)),
+            InertiaMethod::Schur => Ok(CdvInertia::Schur(self.schur_inertia()?)),
+            InertiaMethod::Auto if self.n() <= LDL_MAX_VERTICES => {
+                Ok(CdvInertia::Ldl(self.inertia()?))
+            }
+            InertiaMethod::Auto => match self.schur_inertia() {
+                Ok(c) => Ok(CdvInertia::Schur(c)),
+                Err(CdvError::NoSchurCertificate(_)) => Ok(CdvInertia::Ldl(self.inertia()?)),
+                Err(e) => Err(e),
+            },
+        }
     }
 
     fn check_symmetric(&self) -> Result<(), String> {

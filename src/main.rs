@@ -8,6 +8,7 @@
 
 use clap::{ArgGroup, Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
+use polardual::cdv::{CdvInertia, InertiaMethod};
 use polardual::check::{verify_corpus, CaseReport};
 use polardual::cone::{Cone, ConeError};
 use polardual::io::{self, InputOrder, Kind, Parsed, PointReader, Reported};
@@ -122,10 +123,15 @@ enum Command {
         /// Write a re-checkable inertia certificate here.
         #[arg(long, value_name = "OUT", conflicts_with = "no_inertia")]
         certificate: Option<PathBuf>,
-        /// Skip the certified inertia (its exact factorization grows superlinearly: about
-        /// 25 s at 1 000 vertices, hours at 10 000; see BENCHMARKS.md).
+        /// Skip the certified inertia.
         #[arg(long)]
         no_inertia: bool,
+        /// How the inertia is certified: `ldl` (exact L D Lᵀ; about 25 s at 1 000
+        /// vertices, hours at 10 000), `schur` (kernel, M-matrix block and bounded Schur
+        /// complement; seconds at 10 000), or `auto` (`ldl` up to 64 vertices, else
+        /// `schur`, falling back to `ldl`). See BENCHMARKS.md.
+        #[arg(long, value_enum, default_value_t = InertiaArg::Auto, conflicts_with = "no_inertia")]
+        inertia: InertiaArg,
     },
     /// Compare values computed elsewhere against the exact coordinates.
     Check {
@@ -155,6 +161,17 @@ enum Command {
         #[arg(short = 'o', long = "output", required = true, value_name = "OUT.svg")]
         output: PathBuf,
     },
+}
+
+/// `--inertia` of `cdv`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum InertiaArg {
+    /// `ldl` up to 64 vertices, `schur` above.
+    Auto,
+    /// Exact `L D Lᵀ`.
+    Ldl,
+    /// Schur-complement certificate.
+    Schur,
 }
 
 fn main() -> ExitCode {
@@ -216,7 +233,17 @@ fn main() -> ExitCode {
             json,
             certificate,
             no_inertia,
-        } => cdv(&file, json, certificate.as_deref(), !no_inertia),
+            inertia,
+        } => cdv(
+            &file,
+            json,
+            certificate.as_deref(),
+            (!no_inertia).then_some(match inertia {
+                InertiaArg::Auto => InertiaMethod::Auto,
+                InertiaArg::Ldl => InertiaMethod::Ldl,
+                InertiaArg::Schur => InertiaMethod::Schur,
+            }),
+        ),
         Command::Check { .. } => not_yet("check"),
         Command::Draw { .. } => not_yet("draw"),
     }
@@ -417,7 +444,13 @@ fn cone(file: &Path, vector: &str, json: bool) -> ExitCode {
 /// construction (eqs. (7), (8)), its exact checks and its certified inertia. Indices are
 /// vertex indices (vertices in the order of their input rows; for an H-representation,
 /// hull order). Exit 1 if a check fails or the inertia is not `(1, d, n − d − 1)`.
-fn cdv(file: &Path, json: bool, certificate: Option<&Path>, with_inertia: bool) -> ExitCode {
+fn cdv(
+    file: &Path,
+    json: bool,
+    certificate: Option<&Path>,
+    method: Option<InertiaMethod>,
+) -> ExitCode {
+    let with_inertia = method.is_some();
     let (parsed, p) = match load(file) {
         Ok(x) => x,
         Err(code) => return code,
@@ -429,19 +462,30 @@ fn cdv(file: &Path, json: bool, certificate: Option<&Path>, with_inertia: bool) 
     let (n, d) = (m.n(), p.dim());
     let checks = m.checks();
     let sym = m.symmetric_matrix().ok();
-    let cert = sym
-        .as_ref()
-        .filter(|_| with_inertia)
-        .map(|s| (s, polardual::linalg::inertia::inertia_certificate(s)));
-    let verified = cert.as_ref().map(|(s, c)| c.verify(s));
-    let inertia = cert.as_ref().map(|(_, c)| c.inertia);
+    let cert = match (&sym, method) {
+        (Some(s), Some(method)) => match m.certified_inertia(method) {
+            Ok(c) => Some((s, c)),
+            Err(e) => {
+                return usage_error(&format!(
+                    "{}: {e} (--inertia ldl always applies)",
+                    parsed.file
+                ))
+            }
+        },
+        _ => None,
+    };
+    let verified = cert.as_ref().map(|(s, c)| c.verify(s, p.vertices()));
+    let inertia = cert.as_ref().map(|(_, c)| c.inertia());
     let theorem = inertia.is_some_and(|i| (i.positive, i.zero, i.negative) == (1, d, n - d - 1))
         && matches!(verified, Some(Ok(())));
     let all_ok = checks.all_hold() && (theorem || !with_inertia);
     if let Some(out) = certificate {
         match &cert {
             Some((s, c)) => {
-                let text = io::write_cdv_certificate(p.vertices(), s, c);
+                let text = match c {
+                    CdvInertia::Ldl(c) => io::write_cdv_certificate(p.vertices(), s, c),
+                    CdvInertia::Schur(c) => io::write_cdv_schur_certificate(p.vertices(), s, c),
+                };
                 if let Err(e) = std::fs::write(out, text) {
                     return usage_error(&format!(
                         "{}: cannot write the certificate: {e}",
@@ -495,6 +539,7 @@ fn cdv(file: &Path, json: bool, certificate: Option<&Path>, with_inertia: bool) 
             "inertia": inertia.map(|i| serde_json::json!({
                 "positive": i.positive, "zero": i.zero, "negative": i.negative
             })),
+            "inertia_method": cert.as_ref().map(|(_, c)| c.method()),
             "checks": Value::Object(checks_obj),
         });
         // the dense matrix is written row by row from the sparse rows (n² strings would
@@ -540,8 +585,11 @@ fn cdv(file: &Path, json: bool, certificate: Option<&Path>, with_inertia: bool) 
         }
         match inertia {
             Some(i) => s.push_str(&format!(
-                "inertia positive {} zero {} negative {}\n",
-                i.positive, i.zero, i.negative
+                "inertia positive {} zero {} negative {} (certified by {})\n",
+                i.positive,
+                i.zero,
+                i.negative,
+                cert.as_ref().map_or("", |(_, c)| c.method())
             )),
             None if !with_inertia => s.push_str("inertia not computed (--no-inertia)\n"),
             None => s.push_str("inertia not computed (M is not symmetric)\n"),

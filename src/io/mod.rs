@@ -37,7 +37,8 @@ pub use points::{
     PointsLimits, Reported,
 };
 pub use write::{
-    write_cdv_certificate, write_ext, write_ext_rows, write_ine, write_ine_rows, write_json,
+    write_cdv_certificate, write_cdv_schur_certificate, write_ext, write_ext_rows, write_ine,
+    write_ine_rows, write_json,
 };
 
 use crate::polytope::{Generator, Inequality};

@@ -6,6 +6,7 @@
 //! may exceed the default [`NumberLimits::max_digits`](super::NumberLimits) on re-reading.)
 
 use crate::linalg::inertia::{InertiaCertificate, Pivot, SymmetricMatrix};
+use crate::linalg::schur::SchurCertificate;
 use crate::polytope::{Generator, Inequality, Polytope};
 use crate::scalar::{ExactScalar, Scalar};
 use serde_json::{json, Value};
@@ -150,6 +151,94 @@ pub fn write_json<Q: ExactScalar>(p: &Polytope<Q>) -> Value {
     })
 }
 
+/// The fields every CdV certificate starts with: `format`, `dimension`, `n`, `vertices`
+/// and the sparse `matrix`, leaving the `matrix` array open.
+fn certificate_head<Q: Scalar>(
+    format: &str,
+    vertices: &[Vec<Q>],
+    m: &SymmetricMatrix<Q>,
+) -> String {
+    let s = |x: &Q| format!("\"{}\"", x.to_exact_string());
+    let mut out = String::new();
+    let d = vertices.first().map_or(0, Vec::len);
+    let _ = write!(
+        out,
+        "{{\n  \"format\": \"{format}\",\n  \"dimension\": {d},\n  \"n\": {},\n  \"vertices\": [",
+        m.n()
+    );
+    for (k, v) in vertices.iter().enumerate() {
+        let row: Vec<String> = v.iter().map(s).collect();
+        let _ = write!(out, "{}[{}]", if k == 0 { "" } else { "," }, row.join(","));
+    }
+    out.push_str("],\n  \"matrix\": [");
+    for (k, (i, j, x)) in m.entries().enumerate() {
+        let _ = write!(out, "{}[{i},{j},{}]", if k == 0 { "" } else { "," }, s(x));
+    }
+    out
+}
+
+/// A Schur inertia certificate of a Colin de Verdière matrix as JSON (format
+/// `polardual-cdv-schur-certificate-1`, read by `proofs/checker`; the mathematics is in
+/// [`crate::linalg::schur`]):
+///
+/// - `dimension`, `n`, `vertices`, `matrix` as in [`write_cdv_certificate`] (the vertex
+///   matrix `V` is the kernel basis, `M V = 0`);
+/// - `kernel_rows` (`S₀`, `d` rows with `det V[S₀] ≠ 0`), `separator` (`S`), `interior`
+///   (`T`): a partition of `0..n`, the last two sorted;
+/// - `x`: `|T|` dyadic strings, `x > 0` with `−M[T, T] x > 0`;
+/// - `y`: `|T|` rows of `|S|` dyadic strings, `Y ≈ (−M[T, T])⁻¹ M[T, S]`;
+/// - `schur`: `|S|` rows of `|S|` dyadic strings, the symmetric `C_r`;
+/// - `tau_solve`, `tau_round`, `shift`: dyadic strings, `τ₁ ≥ ‖g‖‖h‖/ν`,
+///   `τ₂ ≥ ‖M[S, S] + M[S, T] Y − C_r‖_F`, `shift ≥ τ₁ + τ₂`;
+/// - `inertia`: `{"positive", "zero", "negative"}`.
+///
+/// # Panics
+/// If the certificate holds a non-finite number (never for one from
+/// [`crate::linalg::schur::schur_certificate`]).
+pub fn write_cdv_schur_certificate<Q: ExactScalar>(
+    vertices: &[Vec<Q>],
+    m: &SymmetricMatrix<Q>,
+    cert: &SchurCertificate,
+) -> String {
+    let s = |x: f64| {
+        let q = Q::from_f64(x).expect("a finite dyadic");
+        format!("\"{}\"", q.to_exact_string())
+    };
+    let list = |v: &[usize]| v.iter().map(usize::to_string).collect::<Vec<_>>().join(",");
+    let mut out = certificate_head("polardual-cdv-schur-certificate-1", vertices, m);
+    let _ = write!(
+        out,
+        "],\n  \"kernel_rows\": [{}],\n  \"separator\": [{}],\n  \"interior\": [{}],\n  \"x\": [",
+        list(&cert.kernel_rows),
+        list(&cert.separator),
+        list(&cert.interior)
+    );
+    let xs: Vec<String> = cert.x.iter().map(|&v| s(v)).collect();
+    out.push_str(&xs.join(","));
+    let ns = cert.separator.len();
+    let rows = |out: &mut String, data: &[f64], count: usize| {
+        for k in 0..count {
+            let row: Vec<String> = data[k * ns..(k + 1) * ns].iter().map(|&v| s(v)).collect();
+            let _ = write!(out, "{}[{}]", if k == 0 { "" } else { "," }, row.join(","));
+        }
+    };
+    out.push_str("],\n  \"y\": [");
+    rows(&mut out, &cert.y, cert.interior.len());
+    out.push_str("],\n  \"schur\": [");
+    rows(&mut out, &cert.schur, ns);
+    let _ = writeln!(
+        out,
+        "],\n  \"tau_solve\": {},\n  \"tau_round\": {},\n  \"shift\": {},\n  \"inertia\": {{\"positive\": {}, \"zero\": {}, \"negative\": {}}}\n}}",
+        s(cert.tau_solve),
+        s(cert.tau_round),
+        s(cert.shift),
+        cert.inertia.positive,
+        cert.inertia.zero,
+        cert.inertia.negative
+    );
+    out
+}
+
 /// A Colin de Verdière inertia certificate as JSON (format `polardual-cdv-certificate-1`,
 /// read by `proofs/checker`):
 ///
@@ -172,21 +261,7 @@ pub fn write_cdv_certificate<Q: Scalar>(
     cert: &InertiaCertificate<Q>,
 ) -> String {
     let s = |x: &Q| format!("\"{}\"", x.to_exact_string());
-    let mut out = String::new();
-    let d = vertices.first().map_or(0, Vec::len);
-    let _ = write!(
-        out,
-        "{{\n  \"format\": \"polardual-cdv-certificate-1\",\n  \"dimension\": {d},\n  \"n\": {},\n  \"vertices\": [",
-        m.n()
-    );
-    for (k, v) in vertices.iter().enumerate() {
-        let row: Vec<String> = v.iter().map(s).collect();
-        let _ = write!(out, "{}[{}]", if k == 0 { "" } else { "," }, row.join(","));
-    }
-    out.push_str("],\n  \"matrix\": [");
-    for (k, (i, j, x)) in m.entries().enumerate() {
-        let _ = write!(out, "{}[{i},{j},{}]", if k == 0 { "" } else { "," }, s(x));
-    }
+    let mut out = certificate_head("polardual-cdv-certificate-1", vertices, m);
     let perm: Vec<String> = cert.permutation.iter().map(usize::to_string).collect();
     let _ = write!(
         out,
