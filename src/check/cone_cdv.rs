@@ -25,6 +25,7 @@
 //! | [`CDV_TOTAL`] | `1ᵀ M 1 = d · vol(d[P])` |
 //! | [`CDV_ROUTES_AGREE`] | off-diagonal entries equal the dual-wall formula; in 3D Lovász's formula; in 2D the paper's closed form (diagonal included) |
 //! | [`CDV_INERTIA`] | the exact `L D Lᵀ` certificate of [`crate::linalg::inertia`] re-multiplies to `P M Pᵀ`, and the inertia is `(1, d, n − d − 1)` (Lovász, Izmestiev) |
+//! | [`CDV_INERTIA_SCHUR`] | the Schur certificate of [`crate::linalg::schur`] (kernel `V`, M-matrix block, bounded Schur complement) verifies exactly and gives the same inertia |
 //! | [`CDV_REFERENCE`] | `cube_3`: `M = (A − I)/4`; `cross_3`: `M = A`; `tetrahedron_alt`: every entry `1/2` (MATH.md) |
 
 use super::Check;
@@ -56,6 +57,8 @@ pub const CDV_TOTAL: &str = "cdv_total";
 pub const CDV_ROUTES_AGREE: &str = "cdv_routes_agree";
 /// `cdv_inertia`: certified inertia `(1, d, n − d − 1)`.
 pub const CDV_INERTIA: &str = "cdv_inertia";
+/// `cdv_inertia_schur`: the Schur certificate verifies and agrees with `L D Lᵀ`.
+pub const CDV_INERTIA_SCHUR: &str = "cdv_inertia_schur";
 /// `cdv_reference`: the reference matrices of MATH.md.
 pub const CDV_REFERENCE: &str = "cdv_reference";
 
@@ -248,6 +251,7 @@ pub fn cdv_checks<Q: ExactScalar>(name: &str, p: &Polytope<Q>) -> Vec<Check> {
         Check::from_result(CDV_TOTAL, c.total),
         Check::from_result(CDV_ROUTES_AGREE, routes_agree(&m)),
         Check::from_result(CDV_INERTIA, inertia(&m)),
+        Check::from_result(CDV_INERTIA_SCHUR, inertia_schur(&m)),
     ];
     if let Some(r) = reference(name, &m) {
         out.push(Check::from_result(CDV_REFERENCE, r));
@@ -269,6 +273,17 @@ fn inertia<Q: ExactScalar>(m: &CdvMatrix<Q>) -> Result<(), String> {
             cert.inertia.negative,
             n - d - 1
         ));
+    }
+    Ok(())
+}
+
+fn inertia_schur<Q: ExactScalar>(m: &CdvMatrix<Q>) -> Result<(), String> {
+    let sym = m.symmetric_matrix().map_err(|e| e.to_string())?;
+    let cert = m.schur_inertia().map_err(|e| e.to_string())?;
+    let proved = cert.verify(&sym, m.polytope().vertices())?;
+    let (n, d) = (m.n(), m.polytope().dim());
+    if proved != Inertia::new(1, d, n - d - 1) {
+        return Err(format!("the Schur certificate proves {proved:?}"));
     }
     Ok(())
 }

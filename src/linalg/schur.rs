@@ -638,85 +638,99 @@ pub fn schur_certificate<Q: ExactScalar>(
     let limit = (n - d).min(MAX_SEPARATOR);
     let mut size = ((n as f64).sqrt() as usize).min(limit);
     loop {
-        let order = farthest_order(m, &s0, size);
-        let mut separator: Vec<usize> = order[..size].to_vec();
-        separator.sort_unstable();
-        let mut in_s = vec![false; n];
-        for &i in s0.iter().chain(&separator) {
-            in_s[i] = true;
-        }
-        let interior: Vec<usize> = (0..n).filter(|&i| !in_s[i]).collect();
-        let tpos = positions(n, &interior);
-        let mut entries = Vec::new();
-        for (a, &i) in interior.iter().enumerate() {
-            for &(j, val) in &mf[i] {
-                if tpos[j] != usize::MAX {
-                    entries.push((a, tpos[j], -val));
-                }
-            }
-        }
-        let k = SymmetricMatrix::from_entries(interior.len(), entries)
-            .map_err(|e| SchurError::NotApplicable(e.to_string()))?;
-        let f = factor(&k);
-        let diag: Option<Vec<f64>> = f
-            .blocks
-            .iter()
-            .map(|(_, p)| match p {
-                Pivot::One(d) if *d > 0.0 => Some(*d),
-                _ => None,
-            })
-            .collect();
-        let Some(diag) = diag else {
-            if size == limit {
-                return Err(SchurError::NotFound(format!(
-                    "−M[T, T] is not positive definite in f64 off any separator of up to {limit} rows"
-                )));
-            }
-            size = (size * 3 / 2 + 1).min(limit);
-            continue;
+        let separator = {
+            let mut s = farthest_order(m, &s0, size);
+            s.sort_unstable();
+            s
         };
-        let nt = interior.len();
-        let ns = separator.len();
-        let x = solve_f64(&f, &diag, &vec![1.0; nt]);
-        let spos = positions(n, &separator);
-        let mut y = vec![0.0; nt * ns];
-        let mut rhs = vec![0.0; nt];
-        for b in 0..ns {
-            rhs.iter_mut().for_each(|r| *r = 0.0);
-            for &(j, val) in &mf[separator[b]] {
-                if tpos[j] != usize::MAX {
-                    rhs[tpos[j]] = val;
-                }
-            }
-            let _ = &spos;
-            for (a, z) in solve_f64(&f, &diag, &rhs).into_iter().enumerate() {
-                y[a * ns + b] = z;
-            }
+        let why = match attempt(m, &mf, &s0, separator) {
+            Ok(c) => return Ok(c),
+            Err(why) => why,
+        };
+        if size == limit {
+            return Err(SchurError::NotFound(format!(
+                "{why} (with the largest separator tried, {limit} rows)"
+            )));
         }
-        let exact = exact_part(m, &interior, &separator, &x, &y).map_err(SchurError::NotFound)?;
-        let tau_solve = sqrt_up(&exact.solve_sq);
-        for bits in [30, 52] {
-            let (schur, tau_round, shift) = round_schur(&exact.schur, ns, tau_solve, bits);
-            let c = schur_inertia::<Q>(&schur, ns, shift).map_err(SchurError::NotFound)?;
-            if let Some(c) = c {
-                return Ok(SchurCertificate {
-                    kernel_rows: s0,
-                    separator,
-                    interior,
-                    x,
-                    y,
-                    schur,
-                    tau_solve,
-                    tau_round,
-                    shift,
-                    inertia: Inertia::new(c.positive, d, nt + c.negative),
-                });
-            }
-        }
-        return Err(SchurError::NotFound(format!(
-            "an eigenvalue of the {ns}×{ns} Schur complement is within {tau_solve:e} of 0"
-        )));
+        size = (size * 3 / 2 + 1).min(limit);
     }
+}
+
+/// One try of [`schur_certificate`] with the given separator; `Err` says why it failed.
+fn attempt<Q: ExactScalar>(
+    m: &SymmetricMatrix<Q>,
+    mf: &[Vec<(usize, f64)>],
+    s0: &[usize],
+    separator: Vec<usize>,
+) -> Result<SchurCertificate, String> {
+    let n = m.n();
+    let d = s0.len();
+    let mut in_s = vec![false; n];
+    for &i in s0.iter().chain(&separator) {
+        in_s[i] = true;
+    }
+    let interior: Vec<usize> = (0..n).filter(|&i| !in_s[i]).collect();
+    let tpos = positions(n, &interior);
+    let mut entries = Vec::new();
+    let mut top = 0.0f64;
+    for (a, &i) in interior.iter().enumerate() {
+        for &(j, val) in &mf[i] {
+            if tpos[j] != usize::MAX {
+                entries.push((a, tpos[j], -val));
+                top = top.max(val.abs());
+            }
+        }
+    }
+    let k = SymmetricMatrix::from_entries(interior.len(), entries).map_err(|e| e.to_string())?;
+    let f = factor(&k);
+    // Positive pivots, and not tiny ones: a singular K would pass with rounding noise.
+    let diag: Option<Vec<f64>> = f
+        .blocks
+        .iter()
+        .map(|(_, p)| match p {
+            Pivot::One(d) if *d > 1e-9 * top => Some(*d),
+            _ => None,
+        })
+        .collect();
+    let diag = diag.ok_or("−M[T, T] is not positive definite in f64")?;
+    let nt = interior.len();
+    let ns = separator.len();
+    let x = solve_f64(&f, &diag, &vec![1.0; nt]);
+    let mut y = vec![0.0; nt * ns];
+    let mut rhs = vec![0.0; nt];
+    for b in 0..ns {
+        rhs.iter_mut().for_each(|r| *r = 0.0);
+        for &(j, val) in &mf[separator[b]] {
+            if tpos[j] != usize::MAX {
+                rhs[tpos[j]] = val;
+            }
+        }
+        for (a, z) in solve_f64(&f, &diag, &rhs).into_iter().enumerate() {
+            y[a * ns + b] = z;
+        }
+    }
+    let exact = exact_part(m, &interior, &separator, &x, &y)?;
+    let tau_solve = sqrt_up(&exact.solve_sq);
+    for bits in [30, 52] {
+        let (schur, tau_round, shift) = round_schur(&exact.schur, ns, tau_solve, bits);
+        if let Some(c) = schur_inertia::<Q>(&schur, ns, shift)? {
+            return Ok(SchurCertificate {
+                kernel_rows: s0.to_vec(),
+                separator,
+                interior,
+                x,
+                y,
+                schur,
+                tau_solve,
+                tau_round,
+                shift,
+                inertia: Inertia::new(c.positive, d, nt + c.negative),
+            });
+        }
+    }
+    Err(format!(
+        "an eigenvalue of the {ns}×{ns} Schur complement is within {tau_solve:e} of 0"
+    ))
 }
 
 impl SchurCertificate {
