@@ -1,6 +1,8 @@
 //! One-shot scaling table for Colin de Verdière matrices on hulls of `n` rational points on
 //! the 2-sphere: hull, the matrix by the cone construction, Lovász's formula (baseline),
-//! the exact checks, and the certified inertia, with growth exponents between sizes.
+//! the exact checks, the Schur inertia certificate (built and re-verified) at the same
+//! sizes, and the exact `L D Lᵀ` inertia certificate at the `--inertia` sizes, with growth
+//! exponents between sizes.
 //!
 //! `cargo run --release --example cdv_scaling -- [M_SIZES] [--inertia I_SIZES]`, sizes
 //! comma-separated; default `100,1000,10000 --inertia 100,300,1000`.
@@ -37,8 +39,9 @@ fn main() {
             k += 1;
         }
     }
-    println!("n\tedges\thull_s\tcone_M_s\tlovasz_s\tratio\tchecks_s\tall_hold");
+    println!("n\tedges\thull_s\tcone_M_s\tlovasz_s\tratio\tchecks_s\tall_hold\tschur_s\tschur_verify_s\tseparator\tinertia");
     let mut prev: Option<(usize, f64)> = None;
+    let mut prev_schur: Option<(usize, f64)> = None;
     for &n in &m_sizes {
         let t = Instant::now();
         let p = Polytope::from_generators(&sphere3(n)).expect("sphere points span R^3");
@@ -56,18 +59,32 @@ fn main() {
         let t = Instant::now();
         let ok = m.checks().all_hold();
         let checks = t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let cert = m.schur_inertia().expect("a Schur certificate");
+        let schur = t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let proved = cert
+            .verify(&m.symmetric_matrix().expect("symmetric"), p.vertices())
+            .expect("the Schur certificate verifies");
+        let schur_verify = t.elapsed().as_secs_f64();
         println!(
-            "{n}\t{}\t{hull:.3}\t{cone:.3}\t{lovasz:.4}\t{:.1}\t{checks:.3}\t{ok}",
+            "{n}\t{}\t{hull:.3}\t{cone:.3}\t{lovasz:.4}\t{:.1}\t{checks:.3}\t{ok}\t{schur:.3}\t{schur_verify:.3}\t{}\t({}, {}, {})",
             m.edges.len(),
-            cone / lovasz
+            cone / lovasz,
+            cert.separator.len(),
+            proved.positive,
+            proved.zero,
+            proved.negative
         );
-        if let Some(a) = prev {
+        if let (Some(a), Some(b)) = (prev, prev_schur) {
             println!(
-                "  growth exponent of the cone construction: {:.2}",
-                exponent(a, (n, cone))
+                "  growth exponents: cone construction {:.2}, Schur certificate {:.2}",
+                exponent(a, (n, cone)),
+                exponent(b, (n, schur))
             );
         }
         prev = Some((n, cone));
+        prev_schur = Some((n, schur));
     }
     println!("n\tinertia_s\tinertia\tL_nonzeros\tL_max_digits\tcertificate_verify_s");
     let mut prev: Option<(usize, f64)> = None;

@@ -230,3 +230,86 @@ fn cdv_bad_input_exit_2() {
     );
     assert_one_line_error(&run(&["cdv", &bad]), &["bad.ext:5"]);
 }
+
+/// 121 rational points on the unit sphere, `(2a, 2b, 1 − a² − b²)/(1 + a² + b²)` for
+/// `(a, b) = (i, j)/4`, `|i|, |j| ≤ 5`: all are vertices of their hull, 0 is interior.
+fn sphere_cap_ext() -> String {
+    let mut s = String::from("V-representation\nbegin\n121 4 rational\n");
+    for i in -5i64..=5 {
+        for j in -5i64..=5 {
+            // with a = i/4, b = j/4: denominator 16 + i² + j², numerators 8i, 8j, 16 − i² − j²
+            let den = 16 + i * i + j * j;
+            s.push_str(&format!(
+                "1 {}/{den} {}/{den} {}/{den}\n",
+                8 * i,
+                8 * j,
+                16 - i * i - j * j
+            ));
+        }
+    }
+    s.push_str("end\n");
+    s
+}
+
+#[test]
+fn cdv_inertia_methods_agree() {
+    // Expected: the CdV theorem (1, d, n − d − 1) = (1, 3, 117) for both certificates.
+    let f = write_temp("cap121.ext", &sphere_cap_ext());
+    let want = serde_json::json!({"positive": 1, "zero": 3, "negative": 117});
+    for (method, used, format) in [
+        ("auto", "schur", "polardual-cdv-schur-certificate-1"),
+        ("schur", "schur", "polardual-cdv-schur-certificate-1"),
+        ("ldl", "ldl", "polardual-cdv-certificate-1"),
+    ] {
+        let cert = temp_dir().join(format!("cap121.{method}.json"));
+        let cert_s = cert.display().to_string();
+        let j = json_ok(&run(&[
+            "cdv",
+            &f,
+            "--json",
+            "--inertia",
+            method,
+            "--certificate",
+            &cert_s,
+        ]));
+        assert_eq!(j["inertia"], want, "{method}");
+        assert_eq!(j["inertia_method"], used, "{method}");
+        assert_eq!(j["checks"]["cdv_theorem"], true, "{method}");
+        let c: Value = serde_json::from_str(&std::fs::read_to_string(&cert).unwrap()).unwrap();
+        assert_eq!(c["format"], format, "{method}");
+        assert_eq!(c["inertia"], want, "{method}");
+        if used == "schur" {
+            let (s, t) = (
+                c["separator"].as_array().unwrap(),
+                c["interior"].as_array().unwrap(),
+            );
+            assert_eq!(s.len() + t.len() + 3, 121);
+            assert_eq!(c["y"].as_array().unwrap().len(), t.len());
+        }
+    }
+    let text = stdout(&run(&["cdv", &f, "--inertia", "schur"]));
+    assert!(
+        text.contains("inertia positive 1 zero 3 negative 117 (certified by schur)"),
+        "{text}"
+    );
+    // A small polytope: auto takes L D Lᵀ.
+    let cube = write_temp("cube_m.ext", common::CUBE_REDUNDANT_EXT);
+    let j = json_ok(&run(&["cdv", &cube, "--json"]));
+    assert_eq!(j["inertia_method"], "ldl");
+    let j = json_ok(&run(&["cdv", &cube, "--json", "--inertia", "schur"]));
+    assert_eq!(j["inertia_method"], "schur");
+    assert_eq!(
+        j["inertia"],
+        serde_json::json!({"positive": 1, "zero": 3, "negative": 4})
+    );
+}
+
+#[test]
+fn cdv_inertia_usage_errors() {
+    let cube = write_temp("cube_u.ext", common::CUBE_REDUNDANT_EXT);
+    assert_one_line_error(&run(&["cdv", &cube, "--inertia", "qr"]), &["qr"]);
+    assert_one_line_error(
+        &run(&["cdv", &cube, "--inertia", "schur", "--no-inertia"]),
+        &["--no-inertia"],
+    );
+}
