@@ -174,8 +174,9 @@ pub fn coords(data: &[u8]) {
 /// its vertex centroid is 0): every CdV identity of [`crate::cdv::CdvMatrix::checks`], the
 /// dual-wall route, the exact inertia certificate re-multiplied and equal to
 /// `(1, d, n − d − 1)` (the Colin de Verdière theorem; Descartes' rule on the
-/// characteristic polynomial for `n ≤ 10` as an independent count), and at every vertex the
-/// two routes to the vector coordinates of the tangent cone.
+/// characteristic polynomial for `n ≤ 10` as an independent count), the Schur certificate
+/// of [`crate::linalg::schur`] found, verified and equal to it, and at every vertex the two
+/// routes to the vector coordinates of the tangent cone.
 ///
 /// # Panics
 /// On any violated identity.
@@ -207,4 +208,11 @@ pub fn cdv(data: &[u8]) {
         let descartes = descartes_inertia(&characteristic_polynomial(&m.dense()));
         assert_eq!(descartes, cert.inertia, "Descartes on {g:?}");
     }
+    // The Schur certificate must be found on every CdV matrix, verify, and agree.
+    let schur = m.schur_inertia().expect("a Schur certificate of a CdV matrix");
+    assert_eq!(
+        schur.verify(&sym, p.vertices()),
+        Ok(cert.inertia),
+        "the Schur certificate on {g:?}"
+    );
 }
