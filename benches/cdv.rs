@@ -1,7 +1,9 @@
 //! Colin de Verdière matrices on hulls of rational points on the 2-sphere
 //! (`common/sphere.rs`): the matrix by the cone construction (two small exact hulls per
 //! vertex) against Lovász's closed formula on the same polytope (the baseline: one
-//! rational division per edge), and the exact inertia certificate (sparse `L D Lᵀ`).
+//! rational division per edge), and the certified inertia: the exact sparse `L D Lᵀ`
+//! (baseline) against the Schur certificate (`linalg::schur`) on the same matrix, plus the
+//! Schur certificate alone at 1 000 vertices.
 //!
 //! Run with `cargo bench --bench cdv`. The one-shot scaling table up to 10 000 vertices is
 //! `cargo run --release --example cdv_scaling` (see BENCHMARKS.md).
@@ -34,7 +36,15 @@ fn cdv(c: &mut Criterion) {
         g.bench_function(format!("inertia_sphere3_{n}"), |b| {
             b.iter(|| black_box(m.inertia().expect("M is symmetric")))
         });
+        g.bench_function(format!("schur_inertia_sphere3_{n}"), |b| {
+            b.iter(|| black_box(m.schur_inertia().expect("a Schur certificate")))
+        });
     }
+    let p = Polytope::from_generators(&sphere3(1000)).expect("sphere points span R^3");
+    let m = p.cdv_matrix().expect("0 is interior");
+    g.bench_function("schur_inertia_sphere3_1000", |b| {
+        b.iter(|| black_box(m.schur_inertia().expect("a Schur certificate")))
+    });
     g.finish();
 }
 
