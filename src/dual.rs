@@ -38,7 +38,7 @@
 #[cfg(test)]
 use crate::linalg::{cofactor_vector, det};
 use crate::linalg::{cofactor_vector_int, det_int, dot, rank_int_of};
-use crate::polytope::triangulation::{pulling_triangulation, Pull};
+use crate::polytope::triangulation::{pulling_triangulation_within, Pull};
 use crate::polytope::{Polytope, PolytopeError, RowRole};
 use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Scalar};
 use crate::wachspress::Coordinates;
@@ -74,7 +74,17 @@ pub enum DualError {
     /// error; please report).
     #[error("internal error: {0}")]
     Internal(String),
+    /// The triangulations of the dual facets and of the dual need more simplices than
+    /// allowed ([`polar_dual_within`]; a `k`-cube alone has `k!`).
+    #[error("the triangulations of the polar dual need more than {limit} simplices (a cross-polytope in d ≥ 9 does: its dual is a cube); raise the limit with --max-simplices")]
+    TooLarge {
+        /// The limit that was exceeded.
+        limit: usize,
+    },
 }
+
+/// The simplex budget of [`polar_dual`]: about 5 s and 100 MB of exact work.
+pub const MAX_DUAL_SIMPLICES: usize = 250_000;
 
 /// What a facet of the dual polytope is dual to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -305,6 +315,20 @@ impl<Q: ExactScalar> Polytope<Q> {
 /// assert_eq!(stokes(&d), Ok(()));
 /// ```
 pub fn polar_dual<Q: ExactScalar>(p: &Polytope<Q>, x: &[Q]) -> Result<PolarDual<Q>, DualError> {
+    polar_dual_within(p, x, MAX_DUAL_SIMPLICES)
+}
+
+/// [`polar_dual`] with a limit on the number of simplices in all its triangulations
+/// (one per dual facet and one of the dual); [`DualError::TooLarge`] beyond it.
+pub fn polar_dual_within<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    x: &[Q],
+    max_simplices: usize,
+) -> Result<PolarDual<Q>, DualError> {
+    let mut budget = max_simplices;
+    let too_large = DualError::TooLarge {
+        limit: max_simplices,
+    };
     let d = p.dim();
     if x.len() != d {
         return Err(DualError::WrongDimension {
@@ -485,8 +509,19 @@ pub fn polar_dual<Q: ExactScalar>(p: &Polytope<Q>, x: &[Q]) -> Result<PolarDual<
 
     let scale = factorial::<Q>(d - 1);
     let facet_sets = dual.facet_vertices();
+    // All triangulations first, within the budget, before any exact arithmetic on them.
+    let mut tri: Vec<Option<Vec<Vec<usize>>>> = vec![None; facet_sets.len()];
+    for &k in vertex_facet_of_dual.iter().chain(&ray_facet_of_dual) {
+        tri[k] = Some(
+            pulling_triangulation_within(&facet_sets[k], d - 1, facet_sets, Pull::Max, &mut budget)
+                .ok_or_else(|| too_large.clone())?,
+        );
+    }
+    let all: Vec<usize> = (0..dual.vertices().len()).collect();
+    let whole = pulling_triangulation_within(&all, d, facet_sets, Pull::Min, &mut budget)
+        .ok_or(too_large)?;
     let facet_terms = |k: usize| -> Result<FacetTerms<Q>, DualError> {
-        let simplices = pulling_triangulation(&facet_sets[k], d - 1, facet_sets, Pull::Max);
+        let simplices = tri[k].clone().expect("triangulated above");
         let mut area = vec![Q::zero(); d];
         let mut weight = Q::zero();
         for s in &simplices {
@@ -527,10 +562,9 @@ pub fn polar_dual<Q: ExactScalar>(p: &Polytope<Q>, x: &[Q]) -> Result<PolarDual<
     }
 
     // the volume of the dual from its own triangulation, pulled from its first vertex
-    let all: Vec<usize> = (0..dual.vertices().len()).collect();
     let dfact = factorial::<Q>(d);
     let mut volume = Q::zero();
-    for s in pulling_triangulation(&all, d, facet_sets, Pull::Min) {
+    for s in whole {
         if s.len() != d + 1 {
             return Err(DualError::Internal(format!(
                 "the triangulation of the dual has a cell {s:?} that is not a d-simplex"

@@ -209,7 +209,9 @@ pub fn cdv(data: &[u8]) {
         assert_eq!(descartes, cert.inertia, "Descartes on {g:?}");
     }
     // The Schur certificate must be found on every CdV matrix, verify, and agree.
-    let schur = m.schur_inertia().expect("a Schur certificate of a CdV matrix");
+    let schur = m
+        .schur_inertia()
+        .expect("a Schur certificate of a CdV matrix");
     assert_eq!(
         schur.verify(&sym, p.vertices()),
         Ok(cert.inertia),

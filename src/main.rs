@@ -77,6 +77,10 @@ enum Command {
         /// Output format.
         #[arg(long, value_enum)]
         out: Option<DualOut>,
+        /// Refuse polytopes whose dual needs more simplices than this to triangulate
+        /// (exit 2): about 5 s and 100 MB per 250 000.
+        #[arg(long, value_name = "N", default_value_t = polardual::dual::MAX_DUAL_SIMPLICES)]
+        max_simplices: usize,
     },
     /// Wachspress coordinates at a point or at many points.
     #[command(group(ArgGroup::new("where").required(true).args(["at", "points"])))]
@@ -101,6 +105,10 @@ enum Command {
         /// JSON output.
         #[arg(long)]
         json: bool,
+        /// Refuse polytopes whose Wachspress closed form needs more simplices than this
+        /// (exit 2): about 5 s and 80 MB per 250 000.
+        #[arg(long, value_name = "N", default_value_t = 250_000)]
+        max_simplices: usize,
     },
     /// Vector coordinates of a vector in a pointed cone.
     Cone {
@@ -210,7 +218,12 @@ fn main() -> ExitCode {
             verify(json)
         }
         Command::Hull { file, out } => hull(&file, out),
-        Command::Dual { file, at, out } => dual(&file, at.as_deref(), out),
+        Command::Dual {
+            file,
+            at,
+            out,
+            max_simplices,
+        } => dual(&file, at.as_deref(), out, max_simplices),
         Command::Coords {
             file,
             at,
@@ -219,6 +232,7 @@ fn main() -> ExitCode {
             float,
             extend,
             json,
+            max_simplices,
         } => coords(&CoordsArgs {
             file,
             at,
@@ -226,6 +240,7 @@ fn main() -> ExitCode {
             opts: Options { gradient, extend },
             float,
             json,
+            max_simplices,
         }),
         Command::Cone { file, vector, json } => cone(&file, &vector, json),
         Command::Cdv {
@@ -298,7 +313,7 @@ fn hull(file: &Path, out: Option<HullOut>) -> ExitCode {
 /// must be interior): its vertices `a_f/ℓ_f(x)` (one per facet of P, in facet order), the
 /// pyramid weights and area vectors of the dual facets (one per vertex of P, in vertex
 /// order), the ray weights and ray area vectors (one per ray), and the dual volume.
-fn dual(file: &Path, at: Option<&str>, out: Option<DualOut>) -> ExitCode {
+fn dual(file: &Path, at: Option<&str>, out: Option<DualOut>, max_simplices: usize) -> ExitCode {
     let (_, p) = match load(file) {
         Ok(x) => x,
         Err(code) => return code,
@@ -317,7 +332,7 @@ fn dual(file: &Path, at: Option<&str>, out: Option<DualOut>) -> ExitCode {
             Err(e) => return usage_error(&format!("--at: {e}")),
         },
     };
-    let pd = match polardual::dual::polar_dual(&p, &x) {
+    let pd = match polardual::dual::polar_dual_within(&p, &x, max_simplices) {
         Ok(pd) => pd,
         Err(e) => return usage_error(&format!("{}: {e}", file.display())),
     };
@@ -760,6 +775,7 @@ struct CoordsArgs {
     opts: Options,
     float: bool,
     json: bool,
+    max_simplices: usize,
 }
 
 /// How a number is printed: exact values as `"p/q"` strings, `f64` as JSON numbers.
@@ -989,7 +1005,10 @@ fn coords(a: &CoordsArgs) -> ExitCode {
         Err(code) => return code,
     };
     let order = InputOrder::new(&p, &parsed.rows);
-    let eval = p.wachspress();
+    let eval = match p.try_wachspress(a.max_simplices) {
+        Ok(e) => e,
+        Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
+    };
     if a.float {
         coords_run::<f64>(a, &parsed, &order, &|x| eval.coordinates_f64(x, &a.opts))
     } else {

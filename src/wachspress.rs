@@ -27,7 +27,7 @@
 //! 2.2e-15 in 3D, 6.9e-15 in 4D, 1.4e-14 in 5D.
 
 use crate::linalg::{det_int, independent_columns};
-use crate::polytope::triangulation::{pulling_triangulation, Pull};
+use crate::polytope::triangulation::{pulling_triangulation_within, Pull};
 use crate::polytope::{EdgeEnd, Generator, Polytope, PolytopeError};
 use crate::scalar::{ExactInt, ExactScalar, Scalar};
 use std::cmp::Ordering;
@@ -103,6 +103,12 @@ pub enum CoordError {
     /// to `f64`: a value overflows, underflows to 0, or the result is not finite.
     #[error("the polytope or the point is not representable in f64 ({0}); use the exact path")]
     NotRepresentableInF64(&'static str),
+    /// The closed form needs more simplices than allowed ([`Polytope::try_wachspress`]).
+    #[error("the Wachspress closed form of this polytope needs more than {limit} simplices (its vertex figures triangulate into too many pieces; a cross-polytope in d ≥ 10 does); raise the limit with --max-simplices")]
+    TooLarge {
+        /// The limit that was exceeded.
+        limit: usize,
+    },
     /// A face could not be built (an internal error; please report).
     #[error("internal error while building a face: {0}")]
     Face(#[from] PolytopeError),
@@ -260,8 +266,9 @@ impl<T: Scalar> Terms<T> {
     }
 }
 
-/// Builds the closed-form terms of a polytope (exact, once).
-fn closed_form<Q: ExactScalar>(p: &Polytope<Q>) -> Terms<Q> {
+/// Builds the closed-form terms of a polytope (exact, once); `None` if the triangulations
+/// would have more than `*budget` simplices in all.
+fn closed_form<Q: ExactScalar>(p: &Polytope<Q>, budget: &mut usize) -> Option<Terms<Q>> {
     let d = p.dim();
     let normals: Vec<Vec<Q::Int>> = p
         .facets()
@@ -296,7 +303,9 @@ fn closed_form<Q: ExactScalar>(p: &Polytope<Q>) -> Terms<Q> {
                         s
                     });
                     let rscale = scale.mul(&Q::from_int(&r2));
-                    for s in pulling_triangulation(set, d - 2, &edge_sets, Pull::Min) {
+                    for s in
+                        pulling_triangulation_within(set, d - 2, &edge_sets, Pull::Min, budget)?
+                    {
                         let mut m: Vec<Vec<Q::Int>> =
                             s.iter().map(|&f| normals[f].clone()).collect();
                         m.push(ray.clone());
@@ -305,7 +314,7 @@ fn closed_form<Q: ExactScalar>(p: &Polytope<Q>) -> Terms<Q> {
                     }
                 }
             }
-            pulling_triangulation(fi, d - 1, &edge_sets, Pull::Min)
+            let terms = pulling_triangulation_within(fi, d - 1, &edge_sets, Pull::Min, budget)?
                 .into_iter()
                 .map(|s| {
                     let m: Vec<Vec<Q::Int>> = s.iter().map(|&f| normals[f].clone()).collect();
@@ -314,16 +323,17 @@ fn closed_form<Q: ExactScalar>(p: &Polytope<Q>) -> Terms<Q> {
                         facets: s,
                     }
                 })
-                .collect()
+                .collect();
+            Some(terms)
         })
-        .collect();
-    Terms {
+        .collect::<Option<Vec<_>>>()?;
+    Some(Terms {
         dim: d,
         a: p.facets().iter().map(|f| f.a.clone()).collect(),
         b: p.facets().iter().map(|f| f.b.clone()).collect(),
         vertex_terms,
         ray_terms,
-    }
+    })
 }
 
 fn fmt_ineq<Q: ExactScalar>(a: &[Q], b: &Q) -> String {
@@ -334,7 +344,20 @@ fn fmt_ineq<Q: ExactScalar>(a: &[Q], b: &Q) -> String {
 impl<Q: ExactScalar> Polytope<Q> {
     /// The per-polytope precomputation for Wachspress coordinates (eq. (3), Warren's form).
     pub fn wachspress(&self) -> Wachspress<Q> {
-        let exact = closed_form(self);
+        self.try_wachspress(usize::MAX)
+            .expect("an unbounded budget is never exhausted")
+    }
+
+    /// [`Polytope::wachspress`] with a limit on the number of simplices in the
+    /// triangulations of the closed form (one term each; a vertex figure that is a `k`-cube
+    /// alone has `k!`, so the cross-polytope in 10 dimensions needs 7 257 600).
+    ///
+    /// Errors: [`CoordError::TooLarge`] when more than `max_simplices` would be needed.
+    pub fn try_wachspress(&self, max_simplices: usize) -> Result<Wachspress<Q>, CoordError> {
+        let mut budget = max_simplices;
+        let exact = closed_form(self, &mut budget).ok_or(CoordError::TooLarge {
+            limit: max_simplices,
+        })?;
         let float: Terms<f64> = exact.convert();
         let rows_ok = exact
             .a
@@ -351,12 +374,12 @@ impl<Q: ExactScalar> Polytope<Q> {
         let float_ok = rows_ok
             && terms_ok(&exact.vertex_terms, &float.vertex_terms)
             && terms_ok(&exact.ray_terms, &float.ray_terms);
-        Wachspress {
+        Ok(Wachspress {
             p: self.clone(),
             exact,
             float,
             float_ok,
-        }
+        })
     }
 }
 

@@ -70,9 +70,26 @@ pub fn pulling_triangulation(
     facets: &[Vec<usize>],
     pull: Pull,
 ) -> Vec<Vec<usize>> {
+    let mut budget = usize::MAX;
+    pulling_triangulation_within(face, k, facets, pull, &mut budget)
+        .expect("an unbounded budget is never exhausted")
+}
+
+/// [`pulling_triangulation`] with a work budget: `None` as soon as more than `*budget`
+/// simplices would be produced; otherwise the triangulation, with `*budget` reduced by its
+/// size. The simplex count of a pulling triangulation can grow like `k!` (a `k`-cube has
+/// `k!` simplices), so callers that see user input pass a budget.
+pub fn pulling_triangulation_within(
+    face: &[usize],
+    k: usize,
+    facets: &[Vec<usize>],
+    pull: Pull,
+    budget: &mut usize,
+) -> Option<Vec<Vec<usize>>> {
     if k == 0 || face.len() == k + 1 {
         // a vertex, or a simplex (k+1 affinely independent labels)
-        return vec![face.to_vec()];
+        *budget = budget.checked_sub(1)?;
+        return Some(vec![face.to_vec()]);
     }
     let a = match pull {
         Pull::Min => face[0],
@@ -83,13 +100,13 @@ pub fn pulling_triangulation(
         if sub.binary_search(&a).is_ok() {
             continue;
         }
-        for mut s in pulling_triangulation(&sub, k - 1, facets, pull) {
+        for mut s in pulling_triangulation_within(&sub, k - 1, facets, pull, budget)? {
             s.push(a);
             s.sort_unstable();
             out.push(s);
         }
     }
-    out
+    Some(out)
 }
 
 #[cfg(test)]
