@@ -166,18 +166,7 @@ pub fn read(o: &Map<String, Value>) -> Read<Certificate> {
         };
         d.push((start, block));
     }
-    let io = json::object(json::field(o, "inertia", "document")?, "inertia")?;
-    let count = |name: &str| -> Read<usize> {
-        json::index(
-            json::field(io, name, "inertia")?,
-            &format!("inertia.{name}"),
-        )
-    };
-    let inertia = Inertia {
-        positive: count("positive")?,
-        zero: count("zero")?,
-        negative: count("negative")?,
-    };
+    let inertia = read_inertia(o)?;
     Ok(Certificate {
         dimension,
         n,
@@ -187,6 +176,25 @@ pub fn read(o: &Map<String, Value>) -> Read<Certificate> {
         l,
         d,
         inertia,
+    })
+}
+
+/// Read the claimed `inertia` field `{"positive", "zero", "negative"}` of a certificate.
+///
+/// # Errors
+/// A missing field or a count that is not a non-negative integer.
+pub fn read_inertia(o: &Map<String, Value>) -> Read<Inertia> {
+    let io = json::object(json::field(o, "inertia", "document")?, "inertia")?;
+    let count = |name: &str| -> Read<usize> {
+        json::index(
+            json::field(io, name, "inertia")?,
+            &format!("inertia.{name}"),
+        )
+    };
+    Ok(Inertia {
+        positive: count("positive")?,
+        zero: count("zero")?,
+        negative: count("negative")?,
     })
 }
 
@@ -205,9 +213,15 @@ pub fn check(o: &Map<String, Value>) -> Read<Outcome> {
 }
 
 /// A sparse symmetric-or-not matrix stored by rows, each row sorted by column.
-type Rows = Vec<Vec<(usize, BigRational)>>;
+pub(crate) type Rows = Vec<Vec<(usize, BigRational)>>;
 
-fn by_rows(n: usize, entries: &[(usize, usize, BigRational)], what: &str) -> Result<Rows, String> {
+/// Sparse rows of an `n×n` matrix from its `(i, j, value)` entries (zeros dropped);
+/// an entry out of range or given twice is an error naming it.
+pub(crate) fn by_rows(
+    n: usize,
+    entries: &[(usize, usize, BigRational)],
+    what: &str,
+) -> Result<Rows, String> {
     let mut rows: Rows = vec![Vec::new(); n];
     for (k, (i, j, v)) in entries.iter().enumerate() {
         if *i >= n || *j >= n {
@@ -228,7 +242,8 @@ fn by_rows(n: usize, entries: &[(usize, usize, BigRational)], what: &str) -> Res
     Ok(rows)
 }
 
-fn lookup(row: &[(usize, BigRational)], j: usize) -> Option<&BigRational> {
+/// Entry `j` of a sorted sparse row, if stored.
+pub(crate) fn lookup(row: &[(usize, BigRational)], j: usize) -> Option<&BigRational> {
     row.binary_search_by_key(&j, |e| e.0)
         .ok()
         .map(|k| &row[k].1)
@@ -246,17 +261,8 @@ pub fn verify(c: &Certificate) -> (String, Vec<String>) {
         Err(e) => return (String::new(), vec![e]),
     };
     let nnz_m: usize = m.iter().map(Vec::len).sum();
-    'sym: for (i, row) in m.iter().enumerate() {
-        for (j, v) in row {
-            if lookup(&m[*j], i) != Some(v) {
-                let other = lookup(&m[*j], i).map_or_else(|| "0".to_string(), show);
-                failures.push(format!(
-                    "M is not symmetric: M[{i}][{j}] = {} but M[{j}][{i}] = {other}",
-                    show(v)
-                ));
-                break 'sym;
-            }
-        }
+    if let Some(e) = asymmetry(&m) {
+        failures.push(e);
     }
 
     // --- the vertices: shape, rank d, M V = 0
@@ -526,9 +532,25 @@ fn mismatch(i: usize, k: usize, perm: &[usize], pm: &BigRational, ldl: &BigRatio
     )
 }
 
+/// The first pair with `M_ij ≠ M_ji`, in words, if any.
+pub(crate) fn asymmetry(m: &Rows) -> Option<String> {
+    for (i, row) in m.iter().enumerate() {
+        for (j, v) in row {
+            if lookup(&m[*j], i) != Some(v) {
+                let other = lookup(&m[*j], i).map_or_else(|| "0".to_string(), show);
+                return Some(format!(
+                    "M is not symmetric: M[{i}][{j}] = {} but M[{j}][{i}] = {other}",
+                    show(v)
+                ));
+            }
+        }
+    }
+    None
+}
+
 /// First nonzero entry `(i, k, (M V)_{ik})`, if any.
 #[allow(clippy::needless_range_loop)] // matrix indices read best as indices
-fn mv_nonzero(m: &Rows, vs: &[Vec<BigRational>]) -> Option<(usize, usize, BigRational)> {
+pub(crate) fn mv_nonzero(m: &Rows, vs: &[Vec<BigRational>]) -> Option<(usize, usize, BigRational)> {
     let d = vs.first().map_or(0, Vec::len);
     for (i, row) in m.iter().enumerate() {
         for k in 0..d {
