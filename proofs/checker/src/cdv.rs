@@ -4,8 +4,9 @@
 
 use crate::json::{self, show, Malformed, Read};
 use crate::{Kind, Outcome};
+use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::Zero;
+use num_traits::{One, Zero};
 use serde_json::{Map, Value};
 use std::cmp::Ordering;
 use std::collections::HashSet;
@@ -548,17 +549,32 @@ pub(crate) fn asymmetry(m: &Rows) -> Option<String> {
     None
 }
 
-/// First nonzero entry `(i, k, (M V)_{ik})`, if any.
+/// First nonzero entry `(i, k, (M V)_{ik})`, if any. Each entry is summed as an
+/// unreduced fraction (numerator and the product of the denominators): a row has few
+/// terms, and skipping the gcd of every rational addition makes this several times
+/// faster on CdV matrices. Only a nonzero entry is reduced, for the message.
 #[allow(clippy::needless_range_loop)] // matrix indices read best as indices
 pub(crate) fn mv_nonzero(m: &Rows, vs: &[Vec<BigRational>]) -> Option<(usize, usize, BigRational)> {
     let d = vs.first().map_or(0, Vec::len);
     for (i, row) in m.iter().enumerate() {
         for k in 0..d {
-            let s = row
-                .iter()
-                .fold(BigRational::zero(), |a, (j, v)| a + v * &vs[*j][k]);
-            if !s.is_zero() {
-                return Some((i, k, s));
+            let mut num = BigInt::zero();
+            let mut den = BigInt::one();
+            for (j, v) in row {
+                let x = &vs[*j][k];
+                if x.is_zero() {
+                    continue;
+                }
+                let (tn, td) = (v.numer() * x.numer(), v.denom() * x.denom());
+                if td == den {
+                    num += tn;
+                } else {
+                    num = num * &td + tn * &den;
+                    den *= td;
+                }
+            }
+            if !num.is_zero() {
+                return Some((i, k, BigRational::new(num, den)));
             }
         }
     }

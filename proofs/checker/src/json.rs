@@ -66,11 +66,18 @@ pub fn parse_rational(s: &str) -> Result<BigRational, String> {
             q
         }
     };
-    let r = BigRational::new(p.clone(), q.clone());
-    if r.numer() != &p || r.denom() != &q {
+    // Over a power of two (the common case: dyadic output), lowest terms means p odd;
+    // otherwise reduce and compare.
+    let lowest = if q.magnitude().count_ones() == 1 {
+        q.is_one() || p.magnitude().bit(0)
+    } else {
+        let r = BigRational::new(p.clone(), q.clone());
+        r.numer() == &p && r.denom() == &q
+    };
+    if !lowest {
         return Err(format!("{s:?} is not in lowest terms"));
     }
-    Ok(r)
+    Ok(BigRational::new_raw(p, q))
 }
 
 /// One exact number: a JSON string in the syntax of [`parse_rational`]. A JSON number is
@@ -227,13 +234,15 @@ mod tests {
         assert_eq!(parse_rational("-1/3"), Ok(q(-1, 3)));
         let big = "123456789012345678901234567891/2";
         assert!(parse_rational(big).is_ok());
+        assert_eq!(parse_rational("5/1024"), Ok(q(5, 1024)));
+        assert_eq!(parse_rational("-5/6"), Ok(q(-5, 6)));
     }
 
     #[test]
     fn non_canonical_numbers_are_refused() {
         for s in [
-            "", "-", "+1", "01", "-0", "1/1", "2/4", "1/0", "1/-2", "0/5", "1.5", "1e3", " 1",
-            "1/", "/2", "1/2/3", "0x10", "1/01",
+            "", "-", "+1", "01", "-0", "1/1", "2/4", "6/1024", "-2/8", "6/9", "1/0", "1/-2", "0/5",
+            "1.5", "1e3", " 1", "1/", "/2", "1/2/3", "0x10", "1/01",
         ] {
             assert!(parse_rational(s).is_err(), "{s:?} accepted");
         }
