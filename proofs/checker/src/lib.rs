@@ -1,10 +1,13 @@
 //! `polardual-checker`: re-verify polardual's exact JSON output from the JSON alone.
 //!
 //! Nothing here depends on polardual; every check is plain rational arithmetic
-//! (`num-rational`) on the numbers written in the file. Three kinds of document are
+//! (`num-rational`) on the numbers written in the file. Four kinds of document are
 //! recognised (see `README.md`):
 //!
-//! * a CdV inertia certificate (`"format": "polardual-cdv-certificate-1"`): [`cdv`];
+//! * a CdV inertia certificate by `L D Lᵀ` (`"format": "polardual-cdv-certificate-1"`):
+//!   [`cdv`];
+//! * a CdV inertia certificate by a Schur complement
+//!   (`"format": "polardual-cdv-schur-certificate-1"`): [`schur`];
 //! * `polardual coords --json` output (has `"points"`): [`coords`];
 //! * `polardual cone --json` output (has `"mu"`): [`cone`].
 //!
@@ -19,19 +22,25 @@ pub mod cdv;
 pub mod cone;
 pub mod coords;
 pub mod json;
+pub mod schur;
 
 pub use json::Malformed;
 
 use serde_json::Value;
 
-/// The format tag of a CdV inertia certificate.
+/// The format tag of a CdV inertia certificate (`L D Lᵀ`).
 pub const CDV_FORMAT: &str = "polardual-cdv-certificate-1";
+
+/// The format tag of a CdV inertia certificate by a bounded Schur complement.
+pub const CDV_SCHUR_FORMAT: &str = "polardual-cdv-schur-certificate-1";
 
 /// Which kind of document was checked.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
-    /// `polardual cdv --certificate` output.
+    /// `polardual cdv --certificate` output, `L D Lᵀ` format.
     CdvCertificate,
+    /// `polardual cdv --certificate` output, Schur-complement format.
+    CdvSchurCertificate,
     /// `polardual coords --json` output.
     Coords,
     /// `polardual cone --json` output.
@@ -73,7 +82,7 @@ impl Outcome {
 /// Check a parsed JSON document, detecting its kind.
 ///
 /// # Errors
-/// [`Malformed`] when the document is not one of the three formats, or a field has the
+/// [`Malformed`] when the document is not one of the four formats, or a field has the
 /// wrong type or number syntax.
 pub fn check_value(v: &Value) -> Result<Outcome, Malformed> {
     let o = json::object(v, "document")?;
@@ -82,8 +91,11 @@ pub fn check_value(v: &Value) -> Result<Outcome, Malformed> {
         if f == CDV_FORMAT {
             return cdv::check(o);
         }
+        if f == CDV_SCHUR_FORMAT {
+            return schur::check(o);
+        }
         return Err(Malformed(format!(
-            "unknown format {f:?} (this checker reads {CDV_FORMAT:?})"
+            "unknown format {f:?} (this checker reads {CDV_FORMAT:?} and {CDV_SCHUR_FORMAT:?})"
         )));
     }
     if o.contains_key("points") {
