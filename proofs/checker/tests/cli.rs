@@ -38,6 +38,49 @@ const CERT_OK: &str = r#"{"format": "polardual-cdv-certificate-1", "dimension": 
   "d": [{"start": 0, "entries": ["0", "1", "0"]}],
   "inertia": {"positive": 1, "zero": 0, "negative": 1}}"#;
 
+// M = [[-2,1,0],[1,2,1],[0,1,-2]], d = 0, interior {0, 2} (K = 2I, x = (1, 1), K x = 2),
+// separator {1}: the exact solve is Y = (1/2, 1/2) and C = 2 + 1 = 3 > 0, inertia
+// (1, 0, 2). Here Y = (1/2, 1/4): E = K Y − M[T,S] = (0, −1/2), h = 1/2, g = 2, ν = 2, so
+// tau_solve ≥ 1/2; C_a = 2 + 1/2 + 1/4 = 11/4 = C_r. SCHUR_BAD claims tau_solve = 1/3.
+const SCHUR_OK: &str = r#"{"format": "polardual-cdv-schur-certificate-1", "dimension": 0, "n": 3,
+  "vertices": [[], [], []],
+  "matrix": [[0, 0, "-2"], [0, 1, "1"], [1, 0, "1"], [1, 1, "2"], [1, 2, "1"], [2, 1, "1"], [2, 2, "-2"]],
+  "kernel_rows": [], "separator": [1], "interior": [0, 2],
+  "x": ["1", "1"], "y": [["1/2"], ["1/4"]], "schur": [["11/4"]],
+  "tau_solve": "1/2", "tau_round": "0", "shift": "1/2",
+  "inertia": {"positive": 1, "zero": 0, "negative": 2}}"#;
+
+#[test]
+fn schur_certificates_check_out_or_fail() {
+    let good = write("s.json", SCHUR_OK);
+    let bad = write(
+        "t.json",
+        &SCHUR_OK.replace(r#""tau_solve": "1/2""#, r#""tau_solve": "1/3""#),
+    );
+    let (code, out, err) = run(&[&good]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(
+        out.starts_with(&format!("{good}: ok: CdV Schur certificate")),
+        "{out}"
+    );
+    let (code, out, _) = run(&[&good, &bad]);
+    assert_eq!(code, 1);
+    assert!(
+        out.contains(&format!("{bad}: FAILED: solve bound fails")),
+        "{out}"
+    );
+    let malformed = write(
+        "u.json",
+        &SCHUR_OK.replace(r#""shift": "1/2""#, r#""shift": 0.5"#),
+    );
+    let (code, _, err) = run(&[&bad, &malformed]);
+    assert_eq!(code, 2);
+    assert!(
+        err.starts_with(&format!("error: {malformed}: shift: JSON number")),
+        "{err}"
+    );
+}
+
 #[test]
 fn all_ok_exits_0_one_line_each() {
     let a = write("a.json", CONE_OK);
