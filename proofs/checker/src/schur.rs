@@ -47,7 +47,10 @@
 //! row of `M` is put over one common denominator, each column of `Y` over one common
 //! denominator (a power of two for the dyadic `Y` polardual writes), so that every
 //! `E_tb` is an integer dot product over a known positive denominator, and the maxima
-//! `h_b` are taken by cross-multiplication. No floating point decides anything.
+//! `h_b` are taken by cross-multiplication, and the rows are shared among a few threads.
+//! The two inertias of step 4 are usually decided by an exact congruence to a diagonally
+//! dominant matrix ([`inertia`]), which keeps a 300-row separator to seconds. No
+//! floating point is used anywhere.
 
 use crate::cdv::{self, Inertia, Rows};
 use crate::json::{self, show, Read};
@@ -802,36 +805,208 @@ pub fn verify(c: &Certificate) -> (String, Vec<String>) {
 /// The exact inertia of a symmetric rational matrix (only the upper triangle is read).
 ///
 /// The matrix is scaled by the common denominator of its entries (a positive factor:
-/// the inertia does not change), then eliminated fraction-free. After `k` pivot rows,
-/// the working entry `(l, m)` is the determinant of the leading `k` pivot rows and
-/// columns bordered by row `l` and column `m` (Bareiss / Sylvester's identity), and
-/// `Δ` is the leading principal minor of the pivot rows. A nonzero diagonal `a_pp`
-/// is a 1×1 pivot: the corresponding entry of `D` in `L D Lᵀ` is `a_pp / Δ`, whose sign is
-/// counted, and `a_lm ← (a_pp a_lm − a_lp a_pm) / Δ`, `Δ ← a_pp`. When the remaining
-/// diagonal is all zero but some `a_ij ≠ 0`, rows `i, j` form a 2×2 pivot
-/// `[[0, b], [b, 0]] / Δ` (`b = a_ij`; determinant < 0: one positive, one negative
-/// eigenvalue), and by Sylvester's identity on the 3×3 bordered determinant
-/// `a_lm ← b (a_li a_jm + a_lj a_im − b a_lm) / Δ²`, `Δ ← −b² / Δ`. When everything left
-/// is zero, every remaining row counts as a zero eigenvalue. By Sylvester's law of inertia
-/// the counts are the inertia. All divisions are exact.
+/// the inertia does not change). First a fast exact test: an exact congruence
+/// `W A Wᵀ` by a unit triangular `W` (found by an approximate fixed-point elimination)
+/// that is strictly diagonally dominant has the inertia of its diagonal. When that is
+/// not the case (singular or ill-conditioned input), fraction-free symmetric elimination
+/// with 1×1 and 2×2 pivots decides, for any input. No rounding error enters a decision.
 pub fn inertia(a: &[Vec<BigRational>]) -> Inertia {
-    let n = a.len();
-    let mut den = BigInt::one();
-    for (i, r) in a.iter().enumerate() {
-        for v in &r[i..] {
-            den = lcm(&den, v.denom());
-        }
-    }
-    let mut w: Vec<Vec<BigInt>> = vec![Vec::new(); n];
-    for (i, r) in a.iter().enumerate() {
-        // only the upper triangle is kept: w[i][j - i] is entry (i, j) for j ≥ i
-        w[i] = r[i..].iter().map(|v| over(v, &den)).collect();
-    }
-    integer_inertia(w)
+    let full = integer_matrix(a);
+    congruence_inertia(&full).unwrap_or_else(|| bareiss_inertia(upper_triangle(full)))
 }
 
-/// [`inertia`] on integers, `w[i][j - i]` = entry `(i, j)` for `j ≥ i`.
-fn integer_inertia(mut w: Vec<Vec<BigInt>>) -> Inertia {
+/// A symmetric rational matrix (upper triangle read) times the common denominator of its
+/// entries, all entries filled in.
+fn integer_matrix(a: &[Vec<BigRational>]) -> Vec<Vec<BigInt>> {
+    let n = a.len();
+    let den = common_den(
+        a.iter()
+            .enumerate()
+            .flat_map(|(i, r)| r[i..].iter().map(BigRational::denom)),
+    );
+    let mut full = vec![vec![BigInt::zero(); n]; n];
+    for (i, r) in a.iter().enumerate() {
+        for (j, v) in r.iter().enumerate().skip(i) {
+            let v = over(v, &den);
+            full[j][i] = v.clone();
+            full[i][j] = v;
+        }
+    }
+    full
+}
+
+/// The upper triangle of a square matrix: row `i` keeps the entries `(i, j)`, `j ≥ i`.
+fn upper_triangle(full: Vec<Vec<BigInt>>) -> Vec<Vec<BigInt>> {
+    full.into_iter()
+        .enumerate()
+        .map(|(i, mut r)| r.split_off(i))
+        .collect()
+}
+
+/// The inertia of a symmetric integer matrix `A` (all entries given) by an exact
+/// congruence found approximately, or `None`.
+///
+/// An approximate `L D Lᵀ` elimination with diagonal pivoting (largest remaining
+/// diagonal) is run on a fixed-point copy of `A` (integers `i128` scaled by `2^62`,
+/// entries at most 1 in size; any overflow gives up). Its row operations build `W ≈ L⁻¹`.
+/// By construction `W` is exactly unit lower triangular in pivot order (row `i` has 1 on
+/// its diagonal and entries only in columns pivoted before `i`), so it is invertible
+/// however inaccurate the rounding was. Then `B = W A Wᵀ` is computed exactly (with
+/// `W` as integers, a positive multiple `2^124 W A Wᵀ`): by Sylvester's law,
+/// `inertia(B) = inertia(A)`. If `B` is strictly diagonally dominant (`|B_ii| > Σ_{j≠i}
+/// |B_ij|` for every `i`), then each `D + t (B − D)`, `D = diag(B)`, `0 ≤ t ≤ 1`, is
+/// strictly diagonally dominant and so nonsingular (Levy–Desplanques); the eigenvalues
+/// move continuously with `t` and never cross 0, so `inertia(B) = inertia(D)`, the signs
+/// of the diagonal. When `A` is singular or too ill-conditioned for the precision, `B`
+/// is not dominant and `None` is returned.
+fn congruence_inertia(a: &[Vec<BigInt>]) -> Option<Inertia> {
+    const G: u64 = 62;
+    let n = a.len();
+    let bits = a.iter().flatten().map(BigInt::bits).max().unwrap_or(0);
+    if bits == 0 {
+        return None; // empty or zero: the elimination says it directly
+    }
+    // the fixed-point copy: round(A / 2^bits) · 2^G, at most 2^G in size
+    let approx = |v: &BigInt| -> Option<i128> {
+        let w = if bits > G {
+            v >> (bits - G)
+        } else {
+            v << (G - bits)
+        };
+        i128::try_from(w).ok()
+    };
+    let mut s: Vec<Vec<i128>> = a
+        .iter()
+        .map(|r| r.iter().map(approx).collect::<Option<Vec<_>>>())
+        .collect::<Option<_>>()?;
+    let one: i128 = 1 << G;
+    let fix = |x: i128, y: i128| -> Option<i128> { Some(x.checked_mul(y)? >> G) };
+    // w[i][c]: W_ic scaled by 2^G, read only for columns c pivoted before row i
+    let mut w = vec![vec![0i128; n]; n];
+    let mut order = vec![usize::MAX; n]; // pivot step of each row
+    let mut active: Vec<usize> = (0..n).collect();
+    for step in 0..n {
+        let (k, p) = active
+            .iter()
+            .enumerate()
+            .max_by_key(|(_, &i)| s[i][i].unsigned_abs())
+            .map(|(k, &i)| (k, i))?;
+        let piv = s[p][p];
+        if piv == 0 {
+            return None;
+        }
+        active.swap_remove(k);
+        order[p] = step;
+        let wp: Vec<(usize, i128)> = (0..n)
+            .filter(|&c| order[c] < step)
+            .map(|c| (c, w[p][c]))
+            .collect();
+        let mut l = Vec::with_capacity(active.len());
+        for &i in &active {
+            l.push(s[i][p].checked_mul(one)? / piv);
+        }
+        for (x, &i) in active.iter().enumerate() {
+            for &j in &active[x..] {
+                let v = s[i][j].checked_sub(fix(l[x], s[p][j])?)?;
+                s[i][j] = v;
+                s[j][i] = v;
+            }
+            // row i of W minus l_i times row p (whose diagonal is 1)
+            w[i][p] = -l[x];
+            for &(c, v) in &wp {
+                w[i][c] = w[i][c].checked_sub(fix(l[x], v)?)?;
+            }
+        }
+    }
+    // row i of W as (column, value), the diagonal 2^G included
+    let w_rows: Vec<Vec<(usize, i128)>> = (0..n)
+        .map(|i| {
+            (0..n)
+                .filter(|&c| c == i || order[c] < order[i])
+                .map(|c| (c, if c == i { one } else { w[i][c] }))
+                .filter(|e| e.1 != 0)
+                .collect()
+        })
+        .collect();
+    let rows: Vec<usize> = (0..n).collect();
+    // P = W A, row by row
+    let pa: Vec<Vec<BigInt>> = par_chunks(&rows, |is| {
+        is.iter()
+            .map(|&i| {
+                let mut r = vec![BigInt::zero(); n];
+                for &(c, v) in &w_rows[i] {
+                    for (x, y) in r.iter_mut().zip(&a[c]) {
+                        if !y.is_zero() {
+                            *x += y * v;
+                        }
+                    }
+                }
+                r
+            })
+            .collect::<Vec<_>>()
+    })
+    .into_iter()
+    .flatten()
+    .collect();
+    // B = P Wᵀ on and above the diagonal, then row i's diagonal and off-diagonal sum
+    let upper: Vec<Vec<BigInt>> = par_chunks(&rows, |is| {
+        is.iter()
+            .map(|&i| {
+                (i..n)
+                    .map(|j| {
+                        w_rows[j]
+                            .iter()
+                            .fold(BigInt::zero(), |acc, &(c, v)| acc + &pa[i][c] * v)
+                    })
+                    .collect::<Vec<_>>()
+            })
+            .collect::<Vec<_>>()
+    })
+    .into_iter()
+    .flatten()
+    .collect();
+    let mut out = Inertia::default();
+    for i in 0..n {
+        let off = (0..n)
+            .filter(|&j| j != i)
+            .map(|j| {
+                if j > i {
+                    upper[i][j - i].magnitude()
+                } else {
+                    upper[j][i - j].magnitude()
+                }
+            })
+            .fold(num_bigint::BigUint::zero(), |acc, v| acc + v);
+        let d = &upper[i][0];
+        if d.magnitude() <= &off {
+            return None;
+        }
+        if d.is_positive() {
+            out.positive += 1;
+        } else {
+            out.negative += 1;
+        }
+    }
+    Some(out)
+}
+
+/// The exact inertia of a symmetric integer matrix by fraction-free elimination, for
+/// any input; `w[i][j - i]` is entry `(i, j)` for `j ≥ i`.
+///
+/// After `k` pivot rows, the working entry `(l, m)` is the determinant of the leading
+/// `k` pivot rows and columns bordered by row `l` and column `m` (Bareiss / Sylvester's
+/// identity), and `Δ` is the leading principal minor of the pivot rows. A nonzero
+/// diagonal `a_pp` is a 1×1 pivot: the corresponding entry of `D` in `L D Lᵀ` is
+/// `a_pp / Δ`, whose sign is counted, and `a_lm ← (a_pp a_lm − a_lp a_pm) / Δ`,
+/// `Δ ← a_pp`. When the remaining diagonal is all zero but some `a_ij ≠ 0`, rows `i, j`
+/// form a 2×2 pivot `[[0, b], [b, 0]] / Δ` (`b = a_ij`; determinant < 0: one positive,
+/// one negative eigenvalue), and by Sylvester's identity on the 3×3 bordered
+/// determinant `a_lm ← b (a_li a_jm + a_lj a_im − b a_lm) / Δ²`, `Δ ← −b² / Δ`. When
+/// everything left is zero, every remaining row counts as a zero eigenvalue. By
+/// Sylvester's law of inertia the counts are the inertia. All divisions are exact. The
+/// entries grow to `k` times their original length, so this costs about `|S|⁵`
+/// word operations: a fallback for [`congruence_inertia`].
+fn bareiss_inertia(mut w: Vec<Vec<BigInt>>) -> Inertia {
     fn at(w: &[Vec<BigInt>], i: usize, j: usize) -> &BigInt {
         let (i, j) = if i <= j { (i, j) } else { (j, i) };
         &w[i][j - i]
@@ -1528,8 +1703,10 @@ mod tests {
     #[test]
     #[allow(clippy::needless_range_loop)] // matrix indices read best as indices
     fn elimination_agrees_with_the_characteristic_polynomial() {
+        // both exact methods on their own, and `inertia` (which picks one)
         let mut rng = Lcg(99);
-        for trial in 0..300 {
+        let mut fast = 0;
+        for trial in 0..400 {
             let n = 1 + (trial % 7);
             let zero_diagonal = trial % 3 == 0;
             let mut a = vec![vec![q(0, 1); n]; n];
@@ -1543,8 +1720,44 @@ mod tests {
                     a[j][i] = v;
                 }
             }
-            assert_eq!(tuple(inertia(&a)), oracle_inertia(&a), "{a:?}");
+            let want = oracle_inertia(&a);
+            assert_eq!(tuple(inertia(&a)), want, "{a:?}");
+            let full = integer_matrix(&a);
+            assert_eq!(tuple(bareiss_inertia(upper_triangle(full.clone()))), want);
+            if let Some(i) = congruence_inertia(&full) {
+                assert_eq!(tuple(i), want, "{a:?}");
+                assert_eq!(want.1, 0, "a dominant congruent matrix is nonsingular");
+                fast += 1;
+            }
         }
+        assert!(fast > 100, "the fast path decided only {fast} of 400");
+    }
+
+    #[test]
+    fn congruence_gives_up_where_it_must() {
+        // singular, zero diagonal, and nearly singular beyond 2⁻⁶² precision: the fast
+        // path returns None and the elimination decides
+        let ints = |a: &[&[i64]]| integer_matrix(&int_matrix(a));
+        assert!(congruence_inertia(&ints(&[&[1, 1], &[1, 1]])).is_none());
+        assert!(congruence_inertia(&ints(&[&[0, 1], &[1, 0]])).is_none());
+        assert!(congruence_inertia(&ints(&[&[0, 0], &[0, 0]])).is_none());
+        assert!(congruence_inertia(&[]).is_none());
+        let tiny = BigRational::new(BigInt::one(), BigInt::one() << 100u32);
+        let a = vec![vec![q(1, 1), q(1, 1)], vec![q(1, 1), q(1, 1) + &tiny]];
+        assert!(congruence_inertia(&integer_matrix(&a)).is_none());
+        assert_eq!(tuple(inertia(&a)), (2, 0, 0)); // det = 2⁻¹⁰⁰ > 0, trace > 0
+        let a = vec![vec![q(1, 1), q(1, 1)], vec![q(1, 1), q(1, 1) - &tiny]];
+        assert_eq!(tuple(inertia(&a)), (1, 0, 1)); // det < 0
+                                                   // well conditioned: decided by the fast path, with a positive and a negative sign
+        let a = ints(&[&[2, 1, 0], &[1, -3, 1], &[0, 1, 5]]);
+        assert_eq!(congruence_inertia(&a).map(tuple), Some((2, 0, 1)));
+        // huge entries: the fixed-point copy is scaled down first
+        let big = BigRational::from_integer(BigInt::one() << 300u32);
+        let a = vec![vec![big.clone(), q(1, 1)], vec![q(1, 1), -big]];
+        assert_eq!(
+            congruence_inertia(&integer_matrix(&a)).map(tuple),
+            Some((1, 0, 1))
+        );
     }
 
     #[test]
@@ -1884,5 +2097,56 @@ mod tests {
         f.add(&b(1), &b(3));
         f.add(&b(1), &b(6));
         assert_eq!(f.cmp(&Frac::of(&q(1, 2))), Ordering::Equal);
+    }
+}
+
+#[cfg(test)]
+mod timing {
+    //! `cargo test --release -- --ignored schur_inertia`: the inertia of separator-sized
+    //! matrices shaped like polardual's rounded Schur complements (entries over 2²⁸,
+    //! diagonal about −3, off-diagonal entries below 2⁻⁷: negative definite by
+    //! Gershgorin, so the expected inertia is (0, 0, n)).
+    use super::*;
+
+    #[allow(clippy::needless_range_loop)] // matrix indices read best as indices
+    fn sample(n: usize) -> Vec<Vec<BigRational>> {
+        let mut state = 7u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 33) as i64
+        };
+        let mut a = vec![vec![BigRational::zero(); n]; n];
+        for i in 0..n {
+            for j in i..n {
+                let v = if i == j {
+                    -(3 << 28) + next() % (1 << 27)
+                } else {
+                    next() % (1 << 22) - (1 << 21)
+                };
+                let v = BigRational::new(v.into(), BigInt::one() << 28u32);
+                a[i][j] = v.clone();
+                a[j][i] = v;
+            }
+        }
+        a
+    }
+
+    #[test]
+    #[ignore = "timing: a few seconds in release mode"]
+    fn schur_inertia() {
+        for n in [100usize, 300] {
+            let a = sample(n);
+            let t = std::time::Instant::now();
+            let i = inertia(&a);
+            eprintln!("n = {n}: inertia {i} in {:?}", t.elapsed());
+            assert_eq!((i.positive, i.zero, i.negative), (0, 0, n));
+        }
+        let a = sample(100);
+        let t = std::time::Instant::now();
+        let i = bareiss_inertia(upper_triangle(integer_matrix(&a)));
+        eprintln!("n = 100: by elimination alone {i} in {:?}", t.elapsed());
+        assert_eq!((i.positive, i.zero, i.negative), (0, 0, 100));
     }
 }
