@@ -912,7 +912,7 @@ fn congruence_inertia(a: &[Vec<BigInt>]) -> Option<Inertia> {
                 s[j][i] = v;
             }
             // row i of W minus l_i times row p (whose diagonal is 1)
-            w[i][p] = -l[x];
+            w[i][p] = l[x].checked_neg()?;
             for &(c, v) in &wp {
                 w[i][c] = w[i][c].checked_sub(fix(l[x], v)?)?;
             }
