@@ -4,6 +4,8 @@
 #   coords --points --json   -> partition of unity, linear precision, signs
 #   cone --vector --json     -> sum of mu_j r_j = omega v
 #   cdv --certificate        -> P M P^T = L D L^T, block signs, M V = 0, inertia (1, d, n-d-1)
+#   cdv --inertia schur --certificate
+#                            -> M V = 0, M-matrix interior, bounded Schur complement, inertia
 # Usage: bash proofs/check-corpus.sh [WORKDIR]   (exit 0 only if every file checks out)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,7 +23,9 @@ for f in "$work"/in/*.ext "$work"/in/*.ine; do
     "$pd" cone "$work/in/$name.cone.ext" --vector "$(cat "$work/in/$name.cone.vector")" --json \
         >"$work/out/$name.cone.json"
     if [ -f "$work/in/$name.cdv.ext" ]; then
-        "$pd" cdv "$work/in/$name.cdv.ext" --certificate "$work/out/$name.cert.json" >/dev/null
+        "$pd" cdv "$work/in/$name.cdv.ext" --inertia ldl --certificate "$work/out/$name.cert.json" >/dev/null
+        "$pd" cdv "$work/in/$name.cdv.ext" --inertia schur \
+            --certificate "$work/out/$name.schur.json" >/dev/null
     fi
     n=$((n + 1))
 done
