@@ -116,6 +116,15 @@ fn tampered_certificates_are_rejected() {
     t.schur[1] += t.shift;
     bad.push(("C_r asymmetric", t));
     let mut t = c.clone();
+    t.schur[0] = f64::NAN;
+    bad.push(("C_r NaN", t));
+    let mut t = c.clone();
+    t.y[0] = f64::INFINITY;
+    bad.push(("Y infinite", t));
+    let mut t = c.clone();
+    t.tau_round = f64::INFINITY;
+    bad.push(("τ₂ infinite", t));
+    let mut t = c.clone();
     t.tau_solve = 0.0;
     bad.push(("τ₁ = 0", t));
     let mut t = c.clone();

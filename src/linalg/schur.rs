@@ -434,19 +434,19 @@ fn exact_part<Q: ExactScalar>(
     Ok(Exact { schur, solve_sq })
 }
 
-/// A dyadic `t ≥ √a`, close to it (`a ≥ 0`).
-fn sqrt_up<Q: ExactScalar>(a: &Q) -> f64 {
+/// A dyadic `t ≥ √a`, close to it (`a ≥ 0`); `None` if `√a` exceeds the `f64` range.
+fn sqrt_up<Q: ExactScalar>(a: &Q) -> Option<f64> {
     if a.is_zero() {
-        return 0.0;
+        return Some(0.0);
     }
     let mut t = a.to_f64().sqrt() * (1.0 + 1e-12);
     if t.is_nan() || t <= 0.0 {
         t = f64::MIN_POSITIVE;
     }
     loop {
-        let tq = Q::from_f64(t).expect("finite");
+        let tq = Q::from_f64(t)?;
         if tq.mul(&tq) >= *a {
-            return t;
+            return Some(t);
         }
         t *= 2.0;
     }
@@ -562,8 +562,11 @@ fn round_schur<Q: ExactScalar>(
     ns: usize,
     tau_solve: f64,
     bits: i32,
-) -> (Vec<f64>, f64, f64) {
+) -> Option<(Vec<f64>, f64, f64)> {
     let cf: Vec<f64> = ca.iter().map(Scalar::to_f64).collect();
+    if !cf.iter().all(|v| v.is_finite()) {
+        return None;
+    }
     let top = cf.iter().fold(0.0f64, |a, &b| a.max(b.abs()));
     let grid = if top > 0.0 {
         2f64.powi(top.log2().ceil() as i32 - bits)
@@ -577,9 +580,12 @@ fn round_schur<Q: ExactScalar>(
             (v / grid).round() * grid
         })
         .collect();
-    let tau_round = sqrt_up(&frobenius_sq(ca, &cr));
+    if !cr.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let tau_round = sqrt_up(&frobenius_sq(ca, &cr))?;
     let shift = ((tau_solve + tau_round) * (1.0 + 1e-9) / grid).ceil() * grid;
-    (cr, tau_round, shift)
+    shift.is_finite().then_some((cr, tau_round, shift))
 }
 
 /// `V` has `n` rows of one length `d` and `M V = 0`, exactly.
@@ -710,9 +716,10 @@ fn attempt<Q: ExactScalar>(
         }
     }
     let exact = exact_part(m, &interior, &separator, &x, &y)?;
-    let tau_solve = sqrt_up(&exact.solve_sq);
+    let tau_solve = sqrt_up(&exact.solve_sq).ok_or("the solve bound exceeds the f64 range")?;
     for bits in [30, 52] {
-        let (schur, tau_round, shift) = round_schur(&exact.schur, ns, tau_solve, bits);
+        let (schur, tau_round, shift) = round_schur(&exact.schur, ns, tau_solve, bits)
+            .ok_or("the Schur complement or its bounds exceed the f64 range")?;
         if let Some(c) = schur_inertia::<Q>(&schur, ns, shift)? {
             return Ok(SchurCertificate {
                 kernel_rows: s0.to_vec(),
@@ -787,8 +794,8 @@ impl SchurCertificate {
         if sq(self.tau_solve)? < exact.solve_sq {
             return Err("τ₁² < ‖g‖²‖h‖²/ν²".into());
         }
-        if self.schur.len() != ns * ns {
-            return Err(format!("C_r must have {ns}×{ns} entries"));
+        if self.schur.len() != ns * ns || !self.schur.iter().all(|v| v.is_finite()) {
+            return Err(format!("C_r must have {ns}×{ns} finite entries"));
         }
         if (0..ns).any(|a| (0..a).any(|b| self.schur[a * ns + b] != self.schur[b * ns + a])) {
             return Err("C_r is not symmetric".into());
