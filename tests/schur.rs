@@ -5,17 +5,17 @@
 
 use polardual::linalg::inertia::{inertia_certificate, Inertia, SymmetricMatrix};
 use polardual::linalg::schur::{schur_certificate, SchurCertificate, SchurError};
-use polardual::{Generator, Polytope, Rational, Scalar};
+use polardual::{Polytope, Rational, Scalar};
 use proptest::prelude::*;
 
 #[cfg(not(feature = "proptest"))]
 #[allow(dead_code)]
 #[path = "../src/strategies.rs"]
 mod strategies;
-#[cfg(not(feature = "proptest"))]
-use polardual::linalg;
 #[cfg(feature = "proptest")]
 use polardual::strategies;
+#[cfg(not(feature = "proptest"))]
+use polardual::{linalg, Generator};
 
 use strategies::polytope_with_interior_point;
 
