@@ -19,23 +19,10 @@ use polardual::strategies;
 use strategies::{polytope_with_interior_point, rational_point_set};
 
 mod common;
-use common::{q, qr, qv};
+use common::{centred, q, qr, qv};
 
 fn config(cases: u32) -> ProptestConfig {
     common::config(cases, "proptest-regressions/cdv.txt")
-}
-
-/// The points translated so that their centroid (an interior point of their hull) is 0.
-fn centred(points: &[Vec<Rational>]) -> Vec<Vec<Rational>> {
-    let d = points[0].len();
-    let n = q(points.len() as i64);
-    let c: Vec<Rational> = (0..d)
-        .map(|k| points.iter().fold(q(0), |s, p| s.add(&p[k])).div(&n))
-        .collect();
-    points
-        .iter()
-        .map(|p| p.iter().zip(&c).map(|(a, b)| a.sub(b)).collect())
-        .collect()
 }
 
 /// The adjacency matrix of the polytope's edge graph.

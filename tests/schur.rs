@@ -24,22 +24,10 @@ use strategies::polytope_with_interior_point;
 mod sphere;
 
 mod common;
-use common::{q, qr};
+use common::{centred, q, qr};
 
 fn config(cases: u32) -> ProptestConfig {
     common::config(cases, "proptest-regressions/schur.txt")
-}
-
-/// The points translated so that their vertex centroid is 0 (interior).
-fn centred(points: &[Vec<Rational>]) -> Vec<Vec<Rational>> {
-    let n = q(points.len() as i64);
-    let c: Vec<Rational> = (0..points[0].len())
-        .map(|k| points.iter().fold(q(0), |s, p| s.add(&p[k])).div(&n))
-        .collect();
-    points
-        .iter()
-        .map(|p| p.iter().zip(&c).map(|(a, b)| a.sub(b)).collect())
-        .collect()
 }
 
 /// The CdV matrix of `p` and its vertex matrix `V` (`M V = 0`).

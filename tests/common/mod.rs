@@ -91,6 +91,19 @@ pub fn qr(n: i64, d: i64) -> Rational {
     Rational::from_ratio(n, d)
 }
 
+/// The points translated so that their vertex centroid (an interior point of their
+/// hull) is 0.
+pub fn centred(points: &[Vec<Rational>]) -> Vec<Vec<Rational>> {
+    let n = q(points.len() as i64);
+    let c: Vec<Rational> = (0..points[0].len())
+        .map(|k| points.iter().fold(q(0), |s, p| s.add(&p[k])).div(&n))
+        .collect();
+    points
+        .iter()
+        .map(|p| p.iter().zip(&c).map(|(a, b)| a.sub(b)).collect())
+        .collect()
+}
+
 /// A vector of integers as rationals.
 pub fn qv(v: &[i64]) -> Vec<Rational> {
     v.iter().map(|&x| q(x)).collect()

@@ -612,7 +612,7 @@ pub fn distinct(xs: &[usize]) -> bool {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     //! Hand-made certificates. Provenance of every expected value is stated; the
     //! factorizations are produced by `ldl`, a dense textbook elimination written here for
     //! the tests (not polardual's), and are re-checked by the code under test.
@@ -760,7 +760,7 @@ mod tests {
     /// join vertices differing in one bit. The eigenvalues of the 3-cube's adjacency A
     /// are 3, 1 (×3), −1 (×3), −3, so (A − I)/4 has 1/2, 0 (×3), −1/2 (×3), −1: inertia
     /// (1, 3, 4).
-    fn cube() -> (Vec<Vec<BigRational>>, Vec<Vec<BigRational>>) {
+    pub(crate) fn cube() -> (Vec<Vec<BigRational>>, Vec<Vec<BigRational>>) {
         let v: Vec<Vec<BigRational>> = (0..8)
             .map(|k| {
                 (0..3)

@@ -1291,24 +1291,8 @@ mod tests {
     /// {0, 7} (not adjacent: K = I/4, x = 1, K x = 1/4). Separator {3, 5, 6}: Y = 4 M[T,S]
     /// = [[0, 0, 0], [1, 1, 1]] and C = −I/4 + J/4, eigenvalues 1/2, −1/4, −1/4.
     fn cube() -> Parts {
-        let v: Vec<Vec<BigRational>> = (0..8)
-            .map(|k| {
-                (0..3)
-                    .map(|t| q(if k >> t & 1 == 1 { 1 } else { -1 }, 1))
-                    .collect()
-            })
-            .collect();
-        let m = (0..8)
-            .map(|i: usize| {
-                (0..8)
-                    .map(|j: usize| match (i ^ j).count_ones() {
-                        0 => q(-1, 4),
-                        1 => q(1, 4),
-                        _ => q(0, 1),
-                    })
-                    .collect()
-            })
-            .collect();
+        // the vertex matrix and (A − I)/4 of the L D Lᵀ tests
+        let (v, m) = crate::cdv::tests::cube();
         exact(m, v, &[1, 2, 4], &[0, 7], vec![q(1, 1), q(1, 1)], (1, 3, 4))
     }
 
