@@ -107,7 +107,7 @@ enum Command {
         json: bool,
         /// Refuse polytopes whose Wachspress closed form needs more simplices than this
         /// (exit 2): about 5 s and 80 MB per 250 000.
-        #[arg(long, value_name = "N", default_value_t = 250_000)]
+        #[arg(long, value_name = "N", default_value_t = polardual::wachspress::MAX_WACHSPRESS_SIMPLICES)]
         max_simplices: usize,
     },
     /// Vector coordinates of a vector in a pointed cone.

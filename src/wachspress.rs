@@ -114,6 +114,10 @@ pub enum CoordError {
     Face(#[from] PolytopeError),
 }
 
+/// A simplex budget for [`Polytope::try_wachspress`] on user input (the CLI's default for
+/// `coords --max-simplices`): about 5 s and 80 MB of exact work.
+pub const MAX_WACHSPRESS_SIMPLICES: usize = 250_000;
+
 /// One simplex of a triangulated dual facet: `coef / Π_{f ∈ facets} ℓ_f(x)`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Term<T> {
