@@ -250,6 +250,22 @@ pub(crate) fn lookup(row: &[(usize, BigRational)], j: usize) -> Option<&BigRatio
         .map(|k| &row[k].1)
 }
 
+/// The failure line when `claimed` is not the Colin de Verdière inertia
+/// `(1, d, n − d − 1)` (shared by both certificate formats).
+pub(crate) fn theorem_failure(n: usize, d: usize, claimed: Inertia) -> Option<String> {
+    let cdv = Inertia {
+        positive: 1,
+        zero: d,
+        negative: n.saturating_sub(d + 1),
+    };
+    (!(n > d && claimed == cdv)).then(|| {
+        format!(
+            "the CdV inertia theorem predicts (+1, 0×{d}, −{}) for n = {n}, d = {d}; the certificate claims {claimed}",
+            n.saturating_sub(d + 1)
+        )
+    })
+}
+
 /// All the checks on a read certificate: `(summary, failures)`.
 pub fn verify(c: &Certificate) -> (String, Vec<String>) {
     let mut failures = Vec::new();
@@ -422,19 +438,7 @@ pub fn verify(c: &Certificate) -> (String, Vec<String>) {
             c.inertia
         ));
     }
-    let cdv = Inertia {
-        positive: 1,
-        zero: d,
-        negative: n.saturating_sub(d + 1),
-    };
-    let theorem = n > d && c.inertia == cdv;
-    if !theorem {
-        failures.push(format!(
-            "the CdV inertia theorem predicts (+1, 0×{d}, −{}) for n = {n}, d = {d}; the certificate claims {}",
-            n.saturating_sub(d + 1),
-            c.inertia
-        ));
-    }
+    failures.extend(theorem_failure(n, d, c.inertia));
     let summary = if product_ok {
         format!(
             "CdV certificate, n = {n}, d = {d}: M symmetric ({nnz_m} nonzeros), \

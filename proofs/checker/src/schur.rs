@@ -774,18 +774,7 @@ pub fn verify(c: &Certificate) -> (String, Vec<String>) {
             ));
         }
     }
-    let cdv = Inertia {
-        positive: 1,
-        zero: d,
-        negative: n.saturating_sub(d + 1),
-    };
-    if !(n > d && c.inertia == cdv) {
-        failures.push(format!(
-            "the CdV inertia theorem predicts (+1, 0×{d}, −{}) for n = {n}, d = {d}; the certificate claims {}",
-            n.saturating_sub(d + 1),
-            c.inertia
-        ));
-    }
+    failures.extend(cdv::theorem_failure(n, d, c.inertia));
     let summary = match proven {
         Some(pr) => format!(
             "CdV Schur certificate, n = {n}, d = {d}: M symmetric ({nnz} nonzeros), M V = 0 \
