@@ -18,6 +18,7 @@ pub mod fuzz;
 pub mod io;
 pub mod linalg;
 pub mod polytope;
+pub mod progress;
 pub mod scalar;
 #[cfg(feature = "proptest")]
 pub mod strategies;
