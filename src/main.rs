@@ -25,6 +25,10 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Refuse an input FILE of more than N bytes (exit 2), counted as the bytes arrive, so
+    /// pipes and devices are bounded too. Point files are streamed and limited per row.
+    #[arg(long, global = true, value_name = "N", default_value_t = io::ReadLimits::default().max_file_bytes)]
+    max_input_bytes: u64,
 }
 
 /// Output formats of `hull`.
@@ -141,34 +145,6 @@ enum Command {
         #[arg(long, value_enum, default_value_t = InertiaArg::Auto, conflicts_with = "no_inertia")]
         inertia: InertiaArg,
     },
-    /// Compare values computed elsewhere against the exact coordinates.
-    Check {
-        /// Input file.
-        file: PathBuf,
-        /// The points, one per line.
-        #[arg(long, required = true, value_name = "PTS")]
-        points: PathBuf,
-        /// The values to check, one row per point.
-        #[arg(long, required = true, value_name = "VALS")]
-        values: PathBuf,
-        /// Tolerance.
-        #[arg(long, value_name = "T")]
-        tol: Option<String>,
-        /// JSON output.
-        #[arg(long)]
-        json: bool,
-    },
-    /// Draw a 2D polygon (and a point) as SVG.
-    Draw {
-        /// Input file.
-        file: PathBuf,
-        /// The point x.
-        #[arg(long, allow_hyphen_values = true, value_name = "X")]
-        at: Option<String>,
-        /// The SVG file to write.
-        #[arg(short = 'o', long = "output", required = true, value_name = "OUT.svg")]
-        output: PathBuf,
-    },
 }
 
 /// `--inertia` of `cdv`.
@@ -208,6 +184,16 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // A write beyond the file-size limit (`ulimit -f`) must fail with EFBIG and be
+    // reported, not kill the process halfway through a file: catch SIGXFSZ.
+    let _ = signal_hook::flag::register(
+        signal_hook::consts::SIGXFSZ,
+        std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)),
+    );
+    let _ = READ_LIMITS.set(io::ReadLimits {
+        max_file_bytes: cli.max_input_bytes,
+        ..io::ReadLimits::default()
+    });
     match cli.command {
         Command::Verify { json, emit } => {
             if let Some(dir) = emit {
@@ -259,9 +245,22 @@ fn main() -> ExitCode {
                 InertiaArg::Schur => InertiaMethod::Schur,
             }),
         ),
-        Command::Check { .. } => not_yet("check"),
-        Command::Draw { .. } => not_yet("draw"),
     }
+}
+
+/// The reader limits of FILE (`--max-input-bytes`), set once in `main`.
+static READ_LIMITS: std::sync::OnceLock<io::ReadLimits> = std::sync::OnceLock::new();
+
+/// Reads FILE with the limits of the command line; the error is the one `error:` line
+/// (with the flag that raises a size limit).
+fn read_input(file: &Path) -> Result<Parsed<Rational>, ExitCode> {
+    let limits = READ_LIMITS.get_or_init(io::ReadLimits::default);
+    io::read_file_with::<Rational>(file, limits).map_err(|e| match e {
+        io::IoError::TooLarge { .. } => {
+            usage_error(&format!("{e}; raise the limit with --max-input-bytes N"))
+        }
+        e => usage_error(&e.to_string()),
+    })
 }
 
 /// Prints one `error:` line and returns status 2.
@@ -270,14 +269,10 @@ fn usage_error(msg: &str) -> ExitCode {
     ExitCode::from(2)
 }
 
-fn not_yet(cmd: &str) -> ExitCode {
-    usage_error(&format!("'{cmd}' is not implemented yet"))
-}
-
 /// Reads FILE and builds the exact polytope; on failure prints the one `error:` line and
 /// returns status 2.
 fn load(file: &Path) -> Result<(Parsed<Rational>, Polytope<Rational>), ExitCode> {
-    let parsed = io::read_file::<Rational>(file).map_err(|e| usage_error(&e.to_string()))?;
+    let parsed = read_input(file)?;
     let built = match parsed.kind() {
         Kind::V => Polytope::from_generators(&parsed.clone().into_generators().unwrap_or_default()),
         Kind::H => {
@@ -375,9 +370,9 @@ fn dual(file: &Path, at: Option<&str>, out: Option<DualOut>, max_simplices: usiz
 /// in the cone given by ray rows (apex 0; the point row 0 is allowed) or by inequalities
 /// `a·y ≤ 0`; one `mu` per input ray row (or per extreme ray of an H-representation).
 fn cone(file: &Path, vector: &str, json: bool) -> ExitCode {
-    let parsed = match io::read_file::<Rational>(file) {
+    let parsed = match read_input(file) {
         Ok(p) => p,
-        Err(e) => return usage_error(&e.to_string()),
+        Err(code) => return code,
     };
     let built = match parsed.kind() {
         Kind::V => Cone::from_generators(&parsed.clone().into_generators().unwrap_or_default()),
@@ -466,6 +461,12 @@ fn cdv(
     method: Option<InertiaMethod>,
 ) -> ExitCode {
     let with_inertia = method.is_some();
+    // refuse a bad --certificate path before minutes of work
+    if let Some(out) = certificate {
+        if let Err(e) = io::check_output(out, &[file], true) {
+            return usage_error(&e.to_string());
+        }
+    }
     let (parsed, p) = match load(file) {
         Ok(x) => x,
         Err(code) => return code,
@@ -501,11 +502,10 @@ fn cdv(
                     CdvInertia::Ldl(c) => io::write_cdv_certificate(p.vertices(), s, c),
                     CdvInertia::Schur(c) => io::write_cdv_schur_certificate(p.vertices(), s, c),
                 };
-                if let Err(e) = std::fs::write(out, text) {
-                    return usage_error(&format!(
-                        "{}: cannot write the certificate: {e}",
-                        out.display()
-                    ));
+                if let Err(e) =
+                    io::write_atomic(out, &[file], true, |w| w.write_all(text.as_bytes()))
+                {
+                    return usage_error(&e.to_string());
                 }
             }
             None => {
@@ -1092,8 +1092,11 @@ fn coords_run<T: Print>(
             Ok(pt) => pt,
             Err(e) => {
                 bar.finish_and_clear();
-                let code = usage_error(&e.to_string());
-                return sink.finish(code);
+                let msg = e.to_string();
+                if started {
+                    sink.put(&incomplete_marker(a.json, n, e.line, &msg));
+                }
+                return sink.finish(usage_error(&msg));
             }
         };
         let c = match evaluate(&pt.coords) {
@@ -1101,8 +1104,11 @@ fn coords_run<T: Print>(
             Err(e) => {
                 bar.finish_and_clear();
                 let origin = point_origin(Some((&name, pt.line)));
-                let code = usage_error(&coord_error_message(&origin, &e, order, parsed));
-                return sink.finish(code);
+                let msg = coord_error_message(&origin, &e, order, parsed);
+                if started {
+                    sink.put(&incomplete_marker(a.json, n, Some(pt.line), &msg));
+                }
+                return sink.finish(usage_error(&msg));
             }
         };
         if !started {
@@ -1121,6 +1127,20 @@ fn coords_run<T: Print>(
     bar.finish_and_clear();
     sink.put(footer);
     sink.finish(ExitCode::SUCCESS)
+}
+
+/// The end of a `coords --points` output cut short by a bad point after `n` good ones:
+/// text gets a last `# incomplete:` line; JSON closes the `points` array and adds an
+/// `"incomplete"` object (`points_written`, `line` of PTS, `error`), so the document
+/// stays valid JSON and says that it is not complete. The exit status stays 2.
+fn incomplete_marker(json: bool, n: u64, line: Option<usize>, msg: &str) -> String {
+    if json {
+        let obj = serde_json::json!({ "points_written": n, "line": line, "error": msg });
+        format!("\n  ],\n  \"incomplete\": {obj}\n}}\n")
+    } else {
+        let at = line.map_or_else(String::new, |l| format!(" at line {l} of the points"));
+        format!("# incomplete: output stopped{at} ({n} points written above): {msg}\n")
+    }
 }
 
 /// A progress bar over the bytes of PTS on a terminal; hidden otherwise.

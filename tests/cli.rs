@@ -161,7 +161,9 @@ fn verify_json_has_the_documented_fields() {
 // usage
 
 #[test]
-fn unimplemented_subcommands_exit_2_with_one_line() {
+fn commands_not_built_yet_are_unknown_subcommands() {
+    // `check` and `draw` (DESIGN.md) are not offered until they work: no command in
+    // `--help` answers "not implemented" (issue 9).
     let f = write_temp("cube.ext", CUBE_EXT);
     let f = f.to_str().expect("utf-8 path");
     for args in [
@@ -169,7 +171,7 @@ fn unimplemented_subcommands_exit_2_with_one_line() {
         vec!["draw", f, "-o", "out.svg"],
     ] {
         let o = run(&args);
-        assert_one_line_error(&o, &[&format!("'{}' is not implemented yet", args[0])]);
+        assert_one_line_error(&o, &[&format!("unrecognized subcommand '{}'", args[0])]);
     }
 }
 

@@ -13,7 +13,7 @@
 
 use super::{centred, interior_point, sample_points, tangent_cone, COORDINATE_CHECKS_MAX_DIM};
 use crate::corpus::{corpus, CaseInput};
-use crate::io::{write_ext_rows, write_ine_rows};
+use crate::io::{write_atomic, write_ext_rows, write_ine_rows};
 use crate::polytope::{Generator, Polytope};
 use crate::scalar::{Rational, Scalar};
 use std::path::Path;
@@ -25,13 +25,23 @@ fn row(v: &[Rational]) -> String {
         .join(" ")
 }
 
-/// Writes the corpus files into `dir` (created if missing); returns the number of cases
-/// written. Errors are I/O errors or a case that does not build (a bug: `verify` fails too).
+/// Writes the corpus files into `dir` (created if missing; an existing path that is not a
+/// directory is refused); returns the number of cases written. Each file is written
+/// atomically ([`write_atomic`]): a failed write leaves an earlier version of that file as
+/// it was. Errors are I/O errors or a case that does not build (a bug: `verify` fails too).
 pub fn emit_corpus(dir: &Path) -> Result<usize, String> {
+    if let Ok(m) = std::fs::metadata(dir) {
+        if !m.is_dir() {
+            return Err(format!(
+                "{}: --emit expects a directory (created if missing), and this is an existing file",
+                dir.display()
+            ));
+        }
+    }
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let write = |name: String, text: String| {
         let path = dir.join(&name);
-        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
+        write_atomic(&path, &[], false, |w| w.write_all(text.as_bytes())).map_err(|e| e.to_string())
     };
     let mut count = 0;
     for case in corpus() {

@@ -24,6 +24,7 @@ mod error;
 mod json;
 mod number;
 mod off;
+pub mod output;
 pub mod points;
 mod write;
 
@@ -32,6 +33,7 @@ pub use error::{ErrorKind, ParseError};
 pub use json::{read_json, read_json_with};
 pub use number::{exact_string, parse_number, parse_number_with, NumberError, NumberLimits};
 pub use off::{read_off, read_off_with};
+pub use output::{check_output, read_bounded, write_atomic, OutputError, ReadError};
 pub use points::{
     parse_row, parse_row_with, InputOrder, Point, PointErrorKind, PointReader, PointsError,
     PointsLimits, Reported,
@@ -119,14 +121,15 @@ pub fn sniff(text: &str) -> Option<Format> {
 pub struct ReadLimits {
     /// Limits on each number.
     pub number: NumberLimits,
-    /// Largest number of rows (cdd `m`, OFF vertex count, JSON rows). Default: 10 000 000.
+    /// Largest number of rows (cdd `m`, OFF vertex count, JSON rows). Default: 1 000 000.
     pub max_rows: usize,
     /// Largest number of entries on a row (cdd `n`, i.e. dimension + 1; JSON row length;
     /// OFF dimension + 1). Default: 1 000.
     pub max_columns: usize,
     /// Largest nesting depth of JSON arrays and objects. Default: 64.
     pub max_json_depth: usize,
-    /// Largest file read by [`read_file`], in bytes. Default: 1 GiB.
+    /// Largest input read by [`read_file`], in bytes, counted as the bytes arrive (pipes
+    /// and devices included). Default: 256 MiB.
     pub max_file_bytes: u64,
 }
 
@@ -134,10 +137,10 @@ impl Default for ReadLimits {
     fn default() -> Self {
         ReadLimits {
             number: NumberLimits::default(),
-            max_rows: 10_000_000,
+            max_rows: 1_000_000,
             max_columns: 1_000,
             max_json_depth: 64,
-            max_file_bytes: 1 << 30,
+            max_file_bytes: 1 << 28,
         }
     }
 }
@@ -256,15 +259,21 @@ pub enum IoError {
         #[source]
         source: std::io::Error,
     },
-    /// The file is larger than [`ReadLimits::max_file_bytes`].
-    #[error("{file}: the file has {bytes} bytes, more than the limit of {limit}")]
+    /// More than [`ReadLimits::max_file_bytes`] bytes arrived.
+    #[error("{file}: the input has more than {limit} bytes")]
     TooLarge {
         /// The path.
         file: String,
-        /// Its size.
-        bytes: u64,
         /// The limit.
         limit: u64,
+    },
+    /// The input contains a NUL byte.
+    #[error("{file}: byte {offset} is a NUL byte: this is binary data, not a text file")]
+    Binary {
+        /// The path.
+        file: String,
+        /// 0-based offset of the first NUL byte.
+        offset: u64,
     },
     /// Neither the extension nor the content tells the format.
     #[error("{file}: unknown format: name it .ext, .ine, .off or .json, or start it with a cdd `begin` block, `OFF` or a JSON object")]
@@ -301,32 +310,47 @@ impl IoError {
 }
 
 /// Reads a polyhedron file with the default [`ReadLimits`], choosing the format by the
-/// extension (`.ext`, `.ine`, `.off`, `.json`, any case) or else by [`sniff`].
+/// extension (`.ext`, `.ine`, `.off`, `.json`, any case) or else by [`sniff`]. The path
+/// `-` is standard input.
 pub fn read_file<Q: ExactScalar>(path: &Path) -> Result<Parsed<Q>, IoError> {
     read_file_with(path, &ReadLimits::default())
 }
 
-/// [`read_file`] with explicit limits.
+/// [`read_file`] with explicit limits. The bytes are counted as they arrive, so a pipe or
+/// a device (`/dev/zero`, `/dev/stdin`) stops at [`ReadLimits::max_file_bytes`] like a
+/// regular file; a NUL byte stops the read at once ([`IoError::Binary`]).
 pub fn read_file_with<Q: ExactScalar>(
     path: &Path,
     limits: &ReadLimits,
 ) -> Result<Parsed<Q>, IoError> {
-    let file = path.display().to_string();
-    let meta = std::fs::metadata(path).map_err(|source| IoError::Read {
-        file: file.clone(),
-        source,
-    })?;
-    if meta.len() > limits.max_file_bytes {
-        return Err(IoError::TooLarge {
-            file,
-            bytes: meta.len(),
-            limit: limits.max_file_bytes,
-        });
-    }
-    let bytes = std::fs::read(path).map_err(|source| IoError::Read {
-        file: file.clone(),
-        source,
-    })?;
+    let stdin = path.as_os_str() == "-";
+    let file = if stdin {
+        "<stdin>".to_string()
+    } else {
+        path.display().to_string()
+    };
+    let read = if stdin {
+        read_bounded(std::io::stdin().lock(), limits.max_file_bytes)
+    } else {
+        match std::fs::File::open(path) {
+            Ok(f) => {
+                if f.metadata().is_ok_and(|m| m.is_dir()) {
+                    return Err(IoError::Read {
+                        file,
+                        source: std::io::Error::other("is a directory"),
+                    });
+                }
+                read_bounded(f, limits.max_file_bytes)
+            }
+            Err(source) => return Err(IoError::Read { file, source }),
+        }
+    };
+    let bytes = match read {
+        Ok(b) => b,
+        Err(ReadError::TooLarge { limit }) => return Err(IoError::TooLarge { file, limit }),
+        Err(ReadError::Binary { offset }) => return Err(IoError::Binary { file, offset }),
+        Err(ReadError::Io(source)) => return Err(IoError::Read { file, source }),
+    };
     let format = path
         .extension()
         .and_then(|e| e.to_str())

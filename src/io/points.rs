@@ -27,8 +27,9 @@ pub struct PointsLimits {
     pub number: NumberLimits,
     /// Largest number of entries in one row. Default: 1 000.
     pub max_columns: usize,
-    /// Largest length of one line (text form) or one row (JSON form), in bytes.
-    /// Default: 1 MiB.
+    /// Largest length of one line (text form) or one row (JSON form), in bytes, counting
+    /// the whitespace, blank lines and comments since the previous row (so an endless run
+    /// of blank space stops too). Default: 1 MiB.
     pub max_row_bytes: usize,
 }
 
@@ -76,8 +77,9 @@ pub enum PointErrorKind {
         /// The limit.
         limit: usize,
     },
-    /// A line or JSON row longer than [`PointsLimits::max_row_bytes`].
-    #[error("the row is longer than {limit} bytes (PointsLimits::max_row_bytes)")]
+    /// A line or JSON row longer than [`PointsLimits::max_row_bytes`], counting the blank
+    /// space, blank lines and comments since the previous row.
+    #[error("the row, with the blank space and comments before it, is longer than {limit} bytes")]
     RowTooLong {
         /// The limit.
         limit: usize,
@@ -221,6 +223,9 @@ pub struct PointReader<R, Q> {
     bytes: u64,
     /// Rows yielded so far.
     rows: usize,
+    /// `bytes` at the end of the last row yielded: blank space and comments after it
+    /// count towards the next row's [`PointsLimits::max_row_bytes`].
+    row_end: u64,
     buf: Vec<u8>,
     /// Set after an error or after the one "no points" report: nothing more is yielded.
     stopped: bool,
@@ -245,6 +250,7 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
             line: 1,
             bytes: 0,
             rows: 0,
+            row_end: 0,
             buf: Vec::new(),
             stopped: false,
             _q: std::marker::PhantomData,
@@ -284,14 +290,28 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
         }
     }
 
-    /// Skips JSON whitespace; returns the next byte (not consumed).
-    fn skip_ws(&mut self) -> Result<Option<u8>, std::io::Error> {
+    /// Skips JSON whitespace; returns the next byte (not consumed). The whitespace counts
+    /// towards the next row's length limit, so an endless run of it stops.
+    fn skip_ws(&mut self) -> Result<Option<u8>, PointErrorKind> {
         loop {
             match self.peek()? {
-                Some(b @ (b' ' | b'\t' | b'\r' | b'\n')) => self.bump(b),
+                Some(b @ (b' ' | b'\t' | b'\r' | b'\n')) => {
+                    self.bump(b);
+                    self.check_gap(0)?;
+                }
                 other => return Ok(other),
             }
         }
+    }
+
+    /// Fails when the bytes since the end of the last row, plus `more`, exceed
+    /// [`PointsLimits::max_row_bytes`].
+    fn check_gap(&self, more: usize) -> Result<(), PointErrorKind> {
+        let limit = self.limits.max_row_bytes;
+        if (self.bytes - self.row_end).saturating_add(more as u64) > limit as u64 {
+            return Err(PointErrorKind::RowTooLong { limit });
+        }
+        Ok(())
     }
 
     /// Reads the rest of the current line into `self.buf` (without the newline). `false` at
@@ -313,10 +333,9 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
                 Some(i) => (i, true),
                 None => (avail.len(), false),
             };
-            if self.buf.len() + take > self.limits.max_row_bytes {
-                return Err(PointErrorKind::RowTooLong {
-                    limit: self.limits.max_row_bytes,
-                });
+            let limit = self.limits.max_row_bytes;
+            if (self.bytes - self.row_end).saturating_add(take as u64) > limit as u64 {
+                return Err(PointErrorKind::RowTooLong { limit });
             }
             self.buf.extend_from_slice(&avail[..take]);
             let used = take + usize::from(newline);
@@ -363,6 +382,7 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
                 Ok(coords) => {
                     let index = self.rows;
                     self.rows += 1;
+                    self.row_end = self.bytes;
                     Ok(Point {
                         index,
                         line,
@@ -388,14 +408,12 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
     fn json_row(&mut self) -> Result<Point<Q>, PointsError> {
         let line = self.line;
         self.bump(b'[');
-        let start = self.bytes;
         let mut coords: Vec<Q> = Vec::new();
-        let io = |s: &mut Self, e: std::io::Error| s.fail(Some(line), PointErrorKind::Read(e));
+        let io = |s: &mut Self, e: PointErrorKind| s.fail(Some(line), e);
         let mut first = true;
         loop {
-            if self.bytes - start > self.limits.max_row_bytes as u64 {
-                let limit = self.limits.max_row_bytes;
-                return Err(self.fail(Some(line), PointErrorKind::RowTooLong { limit }));
+            if let Err(k) = self.check_gap(0) {
+                return Err(self.fail(Some(line), k));
             }
             let c = match self.skip_ws() {
                 Ok(c) => c,
@@ -440,6 +458,7 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
         }
         let index = self.rows;
         self.rows += 1;
+        self.row_end = self.bytes;
         Ok(Point {
             index,
             line,
@@ -523,7 +542,7 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
             Ok(c) => c,
             Err(e) => {
                 let line = self.line;
-                return Some(Err(self.fail(Some(line), PointErrorKind::Read(e))));
+                return Some(Err(self.fail(Some(line), e)));
             }
         };
         match (self.mode, c) {
@@ -539,7 +558,7 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
                     Ok(Some(_)) => Some(Err(self.json_error("text after the closing `]`"))),
                     Err(e) => {
                         let line = self.line;
-                        Some(Err(self.fail(Some(line), PointErrorKind::Read(e))))
+                        Some(Err(self.fail(Some(line), e)))
                     }
                 }
             }
@@ -550,7 +569,7 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
                     Ok(_) => Some(Err(self.json_error("expected a row `[…]` after `,`"))),
                     Err(e) => {
                         let line = self.line;
-                        Some(Err(self.fail(Some(line), PointErrorKind::Read(e))))
+                        Some(Err(self.fail(Some(line), e)))
                     }
                 }
             }
@@ -589,7 +608,10 @@ impl<R: BufRead, Q: ExactScalar> Iterator for PointReader<R, Q> {
                     self.mode = Mode::JsonOpen;
                 }
                 Ok(_) => self.mode = Mode::Text,
-                Err(e) => return Some(Err(self.fail(None, PointErrorKind::Read(e)))),
+                Err(e) => {
+                    let line = self.line;
+                    return Some(Err(self.fail(Some(line), e)));
+                }
             }
         }
         let item = match self.mode {
