@@ -5,10 +5,13 @@
 //! terminal) decides what to show. [`Progress::none`] ignores every report, so code paths
 //! that take a `&Progress` cost one branch when nobody listens.
 
+/// The listener of a [`Progress`]: `hook(stage, done, total)`.
+pub type ProgressHook = dyn Fn(&str, u64, u64) + Sync;
+
 /// A sink for progress reports; cheap to pass by reference.
 #[derive(Clone, Copy, Default)]
 pub struct Progress<'a> {
-    hook: Option<&'a (dyn Fn(&str, u64, u64) + Sync)>,
+    hook: Option<&'a ProgressHook>,
 }
 
 impl std::fmt::Debug for Progress<'_> {
@@ -26,7 +29,7 @@ impl<'a> Progress<'a> {
     }
 
     /// Reports go to `hook(stage, done, total)`; `total` 0 means "unknown".
-    pub fn new(hook: &'a (dyn Fn(&str, u64, u64) + Sync)) -> Progress<'a> {
+    pub fn new(hook: &'a ProgressHook) -> Progress<'a> {
         Progress { hook: Some(hook) }
     }
 
