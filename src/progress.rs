@@ -6,12 +6,12 @@
 //! that take a `&Progress` cost one branch when nobody listens.
 
 /// The listener of a [`Progress`]: `hook(stage, done, total)`.
-pub type ProgressHook = dyn Fn(&str, u64, u64) + Sync;
+pub type ProgressHook<'a> = dyn Fn(&str, u64, u64) + Sync + 'a;
 
 /// A sink for progress reports; cheap to pass by reference.
 #[derive(Clone, Copy, Default)]
 pub struct Progress<'a> {
-    hook: Option<&'a ProgressHook>,
+    hook: Option<&'a ProgressHook<'a>>,
 }
 
 impl std::fmt::Debug for Progress<'_> {
@@ -29,7 +29,7 @@ impl<'a> Progress<'a> {
     }
 
     /// Reports go to `hook(stage, done, total)`; `total` 0 means "unknown".
-    pub fn new(hook: &'a ProgressHook) -> Progress<'a> {
+    pub fn new(hook: &'a ProgressHook<'a>) -> Progress<'a> {
         Progress { hook: Some(hook) }
     }
 
