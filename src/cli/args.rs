@@ -1,0 +1,145 @@
+//! The command line: `clap` definitions of every command and flag (DESIGN.md,
+//! "Command line"). Parsing only; each command runs in a module of its own.
+
+use clap::{ArgGroup, Parser, Subcommand, ValueEnum};
+use polardual::io;
+use std::path::PathBuf;
+
+/// Exact generalized barycentric coordinates by the polar dual (Ju–Schaefer–Warren–Desbrun).
+#[derive(Debug, Parser)]
+#[command(name = "polardual", version, about, propagate_version = true)]
+pub(crate) struct Cli {
+    #[command(subcommand)]
+    pub(crate) command: Command,
+    /// Refuse an input FILE of more than N bytes (exit 2), counted as the bytes arrive, so
+    /// pipes and devices are bounded too. Point files are streamed and limited per row.
+    #[arg(long, global = true, value_name = "N", default_value_t = io::ReadLimits::default().max_file_bytes)]
+    pub(crate) max_input_bytes: u64,
+}
+
+/// Output formats of `hull`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum HullOut {
+    /// cdd H-representation.
+    Ine,
+    /// cdd V-representation.
+    Ext,
+    /// JSON.
+    Json,
+}
+
+/// Output formats of `dual`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum DualOut {
+    /// cdd V-representation.
+    Ext,
+    /// JSON.
+    Json,
+}
+
+#[derive(Debug, Subcommand)]
+pub(crate) enum Command {
+    /// Check every identity on the built-in corpus (exit 1 if one fails).
+    Verify {
+        /// Print a JSON report instead of the table.
+        #[arg(long)]
+        json: bool,
+        /// Also write the corpus as files into DIR (inputs, sample points, cones, centred
+        /// polytopes) for re-checking the CLI's output with proofs/checker.
+        #[arg(long, value_name = "DIR")]
+        emit: Option<PathBuf>,
+    },
+    /// Exact V <-> H conversion of a polyhedron.
+    Hull {
+        /// Input file: .ext, .ine, .off or .json.
+        file: PathBuf,
+        /// Output format (default: ine for V input, ext for H input).
+        #[arg(long, value_enum)]
+        out: Option<HullOut>,
+    },
+    /// The polar dual of P - x.
+    Dual {
+        /// Input file.
+        file: PathBuf,
+        /// The point x (default 0), e.g. 1/2,1/3,1/4.
+        #[arg(long, allow_hyphen_values = true, value_name = "X")]
+        at: Option<String>,
+        /// Output format.
+        #[arg(long, value_enum)]
+        out: Option<DualOut>,
+        /// Refuse polytopes whose dual needs more simplices than this to triangulate
+        /// (exit 2): about 5 s and 100 MB per 250 000.
+        #[arg(long, value_name = "N", default_value_t = polardual::dual::MAX_DUAL_SIMPLICES)]
+        max_simplices: usize,
+    },
+    /// Wachspress coordinates at a point or at many points.
+    #[command(group(ArgGroup::new("where").required(true).args(["at", "points"])))]
+    Coords {
+        /// Input file.
+        file: PathBuf,
+        /// One point, e.g. 1/2,1/3,1/4.
+        #[arg(long, allow_hyphen_values = true, value_name = "X")]
+        at: Option<String>,
+        /// A file of points, one per line (or a JSON array of arrays).
+        #[arg(long, value_name = "PTS")]
+        points: Option<PathBuf>,
+        /// Also the gradients.
+        #[arg(long)]
+        gradient: bool,
+        /// Evaluate in f64 (same combinatorics).
+        #[arg(long = "f64")]
+        float: bool,
+        /// Allow points outside P (exterior extension).
+        #[arg(long)]
+        extend: bool,
+        /// JSON output.
+        #[arg(long)]
+        json: bool,
+        /// Refuse polytopes whose Wachspress closed form needs more simplices than this
+        /// (exit 2): about 5 s and 80 MB per 250 000.
+        #[arg(long, value_name = "N", default_value_t = polardual::wachspress::MAX_WACHSPRESS_SIMPLICES)]
+        max_simplices: usize,
+    },
+    /// Vector coordinates of a vector in a pointed cone.
+    Cone {
+        /// Input file (rays).
+        file: PathBuf,
+        /// The vector V.
+        #[arg(long, required = true, allow_hyphen_values = true, value_name = "V")]
+        vector: String,
+        /// JSON output.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The Colin de Verdière matrix by the cone construction, with exact inertia.
+    Cdv {
+        /// Input file.
+        file: PathBuf,
+        /// JSON output.
+        #[arg(long)]
+        json: bool,
+        /// Write a re-checkable inertia certificate here.
+        #[arg(long, value_name = "OUT", conflicts_with = "no_inertia")]
+        certificate: Option<PathBuf>,
+        /// Skip the certified inertia.
+        #[arg(long)]
+        no_inertia: bool,
+        /// How the inertia is certified: `ldl` (exact L D Lᵀ; about 25 s at 1 000
+        /// vertices, hours at 10 000), `schur` (kernel, M-matrix block and bounded Schur
+        /// complement; seconds at 10 000), or `auto` (`ldl` up to 64 vertices, else
+        /// `schur`, falling back to `ldl`). See BENCHMARKS.md.
+        #[arg(long, value_enum, default_value_t = InertiaArg::Auto, conflicts_with = "no_inertia")]
+        inertia: InertiaArg,
+    },
+}
+
+/// `--inertia` of `cdv`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum InertiaArg {
+    /// `ldl` up to 64 vertices, `schur` above.
+    Auto,
+    /// Exact `L D Lᵀ`.
+    Ldl,
+    /// Schur-complement certificate.
+    Schur,
+}

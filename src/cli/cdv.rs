@@ -1,0 +1,200 @@
+//! `cdv FILE [--json] [--certificate OUT]`: the Colin de Verdière matrix and its
+//! certified inertia.
+
+use super::common::*;
+use polardual::cdv::{CdvInertia, InertiaMethod};
+use polardual::io::{self, Kind};
+use polardual::Rational;
+use serde_json::Value;
+use std::path::Path;
+use std::process::ExitCode;
+
+/// `cdv FILE [--json] [--certificate OUT]`: the Colin de Verdière matrix by the cone
+/// construction (eqs. (7), (8)), its exact checks and its certified inertia. Indices are
+/// vertex indices (vertices in the order of their input rows; for an H-representation,
+/// hull order). Exit 1 if a check fails or the inertia is not `(1, d, n − d − 1)`.
+pub(crate) fn cdv(
+    file: &Path,
+    json: bool,
+    certificate: Option<&Path>,
+    method: Option<InertiaMethod>,
+) -> ExitCode {
+    let with_inertia = method.is_some();
+    // refuse a bad --certificate path before minutes of work
+    if let Some(out) = certificate {
+        if let Err(e) = io::check_output(out, &[file], true) {
+            return usage_error(&e.to_string());
+        }
+    }
+    let (parsed, p) = match load(file) {
+        Ok(x) => x,
+        Err(code) => return code,
+    };
+    let m = match p.cdv_matrix() {
+        Ok(m) => m,
+        Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
+    };
+    let (n, d) = (m.n(), p.dim());
+    let checks = m.checks();
+    let sym = m.symmetric_matrix().ok();
+    let cert = match (&sym, method) {
+        (Some(s), Some(method)) => match m.certified_inertia(method) {
+            Ok(c) => Some((s, c)),
+            Err(e) => {
+                return usage_error(&format!(
+                    "{}: {e} (--inertia ldl always applies)",
+                    parsed.file
+                ))
+            }
+        },
+        _ => None,
+    };
+    let verified = cert.as_ref().map(|(s, c)| c.verify(s, p.vertices()));
+    let inertia = cert.as_ref().map(|(_, c)| c.inertia());
+    let theorem = inertia.is_some_and(|i| (i.positive, i.zero, i.negative) == (1, d, n - d - 1))
+        && matches!(verified, Some(Ok(())));
+    let all_ok = checks.all_hold() && (theorem || !with_inertia);
+    if let Some(out) = certificate {
+        match &cert {
+            Some((s, c)) => {
+                let text = match c {
+                    CdvInertia::Ldl(c) => io::write_cdv_certificate(p.vertices(), s, c),
+                    CdvInertia::Schur(c) => io::write_cdv_schur_certificate(p.vertices(), s, c),
+                };
+                if let Err(e) =
+                    io::write_atomic(out, &[file], true, |w| w.write_all(text.as_bytes()))
+                {
+                    return usage_error(&e.to_string());
+                }
+            }
+            None => {
+                eprintln!(
+                    "error: {}: M is not symmetric, so no inertia certificate was written",
+                    parsed.file
+                );
+                return ExitCode::from(1);
+            }
+        }
+    }
+    let vertex_rows: Option<Vec<usize>> = match parsed.kind() {
+        Kind::V => {
+            let mut rows = vec![0; n];
+            for (r, role) in p.input_roles().iter().enumerate() {
+                if let polardual::polytope::RowRole::Vertex(i) = role {
+                    rows[*i] = r;
+                }
+            }
+            Some(rows)
+        }
+        Kind::H => None,
+    };
+    let check_list = [
+        ("symmetric", checks.symmetric.is_ok()),
+        ("edge_pattern", checks.edge_pattern.is_ok()),
+        ("mv_zero", checks.mv_zero.is_ok()),
+        ("row_sums", checks.row_sums.is_ok()),
+        ("total", checks.total.is_ok()),
+    ];
+    let theorem_value = with_inertia.then_some(theorem);
+    if json {
+        let vec = |v: &[Rational]| Value::Array(v.iter().map(Print::json).collect());
+        let mut checks_obj = serde_json::Map::new();
+        for (k, v) in check_list {
+            checks_obj.insert(k.to_string(), Value::Bool(v));
+        }
+        checks_obj.insert("cdv_theorem".to_string(), serde_json::json!(theorem_value));
+        let out = serde_json::json!({
+            "dimension": d,
+            "vertices": p.vertices().iter().map(|v| vec(v)).collect::<Vec<_>>(),
+            "vertex_rows": vertex_rows,
+            "redundant": p.redundant_rows(),
+            "edges": m.edges.iter().map(|&(i, j)| [i, j]).collect::<Vec<_>>(),
+            "omega": vec(&m.omega),
+            "inertia": inertia.map(|i| serde_json::json!({
+                "positive": i.positive, "zero": i.zero, "negative": i.negative
+            })),
+            "inertia_method": cert.as_ref().map(|(_, c)| c.method()),
+            "checks": Value::Object(checks_obj),
+        });
+        // the dense matrix is written row by row from the sparse rows (n² strings would
+        // not fit a JSON tree in memory for large n)
+        let rest = out.to_string();
+        emit("{\"matrix\":[");
+        for (i, row) in m.rows().iter().enumerate() {
+            let mut line = String::with_capacity(4 * n + 2);
+            line.push_str(if i == 0 { "[" } else { ",[" });
+            let mut next = row.iter().peekable();
+            for j in 0..n {
+                if j > 0 {
+                    line.push(',');
+                }
+                match next.peek() {
+                    Some((c, x)) if *c == j => {
+                        line.push_str(&x.json().to_string());
+                        next.next();
+                    }
+                    _ => line.push_str("\"0\""),
+                }
+            }
+            line.push(']');
+            emit(&line);
+        }
+        emit(&format!("],{}\n", &rest[1..]));
+    } else {
+        let mut s = format!(
+            "# polardual cdv: dimension {d}, {n} vertices ({}), {} edges; entries `M i j value` for j >= i, zeros omitted\n",
+            match &vertex_rows {
+                Some(r) => format!(
+                    "input point rows {}",
+                    r.iter().map(usize::to_string).collect::<Vec<_>>().join(" ")
+                ),
+                None => "in hull order".to_string(),
+            },
+            m.edges.len()
+        );
+        for (i, row) in m.rows().iter().enumerate() {
+            for (j, x) in row.iter().filter(|(j, _)| *j >= i) {
+                s.push_str(&format!("M {i} {j} {}\n", x.text()));
+            }
+        }
+        match inertia {
+            Some(i) => s.push_str(&format!(
+                "inertia positive {} zero {} negative {} (certified by {})\n",
+                i.positive,
+                i.zero,
+                i.negative,
+                cert.as_ref().map_or("", |(_, c)| c.method())
+            )),
+            None if !with_inertia => s.push_str("inertia not computed (--no-inertia)\n"),
+            None => s.push_str("inertia not computed (M is not symmetric)\n"),
+        }
+        s.push_str("checks");
+        for (k, v) in check_list {
+            s.push_str(&format!(" {k} {v}"));
+        }
+        if let Some(t) = theorem_value {
+            s.push_str(&format!(" cdv_theorem {t}"));
+        }
+        s.push('\n');
+        emit(&s);
+    }
+    if all_ok {
+        ExitCode::SUCCESS
+    } else {
+        for (k, r) in [
+            ("symmetric", &checks.symmetric),
+            ("edge_pattern", &checks.edge_pattern),
+            ("mv_zero", &checks.mv_zero),
+            ("row_sums", &checks.row_sums),
+            ("total", &checks.total),
+        ] {
+            if let Err(e) = r {
+                eprintln!("{k} failed: {e}");
+            }
+        }
+        if let Some(Err(e)) = &verified {
+            eprintln!("the inertia certificate does not verify: {e}");
+        }
+        ExitCode::from(1)
+    }
+}

@@ -1,0 +1,136 @@
+//! What every command shares: reading FILE with the command line's limits, the one
+//! `error:` line, writing to standard output, and how numbers are printed.
+
+use polardual::io::{self, Kind, Parsed};
+use polardual::{Polytope, PolytopeError, Rational, Scalar};
+use serde_json::Value;
+use std::io::Write;
+use std::path::Path;
+use std::process::ExitCode;
+
+/// The reader limits of FILE (`--max-input-bytes`), set once in `main`.
+pub(crate) static READ_LIMITS: std::sync::OnceLock<io::ReadLimits> = std::sync::OnceLock::new();
+
+/// Reads FILE with the limits of the command line; the error is the one `error:` line
+/// (with the flag that raises a size limit).
+pub(crate) fn read_input(file: &Path) -> Result<Parsed<Rational>, ExitCode> {
+    let limits = READ_LIMITS.get_or_init(io::ReadLimits::default);
+    io::read_file_with::<Rational>(file, limits).map_err(|e| match e {
+        io::IoError::TooLarge { .. } => {
+            usage_error(&format!("{e}; raise the limit with --max-input-bytes N"))
+        }
+        e => usage_error(&e.to_string()),
+    })
+}
+
+/// Prints one `error:` line and returns status 2.
+pub(crate) fn usage_error(msg: &str) -> ExitCode {
+    eprintln!("error: {msg}");
+    ExitCode::from(2)
+}
+
+/// Reads FILE and builds the exact polytope; on failure prints the one `error:` line and
+/// returns status 2.
+pub(crate) fn load(file: &Path) -> Result<(Parsed<Rational>, Polytope<Rational>), ExitCode> {
+    let parsed = read_input(file)?;
+    let built = match parsed.kind() {
+        Kind::V => Polytope::from_generators(&parsed.clone().into_generators().unwrap_or_default()),
+        Kind::H => {
+            Polytope::from_inequalities(&parsed.clone().into_inequalities().unwrap_or_default())
+        }
+    };
+    match built {
+        Ok(p) => Ok((parsed, p)),
+        Err(e) => Err(usage_error(&polytope_error_message(&parsed, &e))),
+    }
+}
+
+/// One line `FILE:LINE: problem` for a polytope-level error, the 0-based row index mapped
+/// to its source line.
+pub(crate) fn polytope_error_message(parsed: &Parsed<Rational>, e: &PolytopeError) -> String {
+    let file = &parsed.file;
+    let at = |row: usize| match parsed.line_of_row(row) {
+        Some(l) => format!("{file}:{l}"),
+        None => file.clone(),
+    };
+    let line = |row: usize| {
+        parsed
+            .line_of_row(row)
+            .map_or_else(|| format!("row {row}"), |l| format!("line {l}"))
+    };
+    match *e {
+        PolytopeError::WrongLength { row, expected, got } => {
+            format!("{}: row has {got} coordinates, expected {expected}", at(row))
+        }
+        PolytopeError::Duplicate { row, first } => {
+            format!("{}: this row duplicates the row on {}", at(row), line(first))
+        }
+        PolytopeError::ZeroRay { row } => format!("{}: a ray with zero direction", at(row)),
+        PolytopeError::ContradictoryRow { row } => format!(
+            "{}: an inequality with zero normal and negative right-hand side: the polyhedron is empty",
+            at(row)
+        ),
+        _ => format!("{file}: {e}"),
+    }
+}
+
+/// Writes to stdout, treating a closed pipe as success.
+/// Writes to stdout, treating a closed pipe as success; any other write error (a full
+/// disk, say) is reported with status 2, so that a truncated output is never taken for a
+/// complete one.
+pub(crate) fn emit(text: &str) {
+    let mut out = std::io::stdout().lock();
+    let r = out.write_all(text.as_bytes()).and_then(|()| out.flush());
+    if let Err(e) = r {
+        if e.kind() != std::io::ErrorKind::BrokenPipe {
+            eprintln!("error: cannot write to standard output: {e}");
+            std::process::exit(2);
+        }
+    }
+}
+
+/// How a number is printed: exact values as `"p/q"` strings, `f64` as JSON numbers.
+pub(crate) trait Print: Scalar {
+    /// The JSON value.
+    fn json(&self) -> Value;
+    /// The text form.
+    fn text(&self) -> String;
+    /// An exact input value (a vertex, the point x) in this representation.
+    fn of(q: &Rational) -> Self;
+}
+
+impl Print for Rational {
+    fn json(&self) -> Value {
+        Value::String(self.to_exact_string())
+    }
+    fn text(&self) -> String {
+        self.to_exact_string()
+    }
+    fn of(q: &Rational) -> Self {
+        q.clone()
+    }
+}
+
+impl Print for f64 {
+    fn json(&self) -> Value {
+        serde_json::Number::from_f64(*self).map_or(Value::Null, Value::Number)
+    }
+    fn text(&self) -> String {
+        format!("{self}")
+    }
+    fn of(q: &Rational) -> Self {
+        q.to_f64()
+    }
+}
+
+pub(crate) fn json_vec<T: Print>(v: &[T]) -> Value {
+    Value::Array(v.iter().map(Print::json).collect())
+}
+
+pub(crate) fn json_exact_vec<T: Print>(v: &[Rational]) -> Value {
+    Value::Array(v.iter().map(|q| T::of(q).json()).collect())
+}
+
+pub(crate) fn text_vec<T: Print>(v: &[T], sep: &str) -> String {
+    v.iter().map(Print::text).collect::<Vec<_>>().join(sep)
+}

@@ -1,0 +1,93 @@
+//! `cone FILE --vector V [--json]`: vector coordinates in a pointed cone.
+
+use super::common::*;
+use polardual::cone::{Cone, ConeError};
+use polardual::io::{self, Kind};
+use polardual::Rational;
+use serde_json::Value;
+use std::path::Path;
+use std::process::ExitCode;
+
+/// `cone FILE --vector V [--json]`: vector coordinates `Σ mu_j r_j = omega · v` (eqs. (4)–(6))
+/// in the cone given by ray rows (apex 0; the point row 0 is allowed) or by inequalities
+/// `a·y ≤ 0`; one `mu` per input ray row (or per extreme ray of an H-representation).
+pub(crate) fn cone(file: &Path, vector: &str, json: bool) -> ExitCode {
+    let parsed = match read_input(file) {
+        Ok(p) => p,
+        Err(code) => return code,
+    };
+    let built = match parsed.kind() {
+        Kind::V => Cone::from_generators(&parsed.clone().into_generators().unwrap_or_default()),
+        Kind::H => Cone::from_inequalities(&parsed.clone().into_inequalities().unwrap_or_default()),
+    };
+    let at = |row: usize| match parsed.line_of_row(row) {
+        Some(l) => format!("{}:{l}", parsed.file),
+        None => parsed.file.clone(),
+    };
+    let cone = match built {
+        Ok(c) => c,
+        Err(ConeError::Polytope(e)) => return usage_error(&polytope_error_message(&parsed, &e)),
+        Err(e @ (ConeError::PointRow { row } | ConeError::NotThroughOrigin { row, .. })) => {
+            return usage_error(&format!("{}: {e}", at(row)))
+        }
+        Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
+    };
+    let d = cone.dim();
+    let v = match io::parse_row::<Rational>(vector) {
+        Ok(v) if v.len() == d => v,
+        Ok(v) => {
+            return usage_error(&format!(
+                "--vector: the vector has {} coordinates, expected {d} (the dimension of the cone)",
+                v.len()
+            ))
+        }
+        Err(e) => return usage_error(&format!("--vector: {e}")),
+    };
+    let vc = match cone.vector_coordinates(&v) {
+        Ok(vc) => vc,
+        Err(e) => return usage_error(&format!("{}: --vector: {e}", parsed.file)),
+    };
+    if json {
+        let vec = |v: &[Rational]| Value::Array(v.iter().map(Print::json).collect());
+        let rays: Vec<Value> = cone.rays().iter().map(|r| vec(r)).collect();
+        let out = serde_json::json!({
+            "dimension": d,
+            "rays": rays,
+            "vector": vec(&v),
+            "location": vc.location.name(),
+            "mu": vec(&vc.mu),
+            "omega": vc.omega.json(),
+            "redundant": cone.redundant(),
+        });
+        emit(&format!("{out:#}\n"));
+    } else {
+        let mut s = format!(
+            "# polardual cone: dimension {d}; sum of mu_j r_j = omega v, one mu per {}\n",
+            match parsed.kind() {
+                Kind::V => "input ray row",
+                Kind::H => "extreme ray (hull order)",
+            }
+        );
+        if !cone.redundant().is_empty() {
+            s.push_str(&format!(
+                "# rays that are not extreme (mu 0): {}\n",
+                cone.redundant()
+                    .iter()
+                    .map(usize::to_string)
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            ));
+        }
+        for (j, r) in cone.rays().iter().enumerate() {
+            s.push_str(&format!("ray {j} {}\n", text_vec(r, " ")));
+        }
+        s.push_str(&format!(
+            "location {}\nomega {}\nmu {}\n",
+            vc.location.name(),
+            vc.omega.text(),
+            text_vec(&vc.mu, " ")
+        ));
+        emit(&s);
+    }
+    ExitCode::SUCCESS
+}
