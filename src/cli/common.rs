@@ -134,3 +134,35 @@ pub(crate) fn json_exact_vec<T: Print>(v: &[Rational]) -> Value {
 pub(crate) fn text_vec<T: Print>(v: &[T], sep: &str) -> String {
     v.iter().map(Print::text).collect::<Vec<_>>().join(sep)
 }
+
+/// Runs `f` with a [`Progress`](polardual::progress::Progress) that drives a progress bar
+/// on a terminal (standard error), and reports nowhere otherwise.
+#[allow(dead_code)] // wired to hull, dual and cdv with their budgets
+pub(crate) fn with_progress<R>(f: impl FnOnce(&polardual::progress::Progress) -> R) -> R {
+    use indicatif::{ProgressBar, ProgressStyle};
+    use polardual::progress::Progress;
+    use std::io::IsTerminal;
+    if !std::io::stderr().is_terminal() {
+        return f(&Progress::none());
+    }
+    let bar = ProgressBar::new(0);
+    if let Ok(style) = ProgressStyle::with_template("{msg} [{wide_bar}] {pos}/{len} {elapsed}") {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    let stage = std::sync::Mutex::new(String::new());
+    let hook = |name: &str, done: u64, total: u64| {
+        if let Ok(mut s) = stage.lock() {
+            if *s != name {
+                name.clone_into(&mut s);
+                bar.set_message(name.to_string());
+            }
+        }
+        if total > 0 {
+            bar.set_length(total);
+        }
+        bar.set_position(done);
+    };
+    let r = f(&Progress::new(&hook));
+    bar.finish_and_clear();
+    r
+}

@@ -85,7 +85,8 @@ fn is_null_device(m: &Metadata) -> bool {
 pub fn check_output(output: &Path, inputs: &[&Path], stdout_busy: bool) -> Result<(), OutputError> {
     let name = output.display().to_string();
     let Ok(meta) = std::fs::metadata(output) else {
-        return Ok(()); // a new file: nothing to collide with
+        // a new file: nothing to collide with, but its directory must take a file
+        return probe_directory(output);
     };
     if meta.is_dir() {
         return Err(OutputError::IsDirectory { output: name });
@@ -111,7 +112,32 @@ pub fn check_output(output: &Path, inputs: &[&Path], stdout_busy: bool) -> Resul
             }
         }
     }
+    if meta.is_file() {
+        let real = std::fs::canonicalize(output).map_err(|source| OutputError::Write {
+            output: name.clone(),
+            unchanged: true,
+            source,
+        })?;
+        return probe_directory(&real);
+    }
     Ok(())
+}
+
+/// Creates and removes a temporary file beside `target`, so that a missing or read-only
+/// directory is reported before the work that produces the output, not after it.
+fn probe_directory(target: &Path) -> Result<(), OutputError> {
+    match temporary_beside(target) {
+        Ok((tmp, file)) => {
+            drop(file);
+            let _ = std::fs::remove_file(tmp);
+            Ok(())
+        }
+        Err(source) => Err(OutputError::Write {
+            output: target.display().to_string(),
+            unchanged: target.exists(),
+            source,
+        }),
+    }
 }
 
 /// The metadata of standard input, or `None` if it is closed.
@@ -321,6 +347,19 @@ mod tests {
             .unwrap_err();
             assert!(matches!(e, OutputError::Write { .. }), "{e}");
         }
+    }
+
+    #[test]
+    fn a_missing_directory_is_reported_before_any_work() {
+        let dir = scratch("missing");
+        let e = check_output(&dir.join("no/such/dir/a.json"), &[], false).unwrap_err();
+        assert!(matches!(e, OutputError::Write { .. }), "{e}");
+        check_output(&dir.join("a.json"), &[], false).unwrap();
+        assert_eq!(
+            std::fs::read_dir(&dir).unwrap().count(),
+            0,
+            "the probe is removed"
+        );
     }
 
     #[test]
