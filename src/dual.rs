@@ -37,9 +37,10 @@
 
 #[cfg(test)]
 use crate::linalg::{cofactor_vector, det};
-use crate::linalg::{cofactor_vector_int, det_int, dot, rank_int_of};
-use crate::polytope::triangulation::{pulling_triangulation_within, Pull};
-use crate::polytope::{Polytope, PolytopeError, RowRole};
+use crate::linalg::{cofactor_vector_int, det_int, dot, rank, rank_int_of};
+use crate::polytope::triangulation::{pulling_triangulation_within, subfaces, Pull};
+use crate::polytope::{EdgeEnd, Inequality, Polytope, PolytopeError, RowRole};
+use crate::progress::Progress;
 use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Scalar};
 use crate::wachspress::Coordinates;
 use std::cmp::Ordering;
@@ -75,15 +76,43 @@ pub enum DualError {
     #[error("internal error: {0}")]
     Internal(String),
     /// The triangulations of the dual facets and of the dual need more simplices than
-    /// allowed ([`polar_dual_within`]; a `k`-cube alone has `k!`).
-    #[error("the triangulations of the polar dual need more than {limit} simplices (a cross-polytope in d ≥ 9 does: its dual is a cube); raise the limit with --max-simplices")]
+    /// allowed ([`polar_dual_within`], [`DualOptions::max_simplices`]). Decided from `P`'s
+    /// face lattice before any hull or exact arithmetic; a dual facet that is a `k`-cube
+    /// alone needs `k!`.
+    #[error("the triangulations of the polar dual need more than {limit} simplices (the limit): counted from the face lattice of the polytope, before any exact arithmetic, the count passes the limit in {part}, a {part_dim}-dimensional face with {part_vertices} vertices; raise the limit with --max-simplices")]
     TooLarge {
         /// The limit that was exceeded.
         limit: usize,
+        /// The triangulation during which the count passed the limit.
+        part: DualPart,
+        /// The number of vertices of that face of the dual.
+        part_vertices: usize,
+        /// Its dimension.
+        part_dim: usize,
     },
 }
 
-/// The simplex budget of [`polar_dual`]: about 5 s and 100 MB of exact work.
+/// A face of the dual polytope that [`polar_dual`] triangulates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum DualPart {
+    /// The dual facet of a vertex or a ray of `P`.
+    Facet(DualFacet),
+    /// The whole dual polytope (for its volume).
+    Whole,
+}
+
+impl std::fmt::Display for DualPart {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            DualPart::Facet(DualFacet::Vertex(i)) => write!(f, "the dual facet of vertex {i}"),
+            DualPart::Facet(DualFacet::Ray(j)) => write!(f, "the dual facet of ray {j}"),
+            DualPart::Whole => write!(f, "the whole dual polytope"),
+        }
+    }
+}
+
+/// The default simplex budget of [`polar_dual`] ([`DualOptions::max_simplices`]): about 5 s
+/// and 100 MB of exact work.
 pub const MAX_DUAL_SIMPLICES: usize = 250_000;
 
 /// What a facet of the dual polytope is dual to.
@@ -290,14 +319,51 @@ impl<Q: ExactScalar> Polytope<Q> {
     }
 }
 
+/// How [`polar_dual_with`] obtains the face structure of the dual polytope.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum DualRoute {
+    /// From the face lattice of `P`, reversed (the theory of the module documentation: one
+    /// dual facet per vertex and per ray of `P`, one dual vertex per facet), without a hull
+    /// in the dual. The default: the dual's combinatorics is known before any exact
+    /// arithmetic, and an exact hull of `#facets(P)` points can cost minutes (the cyclic
+    /// polytope C(30, 6) has 3 250 facets).
+    #[default]
+    Combinatorial,
+    /// By the exact hull engine from the dual vertices, whose facets are then matched to
+    /// the vertices and rays of `P` by their normals and checked against the theory, and
+    /// triangulated from the hull's own face lattice: the independent route that
+    /// `verify` ([`crate::check`]) compares with Warren's closed form.
+    Hull,
+}
+
+/// Options of [`polar_dual_with`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DualOptions {
+    /// The largest number of simplices in all the triangulations (one per dual facet and
+    /// one of the whole dual; see [`dual_simplex_count`]). Default [`MAX_DUAL_SIMPLICES`].
+    pub max_simplices: usize,
+    /// How the dual polytope is built. Default [`DualRoute::Combinatorial`].
+    pub route: DualRoute,
+}
+
+impl Default for DualOptions {
+    fn default() -> Self {
+        DualOptions {
+            max_simplices: MAX_DUAL_SIMPLICES,
+            route: DualRoute::Combinatorial,
+        }
+    }
+}
+
 /// The polar dual `d[P − x]` of a full-dimensional pointed polyhedron `P` (bounded or with
 /// rays) at a strictly interior point `x`, with the area vectors of its facets and the
 /// dual-pyramid weights (eqs. (1), (2)); independent of [`crate::wachspress`].
 ///
+/// Defaults: [`MAX_DUAL_SIMPLICES`], [`DualRoute::Combinatorial`]; see [`polar_dual_with`].
+///
 /// Errors: [`DualError::WrongDimension`], [`DualError::NotInterior`] (naming the first facet
-/// with `ℓ_f(x) ≤ 0`); [`DualError::DualHull`] and [`DualError::Internal`] only on an
-/// internal bug (the dual polytope is checked against the correspondence vertex ↔ facet,
-/// ray ↔ facet through 0, facet ↔ vertex).
+/// with `ℓ_f(x) ≤ 0`), [`DualError::TooLarge`]; [`DualError::DualHull`] and
+/// [`DualError::Internal`] only on an internal bug.
 ///
 /// ```
 /// use polardual::{Polytope, Rational, Scalar};
@@ -315,52 +381,439 @@ impl<Q: ExactScalar> Polytope<Q> {
 /// assert_eq!(stokes(&d), Ok(()));
 /// ```
 pub fn polar_dual<Q: ExactScalar>(p: &Polytope<Q>, x: &[Q]) -> Result<PolarDual<Q>, DualError> {
-    polar_dual_within(p, x, MAX_DUAL_SIMPLICES)
+    polar_dual_with(p, x, &DualOptions::default(), &Progress::none())
 }
 
 /// [`polar_dual`] with a limit on the number of simplices in all its triangulations
-/// (one per dual facet and one of the dual); [`DualError::TooLarge`] beyond it.
+/// (one per dual facet and one of the dual); [`DualError::TooLarge`] beyond it, decided
+/// from `P`'s face lattice before any exact arithmetic ([`dual_simplex_count`]).
 pub fn polar_dual_within<Q: ExactScalar>(
     p: &Polytope<Q>,
     x: &[Q],
     max_simplices: usize,
 ) -> Result<PolarDual<Q>, DualError> {
-    let mut budget = max_simplices;
-    let too_large = DualError::TooLarge {
-        limit: max_simplices,
+    let opts = DualOptions {
+        max_simplices,
+        ..DualOptions::default()
     };
+    polar_dual_with(p, x, &opts, &Progress::none())
+}
+
+/// [`polar_dual`] by the exact hull of the dual vertices ([`DualRoute::Hull`]), with the
+/// default simplex limit: the route that is independent of `P`'s face lattice.
+pub fn polar_dual_by_hull<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    x: &[Q],
+) -> Result<PolarDual<Q>, DualError> {
+    let opts = DualOptions {
+        route: DualRoute::Hull,
+        ..DualOptions::default()
+    };
+    polar_dual_with(p, x, &opts, &Progress::none())
+}
+
+/// The number of simplices in the triangulations that [`polar_dual`] computes (the pulling
+/// triangulations of the dual facets and of the whole dual), counted from `P`'s face
+/// lattice alone — it does not depend on the point `x`. `Ok(count)` if it is at most
+/// `max_simplices`, otherwise [`DualError::TooLarge`]; the cost is that of counting up to
+/// `max_simplices + 1`, pure combinatorics.
+///
+/// ```
+/// use polardual::{Polytope, Rational, Scalar};
+/// use polardual::dual::dual_simplex_count;
+/// // the square's dual is a quadrilateral: 4 facets (segments, 1 simplex each), and
+/// // the whole dual cut into 2 triangles
+/// let sq: Vec<Vec<Rational>> = [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+///     .iter()
+///     .map(|v| v.iter().map(|&c| Rational::from_i64(c)).collect())
+///     .collect();
+/// let p = Polytope::from_vertices(&sq).unwrap();
+/// assert_eq!(dual_simplex_count(&p, 6), Ok(6));
+/// assert!(dual_simplex_count(&p, 5).is_err());
+/// ```
+pub fn dual_simplex_count<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    max_simplices: usize,
+) -> Result<usize, DualError> {
+    let comb = Combinatorics::of(p);
+    let t = comb.triangulate(p, max_simplices, &Progress::none())?;
+    Ok(t.size())
+}
+
+/// The face structure of `d[P − x]` read off `P`: labels `0..#facets(P)` are the dual
+/// vertices `p_f`, label `#facets(P)` the origin when it is a dual vertex; `sets[i]` is the
+/// vertex set of `F*_i` (`i < #vertices(P)`), `sets[#vertices(P) + j]` that of `R*_j`.
+struct Combinatorics {
+    nv: usize,
+    nr: usize,
+    /// The label of the origin, if it is a vertex of the dual.
+    origin: Option<usize>,
+    n_labels: usize,
+    sets: Vec<Vec<usize>>,
+}
+
+impl Combinatorics {
+    fn of<Q: ExactScalar>(p: &Polytope<Q>) -> Self {
+        let (nv, nr, nf) = (p.vertices().len(), p.rays().len(), p.facets().len());
+        // `0 ∈ conv{p_f}` iff some convex combination of the normals a_f vanishes iff the
+        // recession cone {z : a_f·z ≤ 0} has an empty interior (Gordan), i.e. iff the
+        // rays do not span R^d; otherwise 0 is a vertex of conv({0} ∪ {p_f})
+        let origin = (nr > 0 && rank(p.rays()) == p.dim()).then_some(nf);
+        let mut sets: Vec<Vec<usize>> = p.vertex_facets().to_vec();
+        sets.extend(
+            p.ray_facets()
+                .iter()
+                .map(|fs| fs.iter().copied().chain(origin).collect()),
+        );
+        Combinatorics {
+            nv,
+            nr,
+            origin,
+            n_labels: nf + usize::from(origin.is_some()),
+            sets,
+        }
+    }
+
+    /// The pulling triangulations of every dual facet ([`Pull::Max`]) and of the whole dual
+    /// ([`Pull::Min`]) within `max` simplices in all: first counted ([`pulling_count`],
+    /// memoized on faces, so a cube's `k!` simplices cost about `3^k` face visits and a
+    /// refusal stops at the first face whose count passes the limit), then generated.
+    /// A dual facet `F*_i` is triangulated against its own facets `F*_i ∩ F*_j` (one per
+    /// edge of `P` at `v_i`), which gives the same triangulation as the whole list (every
+    /// face of a polytope is an intersection of its facets) at a fraction of the cost.
+    fn triangulate<Q: ExactScalar>(
+        &self,
+        p: &Polytope<Q>,
+        max: usize,
+        progress: &Progress,
+    ) -> Result<Triangulations, DualError> {
+        let d = p.dim();
+        let k = d.saturating_sub(1);
+        let neighbours = p.vertex_neighbours();
+        let local: Vec<Vec<Vec<usize>>> = (0..self.nv)
+            .map(|i| {
+                let fi = &self.sets[i];
+                neighbours[i]
+                    .iter()
+                    .map(|e| {
+                        let other = match *e {
+                            EdgeEnd::Vertex(j) => &self.sets[j],
+                            EdgeEnd::Ray(r) => &self.sets[self.nv + r],
+                        };
+                        fi.iter()
+                            .copied()
+                            .filter(|f| other.binary_search(f).is_ok())
+                            .collect()
+                    })
+                    .collect()
+            })
+            .collect();
+        let parts: Vec<Part> = (0..self.nv)
+            .map(|i| {
+                let part = DualPart::Facet(DualFacet::Vertex(i));
+                (&self.sets[i][..], &local[i][..], k, Pull::Max, part)
+            })
+            .chain((0..self.nr).map(|j| {
+                let part = DualPart::Facet(DualFacet::Ray(j));
+                (
+                    &self.sets[self.nv + j][..],
+                    &self.sets[..],
+                    k,
+                    Pull::Max,
+                    part,
+                )
+            }))
+            .collect();
+        let all: Vec<usize> = (0..self.n_labels).collect();
+        let whole = (&all[..], &self.sets[..], d, Pull::Min, DualPart::Whole);
+        triangulate_parts(&parts, whole, max, progress)
+    }
+}
+
+/// A face to triangulate: its labels, a list of sets containing all its facets, its
+/// dimension, the pulling rule and what it is.
+type Part<'a> = (&'a [usize], &'a [Vec<usize>], usize, Pull, DualPart);
+
+/// Counts (memoized), then generates the pulling triangulations of `parts` and `whole`.
+fn triangulate_parts(
+    parts: &[Part],
+    whole: Part,
+    max: usize,
+    progress: &Progress,
+) -> Result<Triangulations, DualError> {
+    let mut memo_max = HashMap::new();
+    let mut memo_min = HashMap::new();
+    let mut left = max;
+    for &(face, sets, k, pull, part) in parts.iter().chain([&whole]) {
+        let memo = match pull {
+            Pull::Max => &mut memo_max,
+            Pull::Min => &mut memo_min,
+        };
+        let n = pulling_count(face, k, sets, pull, left, memo).ok_or(DualError::TooLarge {
+            limit: max,
+            part,
+            part_vertices: face.len(),
+            part_dim: k,
+        })?;
+        left -= n;
+    }
+    drop((memo_max, memo_min));
+    let total = (parts.len() + 1) as u64;
+    let mut budget = max;
+    let mut out = Vec::with_capacity(parts.len() + 1);
+    for (done, &(face, sets, k, pull, _)) in parts.iter().chain([&whole]).enumerate() {
+        let t =
+            pulling_triangulation_within(face, k, sets, pull, &mut budget).ok_or_else(|| {
+                DualError::Internal("a triangulation has more simplices than counted".into())
+            })?;
+        out.push(t);
+        progress.report(STAGE_TRIANGULATIONS, done as u64 + 1, total);
+    }
+    let whole = out.pop().unwrap_or_default();
+    let (mut vertex, mut ray) = (Vec::new(), Vec::new());
+    for (t, part) in out.into_iter().zip(parts) {
+        match part.4 {
+            DualPart::Facet(DualFacet::Ray(_)) => ray.push(t),
+            _ => vertex.push(t),
+        }
+    }
+    Ok(Triangulations { vertex, ray, whole })
+}
+
+/// The number of simplices of `pulling_triangulation(face, k, facets, pull)` if it is at
+/// most `cap`, else `None` (as soon as the partial count passes `cap`). `memo` holds the
+/// complete counts of faces seen before, for the same `pull`; the count of a face does
+/// not depend on which list of sets is passed, as long as it contains the face's facets.
+fn pulling_count(
+    face: &[usize],
+    k: usize,
+    facets: &[Vec<usize>],
+    pull: Pull,
+    cap: usize,
+    memo: &mut HashMap<Vec<usize>, usize>,
+) -> Option<usize> {
+    if k == 0 || face.len() == k + 1 {
+        return (cap >= 1).then_some(1);
+    }
+    if let Some(&c) = memo.get(face) {
+        return (c <= cap).then_some(c);
+    }
+    let a = match pull {
+        Pull::Min => face[0],
+        Pull::Max => face[face.len() - 1],
+    };
+    let mut total = 0usize;
+    for sub in subfaces(face, facets) {
+        if sub.binary_search(&a).is_ok() {
+            continue;
+        }
+        total += pulling_count(&sub, k - 1, facets, pull, cap - total, memo)?;
+    }
+    memo.insert(face.to_vec(), total);
+    Some(total)
+}
+
+/// The triangulations of [`polar_dual`], as sorted label lists.
+struct Triangulations {
+    vertex: Vec<Vec<Vec<usize>>>,
+    ray: Vec<Vec<Vec<usize>>>,
+    whole: Vec<Vec<usize>>,
+}
+
+impl Triangulations {
+    fn size(&self) -> usize {
+        self.vertex
+            .iter()
+            .chain(&self.ray)
+            .map(Vec::len)
+            .sum::<usize>()
+            + self.whole.len()
+    }
+}
+
+/// Progress stage of the triangulations of [`polar_dual_with`] (one unit per dual facet,
+/// and one for the whole dual).
+pub const STAGE_TRIANGULATIONS: &str = "dual: triangulations";
+/// Progress stage of the exact area vectors and volumes of [`polar_dual_with`] (one unit
+/// per simplex).
+pub const STAGE_SIMPLICES: &str = "dual: simplices";
+
+/// Pulling triangulations of the facets `sets[vertex_facet[i]]`, `sets[ray_facet[j]]` and
+/// of the whole polytope on `n_labels` labels, within `max` simplices in all, each against
+/// the whole list `sets`.
+fn triangulate(
+    sets: &[Vec<usize>],
+    vertex_facet: &[usize],
+    ray_facet: &[usize],
+    n_labels: usize,
+    d: usize,
+    max: usize,
+    progress: &Progress,
+) -> Result<Triangulations, DualError> {
+    let k = d.saturating_sub(1);
+    let vertex = vertex_facet.iter().enumerate().map(|(i, &f)| {
+        let part = DualPart::Facet(DualFacet::Vertex(i));
+        (&sets[f][..], sets, k, Pull::Max, part)
+    });
+    let ray = ray_facet.iter().enumerate().map(|(j, &f)| {
+        let part = DualPart::Facet(DualFacet::Ray(j));
+        (&sets[f][..], sets, k, Pull::Max, part)
+    });
+    let parts: Vec<Part> = vertex.chain(ray).collect();
+    let all: Vec<usize> = (0..n_labels).collect();
+    let whole = (&all[..], sets, d, Pull::Min, DualPart::Whole);
+    triangulate_parts(&parts, whole, max, progress)
+}
+
+/// The edges of a polytope from its incidences (`vertex_facets[u]` sorted facet indices,
+/// `facet_vertices[f]` sorted vertex indices): `u` and `w` span an edge iff the facets of
+/// `u` through `w` form a set contained in no other such set for another vertex `w'`
+/// (then the smallest face containing both is `{u, w}`). Per vertex `u`, the candidates
+/// are grouped by that set and each group is tested only against the maximal sets found so
+/// far (largest first): `O(Σ_u k_u (log k_u + m_u))` word operations, `k_u` the vertices
+/// sharing a facet with `u` and `m_u` the number of maximal sets (the degree of `u` plus
+/// repeated sets).
+fn edges_of(vertex_facets: &[Vec<usize>], facet_vertices: &[Vec<usize>]) -> Vec<(usize, usize)> {
+    let n = vertex_facets.len();
+    let mut slot = vec![usize::MAX; n];
+    let mut edges = Vec::new();
+    let mut cand: Vec<usize> = Vec::new();
+    let mut masks: Vec<u64> = Vec::new();
+    for (u, fu) in vertex_facets.iter().enumerate() {
+        let words = fu.len().div_ceil(64).max(1);
+        cand.clear();
+        masks.clear();
+        for (k, &f) in fu.iter().enumerate() {
+            for &w in &facet_vertices[f] {
+                if w == u {
+                    continue;
+                }
+                if slot[w] == usize::MAX {
+                    slot[w] = cand.len();
+                    cand.push(w);
+                    masks.extend(std::iter::repeat_n(0, words));
+                }
+                masks[slot[w] * words + k / 64] |= 1u64 << (k % 64);
+            }
+        }
+        let mask = |s: usize| &masks[s * words..(s + 1) * words];
+        let ones = |m: &[u64]| m.iter().map(|x| x.count_ones()).sum::<u32>();
+        let mut order: Vec<usize> = (0..cand.len()).collect();
+        order.sort_by(|&a, &b| {
+            ones(mask(b))
+                .cmp(&ones(mask(a)))
+                .then_with(|| mask(a).cmp(mask(b)))
+        });
+        let mut maximal: Vec<usize> = Vec::new();
+        let mut start = 0;
+        while start < order.len() {
+            let m = mask(order[start]);
+            let mut end = start + 1;
+            while end < order.len() && mask(order[end]) == m {
+                end += 1;
+            }
+            let covered = maximal
+                .iter()
+                .any(|&t| m.iter().zip(mask(t)).all(|(a, b)| a & !b == 0));
+            if !covered {
+                maximal.push(order[start]);
+                let w = cand[order[start]];
+                if end - start == 1 && w > u {
+                    edges.push((u, w));
+                }
+            }
+            start = end;
+        }
+        for &w in &cand {
+            slot[w] = usize::MAX;
+        }
+    }
+    edges.sort_unstable();
+    edges
+}
+
+/// The dual polytope from `P`'s face lattice ([`DualRoute::Combinatorial`]): vertices the
+/// points (`p_f` in facet order, then the origin if it is a vertex), facets `F*_i`
+/// (`(v_i − x)·y ≤ 1`) in vertex order, then `R*_j` (`r_j·y ≤ 0`) in ray order, each as a
+/// primitive integer row.
+fn dual_from_combinatorics<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    x: &[Q],
+    comb: &Combinatorics,
+    points: &[Vec<Q>],
+) -> Polytope<Q> {
     let d = p.dim();
-    if x.len() != d {
-        return Err(DualError::WrongDimension {
-            expected: d,
-            got: x.len(),
+    let nf = p.facets().len();
+    let row = |b: Q, a: Vec<Q>| {
+        let mut h = Vec::with_capacity(d + 1);
+        h.push(b);
+        h.extend(a);
+        let h = primitive_integer_vector(&h);
+        Inequality {
+            b: Q::from_int(&h[0]),
+            a: h[1..].iter().map(Q::from_int).collect(),
+        }
+    };
+    let mut facets: Vec<Inequality<Q>> = p
+        .vertices()
+        .iter()
+        .map(|v| row(Q::one(), sub(v, x)))
+        .collect();
+    facets.extend(p.rays().iter().map(|r| row(Q::zero(), r.clone())));
+    let facet_vertices = comb.sets.clone();
+    let mut vertex_facets = vec![Vec::new(); comb.n_labels];
+    for (k, set) in facet_vertices.iter().enumerate() {
+        for &l in set {
+            vertex_facets[l].push(k);
+        }
+    }
+    let edges = edges_of(&vertex_facets, &facet_vertices);
+    let mut input_roles: Vec<RowRole> = (0..nf).map(RowRole::Vertex).collect();
+    if !p.is_bounded() {
+        input_roles.push(match comb.origin {
+            Some(k) => RowRole::Vertex(k),
+            None => RowRole::RedundantGenerator,
         });
     }
-    // slacks and dual vertices
-    let mut slacks = Vec::with_capacity(p.facets().len());
-    for (f, facet) in p.facets().iter().enumerate() {
-        let s = facet.b.sub(&dot(&facet.a, x));
-        if s.sign() != Ordering::Greater {
-            return Err(DualError::NotInterior {
-                facet: f,
-                inequality: fmt_ineq(&facet.a, &facet.b),
-            });
-        }
-        slacks.push(s);
+    let mut vertices: Vec<Vec<Q>> = points[..nf].to_vec();
+    if comb.origin.is_some() {
+        vertices.push(vec![Q::zero(); d]);
     }
-    let dual_vertices: Vec<Vec<Q>> = p
-        .facets()
-        .iter()
-        .zip(&slacks)
-        .map(|(facet, s)| facet.a.iter().map(|a| a.div(s)).collect())
-        .collect();
-    let nf = dual_vertices.len();
-    let unbounded = !p.is_bounded();
-    let mut points = dual_vertices.clone();
-    if unbounded {
-        points.push(vec![Q::zero(); d]);
+    Polytope {
+        dim: d,
+        vertices,
+        rays: Vec::new(),
+        facet_rays: vec![Vec::new(); facets.len()],
+        facets,
+        facet_vertices,
+        vertex_facets,
+        ray_facets: Vec::new(),
+        edges,
+        ray_edges: Vec::new(),
+        input_roles,
     }
-    let dual = Polytope::from_vertices(&points).map_err(DualError::DualHull)?;
+}
+
+/// The dual polytope by the exact hull ([`DualRoute::Hull`]), its facets matched to the
+/// vertices and rays of `P` and checked against `comb`: `(dual, origin vertex, facet of
+/// each vertex, facet of each ray, kind of each facet)`.
+#[allow(clippy::type_complexity)]
+fn dual_by_hull<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    x: &[Q],
+    points: &[Vec<Q>],
+) -> Result<
+    (
+        Polytope<Q>,
+        Option<usize>,
+        Vec<usize>,
+        Vec<usize>,
+        Vec<DualFacet>,
+    ),
+    DualError,
+> {
+    let nf = p.facets().len();
+    let dual = Polytope::from_vertices(points).map_err(DualError::DualHull)?;
     if !dual.is_bounded() {
         return Err(DualError::Internal(
             "the hull of the dual vertices has rays".into(),
@@ -374,10 +827,19 @@ pub fn polar_dual_within<Q: ExactScalar>(
             _ => {
                 return Err(DualError::Internal(format!(
                     "the dual point p_{f} = {} of facet {f} is not a vertex of the dual",
-                    fmt_vec(&dual_vertices[f])
+                    fmt_vec(&points[f])
                 )))
             }
         }
+    }
+    if dual_vertex_of_facet
+        .iter()
+        .enumerate()
+        .any(|(f, &k)| f != k)
+    {
+        return Err(DualError::Internal(
+            "the hull reordered the dual vertices".into(),
+        ));
     }
     let origin_vertex = match roles.get(nf) {
         Some(RowRole::Vertex(k)) => Some(*k),
@@ -425,10 +887,7 @@ pub fn polar_dual_within<Q: ExactScalar>(
                     )));
                 }
                 vertex_facet_of_dual[i] = k;
-                expected = p.vertex_facets()[i]
-                    .iter()
-                    .map(|&f| dual_vertex_of_facet[f])
-                    .collect();
+                expected = p.vertex_facets()[i].clone();
                 DualFacet::Vertex(i)
             }
             Ordering::Equal => {
@@ -446,7 +905,7 @@ pub fn polar_dual_within<Q: ExactScalar>(
                 ray_facet_of_dual[j] = k;
                 expected = p.ray_facets()[j]
                     .iter()
-                    .map(|&f| dual_vertex_of_facet[f])
+                    .copied()
                     .chain(origin_vertex)
                     .collect();
                 DualFacet::Ray(j)
@@ -477,6 +936,97 @@ pub fn polar_dual_within<Q: ExactScalar>(
             "ray {j} of P is dual to no facet of the dual"
         )));
     }
+    Ok((
+        dual,
+        origin_vertex,
+        vertex_facet_of_dual,
+        ray_facet_of_dual,
+        dual_facet_kind,
+    ))
+}
+
+/// [`polar_dual`] with options and progress reports ([`STAGE_TRIANGULATIONS`] per dual
+/// facet, [`STAGE_SIMPLICES`] per simplex).
+///
+/// Order of the work: the point is checked (one slack per facet), then every triangulation
+/// is computed from `P`'s face lattice within `opts.max_simplices` ([`DualError::TooLarge`]
+/// otherwise, before any hull or exact determinant), then the dual polytope is built
+/// ([`DualRoute`]) and the exact area vectors, pyramid weights and volume are summed over
+/// the simplices (`d + 1` integer determinants of size `d` each).
+pub fn polar_dual_with<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    x: &[Q],
+    opts: &DualOptions,
+    progress: &Progress,
+) -> Result<PolarDual<Q>, DualError> {
+    let d = p.dim();
+    if x.len() != d {
+        return Err(DualError::WrongDimension {
+            expected: d,
+            got: x.len(),
+        });
+    }
+    // slacks and dual vertices
+    let mut slacks = Vec::with_capacity(p.facets().len());
+    for (f, facet) in p.facets().iter().enumerate() {
+        let s = facet.b.sub(&dot(&facet.a, x));
+        if s.sign() != Ordering::Greater {
+            return Err(DualError::NotInterior {
+                facet: f,
+                inequality: fmt_ineq(&facet.a, &facet.b),
+            });
+        }
+        slacks.push(s);
+    }
+    // the budget, from P's face lattice alone, before anything exact
+    let comb = Combinatorics::of(p);
+    let tri = comb.triangulate(p, opts.max_simplices, progress)?;
+
+    let dual_vertices: Vec<Vec<Q>> = p
+        .facets()
+        .iter()
+        .zip(&slacks)
+        .map(|(facet, s)| facet.a.iter().map(|a| a.div(s)).collect())
+        .collect();
+    let (nv, nr) = (p.vertices().len(), p.rays().len());
+    let mut points = dual_vertices.clone();
+    if !p.is_bounded() {
+        points.push(vec![Q::zero(); d]);
+    }
+    let (dual, origin_vertex, vertex_facet_of_dual, ray_facet_of_dual, dual_facet_kind, tri) =
+        match opts.route {
+            DualRoute::Combinatorial => {
+                let dual = dual_from_combinatorics(p, x, &comb, &points);
+                let kinds = (0..nv)
+                    .map(DualFacet::Vertex)
+                    .chain((0..nr).map(DualFacet::Ray))
+                    .collect();
+                let (vf, rf) = ((0..nv).collect(), (nv..nv + nr).collect());
+                (dual, comb.origin, vf, rf, kinds, tri)
+            }
+            DualRoute::Hull => {
+                let (dual, origin, vf, rf, kinds) = dual_by_hull(p, x, &points)?;
+                if origin != comb.origin {
+                    return Err(DualError::Internal(format!(
+                        "the hull says the origin is {}a dual vertex, the face lattice of P says otherwise",
+                        if origin.is_some() { "" } else { "not " }
+                    )));
+                }
+                // the triangulations again, from the hull's own face lattice
+                let n = dual.vertices().len();
+                let tri = triangulate(
+                    dual.facet_vertices(),
+                    &vf,
+                    &rf,
+                    n,
+                    d,
+                    opts.max_simplices,
+                    &Progress::none(),
+                )?;
+                (dual, origin, vf, rf, kinds, tri)
+            }
+        };
+    let dual_vertex_of_facet: Vec<usize> = (0..p.facets().len()).collect();
 
     // homogeneous integer coordinates of the dual vertices, and an interior point of the
     // dual: the centroid of d + 1 affinely independent dual vertices (chosen greedily), which
@@ -508,26 +1058,17 @@ pub fn polar_dual_within<Q: ExactScalar>(
     let hc = homogeneous(&c);
 
     let scale = factorial::<Q>(d - 1);
-    let facet_sets = dual.facet_vertices();
-    // All triangulations first, within the budget, before any exact arithmetic on them.
-    let mut tri: Vec<Option<Vec<Vec<usize>>>> = vec![None; facet_sets.len()];
-    for &k in vertex_facet_of_dual.iter().chain(&ray_facet_of_dual) {
-        tri[k] = Some(
-            pulling_triangulation_within(&facet_sets[k], d - 1, facet_sets, Pull::Max, &mut budget)
-                .ok_or_else(|| too_large.clone())?,
-        );
-    }
-    let all: Vec<usize> = (0..dual.vertices().len()).collect();
-    let whole = pulling_triangulation_within(&all, d, facet_sets, Pull::Min, &mut budget)
-        .ok_or(too_large)?;
-    let facet_terms = |k: usize| -> Result<FacetTerms<Q>, DualError> {
-        let simplices = tri[k].clone().expect("triangulated above");
+    let total = tri.size() as u64;
+    let mut done = 0u64;
+    let mut facet_terms = |simplices: Vec<Vec<usize>>,
+                           kind: DualFacet|
+     -> Result<FacetTerms<Q>, DualError> {
         let mut area = vec![Q::zero(); d];
         let mut weight = Q::zero();
         for s in &simplices {
             if s.len() != d {
                 return Err(DualError::Internal(format!(
-                    "the triangulation of dual facet {k} has a cell {s:?} that is not a (d−1)-simplex"
+                    "the triangulation of the dual facet of {kind:?} has a cell {s:?} that is not a (d−1)-simplex"
                 )));
             }
             let h: Vec<&Vec<Q::Int>> = s.iter().map(|&l| &hom[l]).collect();
@@ -536,6 +1077,8 @@ pub fn polar_dual_within<Q: ExactScalar>(
                 ak.add_assign(sk);
             }
             weight.add_assign(&w);
+            done += 1;
+            progress.report(STAGE_SIMPLICES, done, total);
         }
         Ok((simplices, area, weight))
     };
@@ -543,8 +1086,8 @@ pub fn polar_dual_within<Q: ExactScalar>(
     let mut triangulations = Vec::with_capacity(nv);
     let mut area_vectors = Vec::with_capacity(nv);
     let mut pyramid_weights = Vec::with_capacity(nv);
-    for &k in &vertex_facet_of_dual {
-        let (t, a, w) = facet_terms(k)?;
+    for (i, t) in tri.vertex.into_iter().enumerate() {
+        let (t, a, w) = facet_terms(t, DualFacet::Vertex(i))?;
         triangulations.push(t);
         area_vectors.push(a);
         pyramid_weights.push(w);
@@ -552,8 +1095,8 @@ pub fn polar_dual_within<Q: ExactScalar>(
     let mut ray_triangulations = Vec::with_capacity(nr);
     let mut ray_area_vectors = Vec::with_capacity(nr);
     let mut ray_weights = Vec::with_capacity(nr);
-    for (j, &k) in ray_facet_of_dual.iter().enumerate() {
-        let (t, b, _) = facet_terms(k)?;
+    for (j, t) in tri.ray.into_iter().enumerate() {
+        let (t, b, _) = facet_terms(t, DualFacet::Ray(j))?;
         let r = &p.rays()[j];
         let mu = dot(&b, r).div(&dot(r, r));
         ray_triangulations.push(t);
@@ -564,7 +1107,7 @@ pub fn polar_dual_within<Q: ExactScalar>(
     // the volume of the dual from its own triangulation, pulled from its first vertex
     let dfact = factorial::<Q>(d);
     let mut volume = Q::zero();
-    for s in whole {
+    for s in tri.whole {
         if s.len() != d + 1 {
             return Err(DualError::Internal(format!(
                 "the triangulation of the dual has a cell {s:?} that is not a d-simplex"
@@ -575,6 +1118,8 @@ pub fn polar_dual_within<Q: ExactScalar>(
         let den = s.iter().fold(Q::Int::one(), |acc, &l| acc.mul(&hom[l][0]));
         let den = Q::from_int(&den).mul(&dfact);
         volume.add_assign(&Q::from_int(&det_int(&rows).abs()).div(&den));
+        done += 1;
+        progress.report(STAGE_SIMPLICES, done, total);
     }
 
     Ok(PolarDual {

@@ -58,7 +58,7 @@ pub use cone_cdv::*;
 pub use emit::emit_corpus;
 
 use crate::corpus::{corpus, Case, CaseInput};
-use crate::dual::{self, polar_dual, PolarDual};
+use crate::dual::{self, polar_dual_by_hull, PolarDual};
 use crate::linalg::{dot, null_space, rank, solve};
 use crate::polytope::{EdgeEnd, Generator, Inequality, Polytope, RowRole};
 use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Rational, Scalar};
@@ -2122,7 +2122,8 @@ pub const CANONICAL_FUNCTION: &str = "canonical_function";
 pub struct DualSample<Q> {
     /// Which sample it is (an interior kind).
     pub kind: SampleKind,
-    /// The dual, built by [`crate::dual::polar_dual`].
+    /// The dual, built by [`crate::dual::polar_dual_by_hull`] (the exact hull of the dual
+    /// vertices, independent of `P`'s face lattice).
     pub dual: PolarDual<Q>,
 }
 
@@ -2138,7 +2139,7 @@ pub fn dual_samples<Q: ExactScalar>(
         .iter()
         .filter(|s| s.kind.is_interior())
         .map(|s| {
-            polar_dual(p, &s.x)
+            polar_dual_by_hull(p, &s.x)
                 .map(|dual| DualSample { kind: s.kind, dual })
                 .map_err(|e| format!("the polar dual at {}: {e}", s.kind.label()))
         })
