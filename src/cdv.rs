@@ -24,13 +24,15 @@
 //!
 //! The checks ([`CdvMatrix::checks`]) are exact `==`.
 
-use crate::cone::{Cone, ConeError};
+use crate::cone::ConeError;
+use crate::dual::{dual_simplex_count, polar_dual_with, DualOptions, DualRoute};
 use crate::linalg::inertia::{inertia_certificate, Inertia, InertiaCertificate, SymmetricMatrix};
 use crate::linalg::schur::{schur_certificate, SchurCertificate, SchurError};
-use crate::linalg::{det, dot};
+use crate::linalg::{det, dot, solve};
 use crate::polytope::triangulation::{pulling_triangulation, Pull};
-use crate::polytope::Polytope;
-use crate::scalar::{ExactScalar, Scalar};
+use crate::polytope::{Inequality, Polytope, RowRole};
+use crate::progress::Progress;
+use crate::scalar::{primitive_integer_vector, ExactScalar, Scalar};
 use crate::wachspress::Options;
 use std::cmp::Ordering;
 
@@ -59,10 +61,11 @@ pub enum CdvError {
         /// The vertex at 0.
         vertex: usize,
     },
-    /// A vertex lies on more facets than [`MAX_FACETS_AT_A_VERTEX`]: the cone at that
-    /// vertex has a polar dual too large to triangulate in reasonable time and memory
-    /// (e.g. the 9-dimensional cross-polytope, 256 facets at every vertex).
-    #[error("vertex {vertex} lies on {facets} facets, above the limit of {limit}: the cone construction would triangulate a dual polytope with that many vertices at every vertex")]
+    /// A vertex lies on more facets than allowed ([`CdvLimits::max_facets_at_a_vertex`],
+    /// default [`MAX_FACETS_AT_A_VERTEX`]): the polar dual of the cone at that vertex has
+    /// one vertex per such facet (e.g. the 9-dimensional cross-polytope, 256 facets at
+    /// every vertex). Checked for every vertex before any cone is built.
+    #[error("vertex {vertex} lies on {facets} facets, above the limit of {limit} facets at a vertex: the cone construction at that vertex would triangulate the polar dual of a cone with {facets} facets")]
     TooLarge {
         /// The vertex.
         vertex: usize,
@@ -70,6 +73,21 @@ pub enum CdvError {
         facets: usize,
         /// The limit.
         limit: usize,
+    },
+    /// The triangulations of the polar duals of the cones at the vertices that are not
+    /// simple need more simplices than allowed ([`CdvLimits::max_simplices`], default
+    /// [`MAX_CDV_SIMPLICES`]); counted from the face lattice of `P` before any exact
+    /// arithmetic. Simple vertices (`d` edges) use a closed form and need none.
+    #[error("the cone construction needs more than {limit} simplices (the simplex limit) to triangulate the polar duals of the cones at the vertices that are not simple: counted from the face lattice of the polytope, before any exact arithmetic, the count passes the limit at vertex {vertex}, which has {edges} edges and lies on {facets} facets")]
+    TooManySimplices {
+        /// The limit.
+        limit: usize,
+        /// The vertex at which the count passed the limit.
+        vertex: usize,
+        /// Its number of edges (the rays of its cone).
+        edges: usize,
+        /// Its number of facets (the facets of its cone).
+        facets: usize,
     },
     /// An internal inconsistency (please report).
     #[error("internal error: {0}")]
@@ -79,10 +97,39 @@ pub enum CdvError {
     NoSchurCertificate(SchurError),
 }
 
-/// The largest number of facets through one vertex that [`cdv_matrix`] accepts (the
-/// 8-cross-polytope, 128 facets at a vertex, takes 13 s; the 9-cross-polytope, 256, takes
-/// 3 minutes: the cost grows exponentially with the dimension of such vertices).
+/// The default of [`CdvLimits::max_facets_at_a_vertex`] (the 8-cross-polytope, 128
+/// facets at a vertex, is accepted; the 9-cross-polytope, 256, is not).
 pub const MAX_FACETS_AT_A_VERTEX: usize = 128;
+
+/// The default of [`CdvLimits::max_simplices`]: the total number of simplices in the
+/// triangulations of the cones' polar duals at the vertices that are not simple.
+pub const MAX_CDV_SIMPLICES: usize = 1_000_000;
+
+/// Work limits of [`cdv_matrix_within`], checked from the face lattice of `P` before any
+/// cone is built.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CdvLimits {
+    /// The largest number of facets through one vertex ([`CdvError::TooLarge`]); default
+    /// [`MAX_FACETS_AT_A_VERTEX`].
+    pub max_facets_at_a_vertex: usize,
+    /// The largest total number of simplices in the pulling triangulations of the polar
+    /// duals of the cones at the vertices that are not simple
+    /// ([`CdvError::TooManySimplices`]; see [`crate::dual::dual_simplex_count`]); default
+    /// [`MAX_CDV_SIMPLICES`].
+    pub max_simplices: usize,
+}
+
+impl Default for CdvLimits {
+    fn default() -> Self {
+        CdvLimits {
+            max_facets_at_a_vertex: MAX_FACETS_AT_A_VERTEX,
+            max_simplices: MAX_CDV_SIMPLICES,
+        }
+    }
+}
+
+/// Progress stage of [`cdv_matrix_with`]: one unit per vertex.
+pub const STAGE_CDV_VERTICES: &str = "cdv: vertices";
 
 impl From<ConeError> for CdvError {
     fn from(e: ConeError) -> Self {
@@ -242,9 +289,10 @@ impl<Q: ExactScalar> Polytope<Q> {
 /// The Colin de Verdière matrix of a bounded polytope with 0 in its interior, by the cone
 /// construction at every vertex (eqs. (7), (8)).
 ///
-/// Errors: [`CdvError::Unbounded`], [`CdvError::OriginNotInterior`]. Cost: per vertex of
-/// degree `k`, two exact hulls of `k + 1` points in dimension `d` (the cone and its polar
-/// dual): linear in the number of vertices for bounded degree.
+/// Default limits ([`CdvLimits::default`]); see [`cdv_matrix_with`].
+///
+/// Errors: [`CdvError::Unbounded`], [`CdvError::OriginNotInterior`],
+/// [`CdvError::OriginIsVertex`], [`CdvError::TooLarge`], [`CdvError::TooManySimplices`].
 ///
 /// ```
 /// use polardual::{Polytope, Rational, Scalar};
@@ -265,16 +313,46 @@ impl<Q: ExactScalar> Polytope<Q> {
 /// assert!(m.checks().all_hold());
 /// ```
 pub fn cdv_matrix<Q: ExactScalar>(p: &Polytope<Q>) -> Result<CdvMatrix<Q>, CdvError> {
+    cdv_matrix_with(p, &CdvLimits::default(), &Progress::none())
+}
+
+/// [`cdv_matrix`] within explicit [`CdvLimits`].
+pub fn cdv_matrix_within<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    limits: &CdvLimits,
+) -> Result<CdvMatrix<Q>, CdvError> {
+    cdv_matrix_with(p, limits, &Progress::none())
+}
+
+/// [`cdv_matrix`] within `limits`, reporting [`STAGE_CDV_VERTICES`] once per vertex.
+///
+/// Order of the work: `P` is validated; every vertex is checked against
+/// [`CdvLimits::max_facets_at_a_vertex`]; the cone at every vertex that is not simple is
+/// built from `P`'s face lattice (its facets are the facets of `P` through the vertex, its
+/// rays the edges; no hull) and the simplices of its polar dual's triangulations are
+/// counted ([`dual_simplex_count`]) against [`CdvLimits::max_simplices`]; only then does
+/// the exact work start. At a simple vertex (`d` edges `r_k = v_j − v_i`, a simplicial
+/// cone) the coordinates have a closed form: with `R = [r_1 … r_d]` and `R c = −v_i`
+/// (all `c_k > 0`), `ω = 1 / (|det R| (d − 1)! Π_k c_k)` (the dual-pyramid weight
+/// `|det A| / ((d − 1)! Π_k ℓ_k)` with the facet normals `A = −R⁻¹`, whose slacks at
+/// `−v_i` are `c`) and `μ_k = ω c_k` (eq. (7): `Σ_k μ_k r_k = −ω v_i`). Elsewhere the
+/// polar dual of the cone at `−v_i` ([`crate::dual`]) gives `ω` and `μ`.
+pub fn cdv_matrix_with<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    limits: &CdvLimits,
+    progress: &Progress,
+) -> Result<CdvMatrix<Q>, CdvError> {
     validate(p)?;
     for (vertex, f) in p.vertex_facets().iter().enumerate() {
-        if f.len() > MAX_FACETS_AT_A_VERTEX {
+        if f.len() > limits.max_facets_at_a_vertex {
             return Err(CdvError::TooLarge {
                 vertex,
                 facets: f.len(),
-                limit: MAX_FACETS_AT_A_VERTEX,
+                limit: limits.max_facets_at_a_vertex,
             });
         }
     }
+    let d = p.dim();
     let n = p.vertices().len();
     let edges = p.edges().to_vec();
     let mut nbrs: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n];
@@ -282,28 +360,75 @@ pub fn cdv_matrix<Q: ExactScalar>(p: &Polytope<Q>) -> Result<CdvMatrix<Q>, CdvEr
         nbrs[i].push((j, e));
         nbrs[j].push((i, e));
     }
+    // the budget, from the face lattice alone
+    let mut left = limits.max_simplices;
+    let mut cones: Vec<Option<VertexCone<Q>>> = Vec::with_capacity(n);
+    for (i, nb) in nbrs.iter().enumerate() {
+        if nb.len() == d {
+            cones.push(None);
+            continue;
+        }
+        let (cone, scale) = tangent_cone(p, i, nb);
+        let count = dual_simplex_count(&cone, left).map_err(|_| CdvError::TooManySimplices {
+            limit: limits.max_simplices,
+            vertex: i,
+            edges: nb.len(),
+            facets: p.vertex_facets()[i].len(),
+        })?;
+        left -= count;
+        cones.push(Some((cone, scale, count)));
+    }
     let mut mu_ij = vec![Q::zero(); edges.len()];
     let mut mu_ji = vec![Q::zero(); edges.len()];
     let mut omega = Vec::with_capacity(n);
-    for (i, nb) in nbrs.iter().enumerate() {
+    for (i, (nb, cone)) in nbrs.iter().zip(cones).enumerate() {
         let vi = &p.vertices()[i];
-        let rays: Vec<Vec<Q>> = nb.iter().map(|&(j, _)| sub(&p.vertices()[j], vi)).collect();
-        let cone = Cone::from_rays(&rays)?;
-        if !cone.redundant().is_empty() {
+        let minus: Vec<Q> = vi.iter().map(Q::neg).collect();
+        let (mu, w) = match cone {
+            None => {
+                let rays: Vec<Vec<Q>> =
+                    nb.iter().map(|&(j, _)| sub(&p.vertices()[j], vi)).collect();
+                simplicial_coordinates(&rays, &minus).ok_or_else(|| {
+                    CdvError::Internal(format!(
+                        "the edges at the simple vertex {i} do not span a cone containing −v_{i} in its interior"
+                    ))
+                })?
+            }
+            Some((cone, scale, count)) => {
+                let opts = DualOptions {
+                    max_simplices: count,
+                    route: DualRoute::Combinatorial,
+                };
+                let pd = polar_dual_with(&cone, &minus, &opts, &Progress::none())
+                    .map_err(|e| CdvError::Internal(format!("the cone at vertex {i}: {e}")))?;
+                let w = pd.pyramid_weights.first().cloned().ok_or_else(|| {
+                    CdvError::Internal(format!("the cone at vertex {i} has no apex"))
+                })?;
+                let mu: Vec<Q> = pd
+                    .ray_weights
+                    .iter()
+                    .zip(&scale)
+                    .map(|(m, s)| m.div(s))
+                    .collect();
+                (mu, w)
+            }
+        };
+        if mu.len() != nb.len() {
             return Err(CdvError::Internal(format!(
-                "an edge direction at vertex {i} is not an extreme ray of its cone"
+                "the cone at vertex {i} has {} ray weights for {} edges",
+                mu.len(),
+                nb.len()
             )));
         }
-        let minus: Vec<Q> = vi.iter().map(Q::neg).collect();
-        let vc = cone.vector_coordinates(&minus)?;
         for (k, &(j, e)) in nb.iter().enumerate() {
             if i < j {
-                mu_ij[e] = vc.mu[k].clone();
+                mu_ij[e] = mu[k].clone();
             } else {
-                mu_ji[e] = vc.mu[k].clone();
+                mu_ji[e] = mu[k].clone();
             }
         }
-        omega.push(vc.omega);
+        omega.push(w);
+        progress.report(STAGE_CDV_VERTICES, i as u64 + 1, n as u64);
     }
     Ok(CdvMatrix {
         p: p.clone(),
@@ -312,6 +437,105 @@ pub fn cdv_matrix<Q: ExactScalar>(p: &Polytope<Q>) -> Result<CdvMatrix<Q>, CdvEr
         mu_ji,
         omega,
     })
+}
+
+/// The cone at a vertex that is not simple: the cone, the scales of its rays, and the
+/// number of simplices its polar dual needs.
+type VertexCone<Q> = (Polytope<Q>, Vec<Q>, usize);
+
+/// Vector coordinates `Σ_k μ_k r_k = ω v` in the simplicial cone spanned by `d` linearly
+/// independent `rays` in `R^d`, for `v` in its interior: with `R c = v`,
+/// `ω = 1 / (|det R| (d − 1)! Π_k c_k)` and `μ_k = ω c_k` (see [`cdv_matrix_with`]).
+/// `None` if the rays are not `d` independent vectors or `v` is not interior (some
+/// `c_k ≤ 0`).
+fn simplicial_coordinates<Q: ExactScalar>(rays: &[Vec<Q>], v: &[Q]) -> Option<(Vec<Q>, Q)> {
+    let d = v.len();
+    if rays.len() != d || rays.iter().any(|r| r.len() != d) {
+        return None;
+    }
+    // R has the rays as columns
+    let r: Vec<Vec<Q>> = (0..d)
+        .map(|row| rays.iter().map(|ray| ray[row].clone()).collect())
+        .collect();
+    let c = solve(&r, v)?;
+    if c.iter().any(|ck| ck.sign() != Ordering::Greater) {
+        return None;
+    }
+    let denom = c
+        .iter()
+        .fold(det(&r).abs().mul(&factorial::<Q>(d - 1)), |acc, ck| {
+            acc.mul(ck)
+        });
+    let omega = denom.recip();
+    let mu = c.iter().map(|ck| omega.mul(ck)).collect();
+    Some((mu, omega))
+}
+
+/// The cone of `P` at vertex `i` (apex 0, rays the primitive edge directions `v_j − v_i` in
+/// the order of `nb`, facets `a_f·y ≤ 0` for the facets of `P` through `v_i` in `P`'s
+/// order), built from `P`'s incidences without a hull; with the scales `s_k` such that
+/// `v_j − v_i = s_k · ray_k`.
+fn tangent_cone<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    i: usize,
+    nb: &[(usize, usize)],
+) -> (Polytope<Q>, Vec<Q>) {
+    let d = p.dim();
+    let vi = &p.vertices()[i];
+    let fi = &p.vertex_facets()[i];
+    let mut rays = Vec::with_capacity(nb.len());
+    let mut scale = Vec::with_capacity(nb.len());
+    for &(j, _) in nb {
+        let r = sub(&p.vertices()[j], vi);
+        let prim: Vec<Q> = primitive_integer_vector(&r)
+            .iter()
+            .map(Q::from_int)
+            .collect();
+        let k = prim.iter().position(|c| !c.is_zero()).unwrap_or(0);
+        scale.push(r[k].div(&prim[k]));
+        rays.push(prim);
+    }
+    let facets: Vec<Inequality<Q>> = fi
+        .iter()
+        .map(|&f| {
+            let mut h = vec![Q::zero()];
+            h.extend(p.facets()[f].a.iter().cloned());
+            let h = primitive_integer_vector(&h);
+            Inequality {
+                b: Q::zero(),
+                a: h[1..].iter().map(Q::from_int).collect(),
+            }
+        })
+        .collect();
+    let ray_facets: Vec<Vec<usize>> = nb
+        .iter()
+        .map(|&(j, _)| {
+            let fj = &p.vertex_facets()[j];
+            (0..fi.len())
+                .filter(|&l| fj.binary_search(&fi[l]).is_ok())
+                .collect()
+        })
+        .collect();
+    let mut facet_rays = vec![Vec::new(); fi.len()];
+    for (k, ls) in ray_facets.iter().enumerate() {
+        for &l in ls {
+            facet_rays[l].push(k);
+        }
+    }
+    let cone = Polytope {
+        dim: d,
+        vertices: vec![vec![Q::zero(); d]],
+        rays,
+        facet_vertices: vec![vec![0]; fi.len()],
+        facets,
+        facet_rays,
+        vertex_facets: vec![(0..fi.len()).collect()],
+        ray_facets,
+        edges: Vec::new(),
+        ray_edges: (0..nb.len()).map(|k| (0, k)).collect(),
+        input_roles: (0..nb.len()).map(RowRole::Ray).collect(),
+    };
+    (cone, scale)
 }
 
 impl<Q: ExactScalar> CdvMatrix<Q> {
