@@ -11,11 +11,16 @@
 //!   `{p_f : f ∋ v_i}`;
 //! - one facet `R*_j` per extreme ray `r_j`, in the hyperplane `y·r_j = 0` (it contains 0).
 //!
-//! This module does **not** use [`crate::wachspress`] nor the vertex figures of `P`: the dual
-//! polytope is built by [`Polytope::from_vertices`] from the points `p_f` (and 0), its
-//! facets are matched to the vertices and rays of `P` by their normals, and each facet is
-//! triangulated by a pulling triangulation ([`Pull::Max`]) of the **dual polytope's own**
-//! face lattice. Each `(d − 1)`-simplex `(q_0, …, q_{d−1})` of a facet contributes
+//! This module does **not** use [`crate::wachspress`] nor the vertex figures of `P`. The
+//! dual polytope's face structure is `P`'s face lattice reversed; by default
+//! ([`DualRoute::Combinatorial`]) it is read off `P` directly, so every triangulation is
+//! counted against the simplex budget ([`dual_simplex_count`]) before any exact
+//! arithmetic. [`DualRoute::Hull`] ([`polar_dual_by_hull`], used by `verify`) instead
+//! builds the dual with [`Polytope::from_vertices`] from the points `p_f` (and 0), matches
+//! its facets to the vertices and rays of `P` by their normals, checks them against the
+//! theory and triangulates them from the **dual polytope's own** face lattice. Facets are
+//! triangulated by pulling triangulations ([`Pull::Max`]), the whole dual by
+//! [`Pull::Min`]. Each `(d − 1)`-simplex `(q_0, …, q_{d−1})` of a facet contributes
 //!
 //! - to the facet's area vector: `cof(q_1 − q_0, …, q_{d−1} − q_0) / (d − 1)!`, oriented
 //!   outward (the generalized cross product, see [`crate::linalg::cofactor_vector`]);
@@ -30,8 +35,10 @@
 //! [`canonical_function`] (all four: [`check_all`]) and, against Warren's closed form of
 //! [`crate::wachspress`] (route (b)), [`routes_agree`].
 //!
-//! Cost: one exact hull in dimension `d` of `#facets(P) (+ 1)` points, one pulling
-//! triangulation of each dual facet and one of the whole dual polytope, and per simplex
+//! Cost: a memoized count of the pulling triangulations (pure combinatorics), then the
+//! triangulations of each dual facet and of the whole dual polytope (and, for
+//! [`DualRoute::Hull`] only, one exact hull in dimension `d` of `#facets(P) (+ 1)`
+//! points), and per simplex
 //! `d + 1` integer determinants of size `d` on the homogeneous integer coordinates of the
 //! dual vertices (fraction-free; the rational formula above is the test oracle).
 

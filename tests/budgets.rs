@@ -1,0 +1,402 @@
+//! Work limits checked before the work (issue 9): the simplex budget of the polar dual
+//! (`dual::polar_dual_within`, `dual::dual_simplex_count`) and the limits of the
+//! Colin de Verdière construction (`cdv::cdv_matrix_within`) are exact at the boundary,
+//! are decided from the face lattice of `P` (so the slow cases stop at once), name the
+//! input at hand in their messages, and the `_with` variants report progress.
+//!
+//! Every expected count is derived by hand in the comment above it: a pulling triangulation
+//! of a segment or a simplex has 1 simplex, of a `k`-cube `k!`, of a polygon with `m`
+//! vertices `m − 2`.
+
+mod common;
+use common::q;
+use polardual::cdv::{
+    cdv_matrix, cdv_matrix_with, cdv_matrix_within, dual_wall_weights, CdvError, CdvLimits,
+    STAGE_CDV_VERTICES,
+};
+use polardual::cone::Cone;
+use polardual::dual::{
+    dual_simplex_count, polar_dual, polar_dual_by_hull, polar_dual_with, polar_dual_within,
+    DualError, DualFacet, DualOptions, DualPart, MAX_DUAL_SIMPLICES, STAGE_SIMPLICES,
+    STAGE_TRIANGULATIONS,
+};
+use polardual::progress::Progress;
+use polardual::{Generator, Polytope, Rational, Scalar};
+use std::sync::Mutex;
+
+fn poly(pts: &[Vec<i64>]) -> Polytope<Rational> {
+    let v: Vec<Vec<Rational>> = pts
+        .iter()
+        .map(|p| p.iter().map(|&c| q(c)).collect())
+        .collect();
+    Polytope::from_vertices(&v).unwrap()
+}
+
+fn square() -> Polytope<Rational> {
+    poly(&[vec![-1, -1], vec![1, -1], vec![1, 1], vec![-1, 1]])
+}
+
+/// `conv(±e_k)` in `R^d`, vertices `e_0, −e_0, e_1, −e_1, …`.
+fn cross(d: usize) -> Polytope<Rational> {
+    let mut pts = Vec::new();
+    for k in 0..d {
+        for s in [1, -1] {
+            let mut v = vec![0; d];
+            v[k] = s;
+            pts.push(v);
+        }
+    }
+    poly(&pts)
+}
+
+/// The cube `[−1, 1]^d`.
+fn cube(d: usize) -> Polytope<Rational> {
+    let pts: Vec<Vec<i64>> = (0..1usize << d)
+        .map(|m| {
+            (0..d)
+                .map(|k| if m >> k & 1 == 1 { 1 } else { -1 })
+                .collect()
+        })
+        .collect();
+    poly(&pts)
+}
+
+fn zero(d: usize) -> Vec<Rational> {
+    vec![Rational::zero(); d]
+}
+
+#[test]
+fn square_dual_budget_is_exact_and_its_message_describes_the_square() {
+    // The square's dual is a quadrilateral: 4 dual facets (segments, 1 simplex each) and
+    // the whole dual (a quadrilateral: 4 − 2 = 2 triangles): 6 simplices.
+    let p = square();
+    assert_eq!(dual_simplex_count(&p, usize::MAX), Ok(6));
+    assert!(polar_dual_within(&p, &zero(2), 6).is_ok());
+    // with 5, the four segments fit (4) and the whole dual (2 more) passes the limit
+    let e = polar_dual_within(&p, &zero(2), 5).unwrap_err();
+    assert_eq!(
+        e,
+        DualError::TooLarge {
+            limit: 5,
+            part: DualPart::Whole,
+            part_vertices: 4,
+            part_dim: 2,
+        }
+    );
+    // with 0, the first dual facet (of vertex 0, a segment with 2 vertices) passes it
+    let e = polar_dual_within(&p, &zero(2), 0).unwrap_err();
+    assert_eq!(
+        e,
+        DualError::TooLarge {
+            limit: 0,
+            part: DualPart::Facet(DualFacet::Vertex(0)),
+            part_vertices: 2,
+            part_dim: 1,
+        }
+    );
+    let msg = e.to_string();
+    assert!(!msg.contains("cross"), "{msg}");
+    assert!(!msg.contains("cube"), "{msg}");
+    assert!(msg.contains("more than 0 simplices"), "{msg}");
+    assert!(
+        msg.contains("the dual facet of vertex 0, a 1-dimensional face with 2 vertices"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn cross4_dual_budget_is_exact() {
+    // The dual of the 4-cross-polytope is the 4-cube: 8 dual facets (3-cubes, 3! = 6
+    // simplices each: 48) and the 4-cube itself (4! = 24): 72.
+    let p = cross(4);
+    assert_eq!(dual_simplex_count(&p, usize::MAX), Ok(72));
+    assert_eq!(dual_simplex_count(&p, 72), Ok(72));
+    assert!(polar_dual_within(&p, &zero(4), 72).is_ok());
+    assert!(matches!(
+        polar_dual_within(&p, &zero(4), 71),
+        Err(DualError::TooLarge {
+            limit: 71,
+            part: DualPart::Whole,
+            ..
+        })
+    ));
+}
+
+#[test]
+fn cross9_dual_is_refused_from_the_face_lattice() {
+    // Every dual facet of the 9-cross-polytope is an 8-cube (2^8 = 256 vertices): 8! =
+    // 40 320 simplices each. Six facets take 241 920 ≤ 250 000; the seventh (vertex 6)
+    // passes the default limit. No hull of the 2^9 = 512 dual points is computed.
+    let p = cross(9);
+    let e = polar_dual(&p, &zero(9)).unwrap_err();
+    assert_eq!(
+        e,
+        DualError::TooLarge {
+            limit: MAX_DUAL_SIMPLICES,
+            part: DualPart::Facet(DualFacet::Vertex(6)),
+            part_vertices: 256,
+            part_dim: 8,
+        }
+    );
+    // the count does not depend on the point, nor does it stop later with a larger limit
+    // than the first facets need: 7 facets (282 240) fit in 300 000, the 8th does not
+    assert!(matches!(
+        dual_simplex_count(&p, 300_000),
+        Err(DualError::TooLarge {
+            part: DualPart::Facet(DualFacet::Vertex(7)),
+            ..
+        })
+    ));
+}
+
+/// The combinatorial route (the default) and the hull route compute the same dual.
+fn routes_match(p: &Polytope<Rational>, x: &[Rational]) {
+    let a = polar_dual(p, x).unwrap();
+    let b = polar_dual_by_hull(p, x).unwrap();
+    assert_eq!(a.pyramid_weights, b.pyramid_weights);
+    assert_eq!(a.area_vectors, b.area_vectors);
+    assert_eq!(a.ray_weights, b.ray_weights);
+    assert_eq!(a.ray_area_vectors, b.ray_area_vectors);
+    assert_eq!(a.volume, b.volume);
+    assert_eq!(a.origin_vertex, b.origin_vertex);
+    assert_eq!(a.dual.vertices(), b.dual.vertices());
+    assert_eq!(a.dual.edges(), b.dual.edges());
+    assert_eq!(a.dual.input_roles(), b.dual.input_roles());
+    // the same facets (as inequalities with their vertex sets), in another order
+    let facets = |d: &polardual::dual::PolarDual<Rational>| {
+        let mut f: Vec<(Vec<Rational>, Rational, Vec<usize>)> = d
+            .dual
+            .facets()
+            .iter()
+            .zip(d.dual.facet_vertices())
+            .map(|(g, s)| (g.a.clone(), g.b.clone(), s.clone()))
+            .collect();
+        f.sort();
+        f
+    };
+    assert_eq!(facets(&a), facets(&b));
+    for (i, &k) in b.vertex_facet_of_dual.iter().enumerate() {
+        assert_eq!(
+            a.dual.facet_vertices()[a.vertex_facet_of_dual[i]],
+            b.dual.facet_vertices()[k]
+        );
+    }
+}
+
+#[test]
+fn combinatorial_and_hull_routes_agree() {
+    // bounded: the square off-centre, the 3-cube, the 4-cross-polytope
+    routes_match(
+        &square(),
+        &[Rational::from_ratio(1, 3), Rational::from_ratio(-1, 2)],
+    );
+    routes_match(
+        &cube(3),
+        &[
+            q(0),
+            Rational::from_ratio(1, 5),
+            Rational::from_ratio(-2, 3),
+        ],
+    );
+    routes_match(
+        &cross(4),
+        &[
+            Rational::from_ratio(1, 7),
+            q(0),
+            q(0),
+            Rational::from_ratio(-1, 9),
+        ],
+    );
+    // unbounded, rays spanning R^2: {x ≥ 0, y ≥ 0, x + y ≥ 1}; 0 is a dual vertex
+    let gens = vec![
+        Generator::Point(vec![q(1), q(0)]),
+        Generator::Point(vec![q(0), q(1)]),
+        Generator::Ray(vec![q(1), q(0)]),
+        Generator::Ray(vec![q(0), q(1)]),
+    ];
+    let p = Polytope::from_generators(&gens).unwrap();
+    routes_match(&p, &[q(1), q(1)]);
+    assert!(polar_dual(&p, &[q(1), q(1)])
+        .unwrap()
+        .origin_vertex
+        .is_some());
+    // unbounded, one ray: the half-strip {0 ≤ x ≤ 1, y ≥ 0}; 0 is not a dual vertex
+    let gens = vec![
+        Generator::Point(vec![q(0), q(0)]),
+        Generator::Point(vec![q(1), q(0)]),
+        Generator::Ray(vec![q(0), q(1)]),
+    ];
+    let p = Polytope::from_generators(&gens).unwrap();
+    let x = [Rational::from_ratio(1, 2), q(1)];
+    routes_match(&p, &x);
+    assert!(polar_dual(&p, &x).unwrap().origin_vertex.is_none());
+}
+
+#[test]
+fn polar_dual_reports_progress() {
+    // the square: 5 triangulations (4 dual facets and the whole dual), 6 simplices
+    let seen = Mutex::new(Vec::new());
+    let hook = |s: &str, d: u64, t: u64| seen.lock().unwrap().push((s.to_string(), d, t));
+    let pd = polar_dual_with(
+        &square(),
+        &zero(2),
+        &DualOptions::default(),
+        &Progress::new(&hook),
+    )
+    .unwrap();
+    assert_eq!(pd.volume, q(2));
+    let seen = seen.into_inner().unwrap();
+    let of = |stage: &str| -> Vec<(u64, u64)> {
+        seen.iter()
+            .filter(|(s, _, _)| s == stage)
+            .map(|&(_, d, t)| (d, t))
+            .collect()
+    };
+    assert_eq!(
+        of(STAGE_TRIANGULATIONS),
+        (1..=5).map(|d| (d, 5)).collect::<Vec<_>>()
+    );
+    assert_eq!(
+        of(STAGE_SIMPLICES),
+        (1..=6).map(|d| (d, 6)).collect::<Vec<_>>()
+    );
+}
+
+#[test]
+fn cdv_simple_vertices_closed_form_matches_the_cone_route() {
+    // Every vertex of the 4-cube is simple (4 edges), so cdv_matrix uses the closed form
+    // there; route (a) of `Cone` (the polar dual of the cone, built by the hull engine) and
+    // the dual-wall formula compute the same entries independently.
+    let p = cube(4);
+    let m = cdv_matrix(&p).unwrap();
+    assert!(m.checks().all_hold());
+    let wall = dual_wall_weights(&p).unwrap();
+    assert_eq!(m.mu_ij, wall);
+    assert_eq!(m.mu_ji, wall);
+    for i in [0, 5, 15] {
+        let vi = &p.vertices()[i];
+        let nb: Vec<(usize, usize)> = m
+            .edges
+            .iter()
+            .enumerate()
+            .filter_map(|(e, &(a, b))| (a == i).then_some((b, e)).or((b == i).then_some((a, e))))
+            .collect();
+        let rays: Vec<Vec<Rational>> = nb
+            .iter()
+            .map(|&(j, _)| {
+                p.vertices()[j]
+                    .iter()
+                    .zip(vi)
+                    .map(|(a, b)| a.sub(b))
+                    .collect()
+            })
+            .collect();
+        let minus: Vec<Rational> = vi.iter().map(Rational::neg).collect();
+        let vc = Cone::from_rays(&rays)
+            .unwrap()
+            .vector_coordinates(&minus)
+            .unwrap();
+        assert_eq!(vc.omega, m.omega[i]);
+        for (k, &(j, e)) in nb.iter().enumerate() {
+            let mine = if i < j { &m.mu_ij[e] } else { &m.mu_ji[e] };
+            assert_eq!(&vc.mu[k], mine);
+        }
+    }
+    // a simplex: every vertex simple, with awkward coordinates
+    let s = poly(&[
+        vec![3, 0, 0, -1],
+        vec![0, 2, 0, -1],
+        vec![0, 0, 5, -1],
+        vec![-1, -1, -1, -1],
+        vec![0, 0, 0, 4],
+    ]);
+    let m = cdv_matrix(&s).unwrap();
+    assert!(m.checks().all_hold());
+    assert_eq!(m.mu_ij, dual_wall_weights(&s).unwrap());
+}
+
+#[test]
+fn cdv_simplex_budget_is_exact() {
+    // The octahedron: every vertex has 4 edges and lies on 4 facets (not simple in 3D).
+    // The polar dual of its cone is a pyramid with apex 0 over a quadrilateral (the dual
+    // facet of the apex: 4 − 2 = 2 triangles), 4 triangular side facets dual to the rays
+    // (1 each) and, for the volume, the pyramid itself pulled from a base vertex: cones
+    // over the 2 side triangles missing it, 2 tetrahedra. 8 per vertex, 48 for 6 vertices.
+    let p = cross(3);
+    let at = |max_simplices| CdvLimits {
+        max_simplices,
+        ..CdvLimits::default()
+    };
+    assert!(cdv_matrix_within(&p, &at(48)).is_ok());
+    // with 47, five vertices take 40 and the sixth (vertex 5) needs 8 more
+    let e = cdv_matrix_within(&p, &at(47)).unwrap_err();
+    assert_eq!(
+        e,
+        CdvError::TooManySimplices {
+            limit: 47,
+            vertex: 5,
+            edges: 4,
+            facets: 4,
+        }
+    );
+    let msg = e.to_string();
+    assert!(msg.contains("more than 47 simplices"), "{msg}");
+    assert!(!msg.contains("cross"), "{msg}");
+    // simple vertices need no simplex: the 4-cube passes with a limit of 0
+    assert!(cdv_matrix_within(&cube(4), &at(0)).is_ok());
+}
+
+#[test]
+fn cdv_facets_at_a_vertex_limit_is_exact_and_checked_first() {
+    // every vertex of the octahedron lies on 4 facets
+    let p = cross(3);
+    let at = |max_facets_at_a_vertex| CdvLimits {
+        max_facets_at_a_vertex,
+        max_simplices: 0,
+    };
+    // 4 passes the facet limit (then the simplex limit 0 stops it at vertex 0)
+    assert!(matches!(
+        cdv_matrix_within(&p, &at(4)),
+        Err(CdvError::TooManySimplices { vertex: 0, .. })
+    ));
+    let e = cdv_matrix_within(&p, &at(3)).unwrap_err();
+    assert_eq!(
+        e,
+        CdvError::TooLarge {
+            vertex: 0,
+            facets: 4,
+            limit: 3,
+        }
+    );
+    let msg = e.to_string();
+    assert!(!msg.contains("every vertex"), "{msg}");
+    assert!(msg.contains("vertex 0 lies on 4 facets"), "{msg}");
+}
+
+#[test]
+fn cdv_11_cross_stops_before_any_cone() {
+    // each vertex of the 11-cross-polytope lies on 2^10 = 1024 facets, above 128: refused
+    // from the face lattice before any cone (its polar dual would hold a 10-cube, 10!)
+    let p = cross(11);
+    assert_eq!(
+        cdv_matrix(&p).unwrap_err(),
+        CdvError::TooLarge {
+            vertex: 0,
+            facets: 1024,
+            limit: 128,
+        }
+    );
+}
+
+#[test]
+fn cdv_reports_progress_per_vertex() {
+    let seen = Mutex::new(Vec::new());
+    let hook = |s: &str, d: u64, t: u64| seen.lock().unwrap().push((s.to_string(), d, t));
+    let m = cdv_matrix_with(&cross(3), &CdvLimits::default(), &Progress::new(&hook)).unwrap();
+    assert!(m.checks().all_hold());
+    let seen = seen.into_inner().unwrap();
+    let expect: Vec<(String, u64, u64)> = (1..=6)
+        .map(|d| (STAGE_CDV_VERTICES.to_string(), d, 6))
+        .collect();
+    assert_eq!(seen, expect);
+}
