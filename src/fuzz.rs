@@ -144,7 +144,10 @@ pub fn coords(data: &[u8]) {
     let w = p.wachspress();
     let opts = crate::wachspress::Options::default();
     let exact = w.coordinates(&x, &opts).expect("an interior point");
-    let float = w.coordinates_f64(&x, &opts).expect("an interior point");
+    // small integer input: every value is far inside the range of f64, so no refusal
+    let float = w
+        .coordinates_f64(&x, &opts)
+        .expect("an interior point of a small integer polytope");
     assert_eq!(
         exact.location,
         crate::wachspress::Location::Interior,

@@ -21,15 +21,16 @@
 //! smallest face `G ∋ x` in its own affine hull, 0 off `G`); vertex (`δ_ij`); exterior,
 //! only when asked ([`Options::extend`]): the same rational function with signed `ℓ_f`.
 //! `f64` evaluation ([`Wachspress::coordinates_f64`]) uses the same generic code with the
-//! combinatorics and the location decided exactly. Observed accuracy against the exact
-//! path on random integer polytopes at random interior points (`tests/wachspress_props.rs`,
-//! recorded in `BENCHMARKS.md`): absolute error of a coordinate at most 1.8e-15 in 2D,
-//! 2.2e-15 in 3D, 6.9e-15 in 4D, 1.4e-14 in 5D.
+//! combinatorics, the location and the slacks decided exactly, and 53-bit rounding with an
+//! unbounded exponent (so no intermediate overflow or underflow at any scale); a result that
+//! is not a normal `f64` is refused. Inside, weights and coordinates have a proven relative
+//! error bound ([`Wachspress::f64_relative_error_bound`]); gradients are checked norm-wise
+//! by `tests/wachspress_props.rs` at scales `10^-300` to `10^300`.
 
 use crate::linalg::{det_int, independent_columns};
 use crate::polytope::triangulation::{pulling_triangulation_within, Pull};
 use crate::polytope::{EdgeEnd, Generator, Polytope, PolytopeError};
-use crate::scalar::{ExactInt, ExactScalar, Scalar};
+use crate::scalar::{ExactInt, ExactScalar, Scalar, WideF64};
 use std::cmp::Ordering;
 
 /// Where a point lies relative to the polytope.
@@ -99,9 +100,13 @@ pub enum CoordError {
         "the point is a pole of the exterior extension: the Wachspress weights sum to 0 there"
     )]
     Pole,
-    /// The `f64` path was asked for, but the data (or the result) does not survive rounding
-    /// to `f64`: a value overflows, underflows to 0, or the result is not finite.
-    #[error("the polytope or the point is not representable in f64 ({0}); use the exact path")]
+    /// The `f64` path ([`Wachspress::coordinates_f64`]) was asked for, but a value of the
+    /// result is outside the normal range of `f64`: a non-zero weight, coordinate, ray weight
+    /// or ray coordinate would overflow or underflow to a subnormal number or 0, or the
+    /// largest gradient component would be below `2^-969` (where rounding to `f64` starts to
+    /// lose accuracy relative to it) or overflow. The field names the quantity. The exact path
+    /// has no such limit.
+    #[error("the {0} at this point would not be a normal f64 number (overflow, or underflow to a subnormal or 0); use the exact path")]
     NotRepresentableInF64(&'static str),
     /// The closed form needs more simplices than allowed ([`Polytope::try_wachspress`]).
     #[error("the Wachspress closed form of this polytope needs more than {limit} simplices (its vertex figures triangulate into too many pieces; a cross-polytope in d ≥ 10 does); raise the limit with --max-simplices")]
@@ -150,8 +155,13 @@ pub struct Coordinates<T> {
     /// Weights `μ_j` of the rays (empty for a bounded polytope), on the same scale as
     /// `weights`: `Σ w_i (v_i − x) + Σ μ_j r_j = 0`.
     pub ray_weights: Vec<T>,
-    /// Coordinates `b_i = w_i / Σ w`: `Σ b_i = 1` and `Σ b_i v_i + Σ (μ_j/Σw) r_j = x`.
+    /// Coordinates `b_i = w_i / Σ w`: `Σ b_i = 1` and `Σ b_i v_i + Σ c_j r_j = x`.
     pub coordinates: Vec<T>,
+    /// Normalized ray coefficients `c_j = μ_j / Σ w` (empty for a bounded polytope), the
+    /// coefficients of the rays `r_j` as stored in the polytope (primitive integer vectors) in
+    /// the exact reconstruction `Σ b_i v_i + Σ c_j r_j = x` (MATH.md, "With rays"). On the
+    /// boundary they are those of the smallest face (0 for rays off it), at a vertex 0.
+    pub ray_coordinates: Vec<T>,
     /// `∇b_i` (interior and exterior points, when asked for).
     pub gradients: Option<Vec<Vec<T>>>,
     /// The vertices of the smallest face containing the point (all vertices inside).
@@ -163,14 +173,8 @@ pub struct Coordinates<T> {
 pub struct Wachspress<Q: ExactScalar> {
     p: Polytope<Q>,
     exact: Terms<Q>,
-    float: Terms<f64>,
-    /// `true` if every value of `float` is finite and non-zero exactly where `exact` is.
-    float_ok: bool,
-}
-
-/// `true` if `f` is finite and is zero exactly when `q` is.
-fn survives<Q: ExactScalar>(q: &Q, f: f64) -> bool {
-    f.is_finite() && (f == 0.0) == q.is_zero()
+    /// The same terms rounded to 53 bits, with an unbounded exponent (never out of range).
+    float: Terms<WideF64>,
 }
 
 fn factorial<Q: Scalar>(n: usize) -> Q {
@@ -362,27 +366,11 @@ impl<Q: ExactScalar> Polytope<Q> {
         let exact = closed_form(self, &mut budget).ok_or(CoordError::TooLarge {
             limit: max_simplices,
         })?;
-        let float: Terms<f64> = exact.convert();
-        let rows_ok = exact
-            .a
-            .iter()
-            .zip(&float.a)
-            .all(|(e, f)| e.iter().zip(f).all(|(q, x)| survives(q, *x)))
-            && exact.b.iter().zip(&float.b).all(|(q, x)| survives(q, *x));
-        let terms_ok = |e: &[Vec<Term<Q>>], f: &[Vec<Term<f64>>]| {
-            e.iter()
-                .flatten()
-                .zip(f.iter().flatten())
-                .all(|(q, x)| survives(&q.coef, x.coef))
-        };
-        let float_ok = rows_ok
-            && terms_ok(&exact.vertex_terms, &float.vertex_terms)
-            && terms_ok(&exact.ray_terms, &float.ray_terms);
+        let float = exact.convert();
         Ok(Wachspress {
             p: self.clone(),
             exact,
             float,
-            float_ok,
         })
     }
 }
@@ -405,37 +393,75 @@ impl<Q: ExactScalar> Wachspress<Q> {
 
     /// Exact weights, coordinates and (optionally) gradients at `x`.
     pub fn coordinates(&self, x: &[Q], opts: &Options) -> Result<Coordinates<Q>, CoordError> {
-        self.evaluate(x, opts, &self.exact, &|v: &[Q]| v.to_vec(), &|p, y, o| {
+        self.evaluate(x, opts, &self.exact, &Q::clone, &|p, y, o| {
             p.wachspress().coordinates(y, o)
         })
     }
 
-    /// The same as [`Wachspress::coordinates`], evaluated in `f64`: the location and the
-    /// smallest face are decided exactly from `x`, the formula is evaluated in floating
-    /// point from the rounded data.
+    /// The same as [`Wachspress::coordinates`], evaluated in floating point; refused with
+    /// [`CoordError::NotRepresentableInF64`] when a returned number would be outside the
+    /// normal range of `f64`.
+    ///
+    /// How: the location, the smallest face and the slacks `ℓ_f(x)` are decided and computed
+    /// exactly; the slacks, facet normals and closed-form coefficients are rounded once to 53
+    /// bits, and the closed form is evaluated by the same generic code with every operation
+    /// rounded to 53 bits (round to nearest, as IEEE 754 doubles) but an unbounded exponent,
+    /// so that no intermediate value overflows or underflows, whatever the scale of `P` and
+    /// `x` (Wachspress coordinates are invariant under scaling both by `s`, gradients scale by
+    /// `1/s`: the evaluation works as if `P` were rescaled by an exact power of two at every
+    /// operation). Each returned number is then rounded to `f64`.
+    ///
+    /// What it promises, with `u = 2^-53` and `γ_N = N u / (1 − N u)`:
+    /// - no result is wrong because of the range of `f64`: the point is refused if a non-zero
+    ///   weight, coordinate, ray weight or ray coordinate would overflow or underflow to a
+    ///   subnormal number or 0, or if the largest gradient component (in absolute value)
+    ///   would overflow or be below `2^-969`;
+    /// - inside `P`, every weight, coordinate, ray weight and ray coordinate has relative
+    ///   error at most `γ_N` with `N = 4d + 2m + n + 2`, `d` the dimension, `m` the largest
+    ///   number of closed-form terms of one vertex or ray, `n` the number of vertices: every
+    ///   term is positive there, so products and sums of positive numbers, each rounded once,
+    ///   are all there is ([`Wachspress::f64_relative_error_bound`] returns this bound). On
+    ///   the boundary the same holds with `d`, `m`, `n` of the smallest face (it is evaluated
+    ///   as a polytope of its own); at a vertex the values are exact;
+    /// - gradients (and the exterior extension, whose terms have signs) are sums of terms
+    ///   of both signs: they keep the accuracy of their terms but can lose relative accuracy
+    ///   by cancellation, so there is no per-component relative bound. The error of a gradient
+    ///   component is at most about `γ_{N+2d}` times the same expression evaluated with
+    ///   absolute values (not computed); `tests/wachspress_props.rs` measures it relative to
+    ///   the largest gradient component of the point (norm-wise) on random polytopes at
+    ///   scales `10^-300` to `10^300`. A component far below the largest one (below
+    ///   `2^-53` times it) may come out as a subnormal number or 0, within that norm-wise
+    ///   error.
     pub fn coordinates_f64(&self, x: &[Q], opts: &Options) -> Result<Coordinates<f64>, CoordError> {
-        if !self.float_ok {
-            return Err(CoordError::NotRepresentableInF64("the facet data"));
-        }
-        if !x.iter().all(|q| survives(q, q.to_f64())) {
-            return Err(CoordError::NotRepresentableInF64("the point"));
-        }
-        let c = self.evaluate(
-            x,
-            opts,
-            &self.float,
-            &|v: &[Q]| v.iter().map(Q::to_f64).collect(),
-            &|p, y, o| p.wachspress().coordinates_f64(y, o),
-        )?;
-        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        let all_finite = finite(&c.weights)
-            && finite(&c.ray_weights)
-            && finite(&c.coordinates)
-            && c.gradients.iter().flatten().all(|g| finite(g));
-        if !all_finite {
-            return Err(CoordError::NotRepresentableInF64("the result"));
-        }
-        Ok(c)
+        narrow(self.coordinates_wide(x, opts)?)
+    }
+
+    /// The `f64` path before the final rounding to `f64`.
+    fn coordinates_wide(
+        &self,
+        x: &[Q],
+        opts: &Options,
+    ) -> Result<Coordinates<WideF64>, CoordError> {
+        self.evaluate(x, opts, &self.float, &WideF64::from_exact, &|p, y, o| {
+            p.wachspress().coordinates_wide(y, o)
+        })
+    }
+
+    /// The relative error bound `γ_N` of [`Wachspress::coordinates_f64`] at interior points:
+    /// `N = 4d + 2m + n + 2` (see there), `γ_N = N u / (1 − N u)`, `u = 2^-53`, rounded up.
+    pub fn f64_relative_error_bound(&self) -> f64 {
+        let m = self
+            .exact
+            .vertex_terms
+            .iter()
+            .chain(&self.exact.ray_terms)
+            .map(Vec::len)
+            .max()
+            .unwrap_or(0);
+        let n = 4 * self.p.dim() + 2 * m + self.p.vertices().len() + 2;
+        let nu = n as f64 * f64::EPSILON / 2.0;
+        // the quotient rounded, then enlarged by a few ulps so that it is an upper bound
+        nu / (1.0 - nu) * (1.0 + 4.0 * f64::EPSILON)
     }
 
     #[allow(clippy::type_complexity)]
@@ -444,7 +470,7 @@ impl<Q: ExactScalar> Wachspress<Q> {
         x: &[Q],
         opts: &Options,
         terms: &Terms<T>,
-        to_t: &dyn Fn(&[Q]) -> Vec<T>,
+        to_t: &dyn Fn(&Q) -> T,
         face_coords: &dyn Fn(&Polytope<Q>, &[Q], &Options) -> Result<Coordinates<T>, CoordError>,
     ) -> Result<Coordinates<T>, CoordError> {
         let d = self.p.dim();
@@ -480,10 +506,24 @@ impl<Q: ExactScalar> Wachspress<Q> {
             if total.is_zero() {
                 return Err(CoordError::Pole);
             }
-            return Ok(self.interior(Location::Exterior, &to_t(x), terms, opts, (0..nv).collect()));
+            let ell: Vec<T> = ell.iter().map(to_t).collect();
+            return Ok(interior(
+                Location::Exterior,
+                &ell,
+                terms,
+                opts,
+                (0..nv).collect(),
+            ));
         }
         if on.is_empty() {
-            return Ok(self.interior(Location::Interior, &to_t(x), terms, opts, (0..nv).collect()));
+            let ell: Vec<T> = ell.iter().map(to_t).collect();
+            return Ok(interior(
+                Location::Interior,
+                &ell,
+                terms,
+                opts,
+                (0..nv).collect(),
+            ));
         }
         // the smallest face containing x: the generators on every facet through x
         let face: Vec<usize> = (0..nv)
@@ -507,6 +547,7 @@ impl<Q: ExactScalar> Wachspress<Q> {
                 weights: c.clone(),
                 ray_weights: vec![T::zero(); nr],
                 coordinates: c,
+                ray_coordinates: vec![T::zero(); nr],
                 gradients: None,
                 face,
             });
@@ -527,20 +568,25 @@ impl<Q: ExactScalar> Wachspress<Q> {
         let cols = independent_columns(&dirs);
         let k = cols.len();
         let proj = |v: &[Q]| cols.iter().map(|&j| v[j].clone()).collect::<Vec<Q>>();
-        let (mut w, mut mu) = (zero(), vec![T::zero(); nr]);
+        let (mut w, mut b) = (zero(), zero());
+        let (mut mu, mut c) = (vec![T::zero(); nr], vec![T::zero(); nr]);
         let xk = proj(x);
         if k == 1 {
-            // an edge: linear interpolation (bounded) or v + t·r (unbounded)
+            // an edge: linear interpolation (bounded) or v + t·r (unbounded), weights on the
+            // scale Σ w = 1
             let v0 = proj(&self.p.vertices()[face[0]]);
             if face.len() == 2 {
                 let v1 = proj(&self.p.vertices()[face[1]]);
                 let t = xk[0].sub(&v0[0]).div(&v1[0].sub(&v0[0]));
-                w[face[0]] = T::from_exact(&Q::one().sub(&t));
-                w[face[1]] = T::from_exact(&t);
+                w[face[0]] = to_t(&Q::one().sub(&t));
+                w[face[1]] = to_t(&t);
+                b = w.clone();
             } else {
                 let r = proj(&self.p.rays()[face_rays[0]]);
                 w[face[0]] = T::one();
-                mu[face_rays[0]] = T::from_exact(&xk[0].sub(&v0[0]).div(&r[0]));
+                b[face[0]] = T::one();
+                mu[face_rays[0]] = to_t(&xk[0].sub(&v0[0]).div(&r[0]));
+                c[face_rays[0]] = mu[face_rays[0]].clone();
             }
         } else {
             let mut rows: Vec<Generator<Q>> = face
@@ -553,70 +599,129 @@ impl<Q: ExactScalar> Wachspress<Q> {
                     .map(|&r| Generator::Ray(proj(&self.p.rays()[r]))),
             );
             let g = Polytope::from_generators(&rows)?;
-            let c = face_coords(&g, &xk, &Options::default())?;
+            let fc = face_coords(&g, &xk, &Options::default())?;
             for (pos, &i) in face.iter().enumerate() {
-                w[i] = c.weights[pos].clone();
+                w[i] = fc.weights[pos].clone();
+                b[i] = fc.coordinates[pos].clone();
             }
             // rays of the face: their projected directions were made primitive by the
-            // face's own hull; rescale μ so that Σ μ_j r_j is unchanged
+            // face's own hull; rescale μ and c so that Σ μ_j r_j and Σ c_j r_j are unchanged
             for (pos, &r) in face_rays.iter().enumerate() {
                 let full = proj(&self.p.rays()[r]);
                 let prim = &g.rays()[pos];
                 let j = full.iter().position(|x| !x.is_zero()).unwrap_or(0);
-                let s = prim[j].div(&full[j]);
-                mu[r] = c.ray_weights[pos].mul(&T::from_exact(&s));
+                let s = to_t(&prim[j].div(&full[j]));
+                mu[r] = fc.ray_weights[pos].mul(&s);
+                c[r] = fc.ray_coordinates[pos].mul(&s);
             }
         }
-        let total = w.iter().fold(T::zero(), |s, x| s.add(x));
-        let coordinates = w.iter().map(|x| x.div(&total)).collect();
         Ok(Coordinates {
             location: Location::Boundary,
             weights: w,
             ray_weights: mu,
-            coordinates,
+            coordinates: b,
+            ray_coordinates: c,
             gradients: None,
             face,
         })
     }
+}
 
-    fn interior<T: Scalar>(
-        &self,
-        location: Location,
-        x: &[T],
-        terms: &Terms<T>,
-        opts: &Options,
-        face: Vec<usize>,
-    ) -> Coordinates<T> {
-        let ell = terms.slacks(x);
-        let (w, mu) = terms.weights(&ell);
-        let total = w.iter().fold(T::zero(), |s, x| s.add(x));
-        let coordinates: Vec<T> = w.iter().map(|x| x.div(&total)).collect();
-        let gradients = opts.gradient.then(|| {
-            let gw = terms.weight_gradients(&ell);
-            let d = terms.dim;
-            let mut gtot = vec![T::zero(); d];
-            for g in &gw {
-                for (s, x) in gtot.iter_mut().zip(g) {
-                    s.add_assign(x);
+/// The closed form at a point off every facet hyperplane, from its slacks `ell`: interior
+/// (all positive) or exterior (signed).
+fn interior<T: Scalar>(
+    location: Location,
+    ell: &[T],
+    terms: &Terms<T>,
+    opts: &Options,
+    face: Vec<usize>,
+) -> Coordinates<T> {
+    let (w, mu) = terms.weights(ell);
+    let total = w.iter().fold(T::zero(), |s, x| s.add(x));
+    let coordinates: Vec<T> = w.iter().map(|x| x.div(&total)).collect();
+    let ray_coordinates = mu.iter().map(|x| x.div(&total)).collect();
+    let gradients = opts.gradient.then(|| {
+        let gw = terms.weight_gradients(ell);
+        let d = terms.dim;
+        let mut gtot = vec![T::zero(); d];
+        for g in &gw {
+            for (s, x) in gtot.iter_mut().zip(g) {
+                s.add_assign(x);
+            }
+        }
+        gw.iter()
+            .zip(&coordinates)
+            .map(|(g, b)| {
+                g.iter()
+                    .zip(&gtot)
+                    .map(|(gi, ti)| gi.sub(&b.mul(ti)).div(&total))
+                    .collect()
+            })
+            .collect()
+    });
+    Coordinates {
+        location,
+        weights: w,
+        ray_weights: mu,
+        coordinates,
+        ray_coordinates,
+        gradients,
+        face,
+    }
+}
+
+/// The final rounding of the `f64` path: every number to the nearest `f64`, refused when a
+/// non-zero value would not be a normal `f64`, or when the largest gradient component would
+/// overflow or be below `2^-969` (see [`Wachspress::coordinates_f64`]).
+fn narrow(c: Coordinates<WideF64>) -> Result<Coordinates<f64>, CoordError> {
+    let values = |v: &[WideF64], what: &'static str| -> Result<Vec<f64>, CoordError> {
+        v.iter()
+            .map(|x| {
+                if x.is_zero() {
+                    return Ok(0.0);
+                }
+                let f = x.to_f64();
+                if f.is_normal() {
+                    Ok(f)
+                } else {
+                    Err(CoordError::NotRepresentableInF64(what))
+                }
+            })
+            .collect()
+    };
+    let gradients = match &c.gradients {
+        None => None,
+        Some(g) => {
+            let mut largest = WideF64::zero();
+            for x in g.iter().flatten() {
+                let a = x.abs();
+                // NaN (never produced from finite data) makes the check below fail
+                if a.partial_cmp(&largest) != Some(Ordering::Less) {
+                    largest = a;
                 }
             }
-            gw.iter()
-                .zip(&coordinates)
-                .map(|(g, b)| {
-                    g.iter()
-                        .zip(&gtot)
-                        .map(|(gi, ti)| gi.sub(&b.mul(ti)).div(&total))
-                        .collect()
-                })
-                .collect()
-        });
-        Coordinates {
-            location,
-            weights: w,
-            ray_weights: mu,
-            coordinates,
-            gradients,
-            face,
+            let top = largest.to_f64();
+            let floor = f64::MIN_POSITIVE * 2f64.powi(53); // 2^-969
+            let in_range = top.is_finite() && top >= floor;
+            if !largest.is_zero() && !in_range {
+                return Err(CoordError::NotRepresentableInF64(
+                    "largest gradient component",
+                ));
+            }
+            Some(
+                g.iter()
+                    .map(|v| v.iter().map(WideF64::to_f64).collect())
+                    .collect(),
+            )
         }
-    }
+    };
+    Ok(Coordinates {
+        location: c.location,
+        weights: values(&c.weights, "weight")?,
+        ray_weights: values(&c.ray_weights, "ray weight")?,
+        coordinates: values(&c.coordinates, "coordinate")?,
+        ray_coordinates: values(&c.ray_coordinates, "ray coordinate")?,
+        gradients,
+        face: c.face,
+    })
 }

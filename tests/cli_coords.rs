@@ -634,8 +634,9 @@ fn dual_of_an_unbounded_polyhedron_includes_the_origin() {
 #[test]
 fn f64_path_refuses_data_that_does_not_survive_rounding() {
     // the triangle (0,0), (1e-400, 0), (0, 1e-400): exact coordinates at (1e-401, 1e-401)
-    // are 4/5, 1/10, 1/10 (barycentric, by hand); in f64 every vertex rounds to 0 and the
-    // facet x + y ≤ 10^-400 has the primitive integer normal (10^400, 10^400), beyond f64
+    // are 4/5, 1/10, 1/10 (barycentric, by hand); the f64 path evaluates with an unbounded
+    // exponent, but the weights (|det| / Π ℓ with slacks near 10^-401, so near 10^802) are
+    // beyond f64, and a wrong number is never printed
     let f = write_temp(
         "tiny.ext",
         "begin\n3 3 rational\n1 0 0\n1 1e-400 0\n1 0 1e-400\nend\n",
@@ -646,5 +647,5 @@ fn f64_path_refuses_data_that_does_not_survive_rounding() {
         vec!["4/5", "1/10", "1/10"]
     );
     let o = run(&["coords", &f, "--at", "1e-401,1e-401", "--f64"]);
-    assert_one_line_error(&o, &["not representable in f64"]);
+    assert_one_line_error(&o, &["weight", "would not be a normal f64 number"]);
 }

@@ -260,3 +260,91 @@ fn pole_of_the_exterior_extension() {
     assert_eq!(c.location, Location::Exterior);
     assert_identities(&p, &[r(5, 1), r(3, 1)], &c.coordinates);
 }
+
+/// Issue 9: the `f64` path on the pyramid over the square `[−1, 1]² × {0}` with apex
+/// `(0, 0, 1)`, scaled by `s`, at `s·(1/10, 1/5, 1/4)`. Before the fix the gradients at
+/// `s = 10^90` came out all zero (exit 0) and at `10^80` with relative errors near 1e-4.
+/// The expected values are the exact path's (its coordinates are checked here by partition
+/// of unity and linear precision; its gradients by `Σ ∇b_i = 0`), scaled: coordinates are
+/// invariant under `P, x ↦ sP, sx`, gradients scale by `1/s` (checked exactly below).
+#[test]
+fn f64_path_on_a_scaled_pyramid() {
+    let base = ints(&[
+        vec![-1, -1, 0],
+        vec![1, -1, 0],
+        vec![1, 1, 0],
+        vec![-1, 1, 0],
+        vec![0, 0, 1],
+    ]);
+    let x1 = vec![r(1, 10), r(1, 5), r(1, 4)];
+    let opts = Options {
+        gradient: true,
+        extend: false,
+    };
+    let p1 = Polytope::from_vertices(&base).unwrap();
+    let e1 = p1.wachspress().coordinates(&x1, &opts).unwrap();
+    assert_identities(&p1, &x1, &e1.coordinates);
+    let g1 = e1.gradients.clone().unwrap();
+    for k in 0..3 {
+        let s = g1.iter().fold(Rational::zero(), |s, g| s.add(&g[k]));
+        assert_eq!(s, Rational::zero(), "Σ ∇b_i = 0, component {k}");
+    }
+    let ten = |k: u32| (0..k).fold(r(1, 1), |a, _| a.mul(&r(10, 1)));
+    for (s, ok) in [
+        (ten(80), true),
+        (ten(90), true),
+        (r(1, 1).div(&ten(90)), true),
+        (ten(300), false),
+        (r(1, 1).div(&ten(300)), false),
+    ] {
+        let p = Polytope::from_vertices(
+            &base
+                .iter()
+                .map(|v| v.iter().map(|c| c.mul(&s)).collect())
+                .collect::<Vec<_>>(),
+        )
+        .unwrap();
+        let x: Vec<Rational> = x1.iter().map(|c| c.mul(&s)).collect();
+        let w = p.wachspress();
+        let exact = w.coordinates(&x, &opts).unwrap();
+        assert_eq!(exact.coordinates, e1.coordinates, "scale invariance");
+        let g: Vec<Vec<Rational>> = g1
+            .iter()
+            .map(|v| v.iter().map(|c| c.div(&s)).collect())
+            .collect();
+        assert_eq!(exact.gradients.as_ref(), Some(&g), "gradients scale by 1/s");
+        match w.coordinates_f64(&x, &opts) {
+            Ok(f) => {
+                assert!(ok, "scale {}: expected a refusal", s.to_f64());
+                // coordinates: the proven relative bound of the f64 path
+                let bound = w.f64_relative_error_bound();
+                for (a, b) in f.coordinates.iter().zip(&exact.coordinates) {
+                    let e = Rational::from_f64(*a).unwrap().sub(b).abs().div(b);
+                    assert!(e.to_f64() <= bound, "scale {}: {e}", s.to_f64());
+                }
+                // gradients, norm-wise: every component within 1e-14 of the largest (about
+                // 45 u; the observed error is below 2 u, see tests/wachspress_props.rs)
+                let top = g.iter().flatten().fold(Rational::zero(), |m, c| {
+                    let a = c.abs();
+                    if a > m {
+                        a
+                    } else {
+                        m
+                    }
+                });
+                for (fv, ev) in f.gradients.unwrap().iter().zip(&g) {
+                    for (a, b) in fv.iter().zip(ev) {
+                        let e = Rational::from_f64(*a).unwrap().sub(b).abs().div(&top);
+                        assert!(e.to_f64() <= 1e-14, "scale {}: {e}", s.to_f64());
+                    }
+                }
+            }
+            // 10^300: the gradients (near 10^-301) are below 2^-969; 10^-300: the weights
+            // (near 10^900) overflow
+            Err(CoordError::NotRepresentableInF64(what)) => {
+                assert!(!ok, "scale {}: refused ({what})", s.to_f64())
+            }
+            Err(e) => panic!("{e:?}"),
+        }
+    }
+}

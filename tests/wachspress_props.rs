@@ -21,11 +21,14 @@
 //!
 //! Observed accuracy of the `f64` path (release build, the deterministic runs of
 //! [`f64_path_accuracy`], 200 draws per dimension, integer vertices, random interior
-//! points with weights 1..=50; 2026-12): max |b_f64 − b| over all coordinates
-//! 2D 8.1e-16, 3D 5.3e-16, 4D 1.2e-15, 5D 9.0e-15; max relative error per coordinate
-//! 2D 2.9e-15, 3D 2.8e-15, 4D 4.1e-14, 5D 6.8e-14. With `PROPTEST_CASES=1500`: max abs
-//! 2D 1.8e-15, 3D 2.2e-15, 4D 6.9e-15, 5D 1.4e-14; max relative 2D 2.8e-14, 3D 2.9e-14,
-//! 4D 1.5e-13, 5D 9.2e-14 (the test prints the current values with `--nocapture`).
+//! points with weights 1..=50; 2026-12, after issue 9, exact slacks rounded once): max
+//! |b_f64 − b| over all coordinates 2D 1.0e-16, 3D 1.1e-16, 4D 1.2e-16, 5D 1.1e-16; max
+//! relative error per coordinate 2D 4.3e-16, 3D 5.0e-16, 4D 4.9e-16, 5D 6.6e-16 (before:
+//! slacks in f64, relative errors up to 6.8e-14 in 5D). [`f64_path_at_all_scales`]: scales
+//! `10^-300` to `10^300`, 96 draws × 3 points: every relative error of a weight or
+//! coordinate below its proven bound (at most 0.93 of it; edge points, whose bound is
+//! `u`, come closest), gradients norm-wise at most 1.1e-15 (1.0e-14 with
+//! `PROPTEST_CASES=3000`).
 
 use polardual::check;
 use polardual::dual::{self, polar_dual};
@@ -470,4 +473,261 @@ fn f64_path_accuracy() {
             count.get()
         );
     }
+}
+
+// ---------------------------------------------------------------------------------------
+// The f64 path at every scale (issue 9).
+
+#[cfg(not(feature = "proptest"))]
+#[allow(dead_code)]
+#[path = "../src/strategies.rs"]
+mod strategies;
+use polardual::linalg;
+#[cfg(feature = "proptest")]
+use polardual::strategies;
+
+use polardual::wachspress::{CoordError, Coordinates};
+
+/// `base^k` as an exact rational (`k` of either sign).
+fn power(base: i64, k: i32) -> Rational {
+    let b = if k >= 0 {
+        q(base)
+    } else {
+        Rational::from_ratio(1, base)
+    };
+    (0..k.unsigned_abs()).fold(q(1), |acc, _| acc.mul(&b))
+}
+
+/// `|f − e|` exactly, as the nearest double.
+fn abs_err(f: f64, e: &Rational) -> Rational {
+    Rational::from_f64(f).expect("finite").sub(e).abs()
+}
+
+/// The relative error bound of the f64 path at a point whose smallest face is
+/// `c.face` (MATH: the face is evaluated as a polytope of its own, so its own bound applies):
+/// the face rebuilt here in a coordinate chart of its affine hull.
+fn face_bound(p: &Polytope<Rational>, c: &Coordinates<Rational>) -> f64 {
+    if c.face.len() == p.vertices().len() {
+        return p.wachspress().f64_relative_error_bound();
+    }
+    if c.face.len() == 1 {
+        return 0.0; // a vertex: δ_ij, exact
+    }
+    if c.face.len() == 2 {
+        // an edge: `t` and `1 − t` computed exactly, each rounded once
+        return f64::EPSILON / 2.0;
+    }
+    let vs: Vec<&Vec<Rational>> = c.face.iter().map(|&i| &p.vertices()[i]).collect();
+    let dirs: Vec<Vec<Rational>> = vs[1..].iter().map(|v| sub(v, vs[0])).collect();
+    let cols = linalg::independent_columns(&dirs);
+    let rows: Vec<Vec<Rational>> = vs
+        .iter()
+        .map(|v| cols.iter().map(|&j| v[j].clone()).collect())
+        .collect();
+    Polytope::from_vertices(&rows)
+        .expect("a face is a polytope in its own affine hull")
+        .wachspress()
+        .f64_relative_error_bound()
+}
+
+/// The largest relative errors of one `f64` result against the exact one: over weights and
+/// coordinates (`|w̃ − w| / |w|`, and `w̃ = 0` required where `w = 0`), and of the gradients
+/// norm-wise (`max_{i,k} |g̃_ik − g_ik| / max_{i,k} |g_ik|`).
+fn relative_errors(
+    e: &Coordinates<Rational>,
+    f: &Coordinates<f64>,
+) -> Result<(f64, f64), TestCaseError> {
+    prop_assert_eq!(e.location, f.location);
+    prop_assert_eq!(&e.face, &f.face);
+    let mut rel: f64 = 0.0;
+    for (fv, ev) in [(&f.weights, &e.weights), (&f.coordinates, &e.coordinates)] {
+        for (x, y) in fv.iter().zip(ev) {
+            if y.is_zero() {
+                prop_assert_eq!(*x, 0.0);
+            } else {
+                rel = rel.max(abs_err(*x, y).div(&y.abs()).to_f64());
+            }
+        }
+    }
+    let mut grad: f64 = 0.0;
+    prop_assert_eq!(e.gradients.is_some(), f.gradients.is_some());
+    if let (Some(ge), Some(gf)) = (&e.gradients, &f.gradients) {
+        let top = ge
+            .iter()
+            .flatten()
+            .map(Scalar::abs)
+            .fold(q(0), |m, a| if a > m { a } else { m });
+        let worst = ge
+            .iter()
+            .flatten()
+            .zip(gf.iter().flatten())
+            .map(|(y, x)| abs_err(*x, y))
+            .fold(q(0), |m, a| if a > m { a } else { m });
+        grad = worst.div(&top).to_f64();
+    }
+    Ok((rel, grad))
+}
+
+/// `true` if every non-zero exact weight and coordinate is a double between `2^-1000` and
+/// `2^1000` and the largest gradient component between `2^-960` and `2^1000`: far enough from
+/// the range limits that the f64 path must not refuse.
+fn comfortably_in_range(e: &Coordinates<Rational>) -> bool {
+    let ok = |x: &Rational, lo: i32| {
+        x.is_zero() || {
+            let a = x.abs().to_f64();
+            a >= 2f64.powi(lo) && a <= 2f64.powi(1000)
+        }
+    };
+    e.weights.iter().chain(&e.coordinates).all(|x| ok(x, -1000))
+        && e.gradients.as_ref().is_none_or(|g| {
+            let top = g
+                .iter()
+                .flatten()
+                .map(Scalar::abs)
+                .fold(q(0), |m, a| if a > m { a } else { m });
+            ok(&top, -960)
+        })
+}
+
+/// The gradient tolerance of [`f64_path_at_all_scales`], norm-wise (largest absolute error
+/// of a component over the largest component). There is no a priori bound (signed sums,
+/// see `Wachspress::coordinates_f64`); see that test for the observed maximum.
+const GRADIENT_TOLERANCE: f64 = 1e-12;
+
+/// One case of [`f64_path_at_all_scales`]: returns (largest relative error over its bound,
+/// largest norm-wise gradient error, results, refusals).
+fn f64_at_scale(
+    pts: &[Vec<Rational>],
+    s: &Rational,
+    w: &[i64],
+) -> Result<(f64, f64, u32, u32), TestCaseError> {
+    let unscaled = Polytope::from_vertices(pts).expect("valid");
+    let scaled: Vec<Vec<Rational>> = pts
+        .iter()
+        .map(|v| v.iter().map(|x| x.mul(s)).collect())
+        .collect();
+    let p = Polytope::from_vertices(&scaled).expect("valid");
+    let n = p.vertices().len();
+    // interior: all vertices; a facet: the vertices of facet 0; an edge: edge 0
+    let facet: Vec<usize> = (0..n)
+        .filter(|&i| p.vertex_facets()[i].contains(&0))
+        .collect();
+    let (e0, e1) = p.edges()[0];
+    let wp = p.wachspress();
+    let wu = unscaled.wachspress();
+    let mut out = (0.0f64, 0.0f64, 0u32, 0u32);
+    for (set, gradient) in [
+        ((0..n).collect::<Vec<_>>(), true),
+        (facet, false),
+        (vec![e0, e1], false),
+    ] {
+        let lam = normalized(&set.iter().map(|&i| w[i]).collect::<Vec<_>>());
+        let verts: Vec<Vec<Rational>> = set.iter().map(|&i| p.vertices()[i].clone()).collect();
+        let x = combine(&lam, &verts);
+        let opts = Options {
+            gradient,
+            extend: false,
+        };
+        let exact = wp.coordinates(&x, &opts).unwrap();
+        // scale invariance of the exact path (MATH.md: invariance under affine maps)
+        let xu: Vec<Rational> = x.iter().map(|c| c.div(s)).collect();
+        prop_assert_eq!(
+            &wu.coordinates(&xu, &opts).unwrap().coordinates,
+            &exact.coordinates
+        );
+        match wp.coordinates_f64(&x, &opts) {
+            Ok(f) => {
+                let (rel, grad) = relative_errors(&exact, &f)?;
+                let bound = face_bound(&p, &exact);
+                prop_assert!(
+                    rel <= bound,
+                    "relative error {} > bound {} at scale {}",
+                    rel,
+                    bound,
+                    s.to_f64()
+                );
+                prop_assert!(
+                    grad <= GRADIENT_TOLERANCE,
+                    "gradient error {} at scale {}",
+                    grad,
+                    s.to_f64()
+                );
+                if bound > 0.0 {
+                    out.0 = out.0.max(rel / bound);
+                }
+                out.1 = out.1.max(grad);
+                out.2 += 1;
+            }
+            Err(CoordError::NotRepresentableInF64(_)) => {
+                prop_assert!(
+                    !comfortably_in_range(&exact),
+                    "refused at scale {} although in range",
+                    s.to_f64()
+                );
+                out.3 += 1;
+            }
+            Err(e) => prop_assert!(false, "untyped refusal {:?}", e),
+        }
+    }
+    Ok(out)
+}
+
+/// The f64 path on random polytopes in 2–4D (`strategies::polytope_with_interior_point`)
+/// scaled by `10^k` (`|k| ≤ 300`) or `2^k` (`|k| ≤ 1000`), exact rational factors applied
+/// to the vertices and the point, at an interior point (a random positive combination of
+/// the vertices, with gradients), a point inside a facet and a point inside an edge (random
+/// positive combinations of their vertices). Every `Ok` result agrees with the exact one:
+/// weights and coordinates to the relative bound `Wachspress::f64_relative_error_bound` of
+/// the smallest face (a proven bound, see `coordinates_f64`), gradients norm-wise to
+/// [`GRADIENT_TOLERANCE`]; every refusal is `CoordError::NotRepresentableInF64`, and only
+/// where an exact value is near or beyond the range of `f64` ([`comfortably_in_range`]
+/// fails). The exact coordinates are also checked to be scale-invariant (`==` against the
+/// unscaled polytope). Deterministic, so the printed maxima (`--nocapture`) are
+/// reproducible.
+#[test]
+fn f64_path_at_all_scales() {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(96u32);
+    let mut runner = TestRunner::new_with_rng(
+        ProptestConfig {
+            cases,
+            failure_persistence: None,
+            ..ProptestConfig::default()
+        },
+        TestRng::deterministic_rng(RngAlgorithm::ChaCha),
+    );
+    let total = std::cell::Cell::new((0.0f64, 0.0f64, 0u32, 0u32));
+    let strategy = (2usize..=4).prop_flat_map(|d| {
+        (
+            strategies::polytope_with_interior_point(d),
+            prop::bool::ANY,
+            -1000i32..=1000,
+            vec(1i64..=50, 14),
+        )
+    });
+    runner
+        .run(&strategy, |((pts, _), ten, k, w)| {
+            let s = if ten {
+                power(10, k * 3 / 10)
+            } else {
+                power(2, k)
+            };
+            let r = f64_at_scale(&pts, &s, &w)?;
+            let t = total.get();
+            total.set((t.0.max(r.0), t.1.max(r.1), t.2 + r.2, t.3 + r.3));
+            Ok(())
+        })
+        .unwrap();
+    let t = total.get();
+    println!(
+        "f64 at all scales: {} points, {} refused; max relative error / its bound {:.3}; max gradient error (norm-wise) {:.2e}",
+        t.2 + t.3,
+        t.3,
+        t.0,
+        t.1
+    );
+    // the test must exercise both outcomes
+    assert!(t.2 > 0 && t.3 > 0, "{t:?}");
 }

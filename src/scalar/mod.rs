@@ -20,6 +20,9 @@ mod malachite;
 mod num;
 #[cfg(feature = "rug")]
 mod rug;
+mod wide;
+
+pub(crate) use wide::WideF64;
 
 #[cfg(not(any(feature = "malachite", feature = "num", feature = "rug")))]
 compile_error!("polardual needs at least one exact backend: enable `malachite`, `num` or `rug`");
@@ -226,7 +229,6 @@ pub trait ExactInt: Clone + Eq + Ord + Hash + Debug + Display + Send + Sync + 's
 /// number of significant bits; when `sticky` is set it must have at least 55 (two more
 /// than the 53 of a double) so that the discarded tail stays below the rounding bit.
 /// Constant time.
-#[cfg_attr(not(any(feature = "num", feature = "rug")), allow(dead_code))]
 pub(crate) fn nearest_f64(negative: bool, m: u64, e: i64, sticky: bool) -> f64 {
     debug_assert!(
         !sticky || m >= 1 << 54,
