@@ -630,6 +630,27 @@ fn linear_precision_can_fail() {
 }
 
 #[test]
+fn ray_coordinates_can_fail() {
+    let (p, s) = prism_ray();
+    assert!(check::check_ray_coordinates(&p, &s).holds);
+    assert!(check::coordinate_checks(&p)
+        .iter()
+        .any(|c| c.identity == check::RAY_COORDINATES && c.holds));
+    let g = generic(&s);
+    // the raw μ reported as the coefficient (the issue-9 bug)
+    let mut bad = s.clone();
+    bad[g].coords.ray_coordinates[0] = bad[g].coords.ray_weights[0].clone();
+    assert!(!check::check_ray_coordinates(&p, &bad).holds);
+    // c and μ consistent, but not reconstructing x
+    let mut bad = s.clone();
+    let c = bad[g].coords.ray_coordinates[0].mul(&r(3, 2));
+    let m = bad[g].coords.ray_weights[0].mul(&r(3, 2));
+    bad[g].coords.ray_coordinates[0] = c;
+    bad[g].coords.ray_weights[0] = m;
+    assert!(!check::check_ray_coordinates(&p, &bad).holds);
+}
+
+#[test]
 fn non_negative_inside_can_fail() {
     let (p, s) = pentagon();
     assert!(check::check_non_negative_inside(&p, &s).holds);

@@ -348,3 +348,85 @@ fn f64_path_on_a_scaled_pyramid() {
         }
     }
 }
+
+/// The strip `[−1, 1] × [−1, ∞)`: vertices `(−1, −1)`, `(1, −1)`, ray `(0, 1)`, at `(0, 5)`
+/// (issue 9: the CLI printed the raw `μ = 2` where the reconstruction needs `c = 6`).
+///
+/// By hand: `Σ b_i v_i + c r = x` with `b_0 + b_1 = 1`: the first coordinate gives
+/// `−b_0 + b_1 = 0`, so `b_0 = b_1 = 1/2`; the second `−1 + c = 5`, so `c = 6`. The raw
+/// values from Warren's form: facets `−x ≤ 1`, `x ≤ 1`, `−y ≤ 1` with slacks 1, 1, 6 at x;
+/// each vertex has one simplex of two facets with `|det| = 1`, so `w_0 = w_1 = 1/(1·6) =
+/// 1/6`, `W = 1/3`; the ray's dual facet has one term per vertex (the facet of the edge
+/// towards the ray, `|det(a_f, r)| / |r|² = 1`, over its slack 1): `μ = 2`; and indeed
+/// `c = μ / W = 6`, and eq. (1) `Σ w_i (v_i − x) + μ r = (1/6)(−1, −6) + (1/6)(1, −6) +
+/// 2 (0, 1) = 0`. At the boundary point `(1, 5)` (on the unbounded edge `(1, −1) + t (0, 1)`,
+/// `t = 6`): `b = (0, 1)`, `c = 6`. Outside, at `(3, 5)` (`--extend`), the same rational
+/// function with signed slacks `4, −2, 6`: `w_0 = 1/(4·6) = 1/24`, `w_1 = 1/(−2·6) = −1/12`,
+/// `W = −1/24`, `μ = 1/4 − 1/2 = −1/4`, so `b = (−1, 2)`, `c = 6`: `−1·(−1, −1) + 2·(1, −1)
+/// + 6·(0, 1) = (3, 5)`.
+#[test]
+fn strip_ray_coordinates_by_hand() {
+    let g = vec![
+        Generator::Point(vec![r(-1, 1), r(-1, 1)]),
+        Generator::Point(vec![r(1, 1), r(-1, 1)]),
+        Generator::Ray(vec![r(0, 1), r(1, 1)]),
+    ];
+    let p = Polytope::from_generators(&g).unwrap();
+    assert_eq!(p.rays(), &[vec![r(0, 1), r(1, 1)]]);
+    let w = p.wachspress();
+    let c = w
+        .coordinates(&[r(0, 1), r(5, 1)], &Options::default())
+        .unwrap();
+    assert_eq!(c.location, Location::Interior);
+    assert_eq!(c.weights, vec![r(1, 6), r(1, 6)]);
+    assert_eq!(c.ray_weights, vec![r(2, 1)]);
+    assert_eq!(c.coordinates, vec![r(1, 2), r(1, 2)]);
+    assert_eq!(c.ray_coordinates, vec![r(6, 1)]);
+    let f = w
+        .coordinates_f64(&[r(0, 1), r(5, 1)], &Options::default())
+        .unwrap();
+    // every value is a small dyadic or 1/6: the f64 path rounds 1/6 once (relative error
+    // below its proven bound), the others are exact
+    assert_eq!(f.coordinates, vec![0.5, 0.5]);
+    assert_eq!(f.ray_coordinates, vec![6.0]);
+    assert_eq!(f.ray_weights, vec![2.0]);
+    let b = w
+        .coordinates(&[r(1, 1), r(5, 1)], &Options::default())
+        .unwrap();
+    assert_eq!(b.location, Location::Boundary);
+    assert_eq!(b.coordinates, vec![r(0, 1), r(1, 1)]);
+    assert_eq!(b.ray_coordinates, vec![r(6, 1)]);
+    let ext = Options {
+        gradient: false,
+        extend: true,
+    };
+    let e = w.coordinates(&[r(3, 1), r(5, 1)], &ext).unwrap();
+    assert_eq!(e.location, Location::Exterior);
+    assert_eq!(e.weights, vec![r(1, 24), r(-1, 12)]);
+    assert_eq!(e.ray_weights, vec![r(-1, 4)]);
+    assert_eq!(e.coordinates, vec![r(-1, 1), r(2, 1)]);
+    assert_eq!(e.ray_coordinates, vec![r(6, 1)]);
+}
+
+/// `InputOrder` reports the ray coordinates against the ray **as written in the input**: the
+/// strip with its ray written `(0, 3)` (primitive `(0, 1)`): `c_in · (0, 3) = 6 · (0, 1)`,
+/// so `c_in = 2` (and `μ_in = 2/3`), at `(0, 5)` as in [`strip_ray_coordinates_by_hand`].
+#[test]
+fn strip_ray_coordinates_in_input_order() {
+    use polardual::io::{InputOrder, Rows};
+    let g = vec![
+        Generator::Ray(vec![r(0, 1), r(3, 1)]),
+        Generator::Point(vec![r(-1, 1), r(-1, 1)]),
+        Generator::Point(vec![r(1, 1), r(-1, 1)]),
+    ];
+    let p = Polytope::from_generators(&g).unwrap();
+    let order = InputOrder::new(&p, &Rows::Generators(g));
+    let c = p
+        .wachspress()
+        .coordinates(&[r(0, 1), r(5, 1)], &Options::default())
+        .unwrap();
+    let rep = order.report(&c);
+    assert_eq!(rep.coordinates, vec![r(1, 2), r(1, 2)]);
+    assert_eq!(rep.ray_weights, vec![r(2, 3)]);
+    assert_eq!(rep.ray_coordinates, vec![r(2, 1)]);
+}

@@ -731,3 +731,101 @@ fn f64_path_at_all_scales() {
     // the test must exercise both outcomes
     assert!(t.2 > 0 && t.3 > 0, "{t:?}");
 }
+
+// ---------------------------------------------------------------------------------------
+// Normalized ray coefficients on unbounded polyhedra (issue 9).
+
+/// `Σ b_i v_i + Σ c_j r_j == x` and `Σ b_i == 1`, exactly, for the polytope's vertices and
+/// rays and, through `InputOrder::report`, for the input rows as written.
+fn assert_reconstruction(
+    p: &Polytope<Rational>,
+    rows: &[Generator<Rational>],
+    c: &Coordinates<Rational>,
+    x: &[Rational],
+) -> Result<(), TestCaseError> {
+    prop_assert_eq!(sum(&c.coordinates), q(1));
+    prop_assert_eq!(c.ray_coordinates.len(), p.rays().len());
+    let mut y = combine(&c.coordinates, p.vertices());
+    let r = combine(&c.ray_coordinates, p.rays());
+    y = y.iter().zip(&r).map(|(a, b)| a.add(b)).collect();
+    prop_assert_eq!(&y, x, "Σ b_i v_i + Σ c_j r_j at {:?}", c.location);
+    let order = polardual::io::InputOrder::new(p, &polardual::io::Rows::Generators(rows.to_vec()));
+    let rep = order.report(c);
+    let mut y = combine(&rep.coordinates, order.vertices());
+    let r = combine(&rep.ray_coordinates, order.rays());
+    y = y.iter().zip(&r).map(|(a, b)| a.add(b)).collect();
+    prop_assert_eq!(&y, x, "in input order at {:?}", c.location);
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config(96))]
+
+    /// Random unbounded pointed polyhedra in 2–4D (`strategies::unbounded_generators`): the
+    /// normalized ray coefficients `c_j = μ_j / Σ w` reconstruct the point exactly (MATH.md,
+    /// "With rays"), at an interior point (positive combination of all vertices plus a
+    /// positive combination of all rays: in the relative interior of `conv V + cone R`), a
+    /// point inside facet 0 (the same over the vertices and rays on it), and an exterior
+    /// point with `extend` (the interior point moved against the rays; skipped where it
+    /// stays inside, lands on a facet hyperplane or at a pole). The `f64` path gives the
+    /// same `c_j` to its proven relative bound at the interior point.
+    #[test]
+    fn ray_coordinates_reconstruct_the_point(
+        rows in (2usize..=4).prop_flat_map(strategies::unbounded_generators),
+        w in vec(1i64..=9, 14),
+        cr in vec(1i64..=9, 14),
+        back in 1i64..=20,
+    ) {
+        let p = Polytope::from_generators(&rows).unwrap();
+        prop_assume!(!p.is_bounded());
+        let ws = p.wachspress();
+        let nv = p.vertices().len();
+        let nr = p.rays().len();
+        let point = |vs: &[usize], rs: &[usize]| -> Vec<Rational> {
+            let lam = normalized(&vs.iter().map(|&i| w[i]).collect::<Vec<_>>());
+            let v: Vec<Vec<Rational>> = vs.iter().map(|&i| p.vertices()[i].clone()).collect();
+            let mut x = combine(&lam, &v);
+            for &j in rs {
+                for (xk, rk) in x.iter_mut().zip(&p.rays()[j]) {
+                    *xk = xk.add(&q(cr[j]).mul(rk));
+                }
+            }
+            x
+        };
+        let all_v: Vec<usize> = (0..nv).collect();
+        let all_r: Vec<usize> = (0..nr).collect();
+        let inside = point(&all_v, &all_r);
+        let c = ws.coordinates(&inside, &Options::default()).unwrap();
+        prop_assert_eq!(c.location, Location::Interior);
+        let total = sum(&c.weights);
+        let expected: Vec<Rational> = c.ray_weights.iter().map(|m| m.div(&total)).collect();
+        prop_assert_eq!(&c.ray_coordinates, &expected);
+        assert_reconstruction(&p, &rows, &c, &inside)?;
+        let f = ws.coordinates_f64(&inside, &Options::default()).unwrap();
+        let bound = ws.f64_relative_error_bound();
+        for (a, b) in f.ray_coordinates.iter().zip(&c.ray_coordinates) {
+            let e = Rational::from_f64(*a).unwrap().sub(b).abs().div(b);
+            prop_assert!(e.to_f64() <= bound, "ray coordinate {} vs {}", a, b);
+        }
+        // facet 0
+        let fv: Vec<usize> = (0..nv).filter(|&i| p.vertex_facets()[i].contains(&0)).collect();
+        let fr: Vec<usize> = (0..nr).filter(|&j| p.ray_facets()[j].contains(&0)).collect();
+        let on = point(&fv, &fr);
+        let c = ws.coordinates(&on, &Options::default()).unwrap();
+        prop_assert!(c.location != Location::Interior);
+        assert_reconstruction(&p, &rows, &c, &on)?;
+        // exterior
+        let out: Vec<Rational> = (0..p.dim())
+            .map(|k| {
+                let s = p.rays().iter().fold(q(0), |s, r| s.add(&r[k]));
+                inside[k].sub(&q(back).mul(&s))
+            })
+            .collect();
+        let ext = Options { gradient: false, extend: true };
+        if let Ok(c) = ws.coordinates(&out, &ext) {
+            if c.location == Location::Exterior {
+                assert_reconstruction(&p, &rows, &c, &out)?;
+            }
+        }
+    }
+}

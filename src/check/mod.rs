@@ -40,6 +40,7 @@
 //! | [`COORDINATES_EVALUATE`] | the exact coordinates are computed at every sample |
 //! | [`PARTITION_OF_UNITY`] | `Σ b_i = 1` and `b_i · Σ w = w_i`, `Σ w ≠ 0` |
 //! | [`LINEAR_PRECISION`] | `Σ b_i v_i + Σ_j (μ_j / Σ w) r_j = x` |
+//! | [`RAY_COORDINATES`] | unbounded only: the reported `c_j` equal `μ_j / Σ w` and `Σ b_i v_i + Σ_j c_j r_j = x` |
 //! | [`NON_NEGATIVE_INSIDE`] | `b_i, w_i, μ_j ≥ 0` at every sample; at interior samples location `interior` and all `> 0` |
 //! | [`DELTA_AT_VERTICES`] | at `v_j`: location `vertex`, face `{j}`, `b_i = δ_ij`, `μ = 0` |
 //! | [`BOUNDARY_AGREEMENT`] | on a facet / edge point: location `boundary`, face = the generators on it; 0 off it; on it the coordinates of the face as its own polytope in an affine chart built here (segment: linear interpolation); and `max |β(x_t) − β(x_b)|`, `β = (b, μ/Σw)`, `x_t = (1 − t) x_b + t c`, strictly decreases over `t = 10^{-3..8}` with a last step `≥ 5×` |
@@ -1141,6 +1142,10 @@ pub const COORDINATES_EVALUATE: &str = "coordinates_evaluate";
 pub const PARTITION_OF_UNITY: &str = "partition_of_unity";
 /// `linear_precision`: `Σ b_i v_i + Σ (μ_j / Σ w) r_j = x` at every sample point.
 pub const LINEAR_PRECISION: &str = "linear_precision";
+/// `ray_coordinates` (unbounded polyhedra only): the normalized ray coefficients `c_j` of
+/// [`crate::wachspress::Coordinates::ray_coordinates`] are `μ_j / Σ w` and reconstruct the
+/// point, `Σ b_i v_i + Σ c_j r_j = x` (MATH.md, "With rays"), at every sample.
+pub const RAY_COORDINATES: &str = "ray_coordinates";
 /// `non_negative_inside`: `b_i, w_i, μ_j ≥ 0` in `P`, and `> 0` at interior points.
 pub const NON_NEGATIVE_INSIDE: &str = "non_negative_inside";
 /// `delta_at_vertices`: `b_i(v_j) = δ_ij`.
@@ -1366,8 +1371,9 @@ pub fn samples<Q: ExactScalar>(w: &Wachspress<Q>) -> Result<Vec<Sample<Q>>, Stri
 /// [`DELTA_AT_VERTICES`], [`BOUNDARY_AGREEMENT`], [`GRADIENT_IDENTITIES`],
 /// [`AFFINE_INVARIANCE`], the dual identities of [`dual_checks`] ([`STOKES`],
 /// [`WEIGHTED_NORMALS`], [`ROUTES_AGREE`], [`CANONICAL_FUNCTION`]), then
-/// [`SIMPLEX_BARYCENTRIC`] on simplices and
-/// [`BOX_MULTILINEAR`] on axis-parallel boxes.
+/// [`SIMPLEX_BARYCENTRIC`] on simplices,
+/// [`BOX_MULTILINEAR`] on axis-parallel boxes and [`RAY_COORDINATES`] on unbounded
+/// polyhedra.
 pub fn coordinate_checks<Q: ExactScalar>(p: &Polytope<Q>) -> Vec<Check> {
     let w = p.wachspress();
     let s = match samples(&w) {
@@ -1391,7 +1397,59 @@ pub fn coordinate_checks<Q: ExactScalar>(p: &Polytope<Q>) -> Vec<Check> {
     if box_bounds(p).is_some() {
         out.push(check_box_multilinear(p, &s));
     }
+    if !p.is_bounded() {
+        out.push(check_ray_coordinates(p, &s));
+    }
     out
+}
+
+/// [`RAY_COORDINATES`] at every sample.
+pub fn check_ray_coordinates<Q: ExactScalar>(p: &Polytope<Q>, samples: &[Sample<Q>]) -> Check {
+    Check::from_result(RAY_COORDINATES, ray_coordinates(p, samples))
+}
+
+fn ray_coordinates<Q: ExactScalar>(p: &Polytope<Q>, samples: &[Sample<Q>]) -> Result<(), String> {
+    for s in samples {
+        let c = &s.coords;
+        let at = || format!("at {} {}", s.kind.label(), fmt_vec(&s.x));
+        if c.ray_coordinates.len() != p.rays().len() {
+            return Err(format!(
+                "{}: {} ray coordinates for {} rays",
+                at(),
+                c.ray_coordinates.len(),
+                p.rays().len()
+            ));
+        }
+        let wsum = sum_all(&c.weights);
+        if wsum.is_zero() {
+            return Err(format!("{}: the weights sum to 0", at()));
+        }
+        for (j, (cj, mu)) in c.ray_coordinates.iter().zip(&c.ray_weights).enumerate() {
+            if cj.mul(&wsum) != *mu {
+                return Err(format!(
+                    "{}: c_{j} = {cj} is not μ_{j} / Σ w = {mu} / {wsum}",
+                    at()
+                ));
+            }
+        }
+        let mut terms: Vec<(Q, Vec<Q>)> = c
+            .coordinates
+            .iter()
+            .cloned()
+            .zip(p.vertices().iter().cloned())
+            .collect();
+        terms.extend(
+            c.ray_coordinates
+                .iter()
+                .cloned()
+                .zip(p.rays().iter().cloned()),
+        );
+        let y = scaled_sum(p.dim(), terms);
+        if y != s.x {
+            return Err(format!("{}: Σ b_i v_i + Σ c_j r_j = {}", at(), fmt_vec(&y)));
+        }
+    }
+    Ok(())
 }
 
 /// `Σ b_i = 1`, and `b_i · Σ w = w_i` with `Σ w ≠ 0` (the coordinates are the normalized

@@ -615,6 +615,10 @@ pub struct Reported<T> {
     /// One weight `μ` per reported ray, on the scale of `weights` and of the ray **as
     /// written in the input**: `Σ w_i (v_i − x) + Σ μ_j r_j = 0`.
     pub ray_weights: Vec<T>,
+    /// One normalized coefficient `c_j = μ_j / Σ w` per reported ray, of the ray **as written
+    /// in the input** (0 for a redundant ray row), so that with the reported vertices and rays
+    /// `Σ b_i v_i + Σ c_j r_j = x` and `Σ b_i = 1` (MATH.md, "With rays").
+    pub ray_coordinates: Vec<T>,
     /// One gradient per reported vertex (zero vectors for redundant input rows), when
     /// computed.
     pub gradients: Option<Vec<Vec<T>>>,
@@ -780,7 +784,8 @@ impl<Q: ExactScalar> InputOrder<Q> {
 
     /// Ray weights `μ_j` (coefficients of the polytope's primitive rays `r_j`), reported as
     /// coefficients of the rays **as written in the input**, so that `Σ μ_j r_j` is
-    /// unchanged (0 for a redundant ray row).
+    /// unchanged (0 for a redundant ray row). The same map reports the ray coordinates
+    /// `c_j = μ_j / Σ w` (any per-ray coefficients).
     pub fn ray_weights<T: Scalar>(&self, mu: &[T]) -> Vec<T> {
         self.ray_of
             .iter()
@@ -805,6 +810,7 @@ impl<Q: ExactScalar> InputOrder<Q> {
             weights: self.by_vertex(&c.weights, &zero),
             coordinates: self.by_vertex(&c.coordinates, &zero),
             ray_weights: self.ray_weights(&c.ray_weights),
+            ray_coordinates: self.ray_weights(&c.ray_coordinates),
             gradients,
         }
     }
