@@ -34,7 +34,7 @@ impl WideF64 {
         let (x, e) = if x.is_normal() {
             (x, e)
         } else {
-            (x * 2f64.powi(64), e.saturating_sub(64))
+            (x * f64::from_bits((1023 + 64) << 52), e.saturating_sub(64))
         };
         let k = biased_exponent(x) - 1023;
         let m = f64::from_bits((x.to_bits() & !(0x7ff << 52)) | (1023 << 52));
@@ -186,7 +186,8 @@ impl Scalar for WideF64 {
         }
         // small.m · 2^-gap is ≥ 2^-60 in magnitude: normal, so the scaling is exact, and the
         // sum is rounded once
-        WideF64::new(big.m + small.m * 2f64.powi(-(gap as i32)), big.e)
+        let scale = f64::from_bits(((1023 - gap) as u64) << 52); // 2^-gap, 0 ≤ gap ≤ 60
+        WideF64::new(big.m + small.m * scale, big.e)
     }
     fn sub(&self, o: &Self) -> Self {
         self.add(&o.neg())
@@ -207,13 +208,18 @@ impl Scalar for WideF64 {
     }
     /// The correctly rounded value of an exact rational, whatever its magnitude.
     fn from_exact<Q: ExactScalar>(q: &Q) -> Self {
+        let n = q.numer();
+        let d = q.denom();
+        if n.bit_length() <= 53 && d.bit_length() <= 53 {
+            // both exact as doubles: one IEEE division is correctly rounded (the common
+            // case, and much cheaper than rounding the rational)
+            return WideF64::new(n.to_f64() / d.to_f64(), 0);
+        }
         let x = q.to_f64();
         if x.is_normal() || x == 0.0 && q.is_zero() {
             return WideF64::new(x, 0);
         }
         // out of the normal range of f64: scale by an exact power of two first
-        let n = q.numer();
-        let d = q.denom();
         let e = n.bit_length() as i64 - d.bit_length() as i64; // 2^(e−1) < |q| < 2^(e+1)
         let scaled = if e >= 0 {
             Q::from_ints(&n, &d.mul(&pow2(e as u64)))
@@ -295,5 +301,17 @@ mod tests {
         assert_eq!(x.exponent(), -2002);
         assert_eq!(x.scale_pow2(2000).to_f64(), 1.0 / 3.0);
         assert_eq!(WideF64::from_exact(&Rational::zero()), WideF64::zero());
+        // the small-integer fast path and the general path agree with the rational's own
+        // correctly rounded conversion
+        for (p, d) in [
+            (1, 3),
+            (-2, 7),
+            (1 << 53, 3),
+            ((1 << 53) + 1, 1),
+            (-5, 1 << 60),
+        ] {
+            let q = Rational::from_ratio(p, d);
+            assert_eq!(WideF64::from_exact(&q).to_f64(), q.to_f64(), "{p}/{d}");
+        }
     }
 }
