@@ -158,9 +158,11 @@ pub struct Coordinates<T> {
     /// Coordinates `b_i = w_i / Σ w`: `Σ b_i = 1` and `Σ b_i v_i + Σ c_j r_j = x`.
     pub coordinates: Vec<T>,
     /// Normalized ray coefficients `c_j = μ_j / Σ w` (empty for a bounded polytope), the
-    /// coefficients of the rays `r_j` as stored in the polytope (primitive integer vectors) in
-    /// the exact reconstruction `Σ b_i v_i + Σ c_j r_j = x` (MATH.md, "With rays"). On the
-    /// boundary they are those of the smallest face (0 for rays off it), at a vertex 0.
+    /// coefficients of the rays `r_j` as stored in the polytope ([`Polytope::rays`], in its
+    /// order) in the exact reconstruction `Σ b_i v_i + Σ c_j r_j = x`, `Σ b_i = 1` (MATH.md,
+    /// "With rays"); also outside with [`Options::extend`]. On the boundary they come from
+    /// the smallest face (0 for rays off it); at a vertex they are 0.
+    /// [`crate::io::InputOrder::report`] maps them to the input's ray rows.
     pub ray_coordinates: Vec<T>,
     /// `∇b_i` (interior and exterior points, when asked for).
     pub gradients: Option<Vec<Vec<T>>>,
