@@ -495,6 +495,41 @@ fn unbounded_polyhedra_report_ray_weights() {
         }
         assert_eq!(s, Rational::zero(), "component {k}");
     }
+    // MATH.md: b_i = w_i/W and c_j = mu_j/W reconstruct the point, Σ b_i v_i + Σ c_j r_j = x
+    let b = qs(&p["coordinates"]);
+    let c = qs(&p["ray_coordinates"]);
+    for k in 0..3 {
+        let mut s = Rational::zero();
+        for (bi, v) in b.iter().zip(&verts) {
+            s = s.add(&bi.mul(&v[k]));
+        }
+        for (cj, rr) in c.iter().zip(&rays) {
+            s = s.add(&cj.mul(&rr[k]));
+        }
+        assert_eq!(s, x[k], "component {k}");
+    }
+}
+
+#[test]
+fn text_output_prints_normalized_ray_coefficients() {
+    // The strip [-1,1] × [-1,∞) at (0,5) (issue 9): by symmetry b = (1/2, 1/2), so
+    // Σ b_i v_i = (0,-1) and the ray (0,1) needs c = 6 to reach (0,5) — not the raw
+    // weight mu = 2 that was printed before.
+    let f = write_temp(
+        "strip.ext",
+        "V-representation\nbegin\n3 3 integer\n1 -1 -1\n1 1 -1\n0 0 1\nend\n",
+    );
+    let o = run(&["coords", &f, "--at", "0,5"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(
+        String::from_utf8_lossy(&o.stdout).lines().nth(1),
+        Some("interior 1/2 1/2 rays 6")
+    );
+    let o = run(&["coords", &f, "--at", "0,5", "--f64"]);
+    assert_eq!(
+        String::from_utf8_lossy(&o.stdout).lines().nth(1),
+        Some("interior 0.5 0.5 rays 6")
+    );
 }
 
 /// Peak resident memory of a running process, in kB, from `/proc` (Linux only).

@@ -132,7 +132,9 @@ pub(crate) fn coords_header<T: Print>(
             "# polardual coords: dimension {d}; per point: location, then one coordinate for each of {who}"
         );
         if !order.rays().is_empty() {
-            s.push_str(", then `rays` and one weight per input ray row");
+            s.push_str(
+                ", then `rays` and one coefficient per input ray row (sum of coordinate times vertex plus coefficient times ray = the point)",
+            );
         }
         if a.opts.gradient {
             s.push_str(", then `gradients` and one comma-separated gradient per coordinate");
@@ -170,7 +172,11 @@ pub(crate) fn coords_entry<T: Print>(
             json_vec(&r.coordinates)
         );
         if with_rays {
-            s.push_str(&format!(", \"ray_weights\": {}", json_vec(&r.ray_weights)));
+            s.push_str(&format!(
+                ", \"ray_weights\": {}, \"ray_coordinates\": {}",
+                json_vec(&r.ray_weights),
+                json_vec(&r.ray_coordinates)
+            ));
         }
         if a.opts.gradient {
             let g = match &r.gradients {
@@ -184,7 +190,7 @@ pub(crate) fn coords_entry<T: Print>(
     } else {
         let mut s = format!("{} {}", location.name(), text_vec(&r.coordinates, " "));
         if with_rays {
-            s.push_str(&format!(" rays {}", text_vec(&r.ray_weights, " ")));
+            s.push_str(&format!(" rays {}", text_vec(&r.ray_coordinates, " ")));
         }
         if a.opts.gradient {
             match &r.gradients {
