@@ -5,10 +5,13 @@
 //! terminal) decides what to show. [`Progress::none`] ignores every report, so code paths
 //! that take a `&Progress` cost one branch when nobody listens.
 
+/// The callback behind a [`Progress`]: `hook(stage, done, total)`.
+type Hook<'a> = &'a (dyn Fn(&str, u64, u64) + Sync);
+
 /// A sink for progress reports; cheap to pass by reference.
 #[derive(Clone, Copy, Default)]
 pub struct Progress<'a> {
-    hook: Option<&'a (dyn Fn(&str, u64, u64) + Sync)>,
+    hook: Option<Hook<'a>>,
 }
 
 impl std::fmt::Debug for Progress<'_> {
