@@ -94,7 +94,9 @@ pub fn hull(data: &[u8]) {
                 );
             }
         }
-        Err(e @ PolytopeError::LimitExceeded { .. }) => panic!("{e} on a tiny input {case:?}"),
+        Err(e @ (PolytopeError::LimitExceeded { .. } | PolytopeError::BudgetExceeded { .. })) => {
+            panic!("{e} on a tiny input {case:?}")
+        }
         Err(_) => {}
     }
 }

@@ -15,11 +15,27 @@
 //! every constraint both are tight on), on primitive integer vectors.
 
 use super::bitset::BitSet;
+use super::hull2d;
 use super::{Generator, Inequality, Limits, Polytope, PolytopeError, RowRole};
 use crate::linalg::{cofactor_vector_int, null_space_int, rank_int, rank_int_of};
+use crate::progress::Progress;
 use crate::scalar::{make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
 use std::cmp::Ordering;
 use std::collections::HashMap;
+
+/// The stage name of the double description's progress reports (`done` of `total` rows
+/// inserted).
+pub const DD_STAGE: &str = "double description";
+
+/// Which engine finds the facets of a V-representation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Engine {
+    /// The monotone chain for bounded polygons, the double description otherwise.
+    Auto,
+    /// Always the double description (the reference the fast paths are tested against).
+    #[cfg_attr(not(test), allow(dead_code))]
+    Dd,
+}
 
 /// A polytope and its homogeneous facet rows `(b, −a)` in facet order.
 type Built<Q> = (Polytope<Q>, Vec<Vec<<Q as ExactScalar>::Int>>);
@@ -45,7 +61,41 @@ pub fn extreme_rays<I: ExactInt>(
     order: &[usize],
     limits: &Limits,
 ) -> Result<Vec<Vec<I>>, PolytopeError> {
-    Ok(extreme_rays_with_incidence(a, order, limits)?.0)
+    Ok(extreme_rays_with_incidence(a, order, limits, &Progress::none())?.0)
+}
+
+/// The number of 64-bit limbs of the largest entry of `v` (at least 1).
+fn limbs<I: ExactInt>(v: &[I]) -> u64 {
+    v.iter().map(ExactInt::bit_length).max().unwrap_or(0) / 64 + 1
+}
+
+/// The estimated cost of multiplying integers of `a` and `b` limbs, in limb products:
+/// schoolbook below 64 limbs, quasi-linear (FFT-like, `4 (a + b) log₂(a + b)`) above,
+/// plus 4 for the allocation and dispatch of any big-integer operation (measured: with
+/// one-limb entries the double description spends about 5 limb products' time per
+/// product; without that overhead the 20-cross-polytope was charged 4 times too little
+/// compared with 3000-digit entries).
+fn mul_cost(a: u64, b: u64) -> u64 {
+    let core = if a.min(b) <= 64 {
+        a.saturating_mul(b)
+    } else {
+        let n = a.saturating_add(b);
+        n.saturating_mul(4 * u64::from(64 - n.leading_zeros()))
+    };
+    core.saturating_add(4)
+}
+
+/// Charges `cost` work units against [`Limits::max_dd_work`], before the work is done.
+fn charge(spent: &mut u64, cost: u64, limits: &Limits) -> Result<(), PolytopeError> {
+    *spent = spent.saturating_add(cost);
+    if *spent > limits.max_dd_work {
+        return Err(PolytopeError::BudgetExceeded {
+            what: "the estimated work of the double description (Limits::max_dd_work)",
+            needed: *spent,
+            limit: limits.max_dd_work,
+        });
+    }
+    Ok(())
 }
 
 /// [`extreme_rays`] together with, for each ray, the set of rows it is tight on (exact:
@@ -55,6 +105,7 @@ fn extreme_rays_with_incidence<I: ExactInt>(
     a: &[Vec<I>],
     order: &[usize],
     limits: &Limits,
+    progress: &Progress,
 ) -> Result<(Vec<Vec<I>>, Vec<BitSet>), PolytopeError> {
     let m = a.len();
     let dd = a.first().map_or(0, Vec::len);
@@ -92,11 +143,22 @@ fn extreme_rays_with_incidence<I: ExactInt>(
         ));
     }
     let in_basis = BitSet::from_indices(m, basis.iter().copied());
-    for &i in order {
+    let words = m.div_ceil(64) as u64;
+    let dd64 = dd as u64;
+    let mut spent = 0u64;
+    for (done, &i) in order.iter().enumerate() {
+        progress.report(DD_STAGE, done as u64, m as u64);
         if in_basis.contains(i) {
             continue;
         }
         let row = &a[i];
+        // the budget, before the work: one dot product per ray
+        let (row_limbs, ray_limbs) = (limbs(row), rays.iter().map(|r| limbs(r)).max().unwrap_or(1));
+        charge(
+            &mut spent,
+            (rays.len() as u64).saturating_mul(dd64.saturating_mul(mul_cost(row_limbs, ray_limbs))),
+            limits,
+        )?;
         let vals: Vec<I> = rays.iter().map(|r| dot(row, r)).collect();
         let (mut pos, mut neg, mut zer) = (Vec::new(), Vec::new(), Vec::new());
         for (k, v) in vals.iter().enumerate() {
@@ -112,28 +174,61 @@ fn extreme_rays_with_incidence<I: ExactInt>(
             }
             continue;
         }
-        let mut new_rays = Vec::new();
-        let mut new_zeros = Vec::new();
         // a pair (p, n) needs D − 2 common tight rows; rows tight at no negative ray cannot
         // count, so one intersection with their union screens every positive ray at once
         let mut tight_at_neg = BitSet::new(m);
         for &n in &neg {
             tight_at_neg.union_with(&zeros[n]);
         }
+        let (zs, ns, tn) = (&zeros, &neg, &tight_at_neg);
+        // the negative rays n sharing at least D − 2 tight rows with p, with that number
+        let candidates = move |p: usize| {
+            let ns: &[usize] = if zs[p].and_count(tn) + 2 < dd {
+                &[]
+            } else {
+                ns
+            };
+            ns.iter().filter_map(move |&n| {
+                let c = zs[p].and_count(&zs[n]);
+                (c + 2 >= dd).then_some((n, c as u64))
+            })
+        };
+        // two tests of adjacency, both exact and equivalent for extreme rays of a pointed
+        // cone: the algebraic one (the c common tight rows have rank D − 2) costs about
+        // c·D² products of row entries, the combinatorial one (no third ray is tight on
+        // all of them) one pass over the rays' incidence words; the cheaper is taken
+        let val_limbs = limbs(&vals);
+        let by_rank_cost = |c: u64| c.saturating_mul(dd64 * dd64 * mul_cost(row_limbs, row_limbs));
+        let by_incidence_cost = (rays.len() as u64).saturating_mul(words * dd64);
+        let by_rank = |c: u64| c <= 2 * dd64 && by_rank_cost(c) <= by_incidence_cost;
+        // a combination: 2D products of a value and a ray entry, then D gcds
+        let combine_cost = 2 * dd64 * mul_cost(val_limbs, ray_limbs)
+            + dd64 * mul_cost(val_limbs + ray_limbs, val_limbs + ray_limbs);
+        // the budget, before the work: screening every pair (incidence words), then the
+        // adjacency test and the combination of every pair that passes the screen
+        charge(
+            &mut spent,
+            ((pos.len() * neg.len()) as u64).saturating_mul(words),
+            limits,
+        )?;
+        let mut pair_work = 0u64;
         for &p in &pos {
-            if zeros[p].and_count(&tight_at_neg) + 2 < dd {
-                continue;
+            for (_, c) in candidates(p) {
+                let test = if by_rank(c) {
+                    by_rank_cost(c)
+                } else {
+                    by_incidence_cost
+                };
+                pair_work = pair_work.saturating_add(test.saturating_add(combine_cost));
             }
-            for &n in &neg {
-                if zeros[p].and_count(&zeros[n]) + 2 < dd {
-                    continue;
-                }
+        }
+        charge(&mut spent, pair_work, limits)?;
+        let mut new_rays = Vec::new();
+        let mut new_zeros = Vec::new();
+        for &p in &pos {
+            for (n, c) in candidates(p) {
                 let common = zeros[p].and(&zeros[n]);
-                // two tests of adjacency, both exact and equivalent for extreme rays of a
-                // pointed cone: the algebraic one (the common tight rows have rank D − 2) is
-                // cheap when few rows are common, the combinatorial one (no third ray is
-                // tight on all of them) when many are
-                let adjacent = if common.count() <= 2 * dd {
+                let adjacent = if by_rank(c) {
                     rank_int_of(a, common.iter()) + 2 == dd
                 } else {
                     (0..rays.len()).all(|k| k == p || k == n || !common.is_subset(&zeros[k]))
@@ -191,6 +286,7 @@ fn extreme_rays_with_incidence<I: ExactInt>(
         rays = next_rays;
         zeros = next_zeros;
     }
+    progress.report(DD_STAGE, m as u64, m as u64);
     Ok((rays, zeros))
 }
 
@@ -223,6 +319,8 @@ fn check_dim(d: usize, limits: &Limits) -> Result<(), PolytopeError> {
 pub(crate) fn from_generators<Q: ExactScalar>(
     rows: &[Generator<Q>],
     limits: &Limits,
+    progress: &Progress,
+    engine: Engine,
 ) -> Result<Polytope<Q>, PolytopeError> {
     let first = rows.first().ok_or(PolytopeError::Empty)?;
     let d = first.coords().len();
@@ -285,14 +383,19 @@ pub(crate) fn from_generators<Q: ExactScalar>(
             got: n_points,
         });
     }
-    let (p, _) = build(h, limits)?;
+    let (p, _) = build(h, limits, progress, engine)?;
     Ok(p)
 }
 
 /// Builds the polytope of homogeneous generators: facets by [`extreme_rays`], then the
 /// extreme generators, incidences and edges. Returns the polytope and the homogeneous
 /// facet rows `(b, −a)` in the polytope's facet order.
-fn build<Q: ExactScalar>(h: Homogeneous<Q>, limits: &Limits) -> Result<Built<Q>, PolytopeError> {
+fn build<Q: ExactScalar>(
+    h: Homogeneous<Q>,
+    limits: &Limits,
+    progress: &Progress,
+    engine: Engine,
+) -> Result<Built<Q>, PolytopeError> {
     let d = h.d;
     let ng = h.gens.len();
     let rank = rank_int(&h.gens);
@@ -309,39 +412,84 @@ fn build<Q: ExactScalar>(h: Homogeneous<Q>, limits: &Limits) -> Result<Built<Q>,
             .cmp(&h.is_ray[j])
             .then_with(|| h.coords[i].cmp(&h.coords[j]))
     });
-    let (dual, dual_zeros) = extreme_rays_with_incidence(&h.gens, &order, limits)?;
-    // drop the face at infinity (1, 0, …, 0); sort the facets lexicographically:
-    // (b, a), i.e. b ascending, then −a descending
-    let mut facet_data: Vec<(Vec<Q::Int>, BitSet)> = dual
-        .into_iter()
-        .zip(dual_zeros)
-        .filter(|(f, _)| f[1..].iter().any(|x| !x.is_zero()))
-        .collect();
+    // the facet rows (b, −a) with the generators tight on each, ascending
+    let mut facet_data: Vec<(Vec<Q::Int>, Vec<usize>)> =
+        if engine == Engine::Auto && d == 2 && !h.is_ray.iter().any(|&r| r) {
+            // a polygon: O(n log n) by the monotone chain (the rank test above excluded
+            // collinear input, so the chain closes)
+            hull2d::polygon_facets(&h.gens, &order).ok_or(PolytopeError::NotFullDimensional {
+                dim: d,
+                affine_dim: 1,
+            })?
+        } else {
+            let (dual, dual_zeros) =
+                extreme_rays_with_incidence(&h.gens, &order, limits, progress)?;
+            // drop the face at infinity (1, 0, …, 0)
+            dual.into_iter()
+                .zip(dual_zeros)
+                .filter(|(f, _)| f[1..].iter().any(|x| !x.is_zero()))
+                .map(|(f, z)| (f, z.iter().collect()))
+                .collect()
+        };
+    // sort the facets lexicographically: (b, a), i.e. b ascending, then −a descending
     facet_data.sort_by(|(x, _), (y, _)| x[0].cmp(&y[0]).then_with(|| y[1..].cmp(&x[1..])));
-    let (facets, facet_gens): (Vec<Vec<Q::Int>>, Vec<BitSet>) = facet_data.into_iter().unzip();
+    let (facets, facet_gens): (Vec<Vec<Q::Int>>, Vec<Vec<usize>>) = facet_data.into_iter().unzip();
     let normals: Vec<Vec<Q::Int>> = facets.iter().map(|f| f[1..].to_vec()).collect();
-    let nrank = rank_int(&normals);
-    if nrank < d {
-        return Err(PolytopeError::Lineality {
-            lineality_dim: d - nrank,
-        });
-    }
-    let nf = facets.len();
-    // tight sets of every generator: the transpose of the double description's incidences
-    let mut tight: Vec<BitSet> = vec![BitSet::new(nf); ng];
-    for (f, gens) in facet_gens.iter().enumerate() {
-        for g in gens.iter() {
-            tight[g].insert(f);
+    // with points only, the homogeneous rank d + 1 makes P a full-dimensional polytope,
+    // whose facet normals span R^d; only rays can make a lineality space
+    if h.is_ray.iter().any(|&r| r) {
+        let nrank = rank_int(&normals);
+        if nrank < d {
+            return Err(PolytopeError::Lineality {
+                lineality_dim: d - nrank,
+            });
         }
     }
-    debug_assert!((0..ng)
-        .all(|g| (0..nf).all(|f| tight[g].contains(f) == dot(&facets[f], &h.gens[g]).is_zero())));
+    let nf = facets.len();
+    // tight sets of every generator (ascending): the transpose of the facets' incidences
+    let mut tight: Vec<Vec<usize>> = vec![Vec::new(); ng];
+    for (f, gens) in facet_gens.iter().enumerate() {
+        for &g in gens {
+            tight[g].push(f);
+        }
+    }
+    debug_assert!((0..ng).all(|g| (0..nf)
+        .all(|f| tight[g].binary_search(&f).is_ok() == dot(&facets[f], &h.gens[g]).is_zero())));
+    // a generator is extreme iff the normals of its facets have rank d (point) or d − 1
+    // (ray); equivalently (a pointed polyhedron, no duplicate generators), iff no other
+    // generator — for a ray: no other ray, as the face at infinity was dropped — is tight
+    // on every facet through it. The rank is cheap for few facets, the count for many.
+    let mut count = vec![0usize; ng];
     let extreme: Vec<bool> = (0..ng)
         .map(|g| {
             let need = if h.is_ray[g] { d - 1 } else { d };
-            tight[g].count() >= need && rank_int_of(&normals, tight[g].iter()) == need
+            let t = &tight[g];
+            if t.len() < need {
+                return false;
+            }
+            if t.len() <= 2 * (d + 1) {
+                return rank_int_of(&normals, t.iter().copied()) == need;
+            }
+            for &f in t {
+                for &o in &facet_gens[f] {
+                    count[o] += 1;
+                }
+            }
+            let covered = facet_gens[t[0]]
+                .iter()
+                .any(|&o| o != g && count[o] == t.len() && (h.is_ray[o] || !h.is_ray[g]));
+            for &f in t {
+                for &o in &facet_gens[f] {
+                    count[o] = 0;
+                }
+            }
+            !covered
         })
         .collect();
+    debug_assert!((0..ng).all(|g| {
+        let need = if h.is_ray[g] { d - 1 } else { d };
+        extreme[g] == (rank_int_of(&normals, tight[g].iter().copied()) == need)
+    }));
     // vertices and rays in generator (= input) order
     let mut input_roles = Vec::with_capacity(h.n_input);
     let mut vertex_gen = Vec::new();
@@ -360,11 +508,8 @@ fn build<Q: ExactScalar>(h: Homogeneous<Q>, limits: &Limits) -> Result<Built<Q>,
             input_roles.push(role);
         }
     }
-    let vertex_facets: Vec<Vec<usize>> = vertex_gen
-        .iter()
-        .map(|&g| tight[g].iter().collect())
-        .collect();
-    let ray_facets: Vec<Vec<usize>> = ray_gen.iter().map(|&g| tight[g].iter().collect()).collect();
+    let vertex_facets: Vec<Vec<usize>> = vertex_gen.iter().map(|&g| tight[g].clone()).collect();
+    let ray_facets: Vec<Vec<usize>> = ray_gen.iter().map(|&g| tight[g].clone()).collect();
     let mut facet_vertices = vec![Vec::new(); nf];
     for (i, fs) in vertex_facets.iter().enumerate() {
         for &f in fs {
@@ -460,6 +605,7 @@ fn edges(
 pub(crate) fn from_inequalities<Q: ExactScalar>(
     rows: &[Inequality<Q>],
     limits: &Limits,
+    progress: &Progress,
 ) -> Result<Polytope<Q>, PolytopeError> {
     let first = rows.first().ok_or(PolytopeError::Empty)?;
     let d = first.a.len();
@@ -503,7 +649,7 @@ pub(crate) fn from_inequalities<Q: ExactScalar>(
             pointed.push(l);
         }
         let order: Vec<usize> = (0..pointed.len()).collect();
-        let ext = extreme_rays(&pointed, &order, limits)?;
+        let ext = extreme_rays_with_incidence(&pointed, &order, limits, progress)?.0;
         return Err(if ext.iter().all(|r| r[0].is_zero()) {
             PolytopeError::Infeasible
         } else {
@@ -511,7 +657,7 @@ pub(crate) fn from_inequalities<Q: ExactScalar>(
         });
     }
     let order: Vec<usize> = (0..cons.len()).collect();
-    let ext = extreme_rays(&cons, &order, limits)?;
+    let ext = extreme_rays_with_incidence(&cons, &order, limits, progress)?.0;
     // generators: (t, y) with t > 0 a vertex y/t, t = 0 a ray y; vertices sorted
     let mut pts: Vec<Vec<Q>> = Vec::new();
     let mut rys: Vec<Vec<Q::Int>> = Vec::new();
@@ -548,7 +694,7 @@ pub(crate) fn from_inequalities<Q: ExactScalar>(
         h.gens.push(r);
         h.is_ray.push(true);
     }
-    let (mut p, facet_rows) = build(h, limits)?;
+    let (mut p, facet_rows) = build(h, limits, progress, Engine::Auto)?;
     // every facet is defined by some input row; facets follow the first such row
     let index: HashMap<&Vec<Q::Int>, usize> =
         facet_rows.iter().enumerate().map(|(k, f)| (f, k)).collect();
@@ -647,6 +793,76 @@ mod tests {
                 (q(2), vec![q(1), q(0)]),
             ]
         );
+    }
+
+    fn cube() -> Vec<Vec<Rational>> {
+        (0..8)
+            .map(|k| (0..3).map(|b| q((k >> b) & 1)).collect())
+            .collect()
+    }
+
+    #[test]
+    fn progress_reports_every_inserted_row() {
+        use std::sync::Mutex;
+        let seen = Mutex::new(Vec::new());
+        let hook = |s: &str, d: u64, t: u64| seen.lock().unwrap().push((s.to_string(), d, t));
+        let progress = Progress::new(&hook);
+        let rows: Vec<Generator<Rational>> = cube().into_iter().map(Generator::Point).collect();
+        let p = Polytope::from_generators_with(&rows, &Limits::default(), &progress).unwrap();
+        assert_eq!(p.facets().len(), 6);
+        // hand: one report before each of the 8 generators is inserted, then 8 of 8
+        let dd = |n: u64| (0..=n).map(move |d| (DD_STAGE.to_string(), d, n));
+        assert_eq!(*seen.lock().unwrap(), dd(8).collect::<Vec<_>>());
+        seen.lock().unwrap().clear();
+        // hand: the cube's 6 inequalities plus t ≥ 0 are 7 rows (H→V), then the facets
+        // are recomputed from the 8 vertices (V→H)
+        let ineqs: Vec<Inequality<Rational>> = p.facets().to_vec();
+        Polytope::from_inequalities_with(&ineqs, &Limits::default(), &progress).unwrap();
+        assert_eq!(
+            *seen.lock().unwrap(),
+            dd(7).chain(dd(8)).collect::<Vec<_>>()
+        );
+    }
+
+    #[test]
+    fn work_budget_fails_before_the_work_and_deterministically() {
+        let rows: Vec<Generator<Rational>> = cube().into_iter().map(Generator::Point).collect();
+        let none = Progress::none();
+        let with = |max_dd_work| {
+            let limits = Limits {
+                max_dd_work,
+                ..Limits::default()
+            };
+            Polytope::from_generators_with(&rows, &limits, &none)
+        };
+        // a budget of 0 fails at the first charge, and the same way every time
+        let e = with(0).unwrap_err();
+        assert_eq!(with(0).unwrap_err(), e);
+        let PolytopeError::BudgetExceeded {
+            needed, limit: 0, ..
+        } = e
+        else {
+            panic!("expected BudgetExceeded, got {e:?}");
+        };
+        assert!(needed > 0);
+        // raising the budget to what was needed passes that charge: the run gets further
+        // (needs more) or succeeds; the cube needs far less than the default
+        match with(needed) {
+            Err(PolytopeError::BudgetExceeded { needed: more, .. }) => assert!(more > needed),
+            Err(other) => panic!("unexpected {other:?}"),
+            Ok(_) => {}
+        }
+        assert!(with(crate::polytope::DEFAULT_MAX_DD_WORK).is_ok());
+        // the 2D monotone chain does no double description and ignores the budget
+        let square: Vec<Generator<Rational>> = pts(&[&[0, 0], &[1, 0], &[0, 1], &[1, 1]])
+            .into_iter()
+            .map(Generator::Point)
+            .collect();
+        let limits = Limits {
+            max_dd_work: 0,
+            ..Limits::default()
+        };
+        assert!(Polytope::from_generators_with(&square, &limits, &none).is_ok());
     }
 
     #[test]

@@ -14,12 +14,14 @@
 mod bitset;
 pub mod dd;
 mod faces;
+mod hull2d;
 mod input;
 pub mod triangulation;
 
 pub use faces::FaceLattice;
 pub use input::{Generator, Inequality};
 
+use crate::progress::Progress;
 use crate::scalar::{ExactScalar, Scalar};
 
 /// Why an input does not describe a full-dimensional pointed polyhedron.
@@ -109,6 +111,17 @@ pub enum PolytopeError {
         /// The limit.
         limit: usize,
     },
+    /// A work budget of the exact engine would be exceeded: detected *before* the work is
+    /// done, from an estimate (see [`Limits::max_dd_work`]).
+    #[error("{what} would reach {needed}, more than the limit of {limit}")]
+    BudgetExceeded {
+        /// Which budget, naming its [`Limits`] field.
+        what: &'static str,
+        /// The amount spent so far plus the estimate of the next step.
+        needed: u64,
+        /// The limit.
+        limit: u64,
+    },
 }
 
 /// What became of one input row.
@@ -133,13 +146,35 @@ pub struct Limits {
     pub max_dim: usize,
     /// Largest number of intermediate rays kept by the double description method.
     pub max_dd_rays: usize,
+    /// Largest estimated work of one double description run, in units of about one
+    /// 64-bit limb product, checked *before* each step of the work. Inserting row `a`
+    /// into the current rays `R` is charged, in turn: `|R| · D · M(a, R)` before the dot
+    /// products; `|R⁺| · |R⁻| · words` before screening the pairs of a positive and a
+    /// negative ray by their common tight rows; and, before testing and combining the
+    /// pairs that pass (counted first, by the same cheap screen), per pair the adjacency
+    /// test (`c · D² · M(a, a)` by rank for `c` common rows, or `|R| · D · words` by
+    /// incidences, whichever the engine runs) plus `2D · M(a·r, R) + D · M(2 (a·r, R))`
+    /// for the combination and its gcd. Here `D` is the homogeneous dimension, `M` the
+    /// cost of one product of the largest entries involved (schoolbook below 64 limbs,
+    /// quasi-linear above, plus a constant), `words` the size of an incidence set. The
+    /// charges are deterministic (never time-based) and accumulate over the run; on the
+    /// reference machine one unit is about 1–2 ns.
+    pub max_dd_work: u64,
 }
+
+/// The default of [`Limits::max_dd_work`]: `2^33` ≈ 8.6·10⁹ units, about 10–20 s of
+/// work. Measured (release build, one core of a shared 2-core machine): the
+/// 14-cross-polytope is charged 2.4·10⁸ (0.5 s); 30 random points in R^6 with 3000-digit
+/// coordinates 7.5·10⁹ (17 s); the 20-cross-polytope (2^20 facets) would need more than
+/// 1.1·10¹⁰ by its 38th of 40 rows and stops there after 9.5 s.
+pub const DEFAULT_MAX_DD_WORK: u64 = 1 << 33;
 
 impl Default for Limits {
     fn default() -> Self {
         Limits {
             max_dim: 32,
             max_dd_rays: 2_000_000,
+            max_dd_work: DEFAULT_MAX_DD_WORK,
         }
     }
 }
@@ -350,29 +385,43 @@ impl<Q: ExactScalar> Polytope<Q> {
     }
 
     /// The polyhedron `conv(points) + cone(rays)`, exactly. A list of rays only denotes the
-    /// cone with apex 0.
+    /// cone with apex 0. Uses the default [`Limits`] and reports no progress; see
+    /// [`Polytope::from_generators_with`].
     pub fn from_generators(rows: &[Generator<Q>]) -> Result<Self, PolytopeError> {
-        Self::from_generators_with(rows, &Limits::default())
+        Self::from_generators_with(rows, &Limits::default(), &Progress::none())
     }
 
-    /// [`Polytope::from_generators`] with explicit limits.
+    /// [`Polytope::from_generators`] with explicit limits and a progress sink.
+    ///
+    /// A bounded polygon (`d = 2`, points only) is built by an exact monotone chain in
+    /// `O(n log n)` (the result is identical to the double description's; the
+    /// double-description limits do not apply to it). Otherwise the double description
+    /// runs, reporting each inserted row to `progress` under the stage [`dd::DD_STAGE`]
+    /// (`done` of `total` generators), and fails with [`PolytopeError::LimitExceeded`]
+    /// or [`PolytopeError::BudgetExceeded`] when `limits` would be exceeded.
     pub fn from_generators_with(
         rows: &[Generator<Q>],
         limits: &Limits,
+        progress: &Progress,
     ) -> Result<Self, PolytopeError> {
-        dd::from_generators(rows, limits)
+        dd::from_generators(rows, limits, progress, dd::Engine::Auto)
     }
 
-    /// The polyhedron `{y : a·y ≤ b for every row}`, exactly.
+    /// The polyhedron `{y : a·y ≤ b for every row}`, exactly. Uses the default [`Limits`]
+    /// and reports no progress; see [`Polytope::from_inequalities_with`].
     pub fn from_inequalities(rows: &[Inequality<Q>]) -> Result<Self, PolytopeError> {
-        Self::from_inequalities_with(rows, &Limits::default())
+        Self::from_inequalities_with(rows, &Limits::default(), &Progress::none())
     }
 
-    /// [`Polytope::from_inequalities`] with explicit limits.
+    /// [`Polytope::from_inequalities`] with explicit limits and a progress sink: the
+    /// double description reports each inserted row to `progress` under the stage
+    /// [`dd::DD_STAGE`] (`done` of `total` constraints; the facets are then recomputed
+    /// from the vertices, a second run reported the same way).
     pub fn from_inequalities_with(
         rows: &[Inequality<Q>],
         limits: &Limits,
+        progress: &Progress,
     ) -> Result<Self, PolytopeError> {
-        dd::from_inequalities(rows, limits)
+        dd::from_inequalities(rows, limits, progress)
     }
 }
