@@ -145,6 +145,8 @@ fn extreme_rays_with_incidence<I: ExactInt>(
     let in_basis = BitSet::from_indices(m, basis.iter().copied());
     let words = m.div_ceil(64) as u64;
     let dd64 = dd as u64;
+    // the rank test of adjacency eliminates rows of `a`: its products are of their size
+    let a_limbs = a.iter().map(|r| limbs(r)).max().unwrap_or(1);
     let mut spent = 0u64;
     for (done, &i) in order.iter().enumerate() {
         progress.report(DD_STAGE, done as u64, m as u64);
@@ -195,20 +197,27 @@ fn extreme_rays_with_incidence<I: ExactInt>(
         };
         // two tests of adjacency, both exact and equivalent for extreme rays of a pointed
         // cone: the algebraic one (the c common tight rows have rank D − 2) costs about
-        // c·D² products of row entries, the combinatorial one (no third ray is tight on
+        // c·D² products of constraint entries, the combinatorial one (no third ray is tight on
         // all of them) one pass over the rays' incidence words; the cheaper is taken
         let val_limbs = limbs(&vals);
-        let by_rank_cost = |c: u64| c.saturating_mul(dd64 * dd64 * mul_cost(row_limbs, row_limbs));
-        let by_incidence_cost = (rays.len() as u64).saturating_mul(words * dd64);
+        let by_rank_cost =
+            |c: u64| c.saturating_mul((dd64 * dd64).saturating_mul(mul_cost(a_limbs, a_limbs)));
+        let by_incidence_cost = (rays.len() as u64).saturating_mul(words.saturating_mul(dd64));
         let by_rank = |c: u64| c <= 2 * dd64 && by_rank_cost(c) <= by_incidence_cost;
         // a combination: 2D products of a value and a ray entry, then D gcds
-        let combine_cost = 2 * dd64 * mul_cost(val_limbs, ray_limbs)
-            + dd64 * mul_cost(val_limbs + ray_limbs, val_limbs + ray_limbs);
+        let combine_cost = (2 * dd64)
+            .saturating_mul(mul_cost(val_limbs, ray_limbs))
+            .saturating_add(dd64.saturating_mul(mul_cost(
+                val_limbs.saturating_add(ray_limbs),
+                val_limbs.saturating_add(ray_limbs),
+            )));
         // the budget, before the work: screening every pair (incidence words), then the
         // adjacency test and the combination of every pair that passes the screen
         charge(
             &mut spent,
-            ((pos.len() * neg.len()) as u64).saturating_mul(words),
+            (pos.len() as u64)
+                .saturating_mul(neg.len() as u64)
+                .saturating_mul(words),
             limits,
         )?;
         let mut pair_work = 0u64;
