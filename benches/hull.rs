@@ -1,12 +1,13 @@
 //! Exact hull benchmarks on the files of `tests/data/hull/` (the same inputs that
 //! `benches/compare/hull.sh` gives to cdd and lrs), plus random points on the 2-sphere
-//! to show how the double description scales with n in 3D.
+//! to show how the double description scales with n in 3D, and rational points on the
+//! unit circle for the `O(n log n)` monotone chain in 2D.
 //!
 //! Run with `cargo bench --bench hull`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use polardual::io::read_file;
-use polardual::{Generator, Polytope, Rational};
+use polardual::{Generator, Polytope, Rational, Scalar};
 use std::hint::black_box;
 use std::path::Path;
 use std::time::Duration;
@@ -25,6 +26,20 @@ fn load(name: &str) -> Vec<Generator<Rational>> {
 mod sphere;
 use sphere::sphere3;
 
+/// `n` distinct rational points `((1 − t²)/(1 + t²), 2t/(1 + t²))` of the unit circle,
+/// `t = (2i + 1 − n)/(n + 7)` (all of them vertices).
+fn circle(n: i64) -> Vec<Generator<Rational>> {
+    let one = Rational::one();
+    (0..n)
+        .map(|i| {
+            let t = Rational::from_i64(2 * i + 1 - n).div(&Rational::from_i64(n + 7));
+            let t2 = t.mul(&t);
+            let den = one.add(&t2);
+            Generator::Point(vec![one.sub(&t2).div(&den), t.add(&t).div(&den)])
+        })
+        .collect()
+}
+
 fn hull(c: &mut Criterion) {
     let mut g = c.benchmark_group("hull");
     g.sample_size(10).measurement_time(Duration::from_secs(3));
@@ -38,6 +53,12 @@ fn hull(c: &mut Criterion) {
     ] {
         let rows = load(name);
         g.bench_function(name, |b| {
+            b.iter(|| Polytope::from_generators(black_box(&rows)).unwrap())
+        });
+    }
+    for n in [1000, 10000] {
+        let rows = circle(n);
+        g.bench_function(format!("circle_{n}"), |b| {
             b.iter(|| Polytope::from_generators(black_box(&rows)).unwrap())
         });
     }
