@@ -29,7 +29,7 @@
 //! **Scales.** `μ_j` refers to the ray vectors as given (an input row `r` and `2r` get
 //! coefficients differing by a factor 2), so `Σ μ_j r_j = ω v` holds for [`Cone::rays`].
 
-use crate::dual::polar_dual;
+use crate::dual::{polar_dual, DualError, DualPart};
 use crate::linalg::{det, dot, independent_columns};
 use crate::polytope::{Generator, Inequality, Polytope, PolytopeError, RowRole};
 use crate::scalar::{ExactScalar, Scalar};
@@ -99,9 +99,28 @@ pub enum ConeError {
         /// The limit.
         limit: usize,
     },
+    /// The triangulations of the polar dual of `C − v` need more simplices than
+    /// [`crate::dual::MAX_DUAL_SIMPLICES`] (counted from the cone's face lattice before any
+    /// exact arithmetic; see [`crate::dual::dual_simplex_count`]).
+    #[error("the polar dual of the cone needs more than {limit} simplices in its triangulations (the limit): counted from the face lattice of the cone, before any exact arithmetic, the count passes the limit in {part}")]
+    TooManySimplices {
+        /// The limit.
+        limit: usize,
+        /// The face of the polar dual where the count passed the limit.
+        part: DualPart,
+    },
     /// An internal inconsistency (please report).
     #[error("internal error: {0}")]
     Internal(String),
+}
+
+/// A [`DualError`] of the polar dual of a cone: the budget keeps its type, anything else
+/// is an internal error (the vector was located inside the cone before).
+fn from_dual(e: DualError) -> ConeError {
+    match e {
+        DualError::TooLarge { limit, part, .. } => ConeError::TooManySimplices { limit, part },
+        e => ConeError::Internal(e.to_string()),
+    }
 }
 
 /// The largest number of facets of a cone that [`Cone`] accepts (same bound as
@@ -361,12 +380,14 @@ impl<Q: ExactScalar> Cone<Q> {
     /// `d[C − v]` (route (a)); on the boundary, those of the smallest face containing `v`.
     ///
     /// Errors: [`ConeError::WrongDimension`], [`ConeError::ZeroVector`],
-    /// [`ConeError::Outside`]. Cost: two exact hulls in dimension `d` (the cone's, done
-    /// once in the constructor, and the dual's, per vector).
+    /// [`ConeError::Outside`], [`ConeError::TooManySimplices`]. Cost: one exact hull in
+    /// dimension `d` (the cone's, done once in the constructor) and, per vector, the
+    /// triangulations of the polar dual (read off the cone's face lattice, within
+    /// [`crate::dual::MAX_DUAL_SIMPLICES`]) with `d + 1` integer determinants per simplex.
     pub fn vector_coordinates(&self, v: &[Q]) -> Result<VectorCoordinates<Q>, ConeError> {
         let on = self.locate(v)?;
         if on.is_empty() {
-            let pd = polar_dual(&self.p, v).map_err(|e| ConeError::Internal(e.to_string()))?;
+            let pd = polar_dual(&self.p, v).map_err(from_dual)?;
             let omega = pd.pyramid_weights[self.apex].clone();
             let all: Vec<usize> = (0..self.p.rays().len()).collect();
             return Ok(self.to_input(&pd.ray_weights, omega, Location::Interior, &all));
