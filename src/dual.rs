@@ -86,7 +86,7 @@ pub enum DualError {
     /// allowed ([`polar_dual_within`], [`DualOptions::max_simplices`]). Decided from `P`'s
     /// face lattice before any hull or exact arithmetic; a dual facet that is a `k`-cube
     /// alone needs `k!`.
-    #[error("the triangulations of the polar dual need more than {limit} simplices (the limit): counted from the face lattice of the polytope, before any exact arithmetic, the count passes the limit in {part}, a {part_dim}-dimensional face with {part_vertices} vertices; raise the limit with --max-simplices")]
+    #[error("the triangulations of the polar dual need more than {limit} simplices (the limit): counted from the face lattice of the polytope, before any exact arithmetic, the count passes the limit in {part} (dimension {part_dim}, {part_vertices} vertices); raise the limit with --max-simplices")]
     TooLarge {
         /// The limit that was exceeded.
         limit: usize,

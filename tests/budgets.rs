@@ -99,7 +99,7 @@ fn square_dual_budget_is_exact_and_its_message_describes_the_square() {
     assert!(!msg.contains("cube"), "{msg}");
     assert!(msg.contains("more than 0 simplices"), "{msg}");
     assert!(
-        msg.contains("the dual facet of vertex 0, a 1-dimensional face with 2 vertices"),
+        msg.contains("the dual facet of vertex 0 (dimension 1, 2 vertices)"),
         "{msg}"
     );
 }
