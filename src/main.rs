@@ -10,7 +10,7 @@ mod cli;
 
 use clap::Parser;
 use cli::args::{Cli, Command, InertiaArg};
-use cli::common::{usage_error, READ_LIMITS};
+use cli::common::{usage_error, Limits, LIMITS};
 use polardual::cdv::InertiaMethod;
 use polardual::io;
 use polardual::wachspress::Options;
@@ -48,9 +48,16 @@ fn main() -> ExitCode {
         signal_hook::consts::SIGXFSZ,
         std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)),
     );
-    let _ = READ_LIMITS.set(io::ReadLimits {
-        max_file_bytes: cli.max_input_bytes,
-        ..io::ReadLimits::default()
+    let _ = LIMITS.set(Limits {
+        read: io::ReadLimits {
+            max_file_bytes: cli.max_input_bytes,
+            ..io::ReadLimits::default()
+        },
+        hull: polardual::polytope::Limits {
+            max_dd_work: cli.max_dd_work,
+            max_dd_rays: cli.max_dd_rays,
+            ..polardual::polytope::Limits::default()
+        },
     });
     match cli.command {
         Command::Verify { json, emit } => {
@@ -93,10 +100,16 @@ fn main() -> ExitCode {
             certificate,
             no_inertia,
             inertia,
+            max_simplices,
+            max_facets_at_vertex,
         } => cli::cdv::cdv(
             &file,
             json,
             certificate.as_deref(),
+            &polardual::cdv::CdvLimits {
+                max_simplices,
+                max_facets_at_a_vertex: max_facets_at_vertex,
+            },
             (!no_inertia).then_some(match inertia {
                 InertiaArg::Auto => InertiaMethod::Auto,
                 InertiaArg::Ldl => InertiaMethod::Ldl,

@@ -66,3 +66,73 @@ fn dual_refuses_the_9_cross_polytope_quickly() {
         &["more than 71"],
     );
 }
+
+/// The octahedron ±e_k: 0 is interior, every vertex lies on 4 facets and has 4 edges.
+fn octahedron() -> String {
+    cross(3)
+}
+
+#[test]
+fn cdv_budgets_are_exact_and_name_their_flags() {
+    // At each vertex of the octahedron the tangent cone has 4 rays (not simple), and the
+    // polar dual of its cone is a pyramid with apex 0 over a quadrilateral: 2 triangles
+    // for the apex's dual facet, 1 for each of the 4 side facets, 2 tetrahedra for the
+    // pyramid pulled from a base vertex — 8 per vertex, 48 for the 6 vertices (by hand,
+    // as in tests/budgets.rs): 48 passes, 47 fails.
+    let f = write_temp("oct.ext", &octahedron());
+    let ok = run(&["cdv", &f, "--max-simplices", "48"]);
+    assert_eq!(ok.status.code(), Some(0), "{}", common::stderr(&ok));
+    let o = run(&["cdv", &f, "--max-simplices", "47"]);
+    assert_one_line_error(
+        &o,
+        &["oct.ext", "more than 47 simplices", "--max-simplices"],
+    );
+    // 4 facets at every vertex (the 4 sign patterns of the other two coordinates)
+    let ok = run(&["cdv", &f, "--max-facets-at-vertex", "4"]);
+    assert_eq!(ok.status.code(), Some(0));
+    let o = run(&["cdv", &f, "--max-facets-at-vertex", "3"]);
+    assert_one_line_error(&o, &["lies on 4 facets", "--max-facets-at-vertex"]);
+}
+
+#[test]
+fn the_hull_work_budget_stops_before_the_step_and_names_its_flag() {
+    // Any double description run charges its first step before doing it, so a budget of
+    // 1 unit refuses the 4-cross-polytope in every command that builds a hull.
+    let f = write_temp("cross4.ext", &cross(4));
+    for cmd in [
+        vec!["hull", f.as_str()],
+        vec!["dual", f.as_str()],
+        vec!["cdv", f.as_str()],
+        vec!["coords", f.as_str(), "--at", "0,0,0,0"],
+    ] {
+        let mut args = cmd.clone();
+        args.extend(["--max-dd-work", "1"]);
+        let o = run(&args);
+        assert_one_line_error(&o, &["cross4.ext", "max_dd_work", "--max-dd-work N"]);
+    }
+    // the default lets it through: 2^4 = 16 facets
+    let o = run(&["hull", &f]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(
+        common::stdout(&o).contains("16 5 integer"),
+        "{}",
+        common::stdout(&o)
+    );
+    // A bounded polygon takes the O(n log n) hull, which the DD budget does not bound.
+    let sq = write_temp(
+        "sq.ext",
+        "V-representation\nbegin\n4 3 integer\n1 0 0\n1 1 0\n1 0 1\n1 1 1\nend\n",
+    );
+    assert_eq!(
+        run(&["hull", &sq, "--max-dd-work", "1"]).status.code(),
+        Some(0)
+    );
+}
+
+#[test]
+fn the_intermediate_ray_limit_names_its_flag() {
+    // The 4-cross-polytope's double description keeps more than 2 rays at some step.
+    let f = write_temp("cross4.ext", &cross(4));
+    let o = run(&["hull", &f, "--max-dd-rays", "2"]);
+    assert_one_line_error(&o, &["cross4.ext", "--max-dd-rays N"]);
+}

@@ -15,6 +15,15 @@ pub(crate) struct Cli {
     /// pipes and devices are bounded too. Point files are streamed and limited per row.
     #[arg(long, global = true, value_name = "N", default_value_t = io::ReadLimits::default().max_file_bytes)]
     pub(crate) max_input_bytes: u64,
+    /// Refuse a hull (of FILE, in every command) whose estimated exact work passes N units
+    /// of about one 64-bit limb product (exit 2), checked before each step of the double
+    /// description; the default is about 10–20 s of work.
+    #[arg(long, global = true, value_name = "N", default_value_t = polardual::polytope::DEFAULT_MAX_DD_WORK)]
+    pub(crate) max_dd_work: u64,
+    /// Refuse a hull that keeps more than N intermediate rays of the double description
+    /// (exit 2): about 1 KB each for small coordinates.
+    #[arg(long, global = true, value_name = "N", default_value_t = polardual::polytope::Limits::default().max_dd_rays)]
+    pub(crate) max_dd_rays: usize,
 }
 
 /// Output formats of `hull`.
@@ -130,6 +139,14 @@ pub(crate) enum Command {
         /// `schur`, falling back to `ldl`). See BENCHMARKS.md.
         #[arg(long, value_enum, default_value_t = InertiaArg::Auto, conflicts_with = "no_inertia")]
         inertia: InertiaArg,
+        /// Refuse polytopes whose cone construction needs more than N simplices in all to
+        /// triangulate the polar duals of the cones at non-simple vertices (exit 2),
+        /// counted from the face lattice before any exact arithmetic.
+        #[arg(long, value_name = "N", default_value_t = polardual::cdv::MAX_CDV_SIMPLICES)]
+        max_simplices: usize,
+        /// Refuse polytopes with a vertex on more than N facets (exit 2).
+        #[arg(long, value_name = "N", default_value_t = polardual::cdv::MAX_FACETS_AT_A_VERTEX)]
+        max_facets_at_vertex: usize,
     },
 }
 

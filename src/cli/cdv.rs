@@ -2,7 +2,7 @@
 //! certified inertia.
 
 use super::common::*;
-use polardual::cdv::{CdvInertia, InertiaMethod};
+use polardual::cdv::{cdv_matrix_with, CdvError, CdvInertia, CdvLimits, InertiaMethod};
 use polardual::io::{self, Kind};
 use polardual::Rational;
 use serde_json::Value;
@@ -17,6 +17,7 @@ pub(crate) fn cdv(
     file: &Path,
     json: bool,
     certificate: Option<&Path>,
+    limits: &CdvLimits,
     method: Option<InertiaMethod>,
 ) -> ExitCode {
     let with_inertia = method.is_some();
@@ -30,8 +31,20 @@ pub(crate) fn cdv(
         Ok(x) => x,
         Err(code) => return code,
     };
-    let m = match p.cdv_matrix() {
+    let m = match with_progress(|progress| cdv_matrix_with(&p, limits, progress)) {
         Ok(m) => m,
+        Err(e @ CdvError::TooLarge { .. }) => {
+            return usage_error(&format!(
+                "{}: {e}; raise the limit with --max-facets-at-vertex N",
+                parsed.file
+            ))
+        }
+        Err(e @ CdvError::TooManySimplices { .. }) => {
+            return usage_error(&format!(
+                "{}: {e}; raise the limit with --max-simplices N",
+                parsed.file
+            ))
+        }
         Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
     };
     let (n, d) = (m.n(), p.dim());

@@ -8,13 +8,22 @@ use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
 
-/// The reader limits of FILE (`--max-input-bytes`), set once in `main`.
-pub(crate) static READ_LIMITS: std::sync::OnceLock<io::ReadLimits> = std::sync::OnceLock::new();
+/// The limits of the command line that every command shares.
+#[derive(Debug, Default)]
+pub(crate) struct Limits {
+    /// Reading FILE (`--max-input-bytes`).
+    pub(crate) read: io::ReadLimits,
+    /// Building its hull (`--max-dd-work`, `--max-dd-rays`).
+    pub(crate) hull: polardual::polytope::Limits,
+}
+
+/// The shared limits, set once in `main`.
+pub(crate) static LIMITS: std::sync::OnceLock<Limits> = std::sync::OnceLock::new();
 
 /// Reads FILE with the limits of the command line; the error is the one `error:` line
 /// (with the flag that raises a size limit).
 pub(crate) fn read_input(file: &Path) -> Result<Parsed<Rational>, ExitCode> {
-    let limits = READ_LIMITS.get_or_init(io::ReadLimits::default);
+    let limits = &LIMITS.get_or_init(Limits::default).read;
     io::read_file_with::<Rational>(file, limits).map_err(|e| match e {
         io::IoError::TooLarge { .. } => {
             usage_error(&format!("{e}; raise the limit with --max-input-bytes N"))
@@ -33,12 +42,19 @@ pub(crate) fn usage_error(msg: &str) -> ExitCode {
 /// returns status 2.
 pub(crate) fn load(file: &Path) -> Result<(Parsed<Rational>, Polytope<Rational>), ExitCode> {
     let parsed = read_input(file)?;
-    let built = match parsed.kind() {
-        Kind::V => Polytope::from_generators(&parsed.clone().into_generators().unwrap_or_default()),
-        Kind::H => {
-            Polytope::from_inequalities(&parsed.clone().into_inequalities().unwrap_or_default())
-        }
-    };
+    let limits = &LIMITS.get_or_init(Limits::default).hull;
+    let built = with_progress(|progress| match parsed.kind() {
+        Kind::V => Polytope::from_generators_with(
+            &parsed.clone().into_generators().unwrap_or_default(),
+            limits,
+            progress,
+        ),
+        Kind::H => Polytope::from_inequalities_with(
+            &parsed.clone().into_inequalities().unwrap_or_default(),
+            limits,
+            progress,
+        ),
+    });
     match built {
         Ok(p) => Ok((parsed, p)),
         Err(e) => Err(usage_error(&polytope_error_message(&parsed, &e))),
@@ -70,6 +86,12 @@ pub(crate) fn polytope_error_message(parsed: &Parsed<Rational>, e: &PolytopeErro
             "{}: an inequality with zero normal and negative right-hand side: the polyhedron is empty",
             at(row)
         ),
+        PolytopeError::BudgetExceeded { .. } => {
+            format!("{file}: {e}; raise the limit with --max-dd-work N")
+        }
+        PolytopeError::LimitExceeded { what, .. } if what.contains("rays") => {
+            format!("{file}: {e}; raise the limit with --max-dd-rays N")
+        }
         _ => format!("{file}: {e}"),
     }
 }
@@ -137,7 +159,6 @@ pub(crate) fn text_vec<T: Print>(v: &[T], sep: &str) -> String {
 
 /// Runs `f` with a [`Progress`](polardual::progress::Progress) that drives a progress bar
 /// on a terminal (standard error), and reports nowhere otherwise.
-#[allow(dead_code)] // wired to hull, dual and cdv with their budgets
 pub(crate) fn with_progress<R>(f: impl FnOnce(&polardual::progress::Progress) -> R) -> R {
     use indicatif::{ProgressBar, ProgressStyle};
     use polardual::progress::Progress;

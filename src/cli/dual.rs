@@ -36,10 +36,15 @@ pub(crate) fn dual(
             Err(e) => return usage_error(&format!("--at: {e}")),
         },
     };
-    let pd = match polardual::dual::polar_dual_within(&p, &x, max_simplices) {
-        Ok(pd) => pd,
-        Err(e) => return usage_error(&format!("{}: {e}", file.display())),
+    let opts = polardual::dual::DualOptions {
+        max_simplices,
+        ..Default::default()
     };
+    let pd =
+        match with_progress(|progress| polardual::dual::polar_dual_with(&p, &x, &opts, progress)) {
+            Ok(pd) => pd,
+            Err(e) => return usage_error(&format!("{}: {e}", file.display())),
+        };
     match out.unwrap_or(DualOut::Ext) {
         DualOut::Ext => {
             // the vertices of the dual polytope itself: one per facet of P, and the origin
