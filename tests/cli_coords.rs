@@ -684,3 +684,69 @@ fn f64_path_refuses_data_that_does_not_survive_rounding() {
     let o = run(&["coords", &f, "--at", "1e-401,1e-401", "--f64"]);
     assert_one_line_error(&o, &["weight", "would not be a normal f64 number"]);
 }
+
+#[test]
+fn f64_gradients_of_a_pyramid_scaled_by_1e90_are_right_and_short() {
+    // Issue 9: this printed all-zero gradients with exit 0. Coordinates are invariant
+    // under scaling P and x together; gradients scale by 1/s (s = 10^90), so the exact
+    // gradients of the unit pyramid, divided by s, are the reference.
+    let s = "1".to_string() + &"0".repeat(90);
+    let rows = [[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0], [0, 0, 1]];
+    let file = |scale: &str| {
+        let mut t = "V-representation\nbegin\n5 4 integer\n".to_string();
+        for r in rows {
+            let c: Vec<String> = r
+                .iter()
+                .map(|&v| match v {
+                    0 => "0".to_string(),
+                    1 => scale.to_string(),
+                    _ => format!("-{scale}"),
+                })
+                .collect();
+            t.push_str(&format!("1 {}\n", c.join(" ")));
+        }
+        t + "end\n"
+    };
+    let big = write_temp("pyr90.ext", &file(&s));
+    let unit = write_temp("pyr1.ext", &file("1"));
+    let at_big = format!("{s}/10,{s}/5,{s}/4");
+    let o = run(&["coords", &big, "--at", &at_big, "--f64", "--gradient"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let line = String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .nth(1)
+        .unwrap()
+        .to_string();
+    assert!(line.len() < 600, "numbers in exponent form: {line}");
+    let exact = run(&["coords", &unit, "--at", "1/10,1/5,1/4", "--gradient"]);
+    let eline = String::from_utf8_lossy(&exact.stdout)
+        .lines()
+        .nth(1)
+        .unwrap()
+        .to_string();
+    let grads = |l: &str| -> Vec<Rational> {
+        let words: Vec<&str> = l.split_whitespace().collect();
+        let k = words.iter().position(|w| *w == "gradients").unwrap();
+        words[k + 1..]
+            .iter()
+            .flat_map(|g| g.split(','))
+            .map(|x| parse_number::<Rational>(x).unwrap())
+            .collect()
+    };
+    let (got, want) = (grads(&line), grads(&eline));
+    assert_eq!(got.len(), 15);
+    let scale = parse_number::<Rational>(&s).unwrap();
+    let largest = want
+        .iter()
+        .map(Scalar::abs)
+        .fold(Rational::zero(), |a, b| if b > a { b } else { a });
+    // error relative to the largest component, 1e-14 (about 50 units in the last place;
+    // the library documents the norm-wise promise)
+    let tol = largest
+        .div(&scale)
+        .mul(&Rational::from_ratio(1, 100_000_000_000_000));
+    for (g, w) in got.iter().zip(&want) {
+        let e = g.sub(&w.div(&scale)).abs();
+        assert!(e <= tol, "{g} vs {}", w.div(&scale));
+    }
+}

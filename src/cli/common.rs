@@ -137,8 +137,15 @@ impl Print for f64 {
     fn json(&self) -> Value {
         serde_json::Number::from_f64(*self).map_or(Value::Null, Value::Number)
     }
+    /// The shortest text that reads back to the same `f64` (Rust's formatting), in
+    /// exponent form outside `[1e-5, 1e16)` so that `1e-91` is not 91 zeros long.
     fn text(&self) -> String {
-        format!("{self}")
+        let a = self.abs();
+        if *self == 0.0 || (1e-5..1e16).contains(&a) || !a.is_finite() {
+            format!("{self}")
+        } else {
+            format!("{self:e}")
+        }
     }
     fn of(q: &Rational) -> Self {
         q.to_f64()
