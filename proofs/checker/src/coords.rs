@@ -34,6 +34,8 @@ pub struct Point {
     pub coordinates: Vec<BigRational>,
     /// Ray weights `ρ_j`, one per reported ray (when the input has rays).
     pub ray_weights: Option<Vec<BigRational>>,
+    /// Normalized ray coefficients `c_j = ρ_j / Σw`, when reported.
+    pub ray_coordinates: Option<Vec<BigRational>>,
     /// Gradients `∇b_i`, when present and not null.
     pub gradients: Option<Vec<Vec<BigRational>>>,
 }
@@ -101,6 +103,10 @@ pub fn read(o: &Map<String, Value>) -> Read<Coords> {
                 "{path}: missing field \"ray_weights\" (the document has rays)"
             )));
         }
+        let ray_coordinates = match po.get("ray_coordinates") {
+            None | Some(Value::Null) => None,
+            Some(v) => Some(json::rational_vec(v, &sub("ray_coordinates"))?),
+        };
         let gradients = match po.get("gradients") {
             None | Some(Value::Null) => None,
             Some(v) => Some(json::rational_rows(v, &sub("gradients"))?),
@@ -111,6 +117,7 @@ pub fn read(o: &Map<String, Value>) -> Read<Coords> {
             weights,
             coordinates,
             ray_weights,
+            ray_coordinates,
             gradients,
         });
     }
@@ -232,6 +239,16 @@ pub fn verify(c: &Coords) -> (String, Vec<String>) {
         }
         // linear precision: Σ b_i v_i + Σ (ρ_j / Σw) r_j = x
         let ray_coef: Vec<BigRational> = rho.iter().map(|r| r / &big_w).collect();
+        // the reported ray coefficients are those: c_j = ρ_j / Σw
+        if let Some(cs) = &p.ray_coordinates {
+            if cs != &ray_coef {
+                fail(format!(
+                    "ray_coordinates {} are not ray_weights / Σw = {}",
+                    show_vec(cs),
+                    show_vec(&ray_coef)
+                ));
+            }
+        }
         let lp: Vec<BigRational> = (0..d)
             .map(|t| {
                 let a = (0..nv).fold(zero.clone(), |a, i| a + &b[i] * &c.vertices[i][t]);
@@ -449,6 +466,16 @@ mod tests {
         let mut d = wedge();
         d["points"][0]["ray_weights"] = json!(["2", "1"]);
         fails_with(&d, "linear precision");
+    }
+
+    #[test]
+    fn ray_coordinates_must_be_the_normalized_ray_weights() {
+        // the wedge's first point: Σw = 4, ρ = (2, 2), so c = (1/2, 1/2)
+        let mut d = wedge();
+        d["points"][0]["ray_coordinates"] = json!(["1/2", "1/2"]);
+        assert!(failures(&d).is_empty(), "{:?}", failures(&d));
+        d["points"][0]["ray_coordinates"] = json!(["2", "2"]);
+        fails_with(&d, "ray_coordinates");
     }
 
     #[test]
