@@ -236,3 +236,34 @@ fn help_lists_no_command_that_is_not_implemented() {
         assert!(!stderr(&o).contains("not implemented"), "{}", stderr(&o));
     }
 }
+
+#[test]
+fn an_interrupted_emit_leaves_every_file_old_or_whole() {
+    // First the whole corpus (through the library), then every file replaced by a marker;
+    // `verify --emit` under a 512-byte file-size limit must fail with exit 2, and each file
+    // must hold either the marker or its whole new content, never a prefix.
+    let dir = temp_dir();
+    let n = polardual::check::emit_corpus(&dir).expect("emit");
+    assert!(n > 0);
+    let mut whole = std::collections::BTreeMap::new();
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let p = e.unwrap().path();
+        whole.insert(p.clone(), std::fs::read_to_string(&p).unwrap());
+        std::fs::write(&p, "old").unwrap();
+    }
+    assert!(
+        whole.values().any(|t| t.len() > 512),
+        "some file exceeds the limit"
+    );
+    let o = sh(&format!(
+        "ulimit -f 1; exec \"$P\" verify --emit '{}'",
+        dir.display()
+    ));
+    assert_one_line_error(&o, &["cannot write", "unchanged"]);
+    for (p, text) in &whole {
+        let now = std::fs::read_to_string(p).unwrap();
+        assert!(now == "old" || &now == text, "{} holds a part", p.display());
+    }
+    let count = std::fs::read_dir(&dir).unwrap().count();
+    assert_eq!(count, whole.len(), "no temporary file is left");
+}
