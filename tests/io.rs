@@ -384,13 +384,13 @@ fn cdd_error_header() {
 #[test]
 fn cdd_error_limits_before_allocation() {
     let text = |m: &str, n: &str| format!("V-representation\nbegin\n{m} {n} integer\n1 0 0\nend\n");
-    // m beyond 10 000 000 (default) and beyond u64.
+    // m beyond 1 000 000 (the default, io::ReadLimits::max_rows) and beyond u64.
     assert!(matches!(
-        cdd_err(&text("10000001", "3"), None),
+        cdd_err(&text("1000001", "3"), None),
         (
             Some(3),
             ErrorKind::LimitExceeded {
-                limit: 10_000_000,
+                limit: 1_000_000,
                 ..
             }
         )
@@ -405,13 +405,13 @@ fn cdd_error_limits_before_allocation() {
         (Some(3), ErrorKind::LimitExceeded { limit: 1000, .. })
     ));
     // m at the limit with a single row: fails fast on the missing rows, allocating nothing
-    // for the 10 000 000 promised ones.
+    // for the 1 000 000 promised ones.
     assert_eq!(
-        cdd_err(&text("10000000", "3"), None),
+        cdd_err(&text("1000000", "3"), None),
         (
             Some(5),
             ErrorKind::TooFewRows {
-                expected: 10_000_000,
+                expected: 1_000_000,
                 got: 1,
                 at_eof: false
             }
