@@ -2,7 +2,8 @@
 //! same per-polytope precomputation: a pentagon (the CGAL reference pentagon), a 3D
 //! polytope with non-simple vertices (the octahedron) and a 4D polytope (the 24-cell).
 //!
-//! Run with `cargo bench --bench coords`; BENCHMARKS.md records the exact/f64 ratio.
+//! Run with `cargo bench --bench coords`; BENCHMARKS.md records the exact/f64 ratio and
+//! the f64 path against its `WideF64` route alone (`f64-wide`).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use polardual::wachspress::Options;
@@ -64,6 +65,13 @@ fn per_point(c: &mut Criterion) {
         });
         g.bench_function(format!("{name}/f64"), |b| {
             b.iter(|| w.coordinates_f64(black_box(&x), &opts).unwrap())
+        });
+        // the f64 path with its fast path (plain f64) disabled: the WideF64 route alone
+        g.bench_function(format!("{name}/f64-wide"), |b| {
+            b.iter(|| {
+                w.coordinates_f64_route(black_box(&x), &opts, false)
+                    .unwrap()
+            })
         });
         let grad = Options {
             gradient: true,

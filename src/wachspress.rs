@@ -23,7 +23,8 @@
 //! `f64` evaluation ([`Wachspress::coordinates_f64`]) uses the same generic code with the
 //! combinatorics, the location and the slacks decided exactly, and 53-bit rounding with an
 //! unbounded exponent (so no intermediate overflow or underflow at any scale); a result that
-//! is not a normal `f64` is refused. Inside, weights and coordinates have a proven relative
+//! is not a normal `f64` is refused. Where that provably changes no bit, the closed form
+//! runs in plain `f64` instead (the fast path, the common case). Inside, weights and coordinates have a proven relative
 //! error bound ([`Wachspress::f64_relative_error_bound`]); gradients are checked norm-wise
 //! by `tests/wachspress_props.rs` at scales `10^-300` to `10^300`.
 
@@ -177,6 +178,23 @@ pub struct Wachspress<Q: ExactScalar> {
     exact: Terms<Q>,
     /// The same terms rounded to 53 bits, with an unbounded exponent (never out of range).
     float: Terms<WideF64>,
+    /// `float` in plain `f64` with the exponent data of the fast path of
+    /// [`Wachspress::coordinates_f64`]; `None` if a rounded normal entry or coefficient is
+    /// not a normal `f64` (then every point takes the `WideF64` route).
+    fast: Option<Fast>,
+}
+
+/// Which route [`Wachspress::coordinates_f64`] took at a point (for tests and benchmarks).
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum F64Route {
+    /// The closed form in plain `f64` (the fast path).
+    Fast,
+    /// The closed form in `WideF64` (unbounded exponent).
+    Wide,
+    /// A vertex or a boundary point: no closed form of `P` (the face is evaluated in
+    /// `WideF64`, a vertex is exact).
+    Face,
 }
 
 fn factorial<Q: Scalar>(n: usize) -> Q {
@@ -205,6 +223,30 @@ impl<T: Scalar> Terms<T> {
             dim: self.dim,
             a: self.a.iter().map(cv).collect(),
             b: self.b.iter().map(U::from_exact).collect(),
+            vertex_terms: ct(&self.vertex_terms),
+            ray_terms: ct(&self.ray_terms),
+        }
+    }
+
+    /// The same terms as `f64`, each value by [`Scalar::to_f64`].
+    fn convert_to_f64(&self) -> Terms<f64> {
+        let cv = |v: &Vec<T>| v.iter().map(T::to_f64).collect::<Vec<f64>>();
+        let ct = |ts: &Vec<Vec<Term<T>>>| {
+            ts.iter()
+                .map(|t| {
+                    t.iter()
+                        .map(|s| Term {
+                            facets: s.facets.clone(),
+                            coef: s.coef.to_f64(),
+                        })
+                        .collect()
+                })
+                .collect()
+        };
+        Terms {
+            dim: self.dim,
+            a: self.a.iter().map(cv).collect(),
+            b: cv(&self.b),
             vertex_terms: ct(&self.vertex_terms),
             ray_terms: ct(&self.ray_terms),
         }
@@ -369,10 +411,12 @@ impl<Q: ExactScalar> Polytope<Q> {
             limit: max_simplices,
         })?;
         let float = exact.convert();
+        let fast = Fast::new(&float);
         Ok(Wachspress {
             p: self.clone(),
             exact,
             float,
+            fast,
         })
     }
 }
@@ -395,9 +439,18 @@ impl<Q: ExactScalar> Wachspress<Q> {
 
     /// Exact weights, coordinates and (optionally) gradients at `x`.
     pub fn coordinates(&self, x: &[Q], opts: &Options) -> Result<Coordinates<Q>, CoordError> {
-        self.evaluate(x, opts, &self.exact, &Q::clone, &|p, y, o| {
+        match self.evaluate(x, opts, &Q::clone, &|p, y, o| {
             p.wachspress().coordinates(y, o)
-        })
+        })? {
+            Located::Open(location, ell) => Ok(interior(
+                location,
+                &ell,
+                &self.exact,
+                opts,
+                (0..self.p.vertices().len()).collect(),
+            )),
+            Located::Face(c) => Ok(c),
+        }
     }
 
     /// The same as [`Wachspress::coordinates`], evaluated in floating point; refused with
@@ -412,6 +465,28 @@ impl<Q: ExactScalar> Wachspress<Q> {
     /// `x` (Wachspress coordinates are invariant under scaling both by `s`, gradients scale by
     /// `1/s`: the evaluation works as if `P` were rescaled by an exact power of two at every
     /// operation). Each returned number is then rounded to `f64`.
+    ///
+    /// Which route: off every facet hyperplane (interior, and exterior with
+    /// [`Options::extend`]) the closed form runs in **plain `f64`** (the fast path, at float
+    /// speed) whenever that provably gives the `WideF64` values bit for bit, and in
+    /// `WideF64` otherwise; at a vertex the values are exact and on the boundary the
+    /// smallest face is evaluated in `WideF64`. The decision costs a few integer operations
+    /// per point: from the exponents of the rounded slacks and per-polytope bounds on the
+    /// exponents of the coefficients and normal entries (and the dimension, the number of
+    /// vertices and the largest number of terms of one vertex or ray), every intermediate
+    /// of the evaluation (`Π ℓ_f` over a simplex, the terms, the weights and their sum, the
+    /// coordinates and, if asked for, every gradient term, sum and difference) is bounded
+    /// to be 0 or between `2^-1022` and `2^1023` in magnitude; sums, whose terms may cancel,
+    /// are bounded below by the grid `2^k Z` that all their terms lie on. In that range an
+    /// IEEE `f64` operation rounds exactly as the unbounded exponent does, so the same
+    /// operations in the same order on the same rounded data give the same numbers (and
+    /// zeros arise only exactly, with the same signs). The bounds are far from tight (they
+    /// allow about 52 bits of cancellation at every sum), but on ordinary data the
+    /// exponents stay within a few hundred of 0 and the fast path is taken; by these
+    /// bounds the 24-cell leaves it when it and the point are scaled by about `2^±110`
+    /// with gradients and `2^±240` without (its weights, near `2^-4k` at scale `2^k`,
+    /// leave the range of `f64` near `2^±255`). Both routes give the same result, so
+    /// everything promised below holds for both.
     ///
     /// What it promises, with `u = 2^-53` and `γ_N = N u / (1 − N u)`:
     /// - no result is wrong because of the range of `f64`: the point is refused if a non-zero
@@ -435,18 +510,58 @@ impl<Q: ExactScalar> Wachspress<Q> {
     ///   `2^-53` times it) may come out as a subnormal number or 0, within that norm-wise
     ///   error.
     pub fn coordinates_f64(&self, x: &[Q], opts: &Options) -> Result<Coordinates<f64>, CoordError> {
-        narrow(self.coordinates_wide(x, opts)?)
+        self.coordinates_f64_route(x, opts, true).map(|(c, _)| c)
     }
 
-    /// The `f64` path before the final rounding to `f64`.
+    /// [`Wachspress::coordinates_f64`] and the route it took; with `fast == false` the fast
+    /// path is never taken (the `WideF64` route alone, for tests and benchmarks).
+    #[doc(hidden)]
+    pub fn coordinates_f64_route(
+        &self,
+        x: &[Q],
+        opts: &Options,
+        fast: bool,
+    ) -> Result<(Coordinates<f64>, F64Route), CoordError> {
+        let face = || (0..self.p.vertices().len()).collect();
+        match self.evaluate(x, opts, &WideF64::from_exact, &|p, y, o| {
+            p.wachspress().coordinates_wide(y, o)
+        })? {
+            Located::Open(location, ell) => {
+                let ell: Vec<WideF64> = ell.iter().map(WideF64::from_exact).collect();
+                if let Some(f) = self.fast.as_ref().filter(|_| fast) {
+                    if let Some(c) = f.interior(location, &ell, opts, face()) {
+                        return Ok((narrow(c)?, F64Route::Fast));
+                    }
+                }
+                let c = interior(location, &ell, &self.float, opts, face());
+                Ok((narrow(c)?, F64Route::Wide))
+            }
+            Located::Face(c) => Ok((narrow(c)?, F64Route::Face)),
+        }
+    }
+
+    /// The `f64` path before the final rounding to `f64`, always in `WideF64` (the face
+    /// recursion of [`Wachspress::coordinates_f64`]).
     fn coordinates_wide(
         &self,
         x: &[Q],
         opts: &Options,
     ) -> Result<Coordinates<WideF64>, CoordError> {
-        self.evaluate(x, opts, &self.float, &WideF64::from_exact, &|p, y, o| {
+        match self.evaluate(x, opts, &WideF64::from_exact, &|p, y, o| {
             p.wachspress().coordinates_wide(y, o)
-        })
+        })? {
+            Located::Open(location, ell) => {
+                let ell: Vec<WideF64> = ell.iter().map(WideF64::from_exact).collect();
+                Ok(interior(
+                    location,
+                    &ell,
+                    &self.float,
+                    opts,
+                    (0..self.p.vertices().len()).collect(),
+                ))
+            }
+            Located::Face(c) => Ok(c),
+        }
     }
 
     /// The relative error bound `γ_N` of [`Wachspress::coordinates_f64`] at interior points:
@@ -466,15 +581,18 @@ impl<Q: ExactScalar> Wachspress<Q> {
         nu / (1.0 - nu) * (1.0 + 4.0 * f64::EPSILON)
     }
 
+    /// The location of `x`, decided exactly: off every facet hyperplane (interior, or
+    /// exterior with [`Options::extend`]) the exact slacks, for the caller to evaluate the
+    /// closed form in its scalar type; at a vertex or on the boundary the coordinates
+    /// themselves (the smallest face evaluated by `face_coords` as a polytope of its own).
     #[allow(clippy::type_complexity)]
     fn evaluate<T: Scalar>(
         &self,
         x: &[Q],
         opts: &Options,
-        terms: &Terms<T>,
         to_t: &dyn Fn(&Q) -> T,
         face_coords: &dyn Fn(&Polytope<Q>, &[Q], &Options) -> Result<Coordinates<T>, CoordError>,
-    ) -> Result<Coordinates<T>, CoordError> {
+    ) -> Result<Located<Q, T>, CoordError> {
         let d = self.p.dim();
         if x.len() != d {
             return Err(CoordError::WrongDimension {
@@ -508,24 +626,10 @@ impl<Q: ExactScalar> Wachspress<Q> {
             if total.is_zero() {
                 return Err(CoordError::Pole);
             }
-            let ell: Vec<T> = ell.iter().map(to_t).collect();
-            return Ok(interior(
-                Location::Exterior,
-                &ell,
-                terms,
-                opts,
-                (0..nv).collect(),
-            ));
+            return Ok(Located::Open(Location::Exterior, ell));
         }
         if on.is_empty() {
-            let ell: Vec<T> = ell.iter().map(to_t).collect();
-            return Ok(interior(
-                Location::Interior,
-                &ell,
-                terms,
-                opts,
-                (0..nv).collect(),
-            ));
+            return Ok(Located::Open(Location::Interior, ell));
         }
         // the smallest face containing x: the generators on every facet through x
         let face: Vec<usize> = (0..nv)
@@ -544,7 +648,7 @@ impl<Q: ExactScalar> Wachspress<Q> {
         if face.len() == 1 && face_rays.is_empty() {
             let mut c = zero();
             c[face[0]] = T::one();
-            return Ok(Coordinates {
+            return Ok(Located::Face(Coordinates {
                 location: Location::Vertex,
                 weights: c.clone(),
                 ray_weights: vec![T::zero(); nr],
@@ -552,7 +656,7 @@ impl<Q: ExactScalar> Wachspress<Q> {
                 ray_coordinates: vec![T::zero(); nr],
                 gradients: None,
                 face,
-            });
+            }));
         }
         // the face in its own affine hull: an injective coordinate projection
         let base = &self.p.vertices()[face[0]];
@@ -617,7 +721,7 @@ impl<Q: ExactScalar> Wachspress<Q> {
                 c[r] = fc.ray_coordinates[pos].mul(&s);
             }
         }
-        Ok(Coordinates {
+        Ok(Located::Face(Coordinates {
             location: Location::Boundary,
             weights: w,
             ray_weights: mu,
@@ -625,8 +729,16 @@ impl<Q: ExactScalar> Wachspress<Q> {
             ray_coordinates: c,
             gradients: None,
             face,
-        })
+        }))
     }
+}
+
+/// What [`Wachspress::evaluate`] found at a point.
+enum Located<Q, T> {
+    /// Off every facet hyperplane (interior or exterior): the exact slacks.
+    Open(Location, Vec<Q>),
+    /// At a vertex or on the boundary: the coordinates.
+    Face(Coordinates<T>),
 }
 
 /// The closed form at a point off every facet hyperplane, from its slacks `ell`: interior
@@ -675,8 +787,11 @@ fn interior<T: Scalar>(
 /// The final rounding of the `f64` path: every number to the nearest `f64`, refused when a
 /// non-zero value would not be a normal `f64`, or when the largest gradient component would
 /// overflow or be below `2^-969` (see [`Wachspress::coordinates_f64`]).
-fn narrow(c: Coordinates<WideF64>) -> Result<Coordinates<f64>, CoordError> {
-    let values = |v: &[WideF64], what: &'static str| -> Result<Vec<f64>, CoordError> {
+///
+/// Generic so that the fast path (`T = f64`) and the `WideF64` route make the same decisions
+/// on the same values.
+fn narrow<T: Scalar>(c: Coordinates<T>) -> Result<Coordinates<f64>, CoordError> {
+    let values = |v: &[T], what: &'static str| -> Result<Vec<f64>, CoordError> {
         v.iter()
             .map(|x| {
                 if x.is_zero() {
@@ -694,7 +809,7 @@ fn narrow(c: Coordinates<WideF64>) -> Result<Coordinates<f64>, CoordError> {
     let gradients = match &c.gradients {
         None => None,
         Some(g) => {
-            let mut largest = WideF64::zero();
+            let mut largest = T::zero();
             for x in g.iter().flatten() {
                 let a = x.abs();
                 // NaN (never produced from finite data) makes the check below fail
@@ -712,7 +827,7 @@ fn narrow(c: Coordinates<WideF64>) -> Result<Coordinates<f64>, CoordError> {
             }
             Some(
                 g.iter()
-                    .map(|v| v.iter().map(WideF64::to_f64).collect())
+                    .map(|v| v.iter().map(T::to_f64).collect())
                     .collect(),
             )
         }
@@ -726,4 +841,181 @@ fn narrow(c: Coordinates<WideF64>) -> Result<Coordinates<f64>, CoordError> {
         gradients,
         face: c.face,
     })
+}
+
+/// The fast path of [`Wachspress::coordinates_f64`]: the closed form evaluated by the same
+/// generic code in plain `f64`, taken only where it provably gives the values of the
+/// `WideF64` route bit for bit (see [`Fast::in_range`]).
+#[derive(Clone, Debug)]
+struct Fast {
+    /// The `WideF64` terms as `f64` (exact: every non-zero normal entry and coefficient is a
+    /// normal `f64`; the right-hand sides `b` are never used by the closed form).
+    terms: Terms<f64>,
+    /// The non-zero closed-form coefficients of every vertex and ray.
+    coef: Span,
+    /// The non-zero entries of the facet normals.
+    normal: Span,
+    /// The largest number of terms of one vertex or ray.
+    max_terms: u64,
+    /// The number of vertices.
+    vertices: u64,
+}
+
+impl Fast {
+    fn new(float: &Terms<WideF64>) -> Option<Fast> {
+        let coefs = float.vertex_terms.iter().chain(&float.ray_terms).flatten();
+        let coef = Span::of(coefs.map(|t| &t.coef))?;
+        let normal = Span::of(float.a.iter().flatten())?;
+        let max_terms = float
+            .vertex_terms
+            .iter()
+            .chain(&float.ray_terms)
+            .map(Vec::len)
+            .max()
+            .unwrap_or(0) as u64;
+        Some(Fast {
+            terms: float.convert_to_f64(),
+            coef,
+            normal,
+            max_terms,
+            vertices: float.vertex_terms.len() as u64,
+        })
+    }
+
+    /// `true` if, with every slack in `ell` (non-zero), every intermediate value of
+    /// [`interior`] (weights, and gradients if asked for) is provably 0 or between
+    /// `2^-1022` and `2^1023` in magnitude, exactly and after rounding.
+    ///
+    /// Why that makes plain `f64` and `WideF64` agree bit for bit: both round every
+    /// operation to nearest with 53 bits, and IEEE `f64` differs from the unbounded
+    /// exponent only outside that range (overflow, or gradual underflow below `2^-1022`).
+    /// The generic code performs the same operations in the same order on the same values
+    /// (the `f64` data are the `WideF64` data, exactly), so by induction every
+    /// intermediate value, and every result, is the same number. Zeros arise only exactly
+    /// (a sum that cancels, a product with a zero normal entry) and have the same sign in
+    /// both: the accumulators start at `+0` and never become `−0`, and `WideF64` follows
+    /// IEEE signs in products and quotients. The ranges are bounded by [`Span`]s:
+    /// products and quotients by the exponents of their operands; sums, whose terms may
+    /// cancel, by the grid `2^unit · Z` that all their terms lie on (a non-zero sum is at
+    /// least `2^unit`, and rounding to 53 bits keeps a value on the grid).
+    fn in_range(&self, ell: Span, gradient: bool) -> bool {
+        let d = self.terms.dim as i64;
+        // Π ℓ_f over 1 ≤ k ≤ d slacks, each step a product
+        let den = Span::product(
+            ell.lo.min(ell.lo.saturating_mul(d)),
+            ell.hi.max(ell.hi.saturating_mul(d)),
+        );
+        let q = self.coef.div(den); // coef / Π ℓ
+        let w = q.sum(self.max_terms); // weights, ray weights
+        let total = w.sum(self.vertices); // Σ w
+        let b = w.div(total); // coordinates, ray coordinates
+        let weights = [ell, den, q, w, total, b].iter().all(Span::fits);
+        if !gradient || !weights {
+            return weights;
+        }
+        let s = q.div(ell); // (coef / Π ℓ) / ℓ_f
+        let sa = s.mul(self.normal); // … · a_fk
+        let g = sa.sum(self.max_terms.saturating_mul(self.terms.dim as u64)); // ∇w_i
+        let gt = g.sum(self.vertices); // Σ ∇w_i
+        let bt = b.mul(gt); // b_i Σ ∇w
+        let diff = g.join(bt); // ∇w_i − b_i Σ ∇w
+        let grad = diff.div(total); // ∇b_i
+        [s, sa, g, gt, bt, diff, grad].iter().all(Span::fits)
+    }
+
+    /// The closed form in plain `f64` from the rounded slacks, or `None` when the fast path
+    /// is not provably equal to the `WideF64` route (then the caller takes that route).
+    fn interior(
+        &self,
+        location: Location,
+        ell: &[WideF64],
+        opts: &Options,
+        face: Vec<usize>,
+    ) -> Option<Coordinates<f64>> {
+        // every slack a normal f64 (so `to_f64` is exact), and every intermediate in range
+        let span = Span::of(ell.iter())?;
+        if !self.in_range(span, opts.gradient) {
+            return None;
+        }
+        let ell: Vec<f64> = ell.iter().map(WideF64::to_f64).collect();
+        let c = interior(location, &ell, &self.terms, opts, face);
+        // a zero Σ w (possible outside only) divides by 0: then an infinite or NaN
+        // coordinate, and the `WideF64` route decides
+        c.coordinates.iter().all(|x| x.is_finite()).then_some(c)
+    }
+}
+
+/// Bounds on a set of values: each is 0, or `2^lo ≤ |v| ≤ 2^hi` and `v ∈ 2^unit · Z`.
+#[derive(Clone, Copy, Debug)]
+struct Span {
+    lo: i64,
+    hi: i64,
+    unit: i64,
+}
+
+impl Span {
+    /// The values of a product or quotient with `2^lo ≤ |v| ≤ 2^hi`: rounding to 53 bits is
+    /// monotone and keeps powers of two, and a 53-bit number of magnitude at least `2^lo`
+    /// lies on `2^(lo − 52) · Z`.
+    fn product(lo: i64, hi: i64) -> Span {
+        Span {
+            lo,
+            hi,
+            unit: lo.saturating_sub(52),
+        }
+    }
+
+    /// The span of the non-zero values, `None` if there are none or one is not a normal
+    /// `f64` (exponent outside `−1022..=1023`).
+    fn of<'a>(xs: impl Iterator<Item = &'a WideF64>) -> Option<Span> {
+        let (mut lo, mut hi) = (i64::MAX, i64::MIN);
+        for x in xs {
+            if !x.is_zero() {
+                let e = x.exponent();
+                lo = lo.min(e);
+                hi = hi.max(e);
+            }
+        }
+        ((-1022..=1023).contains(&lo) && (-1022..=1023).contains(&hi))
+            .then(|| Span::product(lo, hi.saturating_add(1)))
+    }
+
+    fn mul(self, o: Span) -> Span {
+        Span::product(self.lo.saturating_add(o.lo), self.hi.saturating_add(o.hi))
+    }
+
+    /// `self / o`, `o` non-zero.
+    fn div(self, o: Span) -> Span {
+        Span::product(self.lo.saturating_sub(o.hi), self.hi.saturating_sub(o.lo))
+    }
+
+    /// Every partial sum of at most `k` values of `self`, from 0: on the grid of `self`
+    /// (the exact sum of two grid points is one, and so is its rounding: above
+    /// `2^(unit + 52)` the spacing of 53-bit numbers is a multiple of `2^unit`, below it
+    /// the sum is exact), so at least `2^unit` if non-zero; at most `k 2^hi (1 + 2^-53)^k
+    /// ≤ 2^(hi + ⌈log2 k⌉ + 1)`.
+    fn sum(self, k: u64) -> Span {
+        let log = i64::from(64 - k.saturating_sub(1).leading_zeros());
+        Span {
+            lo: self.unit,
+            hi: self.hi.saturating_add(log).saturating_add(1),
+            unit: self.unit,
+        }
+    }
+
+    /// `a ± b` for `a` in `self` and `b` in `o`.
+    fn join(self, o: Span) -> Span {
+        let unit = self.unit.min(o.unit);
+        Span {
+            lo: unit,
+            hi: self.hi.max(o.hi).saturating_add(1),
+            unit,
+        }
+    }
+
+    /// Within the normal range of `f64`, with room for the rounding: `2^-1022 ≤ |v| ≤
+    /// 2^1023`.
+    fn fits(&self) -> bool {
+        self.lo >= -1022 && self.hi <= 1023
+    }
 }

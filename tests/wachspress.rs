@@ -430,3 +430,100 @@ fn strip_ray_coordinates_in_input_order() {
     assert_eq!(rep.ray_weights, vec![r(2, 3)]);
     assert_eq!(rep.ray_coordinates, vec![r(2, 1)]);
 }
+
+/// The f64 fast path (plain `f64`) is the route of ordinary inputs: the benchmark polytopes
+/// (the CGAL pentagon, the octahedron, the 24-cell) at 50 interior points each, with and
+/// without gradients, all take it. And where it is not taken the `WideF64` route gives the
+/// same numbers: the pentagon scaled by `2^400` with gradients leaves the fast path (the
+/// gradient terms `coef / (ℓ_f Π ℓ)` are near `2^-1200`), and its coordinates are those at
+/// scale 1 bit for bit, its gradients those at scale 1 times `2^-400` bit for bit (WideF64
+/// commutes with scaling by powers of two, and at scale 1 the fast path equals it).
+#[test]
+fn f64_fast_path_is_taken_on_ordinary_inputs() {
+    use polardual::wachspress::F64Route;
+    let pentagon = pts(&[
+        &[(0, 1), (0, 1)],
+        &[(1, 1), (0, 1)],
+        &[(5, 4), (3, 4)],
+        &[(1, 2), (3, 2)],
+        &[(-1, 4), (3, 4)],
+    ]);
+    let mut octahedron = Vec::new();
+    let mut cell24 = Vec::new();
+    for k in 0..3 {
+        for s in [1, -1] {
+            let mut v = vec![0; 3];
+            v[k] = s;
+            octahedron.push(v);
+        }
+    }
+    for i in 0..4 {
+        for j in i + 1..4 {
+            for si in [1, -1] {
+                for sj in [1, -1] {
+                    let mut v = vec![0; 4];
+                    v[i] = si;
+                    v[j] = sj;
+                    cell24.push(v);
+                }
+            }
+        }
+    }
+    let mut counts = (0, 0);
+    for v in [pentagon.clone(), ints(&octahedron), ints(&cell24)] {
+        let p = Polytope::from_vertices(&v).unwrap();
+        let w = p.wachspress();
+        let n = p.vertices().len();
+        for t in 0..50i64 {
+            // a positive combination of the vertices, weights 1 + (t i mod 7)
+            let lam: Vec<i64> = (0..n as i64).map(|i| 1 + (t * i + t) % 7).collect();
+            let total: i64 = lam.iter().sum();
+            let x: Vec<Rational> = (0..p.dim())
+                .map(|k| {
+                    p.vertices()
+                        .iter()
+                        .zip(&lam)
+                        .fold(Rational::zero(), |s, (v, &l)| {
+                            s.add(&v[k].mul(&r(l, total)))
+                        })
+                })
+                .collect();
+            for gradient in [false, true] {
+                let opts = Options {
+                    gradient,
+                    extend: false,
+                };
+                let (_, route) = w.coordinates_f64_route(&x, &opts, true).unwrap();
+                counts.0 += 1;
+                counts.1 += usize::from(route == F64Route::Fast);
+            }
+        }
+    }
+    assert_eq!(counts, (300, 300), "(points, fast path)");
+
+    let opts = Options {
+        gradient: true,
+        extend: false,
+    };
+    let x = vec![r(1, 2), r(1, 2)];
+    let p1 = Polytope::from_vertices(&pentagon).unwrap().wachspress();
+    let (c1, route1) = p1.coordinates_f64_route(&x, &opts, true).unwrap();
+    assert_eq!(route1, F64Route::Fast);
+    let s = (0..400).fold(r(1, 1), |a, _| a.mul(&r(2, 1)));
+    let scale = |v: &[Rational]| v.iter().map(|c| c.mul(&s)).collect::<Vec<_>>();
+    let big = Polytope::from_vertices(&pentagon.iter().map(|v| scale(v)).collect::<Vec<_>>())
+        .unwrap()
+        .wachspress();
+    let (c2, route2) = big.coordinates_f64_route(&scale(&x), &opts, true).unwrap();
+    assert_eq!(route2, F64Route::Wide);
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&c1.coordinates), bits(&c2.coordinates));
+    let g1: Vec<f64> = c1.gradients.unwrap().concat();
+    let g2: Vec<f64> = c2.gradients.unwrap().concat();
+    let down = 2f64.powi(-400);
+    assert!(g1.iter().all(|g| *g == 0.0 || g.abs() > 1e-10));
+    assert_eq!(
+        bits(&g1.iter().map(|g| g * down).collect::<Vec<_>>()),
+        bits(&g2)
+    );
+}

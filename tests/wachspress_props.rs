@@ -829,3 +829,125 @@ proptest! {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// The fast path of the f64 path: plain f64 where it provably equals the WideF64 route.
+
+use polardual::wachspress::{F64Route, Wachspress};
+
+/// The bit patterns of a list of doubles (so that `-0.0 != 0.0` and NaN is compared too).
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+/// The f64 path at `x` with the fast path allowed and with the `WideF64` route alone:
+/// the same result bit for bit (every weight, ray weight, coordinate, ray coordinate and
+/// gradient component), or the same error; the route the first one took (`None` on an
+/// error).
+fn routes_agree(
+    ws: &Wachspress<Rational>,
+    x: &[Rational],
+    opts: &Options,
+) -> Result<Option<F64Route>, TestCaseError> {
+    let fast = ws.coordinates_f64_route(x, opts, true);
+    let wide = ws.coordinates_f64_route(x, opts, false);
+    match (fast, wide) {
+        (Ok((a, ra)), Ok((b, rb))) => {
+            prop_assert!(rb != F64Route::Fast, "the fast path was not allowed");
+            prop_assert_eq!(ra == F64Route::Face, rb == F64Route::Face);
+            prop_assert_eq!(a.location, b.location);
+            prop_assert_eq!(&a.face, &b.face);
+            prop_assert_eq!(bits(&a.weights), bits(&b.weights), "weights");
+            prop_assert_eq!(bits(&a.ray_weights), bits(&b.ray_weights), "ray weights");
+            prop_assert_eq!(bits(&a.coordinates), bits(&b.coordinates), "coordinates");
+            prop_assert_eq!(
+                bits(&a.ray_coordinates),
+                bits(&b.ray_coordinates),
+                "ray coordinates"
+            );
+            let flat = |g: &Option<Vec<Vec<f64>>>| g.as_ref().map(|g| bits(&g.concat()));
+            prop_assert_eq!(flat(&a.gradients), flat(&b.gradients), "gradients");
+            Ok(Some(ra))
+        }
+        (Err(a), Err(b)) => {
+            prop_assert_eq!(a, b);
+            Ok(None)
+        }
+        (a, b) => {
+            prop_assert!(false, "{:?} against {:?}", a, b);
+            Ok(None)
+        }
+    }
+}
+
+/// `v · 2^k` exactly, for every coordinate.
+fn scaled_by_pow2(v: &[Rational], k: i32) -> Vec<Rational> {
+    let s = power(2, k);
+    v.iter().map(|c| c.mul(&s)).collect()
+}
+
+proptest! {
+    #![proptest_config(config(96))]
+
+    /// The fast path of `coordinates_f64` (plain `f64`) equals the `WideF64` route bit for
+    /// bit on random polytopes in 2–5D scaled by `2^k`, `|k| ≤ 200`: at an interior point
+    /// (a random positive combination of the vertices) with gradients, and outside with the
+    /// extension (`2 v_0 − c`, beyond vertex 0 as seen from the interior point `c`; errors,
+    /// such as a point on a facet hyperplane, must agree too). At moderate scales
+    /// (`|k| ≤ 16`) the interior point must take the fast path: it is the common case, and
+    /// this keeps the fast path from silently never firing. Extreme scales are
+    /// `f64_path_at_all_scales` (the route taken there is whichever is provably right).
+    #[test]
+    fn f64_fast_path_is_bit_identical_to_the_wide_route(
+        (pts, c) in (2usize..=5).prop_flat_map(strategies::polytope_with_interior_point),
+        w in vec(1i64..=50, 14),
+        k in prop_oneof![-16i32..=16, -200i32..=200],
+    ) {
+        let p = Polytope::from_vertices(
+            &pts.iter().map(|v| scaled_by_pow2(v, k)).collect::<Vec<_>>(),
+        )
+        .unwrap();
+        let ws = p.wachspress();
+        let inside = interior_point(&p, &w);
+        let grad = Options { gradient: true, extend: false };
+        let route = routes_agree(&ws, &inside, &grad)?;
+        if k.abs() <= 16 {
+            prop_assert_eq!(route, Some(F64Route::Fast), "2^{} in {}D", k, p.dim());
+        }
+        let plain = routes_agree(&ws, &inside, &Options::default())?;
+        if route == Some(F64Route::Fast) {
+            // the gradient needs the wider range: without it the fast path is taken too
+            prop_assert_eq!(plain, Some(F64Route::Fast));
+        }
+        let c = scaled_by_pow2(&c, k);
+        let out: Vec<Rational> = p.vertices()[0]
+            .iter()
+            .zip(&c)
+            .map(|(v, ck)| q(2).mul(v).sub(ck))
+            .collect();
+        for gradient in [false, true] {
+            routes_agree(&ws, &out, &Options { gradient, extend: true })?;
+        }
+    }
+
+    /// The same on unbounded polyhedra in 2–4D (ray weights and ray coordinates), at an
+    /// interior point (vertices and rays combined with positive weights) with gradients.
+    #[test]
+    fn f64_fast_path_is_bit_identical_on_unbounded_polyhedra(
+        rows in (2usize..=4).prop_flat_map(strategies::unbounded_generators),
+        w in vec(1i64..=9, 14),
+        cr in vec(1i64..=9, 14),
+    ) {
+        let p = Polytope::from_generators(&rows).unwrap();
+        prop_assume!(!p.is_bounded());
+        let ws = p.wachspress();
+        let mut x = interior_point(&p, &w);
+        for (j, r) in p.rays().iter().enumerate() {
+            for (xk, rk) in x.iter_mut().zip(r) {
+                *xk = xk.add(&q(cr[j]).mul(rk));
+            }
+        }
+        let grad = Options { gradient: true, extend: false };
+        prop_assert_eq!(routes_agree(&ws, &x, &grad)?, Some(F64Route::Fast));
+    }
+}

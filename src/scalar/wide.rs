@@ -45,7 +45,6 @@ impl WideF64 {
     }
 
     /// The binary exponent `e` of `m · 2^e` (0 for zero): `2^e ≤ |self| < 2^(e+1)`.
-    #[cfg(test)]
     pub fn exponent(&self) -> i64 {
         self.e
     }
