@@ -527,12 +527,13 @@ impl<Q: ExactScalar> Wachspress<Q> {
             p.wachspress().coordinates_wide(y, o)
         })? {
             Located::Open(location, ell) => {
-                let ell: Vec<WideF64> = ell.iter().map(WideF64::from_exact).collect();
                 if let Some(f) = self.fast.as_ref().filter(|_| fast) {
                     if let Some(c) = f.interior(location, &ell, opts, face()) {
                         return Ok((narrow(c)?, F64Route::Fast));
                     }
                 }
+                // (after a refused fast path the slacks are rounded a second time: rare)
+                let ell: Vec<WideF64> = ell.iter().map(WideF64::from_exact).collect();
                 let c = interior(location, &ell, &self.float, opts, face());
                 Ok((narrow(c)?, F64Route::Wide))
             }
@@ -791,8 +792,9 @@ fn interior<T: Scalar>(
 /// Generic so that the fast path (`T = f64`) and the `WideF64` route make the same decisions
 /// on the same values.
 fn narrow<T: Scalar>(c: Coordinates<T>) -> Result<Coordinates<f64>, CoordError> {
-    let values = |v: &[T], what: &'static str| -> Result<Vec<f64>, CoordError> {
-        v.iter()
+    // by value, so that for `T = f64` the vectors are converted in place
+    let values = |v: Vec<T>, what: &'static str| -> Result<Vec<f64>, CoordError> {
+        v.into_iter()
             .map(|x| {
                 if x.is_zero() {
                     return Ok(0.0);
@@ -806,7 +808,7 @@ fn narrow<T: Scalar>(c: Coordinates<T>) -> Result<Coordinates<f64>, CoordError> 
             })
             .collect()
     };
-    let gradients = match &c.gradients {
+    let gradients = match c.gradients {
         None => None,
         Some(g) => {
             let mut largest = T::zero();
@@ -826,18 +828,18 @@ fn narrow<T: Scalar>(c: Coordinates<T>) -> Result<Coordinates<f64>, CoordError> 
                 ));
             }
             Some(
-                g.iter()
-                    .map(|v| v.iter().map(T::to_f64).collect())
+                g.into_iter()
+                    .map(|v| v.into_iter().map(|x| x.to_f64()).collect())
                     .collect(),
             )
         }
     };
     Ok(Coordinates {
         location: c.location,
-        weights: values(&c.weights, "weight")?,
-        ray_weights: values(&c.ray_weights, "ray weight")?,
-        coordinates: values(&c.coordinates, "coordinate")?,
-        ray_coordinates: values(&c.ray_coordinates, "ray coordinate")?,
+        weights: values(c.weights, "weight")?,
+        ray_weights: values(c.ray_weights, "ray weight")?,
+        coordinates: values(c.coordinates, "coordinate")?,
+        ray_coordinates: values(c.ray_coordinates, "ray coordinate")?,
         gradients,
         face: c.face,
     })
@@ -925,19 +927,31 @@ impl Fast {
 
     /// The closed form in plain `f64` from the rounded slacks, or `None` when the fast path
     /// is not provably equal to the `WideF64` route (then the caller takes that route).
-    fn interior(
+    fn interior<Q: ExactScalar>(
         &self,
         location: Location,
-        ell: &[WideF64],
+        ell: &[Q],
         opts: &Options,
         face: Vec<usize>,
     ) -> Option<Coordinates<f64>> {
-        // every slack a normal f64 (so `to_f64` is exact), and every intermediate in range
-        let span = Span::of(ell.iter())?;
+        // the slacks rounded once, as the `WideF64` route rounds them (`to_f64` is exact
+        // when the exponent is in the normal range, which `Span::exponents` checks)
+        let (mut lo, mut hi) = (i64::MAX, i64::MIN);
+        let ell: Vec<f64> = ell
+            .iter()
+            .map(|q| {
+                let w = WideF64::from_exact(q);
+                if !w.is_zero() {
+                    lo = lo.min(w.exponent());
+                    hi = hi.max(w.exponent());
+                }
+                w.to_f64()
+            })
+            .collect();
+        let span = Span::exponents(lo, hi)?;
         if !self.in_range(span, opts.gradient) {
             return None;
         }
-        let ell: Vec<f64> = ell.iter().map(WideF64::to_f64).collect();
         let c = interior(location, &ell, &self.terms, opts, face);
         // a zero Σ w (possible outside only) divides by 0: then an infinite or NaN
         // coordinate, and the `WideF64` route decides
@@ -976,6 +990,13 @@ impl Span {
                 hi = hi.max(e);
             }
         }
+        Span::exponents(lo, hi)
+    }
+
+    /// The span of values with binary exponents `lo..=hi` (see [`WideF64::exponent`]),
+    /// `None` unless both are normal exponents of `f64` (`−1022..=1023`; an empty set has
+    /// `lo > hi` out of that range).
+    fn exponents(lo: i64, hi: i64) -> Option<Span> {
         ((-1022..=1023).contains(&lo) && (-1022..=1023).contains(&hi))
             .then(|| Span::product(lo, hi.saturating_add(1)))
     }
