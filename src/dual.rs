@@ -45,7 +45,7 @@
 #[cfg(test)]
 use crate::linalg::{cofactor_vector, det};
 use crate::linalg::{cofactor_vector_int, det_int, dot, rank, rank_int_of};
-use crate::polytope::triangulation::{pulling_triangulation_within, subfaces, Pull};
+use crate::polytope::triangulation::{pulling_triangulation_within, Pull, PullingCounter};
 use crate::polytope::{EdgeEnd, Inequality, Polytope, PolytopeError, RowRole};
 use crate::progress::Progress;
 use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Scalar};
@@ -482,7 +482,7 @@ impl Combinatorics {
     }
 
     /// The pulling triangulations of every dual facet ([`Pull::Max`]) and of the whole dual
-    /// ([`Pull::Min`]) within `max` simplices in all: first counted ([`pulling_count`],
+    /// ([`Pull::Min`]) within `max` simplices in all: first counted ([`PullingCounter`],
     /// memoized on faces, so a cube's `k!` simplices cost about `3^k` face visits and a
     /// refusal stops at the first face whose count passes the limit), then generated.
     /// A dual facet `F*_i` is triangulated against its own facets `F*_i ∩ F*_j` (one per
@@ -548,23 +548,25 @@ fn triangulate_parts(
     max: usize,
     progress: &Progress,
 ) -> Result<Triangulations, DualError> {
-    let mut memo_max = HashMap::new();
-    let mut memo_min = HashMap::new();
+    let mut count_max = PullingCounter::new(Pull::Max);
+    let mut count_min = PullingCounter::new(Pull::Min);
     let mut left = max;
     for &(face, sets, k, pull, part) in parts.iter().chain([&whole]) {
-        let memo = match pull {
-            Pull::Max => &mut memo_max,
-            Pull::Min => &mut memo_min,
+        let counter = match pull {
+            Pull::Max => &mut count_max,
+            Pull::Min => &mut count_min,
         };
-        let n = pulling_count(face, k, sets, pull, left, memo).ok_or(DualError::TooLarge {
-            limit: max,
-            part,
-            part_vertices: face.len(),
-            part_dim: k,
-        })?;
+        let n = counter
+            .count(face, k, sets, left)
+            .ok_or(DualError::TooLarge {
+                limit: max,
+                part,
+                part_vertices: face.len(),
+                part_dim: k,
+            })?;
         left -= n;
     }
-    drop((memo_max, memo_min));
+    drop((count_max, count_min));
     let total = (parts.len() + 1) as u64;
     let mut budget = max;
     let mut out = Vec::with_capacity(parts.len() + 1);
@@ -585,39 +587,6 @@ fn triangulate_parts(
         }
     }
     Ok(Triangulations { vertex, ray, whole })
-}
-
-/// The number of simplices of `pulling_triangulation(face, k, facets, pull)` if it is at
-/// most `cap`, else `None` (as soon as the partial count passes `cap`). `memo` holds the
-/// complete counts of faces seen before, for the same `pull`; the count of a face does
-/// not depend on which list of sets is passed, as long as it contains the face's facets.
-fn pulling_count(
-    face: &[usize],
-    k: usize,
-    facets: &[Vec<usize>],
-    pull: Pull,
-    cap: usize,
-    memo: &mut HashMap<Vec<usize>, usize>,
-) -> Option<usize> {
-    if k == 0 || face.len() == k + 1 {
-        return (cap >= 1).then_some(1);
-    }
-    if let Some(&c) = memo.get(face) {
-        return (c <= cap).then_some(c);
-    }
-    let a = match pull {
-        Pull::Min => face[0],
-        Pull::Max => face[face.len() - 1],
-    };
-    let mut total = 0usize;
-    for sub in subfaces(face, facets) {
-        if sub.binary_search(&a).is_ok() {
-            continue;
-        }
-        total += pulling_count(&sub, k - 1, facets, pull, cap - total, memo)?;
-    }
-    memo.insert(face.to_vec(), total);
-    Some(total)
 }
 
 /// The triangulations of [`polar_dual`], as sorted label lists.

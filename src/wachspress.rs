@@ -28,7 +28,7 @@
 //! by `tests/wachspress_props.rs` at scales `10^-300` to `10^300`.
 
 use crate::linalg::{det_int, independent_columns};
-use crate::polytope::triangulation::{pulling_triangulation_within, Pull};
+use crate::polytope::triangulation::{pulling_triangulation, Pull, PullingCounter};
 use crate::polytope::{EdgeEnd, Generator, Polytope, PolytopeError};
 use crate::scalar::{ExactInt, ExactScalar, Scalar, WideF64};
 use std::cmp::Ordering;
@@ -109,10 +109,22 @@ pub enum CoordError {
     #[error("the {0} at this point would not be a normal f64 number (overflow, or underflow to a subnormal or 0); use the exact path")]
     NotRepresentableInF64(&'static str),
     /// The closed form needs more simplices than allowed ([`Polytope::try_wachspress`]).
-    #[error("the Wachspress closed form of this polytope needs more than {limit} simplices (its vertex figures triangulate into too many pieces; a cross-polytope in d ≥ 10 does); raise the limit with --max-simplices")]
+    /// Decided by counting the pulling triangulations from `P`'s face lattice
+    /// ([`Polytope::wachspress_simplex_count`]) before any triangulation is built; the
+    /// fields name the vertex at which the running count (over the vertices in order)
+    /// passes the limit, and its vertex figure.
+    #[error("the Wachspress closed form needs more than {limit} simplices (the limit): counted from the face lattice of the polytope before any triangulation is built, the count passes the limit at vertex {vertex}, whose vertex figure has dimension {dim}, {edges} vertices (the edges at the vertex) and {facets} facets (the facets of the polytope through the vertex); raise the limit with --max-simplices")]
     TooLarge {
         /// The limit that was exceeded.
         limit: usize,
+        /// The vertex at which the count passed the limit.
+        vertex: usize,
+        /// The dimension of its vertex figure (`d − 1`).
+        dim: usize,
+        /// The number of vertices of its vertex figure: the edges (and rays) at the vertex.
+        edges: usize,
+        /// The number of facets of its vertex figure: the facets of `P` through the vertex.
+        facets: usize,
     },
     /// A face could not be built (an internal error; please report).
     #[error("internal error while building a face: {0}")]
@@ -276,9 +288,60 @@ impl<T: Scalar> Terms<T> {
     }
 }
 
-/// Builds the closed-form terms of a polytope (exact, once); `None` if the triangulations
-/// would have more than `*budget` simplices in all.
-fn closed_form<Q: ExactScalar>(p: &Polytope<Q>, budget: &mut usize) -> Option<Terms<Q>> {
+/// The facets of the dual facet `F*_i` (combinatorially the polar of the vertex figure of
+/// `v_i`): one per edge (or ray) at `v_i`, labelled by the facets of `P` through both ends.
+fn edge_sets<Q: ExactScalar>(p: &Polytope<Q>, i: usize, edges: &[EdgeEnd]) -> Vec<Vec<usize>> {
+    let fi = &p.vertex_facets()[i];
+    edges
+        .iter()
+        .map(|e| {
+            let other: &[usize] = match *e {
+                EdgeEnd::Vertex(j) => &p.vertex_facets()[j],
+                EdgeEnd::Ray(r) => &p.ray_facets()[r],
+            };
+            fi.iter()
+                .copied()
+                .filter(|f| other.binary_search(f).is_ok())
+                .collect()
+        })
+        .collect()
+}
+
+/// The number of simplices (terms) of [`closed_form`] if at most `max`, counted vertex by
+/// vertex (each vertex's ray terms, then its own) with one memo for all vertices; else
+/// [`CoordError::TooLarge`] naming the vertex at which the running count passes `max`.
+fn closed_form_count<Q: ExactScalar>(p: &Polytope<Q>, max: usize) -> Result<usize, CoordError> {
+    let d = p.dim();
+    let neighbours = p.vertex_neighbours();
+    let mut counter = PullingCounter::new(Pull::Min);
+    let mut left = max;
+    for (i, nb) in neighbours.iter().enumerate() {
+        let fi = &p.vertex_facets()[i];
+        let too_large = CoordError::TooLarge {
+            limit: max,
+            vertex: i,
+            dim: d - 1,
+            edges: nb.len(),
+            facets: fi.len(),
+        };
+        let sets = edge_sets(p, i, nb);
+        for (e, set) in nb.iter().zip(&sets) {
+            if let EdgeEnd::Ray(_) = e {
+                let n = counter
+                    .count(set, d - 2, &sets, left)
+                    .ok_or_else(|| too_large.clone())?;
+                left -= n;
+            }
+        }
+        let n = counter.count(fi, d - 1, &sets, left).ok_or(too_large)?;
+        left -= n;
+    }
+    Ok(max - left)
+}
+
+/// Builds the closed-form terms of a polytope (exact, once). Its size is that of
+/// [`closed_form_count`], which callers check first.
+fn closed_form<Q: ExactScalar>(p: &Polytope<Q>) -> Terms<Q> {
     let d = p.dim();
     let normals: Vec<Vec<Q::Int>> = p
         .facets()
@@ -291,20 +354,7 @@ fn closed_form<Q: ExactScalar>(p: &Polytope<Q>, budget: &mut usize) -> Option<Te
     let vertex_terms = (0..p.vertices().len())
         .map(|i| {
             let fi = &p.vertex_facets()[i];
-            // facets of the dual facet F*_i: one per edge at v_i, labelled by facets
-            let edge_sets: Vec<Vec<usize>> = neighbours[i]
-                .iter()
-                .map(|e| {
-                    let other: &[usize] = match *e {
-                        EdgeEnd::Vertex(j) => &p.vertex_facets()[j],
-                        EdgeEnd::Ray(r) => &p.ray_facets()[r],
-                    };
-                    fi.iter()
-                        .copied()
-                        .filter(|f| other.binary_search(f).is_ok())
-                        .collect()
-                })
-                .collect();
+            let edge_sets = edge_sets(p, i, &neighbours[i]);
             for (e, set) in neighbours[i].iter().zip(&edge_sets) {
                 if let EdgeEnd::Ray(r) = *e {
                     let ray: Vec<Q::Int> = p.rays()[r].iter().map(|x| x.numer()).collect();
@@ -313,9 +363,7 @@ fn closed_form<Q: ExactScalar>(p: &Polytope<Q>, budget: &mut usize) -> Option<Te
                         s
                     });
                     let rscale = scale.mul(&Q::from_int(&r2));
-                    for s in
-                        pulling_triangulation_within(set, d - 2, &edge_sets, Pull::Min, budget)?
-                    {
+                    for s in pulling_triangulation(set, d - 2, &edge_sets, Pull::Min) {
                         let mut m: Vec<Vec<Q::Int>> =
                             s.iter().map(|&f| normals[f].clone()).collect();
                         m.push(ray.clone());
@@ -324,7 +372,7 @@ fn closed_form<Q: ExactScalar>(p: &Polytope<Q>, budget: &mut usize) -> Option<Te
                     }
                 }
             }
-            let terms = pulling_triangulation_within(fi, d - 1, &edge_sets, Pull::Min, budget)?
+            pulling_triangulation(fi, d - 1, &edge_sets, Pull::Min)
                 .into_iter()
                 .map(|s| {
                     let m: Vec<Vec<Q::Int>> = s.iter().map(|&f| normals[f].clone()).collect();
@@ -333,17 +381,16 @@ fn closed_form<Q: ExactScalar>(p: &Polytope<Q>, budget: &mut usize) -> Option<Te
                         facets: s,
                     }
                 })
-                .collect();
-            Some(terms)
+                .collect()
         })
-        .collect::<Option<Vec<_>>>()?;
-    Some(Terms {
+        .collect::<Vec<_>>();
+    Terms {
         dim: d,
         a: p.facets().iter().map(|f| f.a.clone()).collect(),
         b: p.facets().iter().map(|f| f.b.clone()).collect(),
         vertex_terms,
         ray_terms,
-    })
+    }
 }
 
 fn fmt_ineq<Q: ExactScalar>(a: &[Q], b: &Q) -> String {
@@ -359,21 +406,47 @@ impl<Q: ExactScalar> Polytope<Q> {
     }
 
     /// [`Polytope::wachspress`] with a limit on the number of simplices in the
-    /// triangulations of the closed form (one term each; a vertex figure that is a `k`-cube
-    /// alone has `k!`, so the cross-polytope in 10 dimensions needs 7 257 600).
+    /// triangulations of the closed form (one term each; a vertex figure that is a
+    /// `k`-cross-polytope, whose polar is a `k`-cube, alone has `k!`, so the cross-polytope
+    /// in 10 dimensions needs 20 · 9! = 7 257 600).
+    ///
+    /// The simplices are counted first ([`Polytope::wachspress_simplex_count`], pure
+    /// combinatorics, stopping as soon as the count passes the limit); the triangulations
+    /// and their exact determinants are built only within the limit.
     ///
     /// Errors: [`CoordError::TooLarge`] when more than `max_simplices` would be needed.
     pub fn try_wachspress(&self, max_simplices: usize) -> Result<Wachspress<Q>, CoordError> {
-        let mut budget = max_simplices;
-        let exact = closed_form(self, &mut budget).ok_or(CoordError::TooLarge {
-            limit: max_simplices,
-        })?;
+        closed_form_count(self, max_simplices)?;
+        let exact = closed_form(self);
         let float = exact.convert();
         Ok(Wachspress {
             p: self.clone(),
             exact,
             float,
         })
+    }
+
+    /// The number of simplices (terms) of Warren's closed form that
+    /// [`Polytope::try_wachspress`] would build — the pulling triangulations of the polars
+    /// of the vertex figures, and for a vertex with rays of their faces dual to the ray
+    /// edges — counted from the face lattice alone, without building any triangulation.
+    /// `Ok(count)` if it is at most `max_simplices`, else [`CoordError::TooLarge`] naming
+    /// the vertex at which the running count (vertices in order) passes the limit. Cost:
+    /// that of counting up to `max_simplices + 1` on a memo of faces.
+    ///
+    /// ```
+    /// use polardual::{Polytope, Rational, Scalar};
+    /// // the square: every vertex figure is a segment, 1 simplex each
+    /// let sq: Vec<Vec<Rational>> = [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+    ///     .iter()
+    ///     .map(|v| v.iter().map(|&c| Rational::from_i64(c)).collect())
+    ///     .collect();
+    /// let p = Polytope::from_vertices(&sq).unwrap();
+    /// assert_eq!(p.wachspress_simplex_count(4), Ok(4));
+    /// assert!(p.wachspress_simplex_count(3).is_err());
+    /// ```
+    pub fn wachspress_simplex_count(&self, max_simplices: usize) -> Result<usize, CoordError> {
+        closed_form_count(self, max_simplices)
     }
 }
 

@@ -2,7 +2,9 @@
 //! (`dual::polar_dual_within`, `dual::dual_simplex_count`) and the limits of the
 //! Colin de Verdière construction (`cdv::cdv_matrix_within`) are exact at the boundary,
 //! are decided from the face lattice of `P` (so the slow cases stop at once), name the
-//! input at hand in their messages, and the `_with` variants report progress.
+//! input at hand in their messages, and the `_with` variants report progress. The same
+//! for the simplex count of Warren's closed form (`Polytope::wachspress_simplex_count`,
+//! checked by `Polytope::try_wachspress` before any triangulation is built).
 //!
 //! Every expected count is derived by hand in the comment above it: a pulling triangulation
 //! of a segment or a simplex has 1 simplex, of a `k`-cube `k!`, of a polygon with `m`
@@ -21,6 +23,7 @@ use polardual::dual::{
     STAGE_TRIANGULATIONS,
 };
 use polardual::progress::Progress;
+use polardual::wachspress::{CoordError, MAX_WACHSPRESS_SIMPLICES};
 use polardual::{Generator, Polytope, Rational, Scalar};
 use std::sync::Mutex;
 
@@ -399,4 +402,154 @@ fn cdv_reports_progress_per_vertex() {
         .map(|d| (STAGE_CDV_VERTICES.to_string(), d, 6))
         .collect();
     assert_eq!(seen, expect);
+}
+
+// Warren's closed form (`Polytope::try_wachspress`): one term per simplex of the pulling
+// triangulation of the polar of every vertex figure (for a vertex with rays, also of its
+// faces dual to the ray edges), counted from the face lattice before any is built.
+
+/// The count of `wachspress_simplex_count` is the number of terms `try_wachspress` builds.
+fn terms_built(p: &Polytope<Rational>) -> usize {
+    let w = p.try_wachspress(usize::MAX).unwrap();
+    (0..p.vertices().len())
+        .map(|i| w.vertex_terms(i).len())
+        .sum()
+}
+
+#[test]
+fn wachspress_count_of_the_3_cube_is_exact() {
+    // Every vertex of the 3-cube lies on 3 facets and 3 edges: its vertex figure is a
+    // triangle, 1 simplex each, 8 in all. With a limit of 7 the first 7 vertices take
+    // the whole budget and vertex 7 (the last) passes it.
+    let p = cube(3);
+    assert_eq!(p.wachspress_simplex_count(8), Ok(8));
+    assert_eq!(terms_built(&p), 8);
+    let e = CoordError::TooLarge {
+        limit: 7,
+        vertex: 7,
+        dim: 2,
+        edges: 3,
+        facets: 3,
+    };
+    assert_eq!(p.wachspress_simplex_count(7), Err(e.clone()));
+    assert_eq!(p.try_wachspress(7).unwrap_err(), e);
+}
+
+#[test]
+fn wachspress_count_names_the_vertex_where_it_passes_the_limit() {
+    // The square pyramid, apex last (vertex 4). A base vertex lies on 3 facets (the base
+    // and two triangles) and 3 edges: 1 simplex. The apex lies on the 4 triangles and 4
+    // edges: its vertex figure is a quadrilateral, whose polar (a quadrilateral) is cut
+    // into 2 triangles. Total 4 · 1 + 2 = 6; with 5 the apex passes the limit.
+    let p = poly(&[
+        vec![-1, -1, 0],
+        vec![1, -1, 0],
+        vec![1, 1, 0],
+        vec![-1, 1, 0],
+        vec![0, 0, 1],
+    ]);
+    assert_eq!(p.wachspress_simplex_count(6), Ok(6));
+    assert_eq!(terms_built(&p), 6);
+    let e = p.try_wachspress(5).unwrap_err();
+    assert_eq!(
+        e,
+        CoordError::TooLarge {
+            limit: 5,
+            vertex: 4,
+            dim: 2,
+            edges: 4,
+            facets: 4,
+        }
+    );
+    assert_eq!(
+        e.to_string(),
+        "the Wachspress closed form needs more than 5 simplices (the limit): counted from the \
+         face lattice of the polytope before any triangulation is built, the count passes the \
+         limit at vertex 4, whose vertex figure has dimension 2, 4 vertices (the edges at the \
+         vertex) and 4 facets (the facets of the polytope through the vertex); raise the \
+         limit with --max-simplices"
+    );
+}
+
+#[test]
+fn wachspress_count_of_cross_polytopes() {
+    // The vertex figure of the d-cross-polytope at e_0 is the (d−1)-cross-polytope
+    // (2(d − 1) vertices: every vertex but ±e_0; 2^(d−1) facets), whose polar is the
+    // (d−1)-cube: (d − 1)! simplices per vertex, 2d vertices. d = 3: 6 · 2 = 12;
+    // d = 4: 8 · 6 = 48; d = 5: 10 · 24 = 240.
+    for (d, total, per_vertex) in [(3usize, 12usize, 2usize), (4, 48, 6), (5, 240, 24)] {
+        let p = cross(d);
+        assert_eq!(p.wachspress_simplex_count(total), Ok(total));
+        assert_eq!(terms_built(&p), total);
+        // one below: the last vertex (2d − 1) passes the limit, the others fit
+        assert_eq!(
+            p.wachspress_simplex_count(total - 1),
+            Err(CoordError::TooLarge {
+                limit: total - 1,
+                vertex: 2 * d - 1,
+                dim: d - 1,
+                edges: 2 * (d - 1),
+                facets: 1 << (d - 1),
+            })
+        );
+        // exactly the first 2d − 1 vertices' worth: the last vertex passes; one less:
+        // the one before it does
+        assert!(matches!(
+            p.wachspress_simplex_count(total - per_vertex),
+            Err(CoordError::TooLarge { vertex, .. }) if vertex == 2 * d - 1
+        ));
+        assert!(matches!(
+            p.wachspress_simplex_count(total - per_vertex - 1),
+            Err(CoordError::TooLarge { vertex, .. }) if vertex == 2 * d - 2
+        ));
+    }
+}
+
+#[test]
+fn wachspress_count_with_rays() {
+    // {x ≥ 0, y ≥ 0, x + y ≥ 1}: vertices (1, 0), (0, 1), rays (1, 0), (0, 1). At (1, 0)
+    // the edges are the segment to (0, 1) and the ray (1, 0): the polar of the vertex
+    // figure is a segment (1 simplex) and the ray edge's face of it a point (1 simplex
+    // of the ray term); the same at (0, 1). Total 4; with 3, vertex 1 passes the limit.
+    let gens = vec![
+        Generator::Point(vec![q(1), q(0)]),
+        Generator::Point(vec![q(0), q(1)]),
+        Generator::Ray(vec![q(1), q(0)]),
+        Generator::Ray(vec![q(0), q(1)]),
+    ];
+    let p = Polytope::from_generators(&gens).unwrap();
+    assert_eq!(p.wachspress_simplex_count(4), Ok(4));
+    assert_eq!(
+        p.try_wachspress(3).unwrap_err(),
+        CoordError::TooLarge {
+            limit: 3,
+            vertex: 1,
+            dim: 1,
+            edges: 2,
+            facets: 2,
+        }
+    );
+}
+
+#[test]
+fn wachspress_refuses_the_12_cross_polytope_at_its_first_vertex() {
+    // The polar of the vertex figure at vertex 0 is the 11-cube: 11! = 39 916 800
+    // simplices for that vertex alone, far beyond MAX_WACHSPRESS_SIMPLICES = 250 000, so
+    // the count stops inside vertex 0 (the cap is passed after at most 250 001 simplices
+    // of it have been counted). Its vertex figure, the 11-cross-polytope, has 22 vertices
+    // (the 24 vertices but ±e_0) and 2^11 = 2048 facets. The refusal comes from the count,
+    // which builds no triangulation: try_wachspress returns exactly the count's error.
+    let p = cross(12);
+    let e = CoordError::TooLarge {
+        limit: MAX_WACHSPRESS_SIMPLICES,
+        vertex: 0,
+        dim: 11,
+        edges: 22,
+        facets: 2048,
+    };
+    assert_eq!(
+        p.wachspress_simplex_count(MAX_WACHSPRESS_SIMPLICES),
+        Err(e.clone())
+    );
+    assert_eq!(p.try_wachspress(MAX_WACHSPRESS_SIMPLICES).unwrap_err(), e);
 }

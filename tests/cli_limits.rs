@@ -48,6 +48,27 @@ fn coords_refuses_the_10_cross_polytope_quickly() {
 }
 
 #[test]
+fn coords_refuses_the_12_cross_polytope_at_vertex_0() {
+    // The polar of the vertex figure at vertex 0 (the 11-cross-polytope: 22 vertices,
+    // 2^11 = 2048 facets) is the 11-cube, 11! simplices: the count, taken before any
+    // triangulation is built, passes the default 250 000 inside vertex 0.
+    let f = write_temp("cross12.ext", &cross(12));
+    let at = ["1/100"; 12].join(",");
+    let o = run(&["coords", &f, "--at", &at]);
+    assert_one_line_error(
+        &o,
+        &[
+            "cross12.ext",
+            "more than 250000 simplices",
+            "before any triangulation is built",
+            "at vertex 0, whose vertex figure has dimension 11, 22 vertices",
+            "and 2048 facets",
+            "--max-simplices",
+        ],
+    );
+}
+
+#[test]
 fn dual_refuses_the_9_cross_polytope_quickly() {
     // Its dual is the 9-cube: 8! = 40 320 simplices per dual facet, 18 facets, and 9! for
     // the dual itself — over 10⁶ in all.

@@ -10,6 +10,8 @@
 //! same combinatorial type — which is what lets the Wachspress closed form precompute one
 //! triangulation per vertex figure and reuse it for every point inside the polytope.
 
+use std::collections::HashMap;
+
 /// Which vertex a pulling triangulation pulls in each face.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Pull {
@@ -109,6 +111,69 @@ pub fn pulling_triangulation_within(
     Some(out)
 }
 
+/// The number of simplices of pulling triangulations, counted without building them and
+/// memoized on faces (one counter per [`Pull`] rule, shared by many faces of the same
+/// polytope): a `k`-cube's `k!` simplices cost about `3^k` face visits, and a count that
+/// passes its cap stops at once. The count of a face depends only on its label set and
+/// the rule, not on which list of sets is passed, as long as that list contains the
+/// face's facets (as in [`pulling_triangulation`]); so faces shared by several vertex
+/// figures or dual facets are counted once.
+#[derive(Clone, Debug)]
+pub struct PullingCounter {
+    pull: Pull,
+    memo: HashMap<Vec<usize>, usize>,
+}
+
+impl PullingCounter {
+    /// A counter for pulling triangulations by `pull`, with an empty memo.
+    pub fn new(pull: Pull) -> Self {
+        PullingCounter {
+            pull,
+            memo: HashMap::new(),
+        }
+    }
+
+    /// The number of simplices of `pulling_triangulation(face, k, facets, pull)` if it is
+    /// at most `cap`, else `None` (as soon as the partial count passes `cap`; nothing is
+    /// memoized for the faces whose count was cut short).
+    ///
+    /// ```
+    /// use polardual::polytope::triangulation::{PullingCounter, Pull};
+    /// // a square (edges {0,1},{1,2},{2,3},{0,3}) is cut into 2 triangles
+    /// let sq = vec![vec![0, 1], vec![1, 2], vec![2, 3], vec![0, 3]];
+    /// let mut c = PullingCounter::new(Pull::Min);
+    /// assert_eq!(c.count(&[0, 1, 2, 3], 2, &sq, 2), Some(2));
+    /// assert_eq!(c.count(&[0, 1, 2, 3], 2, &sq, 1), None);
+    /// ```
+    pub fn count(
+        &mut self,
+        face: &[usize],
+        k: usize,
+        facets: &[Vec<usize>],
+        cap: usize,
+    ) -> Option<usize> {
+        if k == 0 || face.len() == k + 1 {
+            return (cap >= 1).then_some(1);
+        }
+        if let Some(&c) = self.memo.get(face) {
+            return (c <= cap).then_some(c);
+        }
+        let a = match self.pull {
+            Pull::Min => face[0],
+            Pull::Max => face[face.len() - 1],
+        };
+        let mut total = 0usize;
+        for sub in subfaces(face, facets) {
+            if sub.binary_search(&a).is_ok() {
+                continue;
+            }
+            total += self.count(&sub, k - 1, facets, cap - total)?;
+        }
+        self.memo.insert(face.to_vec(), total);
+        Some(total)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -131,5 +196,33 @@ mod tests {
         let t = pulling_triangulation(&(0..8).collect::<Vec<_>>(), 3, &cube, Pull::Min);
         assert_eq!(t.len(), 6);
         assert!(t.iter().all(|s| s.len() == 4 && s[0] == 0));
+    }
+
+    #[test]
+    fn counts_equal_the_triangulations() {
+        // k-cubes (vertex = k-bit mask, facets x_j = 0 / x_j = 1): a pulling triangulation
+        // has k! simplices (pulling 0 cones over the k facets x_j = 1, each a (k−1)-cube),
+        // so 1, 2, 6, 24, 120 for k = 1..5
+        for (k, fact) in [(1usize, 1usize), (2, 2), (3, 6), (4, 24), (5, 120)] {
+            let n = 1usize << k;
+            let cube: Vec<Vec<usize>> = (0..k)
+                .flat_map(|j| {
+                    [0, 1].map(|b| (0..n).filter(|m| (m >> j) & 1 == b).collect::<Vec<usize>>())
+                })
+                .collect();
+            let all: Vec<usize> = (0..n).collect();
+            for pull in [Pull::Min, Pull::Max] {
+                let t = pulling_triangulation(&all, k, &cube, pull);
+                assert_eq!(t.len(), fact);
+                let mut c = PullingCounter::new(pull);
+                assert_eq!(c.count(&all, k, &cube, fact), Some(fact));
+                // memoized now, and still refused one below
+                assert_eq!(c.count(&all, k, &cube, fact - 1), None);
+                assert_eq!(
+                    PullingCounter::new(pull).count(&all, k, &cube, fact - 1),
+                    None
+                );
+            }
+        }
     }
 }
