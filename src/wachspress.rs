@@ -482,11 +482,12 @@ impl<Q: ExactScalar> Wachspress<Q> {
     /// operations in the same order on the same rounded data give the same numbers (and
     /// zeros arise only exactly, with the same signs). The bounds are far from tight (they
     /// allow about 52 bits of cancellation at every sum), but on ordinary data the
-    /// exponents stay within a few hundred of 0 and the fast path is taken; by these
-    /// bounds the 24-cell leaves it when it and the point are scaled by about `2^±110`
-    /// with gradients and `2^±240` without (its weights, near `2^-4k` at scale `2^k`,
-    /// leave the range of `f64` near `2^±255`). Both routes give the same result, so
-    /// everything promised below holds for both.
+    /// exponents stay within a few hundred of 0 and the fast path is taken: the 24-cell of
+    /// `benches/coords.rs` with its point, both scaled by `2^k`, takes it for
+    /// `−250 ≤ k ≤ 240` without gradients and `−185 ≤ k ≤ 100` with them (scanned in
+    /// steps of 5), and is refused beyond `|k| ≈ 255`, where its weights (near `2^-4k`)
+    /// leave the range of `f64`. Both routes give the same result, so everything promised
+    /// below holds for both.
     ///
     /// What it promises, with `u = 2^-53` and `γ_N = N u / (1 − N u)`:
     /// - no result is wrong because of the range of `f64`: the point is refused if a non-zero
