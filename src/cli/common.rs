@@ -32,6 +32,25 @@ pub(crate) fn read_input(file: &Path) -> Result<Parsed<Rational>, ExitCode> {
     })
 }
 
+/// Parses the point of a flag (`--at`, `--vector`) and checks its length: `d` entries,
+/// the dimension of `of` ("polytope" or "cone"); otherwise the one `error:` line.
+pub(crate) fn parse_point(
+    flag: &str,
+    what: &str,
+    text: &str,
+    d: usize,
+    of: &str,
+) -> Result<Vec<Rational>, ExitCode> {
+    match io::parse_row::<Rational>(text) {
+        Ok(x) if x.len() == d => Ok(x),
+        Ok(x) => Err(usage_error(&format!(
+            "{flag}: the {what} has {} coordinates, expected {d} (the dimension of the {of})",
+            x.len()
+        ))),
+        Err(e) => Err(usage_error(&format!("{flag}: {e}"))),
+    }
+}
+
 /// Prints one `error:` line and returns status 2.
 pub(crate) fn usage_error(msg: &str) -> ExitCode {
     eprintln!("error: {msg}");

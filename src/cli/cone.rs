@@ -2,7 +2,7 @@
 
 use super::common::*;
 use polardual::cone::{Cone, ConeError};
-use polardual::io::{self, Kind};
+use polardual::io::Kind;
 use polardual::Rational;
 use serde_json::Value;
 use std::path::Path;
@@ -33,15 +33,9 @@ pub(crate) fn cone(file: &Path, vector: &str, json: bool) -> ExitCode {
         Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
     };
     let d = cone.dim();
-    let v = match io::parse_row::<Rational>(vector) {
-        Ok(v) if v.len() == d => v,
-        Ok(v) => {
-            return usage_error(&format!(
-                "--vector: the vector has {} coordinates, expected {d} (the dimension of the cone)",
-                v.len()
-            ))
-        }
-        Err(e) => return usage_error(&format!("--vector: {e}")),
+    let v = match parse_point("--vector", "vector", vector, d, "cone") {
+        Ok(v) => v,
+        Err(code) => return code,
     };
     let vc = match cone.vector_coordinates(&v) {
         Ok(vc) => vc,

@@ -3,7 +3,7 @@
 
 use super::common::*;
 use indicatif::{ProgressBar, ProgressStyle};
-use polardual::io::{self, InputOrder, Parsed, PointReader, Reported};
+use polardual::io::{InputOrder, Parsed, PointReader, Reported};
 use polardual::wachspress::{CoordError, Coordinates, Location, Options};
 use polardual::Rational;
 use serde_json::Value;
@@ -236,15 +236,9 @@ pub(crate) fn coords_run<T: Print>(
     let with_rays = !order.rays().is_empty();
     // Input errors found before any output are reported without printing anything.
     let single = match &a.at {
-        Some(text) => match io::parse_row::<Rational>(text) {
-            Ok(x) if x.len() == d => Some(x),
-            Ok(x) => {
-                return usage_error(&format!(
-                "--at: the point has {} coordinates, expected {d} (the dimension of the polytope)",
-                x.len()
-            ))
-            }
-            Err(e) => return usage_error(&format!("--at: {e}")),
+        Some(text) => match parse_point("--at", "point", text, d, "polytope") {
+            Ok(x) => Some(x),
+            Err(code) => return code,
         },
         None => None,
     };

@@ -25,15 +25,9 @@ pub(crate) fn dual(
     let d = p.dim();
     let x = match at {
         None => vec![Rational::zero(); d],
-        Some(text) => match io::parse_row::<Rational>(text) {
-            Ok(x) if x.len() == d => x,
-            Ok(x) => {
-                return usage_error(&format!(
-                "--at: the point has {} coordinates, expected {d} (the dimension of the polytope)",
-                x.len()
-            ))
-            }
-            Err(e) => return usage_error(&format!("--at: {e}")),
+        Some(text) => match parse_point("--at", "point", text, d, "polytope") {
+            Ok(x) => x,
+            Err(code) => return code,
         },
     };
     let opts = polardual::dual::DualOptions {
