@@ -26,8 +26,13 @@
 
 use crate::cone::ConeError;
 use crate::dual::{dual_simplex_count, polar_dual_with, DualOptions, DualRoute};
-use crate::linalg::inertia::{inertia_certificate, Inertia, InertiaCertificate, SymmetricMatrix};
-use crate::linalg::schur::{schur_certificate, SchurCertificate, SchurError};
+use crate::linalg::inertia::{
+    inertia_certificate, ldl_operation_count, Inertia, InertiaCertificate, SymmetricMatrix,
+    MAX_LDL_OPERATIONS,
+};
+use crate::linalg::schur::{
+    schur_certificate, schur_certificate_within, SchurCertificate, SchurError, MAX_SCHUR_WORK,
+};
 use crate::linalg::{det, dot, solve};
 use crate::polytope::triangulation::{pulling_triangulation, Pull};
 use crate::polytope::{Inequality, Polytope, RowRole};
@@ -95,6 +100,70 @@ pub enum CdvError {
     /// No Schur certificate of the inertia was found (the exact `L D Lᵀ` still applies).
     #[error("{0}")]
     NoSchurCertificate(SchurError),
+    /// The exact `L D Lᵀ` would need more multiply-adds than allowed
+    /// ([`InertiaLimits::max_ldl_operations`], default [`MAX_LDL_OPERATIONS`]): counted by a
+    /// symbolic minimum-degree elimination of the pattern of `M`
+    /// ([`ldl_operation_count`]) before any exact arithmetic.
+    #[error("the certified inertia by the exact L D Lᵀ needs more than {limit} multiply-adds (the limit): counted by a symbolic minimum-degree elimination of the {n}×{n} matrix ({nnz} nonzeros) before any exact arithmetic; raise the limit with --max-ldl-operations, or skip the inertia with --no-inertia")]
+    LdlTooCostly {
+        /// The number of rows of `M` (the vertices).
+        n: usize,
+        /// The number of stored nonzeros of `M` (both triangles and the diagonal).
+        nnz: usize,
+        /// The limit.
+        limit: u64,
+    },
+    /// The Schur certificate's exact inertia of its dense Schur complement would take it
+    /// past its limit ([`InertiaLimits::max_schur_work`], default [`MAX_SCHUR_WORK`]):
+    /// estimated by [`crate::linalg::schur::dense_bareiss_work`] before those eliminations
+    /// start ([`crate::linalg::schur::schur_certificate_within`]). With
+    /// [`InertiaMethod::Auto`] this is reported only if the exact `L D Lᵀ` is over its
+    /// limit too.
+    #[error("the certified inertia by the Schur certificate needs about {work} word operations to eliminate its {separator}×{separator} Schur complement (entries of up to {bits} bits) exactly, more than its limit of {limit} allows: estimated before the elimination starts; raise the limit with --max-schur-work, or skip the inertia with --no-inertia")]
+    SchurTooCostly {
+        /// The size of the separator.
+        separator: usize,
+        /// The largest bit length of its integer entries.
+        bits: u64,
+        /// The estimated word operations of the eliminations that did not fit.
+        work: u64,
+        /// The limit.
+        limit: u64,
+    },
+}
+
+/// Work limits of [`CdvMatrix::certified_inertia_within`], each checked before the exact
+/// step it bounds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct InertiaLimits {
+    /// The largest number of exact multiply-adds of the `L D Lᵀ`, counted symbolically
+    /// ([`ldl_operation_count`]) before it starts ([`CdvError::LdlTooCostly`]); default
+    /// [`MAX_LDL_OPERATIONS`].
+    pub max_ldl_operations: u64,
+    /// The largest estimated word operations of the exact inertia of the Schur
+    /// certificate's dense Schur complement
+    /// ([`crate::linalg::schur::dense_bareiss_work`]), checked before each elimination
+    /// ([`CdvError::SchurTooCostly`]); default [`MAX_SCHUR_WORK`].
+    pub max_schur_work: u64,
+}
+
+impl Default for InertiaLimits {
+    fn default() -> Self {
+        InertiaLimits {
+            max_ldl_operations: MAX_LDL_OPERATIONS,
+            max_schur_work: MAX_SCHUR_WORK,
+        }
+    }
+}
+
+impl InertiaLimits {
+    /// No limits (as [`CdvMatrix::certified_inertia`]).
+    pub fn none() -> Self {
+        InertiaLimits {
+            max_ldl_operations: u64::MAX,
+            max_schur_work: u64::MAX,
+        }
+    }
 }
 
 /// The default of [`CdvLimits::max_facets_at_a_vertex`] (the 8-cross-polytope, 128
@@ -625,19 +694,64 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
         schur_certificate(&m, self.p.vertices()).map_err(CdvError::NoSchurCertificate)
     }
 
-    /// The certified inertia by `method`: [`InertiaMethod::Auto`] takes the exact
+    /// The certified inertia by `method`, without work limits (see
+    /// [`CdvMatrix::certified_inertia_within`]): [`InertiaMethod::Auto`] takes the exact
     /// `L D Lᵀ` up to [`LDL_MAX_VERTICES`] vertices and the Schur certificate above, falling
     /// back to `L D Lᵀ` if no Schur certificate is found.
     pub fn certified_inertia(&self, method: InertiaMethod) -> Result<CdvInertia<Q>, CdvError> {
-        match method {
-            InertiaMethod::Ldl => Ok(CdvInertia::Ldl(self.inertia()?)),
-            InertiaMethod::Schur => Ok(CdvInertia::Schur(self.schur_inertia()?)),
-            InertiaMethod::Auto if self.n() <= LDL_MAX_VERTICES => {
-                Ok(CdvInertia::Ldl(self.inertia()?))
+        self.certified_inertia_within(method, &InertiaLimits::none())
+    }
+
+    /// [`CdvMatrix::certified_inertia`] within `limits`, each checked before the exact step
+    /// it bounds: the `L D Lᵀ` after a symbolic count of its multiply-adds
+    /// ([`CdvError::LdlTooCostly`]), the Schur certificate before each exact elimination of
+    /// its dense Schur complement ([`CdvError::SchurTooCostly`]). [`InertiaMethod::Auto`]
+    /// falls back from a Schur certificate that is not found or over its limit to the
+    /// `L D Lᵀ` within its limit; if both are over, the Schur refusal is returned.
+    pub fn certified_inertia_within(
+        &self,
+        method: InertiaMethod,
+        limits: &InertiaLimits,
+    ) -> Result<CdvInertia<Q>, CdvError> {
+        let m = self.symmetric_matrix()?;
+        let ldl = |m: &SymmetricMatrix<Q>| -> Result<CdvInertia<Q>, CdvError> {
+            if ldl_operation_count(m, limits.max_ldl_operations).is_none() {
+                return Err(CdvError::LdlTooCostly {
+                    n: m.n(),
+                    nnz: m.nnz(),
+                    limit: limits.max_ldl_operations,
+                });
             }
-            InertiaMethod::Auto => match self.schur_inertia() {
+            Ok(CdvInertia::Ldl(inertia_certificate(m)))
+        };
+        let schur = |m: &SymmetricMatrix<Q>| -> Result<CdvInertia<Q>, CdvError> {
+            match schur_certificate_within(m, self.p.vertices(), limits.max_schur_work) {
                 Ok(c) => Ok(CdvInertia::Schur(c)),
-                Err(CdvError::NoSchurCertificate(_)) => Ok(CdvInertia::Ldl(self.inertia()?)),
+                Err(SchurError::TooCostly {
+                    separator,
+                    bits,
+                    work,
+                    limit,
+                }) => Err(CdvError::SchurTooCostly {
+                    separator,
+                    bits,
+                    work,
+                    limit,
+                }),
+                Err(e) => Err(CdvError::NoSchurCertificate(e)),
+            }
+        };
+        match method {
+            InertiaMethod::Ldl => ldl(&m),
+            InertiaMethod::Schur => schur(&m),
+            InertiaMethod::Auto if self.n() <= LDL_MAX_VERTICES => ldl(&m),
+            InertiaMethod::Auto => match schur(&m) {
+                Ok(c) => Ok(c),
+                Err(CdvError::NoSchurCertificate(_)) => ldl(&m),
+                Err(e @ CdvError::SchurTooCostly { .. }) => match ldl(&m) {
+                    Err(CdvError::LdlTooCostly { .. }) => Err(e),
+                    other => other,
+                },
                 Err(e) => Err(e),
             },
         }

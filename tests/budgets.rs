@@ -4,7 +4,8 @@
 //! are decided from the face lattice of `P` (so the slow cases stop at once), name the
 //! input at hand in their messages, and the `_with` variants report progress. The same
 //! for the simplex count of Warren's closed form (`Polytope::wachspress_simplex_count`,
-//! checked by `Polytope::try_wachspress` before any triangulation is built).
+//! checked by `Polytope::try_wachspress` before any triangulation is built), and for the
+//! certified inertia of a CdV matrix (`CdvMatrix::certified_inertia_within`).
 //!
 //! Every expected count is derived by hand in the comment above it: a pulling triangulation
 //! of a segment or a simplex has 1 simplex, of a `k`-cube `k!`, of a polygon with `m`
@@ -14,14 +15,18 @@ mod common;
 use common::q;
 use polardual::cdv::{
     cdv_matrix, cdv_matrix_with, cdv_matrix_within, dual_wall_weights, CdvError, CdvLimits,
-    STAGE_CDV_VERTICES,
+    InertiaLimits, InertiaMethod, STAGE_CDV_VERTICES,
 };
+use polardual::check::{centred, COORDINATE_CHECKS_MAX_DIM};
 use polardual::cone::Cone;
+use polardual::corpus::{corpus, CaseInput};
 use polardual::dual::{
     dual_simplex_count, polar_dual, polar_dual_by_hull, polar_dual_with, polar_dual_within,
     DualError, DualFacet, DualOptions, DualPart, MAX_DUAL_SIMPLICES, STAGE_SIMPLICES,
     STAGE_TRIANGULATIONS,
 };
+use polardual::linalg::inertia::{ldl_operation_count, Inertia};
+use polardual::linalg::schur::dense_bareiss_work;
 use polardual::progress::Progress;
 use polardual::wachspress::{CoordError, MAX_WACHSPRESS_SIMPLICES};
 use polardual::{Generator, Polytope, Rational, Scalar};
@@ -552,4 +557,191 @@ fn wachspress_refuses_the_12_cross_polytope_at_its_first_vertex() {
         Err(e.clone())
     );
     assert_eq!(p.try_wachspress(MAX_WACHSPRESS_SIMPLICES).unwrap_err(), e);
+}
+
+// The certified inertia of a Colin de Verdière matrix (`CdvMatrix::certified_inertia_within`):
+// the exact L D Lᵀ is counted symbolically before it starts, the Schur certificate's dense
+// eliminations are estimated before they start.
+
+fn hexagon() -> Polytope<Rational> {
+    poly(&[
+        vec![2, 0],
+        vec![1, 2],
+        vec![-1, 2],
+        vec![-2, 0],
+        vec![-1, -2],
+        vec![1, -2],
+    ])
+}
+
+#[test]
+fn ldl_operation_count_of_a_cycle_is_exact_and_checked_first() {
+    // The CdV matrix of a polygon with n vertices has the pattern of the n-cycle. A
+    // symbolic elimination of a cycle removes a vertex of degree 2 (2·3/2 = 3
+    // multiply-adds) and joins its two neighbours, leaving the (n − 1)-cycle, down to the
+    // triangle (3, then 1, then 0): 3(n − 3) + 4 = 3n − 5. Hexagon: 13; square: 7.
+    let m = cdv_matrix(&hexagon()).unwrap();
+    let s = m.symmetric_matrix().unwrap();
+    assert_eq!(ldl_operation_count(&s, 13), Some(13));
+    assert_eq!(ldl_operation_count(&s, 12), None);
+    let limits = |max_ldl_operations| InertiaLimits {
+        max_ldl_operations,
+        ..InertiaLimits::default()
+    };
+    let c = m
+        .certified_inertia_within(InertiaMethod::Ldl, &limits(13))
+        .unwrap();
+    // Lovász / Izmestiev: (1, d, n − d − 1) = (1, 2, 3)
+    assert_eq!(c.inertia(), Inertia::new(1, 2, 3));
+    let e = m
+        .certified_inertia_within(InertiaMethod::Ldl, &limits(12))
+        .unwrap_err();
+    assert_eq!(
+        e,
+        CdvError::LdlTooCostly {
+            n: 6,
+            nnz: s.nnz(),
+            limit: 12,
+        }
+    );
+    assert!(e.to_string().contains("more than 12 multiply-adds"));
+    assert!(e.to_string().contains("--max-ldl-operations"));
+    // a budget of 0 refuses the square (7 multiply-adds) before any exact arithmetic;
+    // Auto takes the L D Lᵀ at 4 ≤ LDL_MAX_VERTICES vertices
+    let sq = cdv_matrix(&square()).unwrap();
+    let nnz = sq.symmetric_matrix().unwrap().nnz();
+    for method in [InertiaMethod::Ldl, InertiaMethod::Auto] {
+        assert_eq!(
+            sq.certified_inertia_within(method, &limits(0)).unwrap_err(),
+            CdvError::LdlTooCostly {
+                n: 4,
+                nnz,
+                limit: 0
+            }
+        );
+    }
+    assert!(sq
+        .certified_inertia_within(InertiaMethod::Ldl, &limits(7))
+        .is_ok());
+}
+
+#[test]
+fn schur_work_budget_of_0_refuses_before_the_elimination() {
+    // The square: n = 4, d = 2; the separator starts at ⌊√4⌋ = 2 = n − d rows (no
+    // interior). Its two 2×2 eliminations (C_r ∓ shift·I) have one step updating one
+    // entry: dense_bareiss_work(2, bits) = 3 · w², w = ⌈(bits + 2)/64⌉ + 1 = 2 for entries
+    // of at most 62 bits (C_r is rounded to 30 significant bits): 12 each, 24 in all.
+    assert_eq!(dense_bareiss_work(2, 30), 12);
+    let sq = cdv_matrix(&square()).unwrap();
+    let limits = |max_schur_work| InertiaLimits {
+        max_schur_work,
+        ..InertiaLimits::default()
+    };
+    let e = sq
+        .certified_inertia_within(InertiaMethod::Schur, &limits(0))
+        .unwrap_err();
+    let CdvError::SchurTooCostly {
+        separator,
+        bits,
+        work,
+        limit,
+    } = e.clone()
+    else {
+        panic!("expected SchurTooCostly, got {e:?}");
+    };
+    assert_eq!((separator, work, limit), (2, 24, 0));
+    assert!(bits <= 62);
+    assert!(e.to_string().contains("--max-schur-work"));
+    // one below its own estimate is refused, the estimate itself suffices
+    assert!(matches!(
+        sq.certified_inertia_within(InertiaMethod::Schur, &limits(23)),
+        Err(CdvError::SchurTooCostly { limit: 23, .. })
+    ));
+    let c = sq
+        .certified_inertia_within(InertiaMethod::Schur, &limits(24))
+        .unwrap();
+    assert_eq!((c.method(), c.inertia()), ("schur", Inertia::new(1, 2, 1)));
+}
+
+#[test]
+fn cube_7_inertia_refused_by_both_budgets_or_certified_within_them() {
+    // The small analogue of the 10-cube (measured: its Schur certificate needs a 254-row
+    // separator, 4·10¹⁰ word operations, its L D Lᵀ 1.4·10⁷ multiply-adds, both over the
+    // defaults; too slow for the test suite). n = 128 > LDL_MAX_VERTICES, so Auto tries the Schur
+    // certificate first; with a Schur budget of 0 it falls back to the L D Lᵀ, and with
+    // that one below its own symbolic count both are refused: Auto reports the Schur
+    // refusal.
+    let m = cdv_matrix(&cube(7)).unwrap();
+    let ops = ldl_operation_count(&m.symmetric_matrix().unwrap(), u64::MAX).unwrap();
+    let both = InertiaLimits {
+        max_ldl_operations: ops - 1,
+        max_schur_work: 0,
+    };
+    let e = m
+        .certified_inertia_within(InertiaMethod::Auto, &both)
+        .unwrap_err();
+    assert!(
+        matches!(e, CdvError::SchurTooCostly { limit: 0, .. }),
+        "{e}"
+    );
+    assert!(matches!(
+        m.certified_inertia_within(InertiaMethod::Ldl, &both),
+        Err(CdvError::LdlTooCostly {
+            n: 128,
+            limit,
+            ..
+        }) if limit == ops - 1
+    ));
+    // the L D Lᵀ at exactly its count: Auto falls back to it
+    let ldl_only = InertiaLimits {
+        max_ldl_operations: ops,
+        max_schur_work: 0,
+    };
+    let c = m
+        .certified_inertia_within(InertiaMethod::Auto, &ldl_only)
+        .unwrap();
+    // (1, d, n − d − 1) = (1, 7, 120)
+    assert_eq!((c.method(), c.inertia()), ("ldl", Inertia::new(1, 7, 120)));
+    // the defaults certify it by the Schur route
+    let c = m
+        .certified_inertia_within(InertiaMethod::Auto, &InertiaLimits::default())
+        .unwrap();
+    assert_eq!(
+        (c.method(), c.inertia()),
+        ("schur", Inertia::new(1, 7, 120))
+    );
+}
+
+#[test]
+fn default_inertia_limits_accept_every_corpus_case() {
+    // The cases `verify` builds a CdV matrix for (bounded, dimension at most
+    // COORDINATE_CHECKS_MAX_DIM, centred): each is certified (1, d, n − d − 1) within
+    // the default limits by every method.
+    let mut tried = 0;
+    for case in corpus() {
+        let built = match &case.input {
+            CaseInput::Generators(r) => Polytope::from_generators(r),
+            CaseInput::Inequalities(r) => Polytope::from_inequalities(r),
+        };
+        let Ok(p) = built else { continue };
+        if !p.is_bounded() || p.dim() > COORDINATE_CHECKS_MAX_DIM {
+            continue;
+        }
+        let p = centred(&p).unwrap();
+        let m = cdv_matrix(&p).unwrap();
+        let (n, d) = (m.n(), p.dim());
+        for method in [
+            InertiaMethod::Auto,
+            InertiaMethod::Ldl,
+            InertiaMethod::Schur,
+        ] {
+            let c = m
+                .certified_inertia_within(method, &InertiaLimits::default())
+                .unwrap_or_else(|e| panic!("{} {method:?}: {e}", case.name));
+            assert_eq!(c.inertia(), Inertia::new(1, d, n - d - 1), "{}", case.name);
+        }
+        tried += 1;
+    }
+    // not vacuous: the corpus has dozens of such cases (34 when this test was written)
+    assert!(tried >= 30, "{tried}");
 }

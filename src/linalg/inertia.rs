@@ -17,7 +17,7 @@
 use crate::scalar::{ExactScalar, Scalar};
 use std::cmp::{Ordering, Reverse};
 use std::collections::btree_map::Entry;
-use std::collections::{BTreeMap, BinaryHeap};
+use std::collections::{BTreeMap, BTreeSet, BinaryHeap};
 use thiserror::Error;
 
 /// Why a matrix could not be built as a [`SymmetricMatrix`].
@@ -536,6 +536,70 @@ pub(crate) fn factor<Q: Scalar>(m: &SymmetricMatrix<Q>) -> InertiaCertificate<Q>
         blocks: pivots,
         inertia,
     }
+}
+
+/// The default limit of [`ldl_operation_count`] as used by `cdv::InertiaLimits`
+/// (`max_ldl_operations`): 4·10⁶ multiply-adds. Measured on Colin de Verdière matrices of
+/// cubes: the 9-cube needs 1.8·10⁶ (8.5 s), the 10-cube 1.4·10⁷ (more than 100 s; refused).
+/// A dense `n × n` matrix needs about `n³/6`. Every case of the built-in corpus needs
+/// fewer than 10³.
+pub const MAX_LDL_OPERATIONS: u64 = 4_000_000;
+
+/// The number of multiply-adds `Σ_k f_k (f_k + 1) / 2` of a symbolic `L D Lᵀ` of the
+/// pattern of `m` (`f_k` the degree of pivot `k` in the filled graph when it is
+/// eliminated) in minimum-degree order (ties to the smallest index, 1×1 pivots, no
+/// cancellation) — the estimate of the work of [`inertia_certificate`], which uses the
+/// same ordering rule on the exact values. `Some(count)` if it is at most `cap`, else
+/// `None` as soon as the partial count passes `cap`; no arithmetic on the entries, and
+/// the cost of the pass is `O(cap · log n)` set operations at most.
+///
+/// ```
+/// use polardual::linalg::inertia::{ldl_operation_count, SymmetricMatrix};
+/// use polardual::{Rational, Scalar};
+/// let q = Rational::from_i64;
+/// // a dense 3×3 matrix: pivot degrees 2, 1, 0, so 3 + 1 + 0 = 4 multiply-adds
+/// let rows = [[2, 1, 1], [1, 2, 1], [1, 1, 2]].map(|r| r.map(q).to_vec());
+/// let m = SymmetricMatrix::from_dense(&rows).unwrap();
+/// assert_eq!(ldl_operation_count(&m, 4), Some(4));
+/// assert_eq!(ldl_operation_count(&m, 3), None);
+/// ```
+pub fn ldl_operation_count<Q: Scalar>(m: &SymmetricMatrix<Q>, cap: u64) -> Option<u64> {
+    let n = m.n();
+    let mut adj: Vec<BTreeSet<usize>> = (0..n)
+        .map(|i| {
+            m.row(i)
+                .iter()
+                .map(|(j, _)| *j)
+                .filter(|&j| j != i)
+                .collect()
+        })
+        .collect();
+    let mut heap: BinaryHeap<Reverse<(usize, usize)>> =
+        (0..n).map(|i| Reverse((adj[i].len(), i))).collect();
+    let mut done = vec![false; n];
+    let mut total: u64 = 0;
+    while let Some(Reverse((deg, k))) = heap.pop() {
+        if done[k] || adj[k].len() != deg {
+            continue;
+        }
+        done[k] = true;
+        let f = deg as u64;
+        total = total.checked_add(f * (f + 1) / 2).filter(|&t| t <= cap)?;
+        let nb: Vec<usize> = std::mem::take(&mut adj[k]).into_iter().collect();
+        for &i in &nb {
+            adj[i].remove(&k);
+        }
+        for (x, &i) in nb.iter().enumerate() {
+            for &j in &nb[x + 1..] {
+                adj[i].insert(j);
+                adj[j].insert(i);
+            }
+        }
+        for &i in &nb {
+            heap.push(Reverse((adj[i].len(), i)));
+        }
+    }
+    Some(total)
 }
 
 /// The inertia of a symmetric matrix, exactly: [`inertia_certificate`] without the

@@ -56,6 +56,77 @@ pub enum SchurError {
     /// Floating point could not propose a certificate that holds exactly.
     #[error("no Schur certificate found: {0}")]
     NotFound(String),
+    /// The exact inertia of the dense Schur complement would take the certificate past its
+    /// work limit ([`schur_certificate_within`]): its two fraction-free eliminations
+    /// (of `C_r ∓ shift·I`) are estimated by [`dense_bareiss_work`] and charged, with those
+    /// of earlier tries, before either starts.
+    #[error("the exact inertia of the {separator}×{separator} Schur complement (entries of up to {bits} bits) needs about {work} word operations (two eliminations, estimated before they start), which would take the Schur certificate past its limit of {limit}")]
+    TooCostly {
+        /// The size of the separator.
+        separator: usize,
+        /// The largest bit length of the integer entries to eliminate.
+        bits: u64,
+        /// The estimate of [`dense_bareiss_work`].
+        work: u64,
+        /// The limit.
+        limit: u64,
+    },
+}
+
+/// The default work limit of [`schur_certificate_within`] (and of
+/// `cdv::InertiaLimits::max_schur_work`), in the word operations of
+/// [`dense_bareiss_work`]: 2·10¹⁰, about 15 s of exact eliminations on one core
+/// (measured: the 9-cube's separator of 179 rows with 30-bit entries, 3.5·10⁹ per
+/// elimination, takes 2.3 s each; the 10-cube's 254 rows, 2.0·10¹⁰ each, 13 s each, so
+/// the 10-cube's pair, 4.0·10¹⁰, is refused before it starts).
+pub const MAX_SCHUR_WORK: u64 = 20_000_000_000;
+
+/// An upper estimate, in 64-bit word operations (schoolbook products and exact
+/// divisions), of the fraction-free elimination of a dense symmetric `s × s` integer
+/// matrix with entries of at most `bits` bits (as in the exact inertia of the Schur
+/// complement): step `k` updates `(s − k)(s − k + 1) / 2` entries by two products and an
+/// exact division of numbers of at most `w_k` words, each `≈ w_k²` word operations, where
+/// `w_k = ⌈k (bits + ⌈log₂ s⌉) / 64⌉ + 1` from Hadamard's bound on the `k`-th leading
+/// minor. Saturates at `u64::MAX`.
+///
+/// ```
+/// use polardual::linalg::schur::dense_bareiss_work;
+/// // a 1×1 matrix needs no update; 2×2 with 1-bit entries: one step, 1 entry, 3·2² = 12
+/// assert_eq!(dense_bareiss_work(1, 1), 0);
+/// assert_eq!(dense_bareiss_work(2, 1), 12);
+/// ```
+pub fn dense_bareiss_work(s: usize, bits: u64) -> u64 {
+    let log = u64::from(usize::BITS - s.leading_zeros());
+    let per = u128::from(bits) + u128::from(log);
+    let mut total: u128 = 0;
+    for k in 1..s as u128 {
+        let m = s as u128 - k;
+        let w = (k * per).div_ceil(64) + 1;
+        total = total.saturating_add(3 * (m * (m + 1) / 2) * w * w);
+        if total > u128::from(u64::MAX) {
+            return u64::MAX;
+        }
+    }
+    total as u64
+}
+
+/// Why one try of [`schur_certificate_within`] failed: a reason to try a larger separator,
+/// or the work limit (a larger separator would cost more).
+enum Fail {
+    Why(String),
+    Budget(SchurError),
+}
+
+impl From<String> for Fail {
+    fn from(s: String) -> Self {
+        Fail::Why(s)
+    }
+}
+
+impl From<&str> for Fail {
+    fn from(s: &str) -> Self {
+        Fail::Why(s.to_string())
+    }
 }
 
 /// A certificate of the inertia of `M` with `M V = 0` (module documentation). Indices are
@@ -506,8 +577,13 @@ fn bareiss_inertia<I: ExactInt>(mut a: Vec<I>, s: usize) -> Option<Inertia> {
     Some(out)
 }
 
-/// The exact inertia of `C_r + shift · I` (row-major `C_r`, all dyadic).
-fn shifted_inertia<Q: ExactScalar>(c: &[f64], ns: usize, shift: f64) -> Result<Inertia, String> {
+/// `C_r + shift · I` (row-major `C_r`, all dyadic) as integers on a common grid, and the
+/// largest bit length of its entries.
+fn shifted_integers<Q: ExactScalar>(
+    c: &[f64],
+    ns: usize,
+    shift: f64,
+) -> Result<(Vec<Q::Int>, u64), String> {
     let vals = (0..ns * ns).map(|e| if e / ns == e % ns { c[e] + shift } else { c[e] });
     // `c[e] + shift` must be exact: checked below against the exact sum.
     let mut pow2 = Pow2::<Q::Int>::new();
@@ -520,7 +596,18 @@ fn shifted_inertia<Q: ExactScalar>(c: &[f64], ns: usize, shift: f64) -> Result<I
             return Err("the shifted diagonal is not exact in f64".into());
         }
     }
-    match bareiss_inertia(f.num, ns) {
+    let bits = f.num.iter().map(ExactInt::bit_length).max().unwrap_or(0);
+    Ok((f.num, bits))
+}
+
+/// The exact inertia of `C_r + shift · I` from its integers ([`shifted_integers`]).
+fn shifted_inertia<Q: ExactScalar>(
+    num: Vec<Q::Int>,
+    c: &[f64],
+    ns: usize,
+    shift: f64,
+) -> Result<Inertia, String> {
+    match bareiss_inertia(num, ns) {
         Some(i) => Ok(i),
         None => {
             let rows: Vec<Vec<Q>> = (0..ns)
@@ -544,14 +631,30 @@ fn shifted_inertia<Q: ExactScalar>(c: &[f64], ns: usize, shift: f64) -> Result<I
 }
 
 /// The inertia of `C` from `C_r` and `shift ≥ τ` (Weyl), or `None` if an eigenvalue of
-/// `C_r` may lie in `[−shift, shift]`.
+/// `C_r` may lie in `[−shift, shift]`. Both eliminations are estimated
+/// ([`dense_bareiss_work`]) and charged to `*left` before either starts;
+/// [`SchurError::TooCostly`] if they do not fit (`limit` is the caller's whole budget).
 fn schur_inertia<Q: ExactScalar>(
     c: &[f64],
     ns: usize,
     shift: f64,
-) -> Result<Option<Inertia>, String> {
-    let above = shifted_inertia::<Q>(c, ns, -shift)?.positive;
-    let below = shifted_inertia::<Q>(c, ns, shift)?.negative;
+    left: &mut u64,
+    limit: u64,
+) -> Result<Option<Inertia>, Fail> {
+    let (up, bits_up) = shifted_integers::<Q>(c, ns, -shift)?;
+    let (down, bits_down) = shifted_integers::<Q>(c, ns, shift)?;
+    let bits = bits_up.max(bits_down);
+    let work = dense_bareiss_work(ns, bits_up).saturating_add(dense_bareiss_work(ns, bits_down));
+    *left = left
+        .checked_sub(work)
+        .ok_or(Fail::Budget(SchurError::TooCostly {
+            separator: ns,
+            bits,
+            work,
+            limit,
+        }))?;
+    let above = shifted_inertia::<Q>(up, c, ns, -shift)?.positive;
+    let below = shifted_inertia::<Q>(down, c, ns, shift)?.negative;
     Ok((above + below == ns).then(|| Inertia::new(above, 0, below)))
 }
 
@@ -628,6 +731,21 @@ pub fn schur_certificate<Q: ExactScalar>(
     m: &SymmetricMatrix<Q>,
     v: &[Vec<Q>],
 ) -> Result<SchurCertificate, SchurError> {
+    schur_certificate_within(m, v, u64::MAX)
+}
+
+/// [`schur_certificate`] with a limit on the exact work of the dense Schur complement's
+/// inertia: before the two fraction-free eliminations of each try their cost is estimated
+/// by [`dense_bareiss_work`] from the separator size and the entries' bit length and
+/// charged to `max_work` (cumulatively over the tries), and [`SchurError::TooCostly`] is
+/// returned instead of starting them when they do not fit (the separator is not grown
+/// further: a larger one would cost more). The floating-point proposals and the exact
+/// checks of `O(|S| · nnz(M))` before that are not charged. Default [`MAX_SCHUR_WORK`].
+pub fn schur_certificate_within<Q: ExactScalar>(
+    m: &SymmetricMatrix<Q>,
+    v: &[Vec<Q>],
+    max_work: u64,
+) -> Result<SchurCertificate, SchurError> {
     let n = m.n();
     if v.len() != n {
         return Err(SchurError::NotApplicable(format!(
@@ -643,15 +761,17 @@ pub fn schur_certificate<Q: ExactScalar>(
         .collect();
     let limit = (n - d).min(MAX_SEPARATOR);
     let mut size = ((n as f64).sqrt() as usize).min(limit);
+    let mut left = max_work;
     loop {
         let separator = {
             let mut s = farthest_order(m, &s0, size);
             s.sort_unstable();
             s
         };
-        let why = match attempt(m, &mf, &s0, separator) {
+        let why = match attempt(m, &mf, &s0, separator, &mut left, max_work) {
             Ok(c) => return Ok(c),
-            Err(why) => why,
+            Err(Fail::Budget(e)) => return Err(e),
+            Err(Fail::Why(why)) => why,
         };
         if size == limit {
             return Err(SchurError::NotFound(format!(
@@ -668,7 +788,9 @@ fn attempt<Q: ExactScalar>(
     mf: &[Vec<(usize, f64)>],
     s0: &[usize],
     separator: Vec<usize>,
-) -> Result<SchurCertificate, String> {
+    left: &mut u64,
+    limit: u64,
+) -> Result<SchurCertificate, Fail> {
     let n = m.n();
     let d = s0.len();
     let mut in_s = vec![false; n];
@@ -720,7 +842,7 @@ fn attempt<Q: ExactScalar>(
     for bits in [30, 52] {
         let (schur, tau_round, shift) = round_schur(&exact.schur, ns, tau_solve, bits)
             .ok_or("the Schur complement or its bounds exceed the f64 range")?;
-        if let Some(c) = schur_inertia::<Q>(&schur, ns, shift)? {
+        if let Some(c) = schur_inertia::<Q>(&schur, ns, shift, left, limit)? {
             return Ok(SchurCertificate {
                 kernel_rows: s0.to_vec(),
                 separator,
@@ -735,9 +857,9 @@ fn attempt<Q: ExactScalar>(
             });
         }
     }
-    Err(format!(
+    Err(Fail::Why(format!(
         "an eigenvalue of the {ns}×{ns} Schur complement is within {tau_solve:e} of 0"
-    ))
+    )))
 }
 
 impl SchurCertificate {
@@ -810,7 +932,12 @@ impl SchurCertificate {
         if self.shift.is_nan() || Q::from_f64(self.shift).is_none_or(|s| s < bound) {
             return Err("shift < τ₁ + τ₂".into());
         }
-        let c = schur_inertia::<Q>(&self.schur, ns, self.shift)?
+        let mut unlimited = u64::MAX;
+        let c = schur_inertia::<Q>(&self.schur, ns, self.shift, &mut unlimited, u64::MAX)
+            .map_err(|e| match e {
+                Fail::Why(s) => s,
+                Fail::Budget(e) => e.to_string(),
+            })?
             .ok_or("an eigenvalue of C_r lies within the shift of 0")?;
         let found = Inertia::new(c.positive, d, nt + c.negative);
         if found != self.inertia {
