@@ -102,6 +102,8 @@ fn main() -> ExitCode {
             inertia,
             max_simplices,
             max_facets_at_vertex,
+            max_ldl_operations,
+            max_schur_work,
         } => cli::cdv::cdv(
             &file,
             json,
@@ -109,6 +111,10 @@ fn main() -> ExitCode {
             &polardual::cdv::CdvLimits {
                 max_simplices,
                 max_facets_at_a_vertex: max_facets_at_vertex,
+            },
+            &polardual::cdv::InertiaLimits {
+                max_ldl_operations,
+                max_schur_work,
             },
             (!no_inertia).then_some(match inertia {
                 InertiaArg::Auto => InertiaMethod::Auto,

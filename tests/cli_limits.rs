@@ -157,3 +157,21 @@ fn the_intermediate_ray_limit_names_its_flag() {
     let o = run(&["hull", &f, "--max-dd-rays", "2"]);
     assert_one_line_error(&o, &["cross4.ext", "--max-dd-rays N"]);
 }
+
+#[test]
+fn inertia_budgets_refuse_before_the_elimination_and_name_their_flags() {
+    // A budget of 0 multiply-adds refuses any exact L D Lᵀ of the octahedron (6 × 6, its
+    // symbolic elimination needs at least one operation); --no-inertia still answers.
+    let f = write_temp("oct.ext", &octahedron());
+    let o = run(&["cdv", &f, "--inertia", "ldl", "--max-ldl-operations", "0"]);
+    assert_one_line_error(&o, &["oct.ext", "multiply-adds", "--max-ldl-operations"]);
+    let o = run(&["cdv", &f, "--no-inertia", "--max-ldl-operations", "0"]);
+    assert_eq!(o.status.code(), Some(0));
+    // The Schur route charges its dense elimination before it starts: 0 refuses it.
+    let o = run(&["cdv", &f, "--inertia", "schur", "--max-schur-work", "0"]);
+    assert_one_line_error(&o, &["oct.ext", "--max-schur-work"]);
+    // the defaults certify (1, 3, 2) (MATH.md: the octahedron's M is its adjacency matrix)
+    let o = run(&["cdv", &f]);
+    assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
+    assert!(common::stdout(&o).contains("inertia positive 1 zero 3 negative 2"));
+}

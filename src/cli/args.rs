@@ -147,6 +147,14 @@ pub(crate) enum Command {
         /// Refuse polytopes with a vertex on more than N facets (exit 2).
         #[arg(long, value_name = "N", default_value_t = polardual::cdv::MAX_FACETS_AT_A_VERTEX)]
         max_facets_at_vertex: usize,
+        /// Refuse an exact L D Lᵀ inertia needing more than N multiply-adds, counted by a
+        /// symbolic elimination before any exact arithmetic (exit 2).
+        #[arg(long, value_name = "N", default_value_t = polardual::linalg::inertia::MAX_LDL_OPERATIONS)]
+        max_ldl_operations: u64,
+        /// Refuse a Schur certificate whose exact elimination of the Schur complement is
+        /// estimated above N word operations, before it starts (exit 2).
+        #[arg(long, value_name = "N", default_value_t = polardual::linalg::schur::MAX_SCHUR_WORK)]
+        max_schur_work: u64,
     },
 }
 

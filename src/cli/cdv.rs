@@ -2,7 +2,9 @@
 //! certified inertia.
 
 use super::common::*;
-use polardual::cdv::{cdv_matrix_with, CdvError, CdvInertia, CdvLimits, InertiaMethod};
+use polardual::cdv::{
+    cdv_matrix_with, CdvError, CdvInertia, CdvLimits, InertiaLimits, InertiaMethod,
+};
 use polardual::io::{self, Kind};
 use polardual::Rational;
 use serde_json::Value;
@@ -18,6 +20,7 @@ pub(crate) fn cdv(
     json: bool,
     certificate: Option<&Path>,
     limits: &CdvLimits,
+    inertia_limits: &InertiaLimits,
     method: Option<InertiaMethod>,
 ) -> ExitCode {
     let with_inertia = method.is_some();
@@ -51,8 +54,11 @@ pub(crate) fn cdv(
     let checks = m.checks();
     let sym = m.symmetric_matrix().ok();
     let cert = match (&sym, method) {
-        (Some(s), Some(method)) => match m.certified_inertia(method) {
+        (Some(s), Some(method)) => match m.certified_inertia_within(method, inertia_limits) {
             Ok(c) => Some((s, c)),
+            Err(e @ (CdvError::LdlTooCostly { .. } | CdvError::SchurTooCostly { .. })) => {
+                return usage_error(&format!("{}: {e}", parsed.file))
+            }
             Err(e) => {
                 return usage_error(&format!(
                     "{}: {e} (--inertia ldl always applies)",
