@@ -214,42 +214,16 @@ fn factorial<Q: Scalar>(n: usize) -> Q {
 }
 
 impl<T: Scalar> Terms<T> {
-    fn convert<U: Scalar>(&self) -> Terms<U>
-    where
-        T: ExactScalar,
-    {
-        let cv = |v: &Vec<T>| v.iter().map(U::from_exact).collect::<Vec<U>>();
+    /// The same terms with every value mapped by `f` (the facet lists unchanged).
+    fn map<U: Scalar>(&self, f: impl Fn(&T) -> U) -> Terms<U> {
+        let cv = |v: &Vec<T>| v.iter().map(&f).collect::<Vec<U>>();
         let ct = |ts: &Vec<Vec<Term<T>>>| {
             ts.iter()
                 .map(|t| {
                     t.iter()
                         .map(|s| Term {
                             facets: s.facets.clone(),
-                            coef: U::from_exact(&s.coef),
-                        })
-                        .collect()
-                })
-                .collect()
-        };
-        Terms {
-            dim: self.dim,
-            a: self.a.iter().map(cv).collect(),
-            b: self.b.iter().map(U::from_exact).collect(),
-            vertex_terms: ct(&self.vertex_terms),
-            ray_terms: ct(&self.ray_terms),
-        }
-    }
-
-    /// The same terms as `f64`, each value by [`Scalar::to_f64`].
-    fn convert_to_f64(&self) -> Terms<f64> {
-        let cv = |v: &Vec<T>| v.iter().map(T::to_f64).collect::<Vec<f64>>();
-        let ct = |ts: &Vec<Vec<Term<T>>>| {
-            ts.iter()
-                .map(|t| {
-                    t.iter()
-                        .map(|s| Term {
-                            facets: s.facets.clone(),
-                            coef: s.coef.to_f64(),
+                            coef: f(&s.coef),
                         })
                         .collect()
                 })
@@ -262,6 +236,19 @@ impl<T: Scalar> Terms<T> {
             vertex_terms: ct(&self.vertex_terms),
             ray_terms: ct(&self.ray_terms),
         }
+    }
+
+    /// The same terms in another scalar type, each value by [`Scalar::from_exact`].
+    fn convert<U: Scalar>(&self) -> Terms<U>
+    where
+        T: ExactScalar,
+    {
+        self.map(U::from_exact)
+    }
+
+    /// The same terms as `f64`, each value by [`Scalar::to_f64`].
+    fn convert_to_f64(&self) -> Terms<f64> {
+        self.map(T::to_f64)
     }
 
     /// `ℓ_f(x) = b_f − a_f·x` for every facet.

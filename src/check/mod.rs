@@ -1403,6 +1403,17 @@ pub fn coordinate_checks<Q: ExactScalar>(p: &Polytope<Q>) -> Vec<Check> {
     out
 }
 
+/// `Σ b_i v_i + Σ c_j r_j` over the vertices and rays of `p`.
+fn reconstruction<Q: ExactScalar>(p: &Polytope<Q>, b: &[Q], c: impl Iterator<Item = Q>) -> Vec<Q> {
+    let mut terms: Vec<(Q, Vec<Q>)> = b
+        .iter()
+        .cloned()
+        .zip(p.vertices().iter().cloned())
+        .collect();
+    terms.extend(c.zip(p.rays().iter().cloned()));
+    scaled_sum(p.dim(), terms)
+}
+
 /// [`RAY_COORDINATES`] at every sample.
 pub fn check_ray_coordinates<Q: ExactScalar>(p: &Polytope<Q>, samples: &[Sample<Q>]) -> Check {
     Check::from_result(RAY_COORDINATES, ray_coordinates(p, samples))
@@ -1432,19 +1443,7 @@ fn ray_coordinates<Q: ExactScalar>(p: &Polytope<Q>, samples: &[Sample<Q>]) -> Re
                 ));
             }
         }
-        let mut terms: Vec<(Q, Vec<Q>)> = c
-            .coordinates
-            .iter()
-            .cloned()
-            .zip(p.vertices().iter().cloned())
-            .collect();
-        terms.extend(
-            c.ray_coordinates
-                .iter()
-                .cloned()
-                .zip(p.rays().iter().cloned()),
-        );
-        let y = scaled_sum(p.dim(), terms);
+        let y = reconstruction(p, &c.coordinates, c.ray_coordinates.iter().cloned());
         if y != s.x {
             return Err(format!("{}: Σ b_i v_i + Σ c_j r_j = {}", at(), fmt_vec(&y)));
         }
@@ -1511,19 +1510,11 @@ fn linear_precision<Q: ExactScalar>(p: &Polytope<Q>, samples: &[Sample<Q>]) -> R
             ));
         }
         let wsum = sum_all(&c.weights);
-        let mut terms: Vec<(Q, Vec<Q>)> = c
-            .coordinates
-            .iter()
-            .cloned()
-            .zip(p.vertices().iter().cloned())
-            .collect();
-        terms.extend(
-            c.ray_weights
-                .iter()
-                .map(|m| m.div(&wsum))
-                .zip(p.rays().iter().cloned()),
+        let y = reconstruction(
+            p,
+            &c.coordinates,
+            c.ray_weights.iter().map(|m| m.div(&wsum)),
         );
-        let y = scaled_sum(p.dim(), terms);
         if y != s.x {
             return Err(format!(
                 "at {} {}: Σ b_i v_i + Σ (μ_j/Σw) r_j = {}",
