@@ -25,6 +25,7 @@
 //! The checks ([`CdvMatrix::checks`]) are exact `==`.
 
 use crate::cone::ConeError;
+use crate::coordinates::Options;
 use crate::dual::{dual_simplex_count, polar_dual_with, DualOptions, DualRoute};
 use crate::linalg::inertia::{
     inertia_certificate, ldl_operation_count, Inertia, InertiaCertificate, SymmetricMatrix,
@@ -38,7 +39,6 @@ use crate::polytope::triangulation::{pulling_triangulation, Pull};
 use crate::polytope::{Inequality, Polytope, RowRole};
 use crate::progress::Progress;
 use crate::scalar::{primitive_integer_vector, ExactScalar, Scalar};
-use crate::wachspress::Options;
 use std::cmp::Ordering;
 
 /// Why the Colin de Verdière matrix of a polytope cannot be built.

@@ -29,11 +29,12 @@
 //! **Scales.** `μ_j` refers to the ray vectors as given (an input row `r` and `2r` get
 //! coefficients differing by a factor 2), so `Σ μ_j r_j = ω v` holds for [`Cone::rays`].
 
+use crate::coordinates::{Location, Options};
 use crate::dual::{polar_dual, DualError, DualPart};
 use crate::linalg::{det, dot, independent_columns};
 use crate::polytope::{Generator, Inequality, Polytope, PolytopeError, RowRole};
 use crate::scalar::{ExactScalar, Scalar};
-use crate::wachspress::{Location, Options, Wachspress};
+use crate::wachspress::Wachspress;
 use std::cmp::Ordering;
 
 /// Why a cone or a vector cannot be used.

@@ -32,8 +32,9 @@
 //! `w_i = α_i / |v_i − x|` (eq. (2), the pyramid weight) and `B_j = μ_j r_j`,
 //! `μ_j = B_j·r_j / |r_j|²`, everything is rational and is checked with `==` by
 //! [`stokes`], [`area_vectors_are_weighted_normals`], [`weights_balance`],
-//! [`canonical_function`] (all four: [`check_all`]) and, against Warren's closed form of
-//! [`crate::wachspress`] (route (b)), [`routes_agree`].
+//! [`canonical_function`] (all four: [`check_all`]); the comparison with Warren's closed
+//! form of [`crate::wachspress`] (route (b)) is [`crate::check::routes_agree`], where the
+//! two routes meet.
 //!
 //! Cost: a memoized count of the pulling triangulations (pure combinatorics), then the
 //! triangulations of each dual facet and of the whole dual polytope (and, for
@@ -49,7 +50,6 @@ use crate::polytope::triangulation::{pulling_triangulation_within, Pull, Pulling
 use crate::polytope::{EdgeEnd, Inequality, Polytope, PolytopeError, RowRole};
 use crate::progress::Progress;
 use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Scalar};
-use crate::wachspress::Coordinates;
 use std::cmp::Ordering;
 use std::collections::HashMap;
 
@@ -1202,46 +1202,6 @@ pub fn weights_balance<Q: Scalar>(pd: &PolarDual<Q>) -> Result<(), String> {
             fmt_vec(&s)
         )),
     }
-}
-
-/// The two routes agree exactly: the dual-pyramid weights `w_i = d · vol(conv(0, F*_i))`
-/// (route (a), eq. (2)) equal the Wachspress weights of Warren's closed form (route (b),
-/// [`crate::wachspress`]), and the ray weights are equal. `c` must be the interior
-/// coordinates at the same point `x`. On failure, names the first differing index.
-pub fn routes_agree<Q: Scalar>(pd: &PolarDual<Q>, c: &Coordinates<Q>) -> Result<(), String> {
-    if c.weights.len() != pd.pyramid_weights.len() {
-        return Err(format!(
-            "{} Wachspress weights but {} pyramid weights",
-            c.weights.len(),
-            pd.pyramid_weights.len()
-        ));
-    }
-    if c.ray_weights.len() != pd.ray_weights.len() {
-        return Err(format!(
-            "{} Wachspress ray weights but {} dual ray weights",
-            c.ray_weights.len(),
-            pd.ray_weights.len()
-        ));
-    }
-    for (i, (a, b)) in pd.pyramid_weights.iter().zip(&c.weights).enumerate() {
-        if a != b {
-            return Err(format!(
-                "vertex {i}: pyramid weight {} ≠ Wachspress weight {}",
-                a.to_exact_string(),
-                b.to_exact_string()
-            ));
-        }
-    }
-    for (j, (a, b)) in pd.ray_weights.iter().zip(&c.ray_weights).enumerate() {
-        if a != b {
-            return Err(format!(
-                "ray {j}: dual ray weight {} ≠ Wachspress ray weight {}",
-                a.to_exact_string(),
-                b.to_exact_string()
-            ));
-        }
-    }
-    Ok(())
 }
 
 /// The pyramids partition the dual: `Σ_i w_i = d · vol(d[P − x])` exactly, the canonical

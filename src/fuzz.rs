@@ -144,7 +144,7 @@ pub fn coords(data: &[u8]) {
         })
         .collect();
     let w = p.wachspress();
-    let opts = crate::wachspress::Options::default();
+    let opts = crate::coordinates::Options::default();
     let exact = w.coordinates(&x, &opts).expect("an interior point");
     // small integer input: every value is far inside the range of f64, so no refusal
     let float = w
@@ -152,7 +152,7 @@ pub fn coords(data: &[u8]) {
         .expect("an interior point of a small integer polytope");
     assert_eq!(
         exact.location,
-        crate::wachspress::Location::Interior,
+        crate::coordinates::Location::Interior,
         "{g:?}"
     );
     let sum = exact

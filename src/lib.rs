@@ -12,6 +12,7 @@
 pub mod cdv;
 pub mod check;
 pub mod cone;
+pub mod coordinates;
 pub mod corpus;
 pub mod dual;
 pub mod fuzz;

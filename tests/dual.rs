@@ -2,9 +2,10 @@
 //! hand-computed values, the identities of eq. (1), and exact agreement with Warren's
 //! closed form (route (b), `wachspress`).
 
+use polardual::check::routes_agree;
 use polardual::dual::{
-    area_vectors_are_weighted_normals, canonical_function, check_all, polar_dual, routes_agree,
-    stokes, weights_balance, DualError, DualFacet, PolarDual,
+    area_vectors_are_weighted_normals, canonical_function, check_all, polar_dual, stokes,
+    weights_balance, DualError, DualFacet, PolarDual,
 };
 use polardual::wachspress::{Location, Options};
 use polardual::{Generator, Polytope, Rational, Scalar};

@@ -250,7 +250,7 @@ fn assert_identities(p: &Polytope<Rational>, x: &[Rational]) -> Result<(), TestC
     prop_assert!(c.coordinates.iter().all(|b| *b > q(0)));
     // route (a): the dual-pyramid weights of the actual polar dual
     let pd = polar_dual(p, x).unwrap();
-    let agree = dual::routes_agree(&pd, &c);
+    let agree = check::routes_agree(&pd, &c);
     prop_assert!(agree.is_ok(), "{:?}", agree);
     let all = dual::check_all(&pd);
     prop_assert!(all.is_ok(), "{:?}", all);

@@ -31,10 +31,10 @@
 use super::Check;
 use crate::cdv::{closed_form_2d, dual_wall_weights, lovasz_weights, CdvMatrix};
 use crate::cone::{Cone, VectorCoordinates};
+use crate::coordinates::Location;
 use crate::linalg::inertia::Inertia;
 use crate::polytope::{EdgeEnd, Polytope};
 use crate::scalar::ExactScalar;
-use crate::wachspress::Location;
 use std::cmp::Ordering;
 
 /// `cone_identity`: `Σ μ_j r_j = ω v` with the sign pattern of the smallest face.

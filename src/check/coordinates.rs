@@ -5,10 +5,11 @@ use super::dual::dual_checks;
 use super::hull::fmt_vec;
 use super::samples::{on_facet, samples, scaled_sum, sum_all, Sample, SampleKind};
 use super::Check;
+use crate::coordinates::{CoordError, Coordinates, Location, Options};
 use crate::linalg::{dot, null_space, solve};
 use crate::polytope::{EdgeEnd, Generator, Polytope, RowRole};
 use crate::scalar::{ExactScalar, Scalar};
-use crate::wachspress::{CoordError, Coordinates, Location, Options, Wachspress};
+use crate::wachspress::Wachspress;
 use std::cmp::Ordering;
 
 // ---------------------------------------------------------------------------------------

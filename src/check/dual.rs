@@ -4,9 +4,10 @@
 use super::hull::fmt_vec;
 use super::samples::{Sample, SampleKind};
 use super::Check;
+use crate::coordinates::Coordinates;
 use crate::dual::{self, polar_dual_by_hull, PolarDual};
 use crate::polytope::Polytope;
-use crate::scalar::ExactScalar;
+use crate::scalar::{ExactScalar, Scalar};
 
 // ---------------------------------------------------------------------------------------
 // identities of the polar dual (route (a)) at the interior samples
@@ -102,13 +103,13 @@ pub fn check_canonical_function<Q: ExactScalar>(duals: &[DualSample<Q>]) -> Chec
 }
 
 /// At every dual sample, the pyramid and ray weights of the dual equal the weights of the
-/// coordinate sample of the same kind ([`crate::dual::routes_agree`]), and the dual's
+/// coordinate sample of the same kind ([`routes_agree`]), and the dual's
 /// normalized weights equal the sample's coordinates.
 pub fn check_routes_agree<Q: ExactScalar>(duals: &[DualSample<Q>], samples: &[Sample<Q>]) -> Check {
-    Check::from_result(ROUTES_AGREE, routes_agree(duals, samples))
+    Check::from_result(ROUTES_AGREE, routes_agree_at_samples(duals, samples))
 }
 
-fn routes_agree<Q: ExactScalar>(
+fn routes_agree_at_samples<Q: ExactScalar>(
     duals: &[DualSample<Q>],
     samples: &[Sample<Q>],
 ) -> Result<(), String> {
@@ -121,12 +122,52 @@ fn routes_agree<Q: ExactScalar>(
             .iter()
             .find(|s| s.kind == d.kind)
             .ok_or_else(|| format!("no coordinate sample for {label}"))?;
-        dual::routes_agree(&d.dual, &s.coords).map_err(|e| format!("at {label}: {e}"))?;
+        routes_agree(&d.dual, &s.coords).map_err(|e| format!("at {label}: {e}"))?;
         if d.dual.coordinates() != s.coords.coordinates {
             return Err(format!(
                 "at {label}: the dual's coordinates {} differ from {}",
                 fmt_vec(&d.dual.coordinates()),
                 fmt_vec(&s.coords.coordinates)
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The two routes agree exactly: the dual-pyramid weights `w_i = d · vol(conv(0, F*_i))`
+/// (route (a), eq. (2)) equal the Wachspress weights of Warren's closed form (route (b),
+/// [`crate::wachspress`]), and the ray weights are equal. `c` must be the interior
+/// coordinates at the same point `x`. On failure, names the first differing index.
+pub fn routes_agree<Q: Scalar>(pd: &PolarDual<Q>, c: &Coordinates<Q>) -> Result<(), String> {
+    if c.weights.len() != pd.pyramid_weights.len() {
+        return Err(format!(
+            "{} Wachspress weights but {} pyramid weights",
+            c.weights.len(),
+            pd.pyramid_weights.len()
+        ));
+    }
+    if c.ray_weights.len() != pd.ray_weights.len() {
+        return Err(format!(
+            "{} Wachspress ray weights but {} dual ray weights",
+            c.ray_weights.len(),
+            pd.ray_weights.len()
+        ));
+    }
+    for (i, (a, b)) in pd.pyramid_weights.iter().zip(&c.weights).enumerate() {
+        if a != b {
+            return Err(format!(
+                "vertex {i}: pyramid weight {} ≠ Wachspress weight {}",
+                a.to_exact_string(),
+                b.to_exact_string()
+            ));
+        }
+    }
+    for (j, (a, b)) in pd.ray_weights.iter().zip(&c.ray_weights).enumerate() {
+        if a != b {
+            return Err(format!(
+                "ray {j}: dual ray weight {} ≠ Wachspress ray weight {}",
+                a.to_exact_string(),
+                b.to_exact_string()
             ));
         }
     }

@@ -2,10 +2,11 @@
 //! which the coordinate and dual identities run.
 
 use super::hull::{fmt_vec, slack};
+use crate::coordinates::{Coordinates, Options};
 use crate::linalg::dot;
 use crate::polytope::{EdgeEnd, Polytope};
 use crate::scalar::{ExactScalar, Scalar};
-use crate::wachspress::{Coordinates, Options, Wachspress};
+use crate::wachspress::Wachspress;
 
 /// Which deterministic point of a polyhedron a [`Sample`] is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -15,9 +15,9 @@
 
 use super::number::{parse_number_with, NumberError, NumberLimits};
 use super::Rows;
+use crate::coordinates::Coordinates;
 use crate::polytope::{Generator, Polytope, RowRole};
 use crate::scalar::{ExactScalar, Scalar};
-use crate::wachspress::Coordinates;
 use std::io::BufRead;
 
 /// Size limits of [`parse_row`] and [`PointReader`], checked before anything is allocated.
