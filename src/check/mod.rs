@@ -136,6 +136,26 @@ impl CaseReport {
     pub fn ok(&self) -> bool {
         self.checks.iter().all(|c| c.holds)
     }
+    /// The case as the `verify` writers ([`crate::io::report`]) see it.
+    pub fn line(&self) -> crate::io::report::CaseLine<'_> {
+        crate::io::report::CaseLine {
+            name: &self.name,
+            dimension: self.dimension,
+            vertices: self.vertices,
+            rays: self.rays,
+            facets: self.facets,
+            f_vector: &self.f_vector,
+            checks: self
+                .checks
+                .iter()
+                .map(|c| crate::io::report::CheckLine {
+                    identity: &c.identity,
+                    holds: c.holds,
+                    detail: c.detail.as_deref(),
+                })
+                .collect(),
+        }
+    }
 }
 
 /// The largest dimension in which [`check_case`] runs the coordinate identities (above it

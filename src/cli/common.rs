@@ -1,9 +1,8 @@
 //! What every command shares: reading FILE with the command line's limits, the one
-//! `error:` line, writing to standard output, and how numbers are printed.
+//! `error:` line, writing to standard output, and a progress bar on a terminal.
 
 use polardual::io::{self, Kind, Parsed};
-use polardual::{Polytope, PolytopeError, Rational, Scalar};
-use serde_json::Value;
+use polardual::{Polytope, PolytopeError, Rational};
 use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
@@ -115,7 +114,6 @@ pub(crate) fn polytope_error_message(parsed: &Parsed<Rational>, e: &PolytopeErro
     }
 }
 
-/// Writes to stdout, treating a closed pipe as success.
 /// Writes to stdout, treating a closed pipe as success; any other write error (a full
 /// disk, say) is reported with status 2, so that a truncated output is never taken for a
 /// complete one.
@@ -130,58 +128,9 @@ pub(crate) fn emit(text: &str) {
     }
 }
 
-/// How a number is printed: exact values as `"p/q"` strings, `f64` as JSON numbers.
-pub(crate) trait Print: Scalar {
-    /// The JSON value.
-    fn json(&self) -> Value;
-    /// The text form.
-    fn text(&self) -> String;
-    /// An exact input value (a vertex, the point x) in this representation.
-    fn of(q: &Rational) -> Self;
-}
-
-impl Print for Rational {
-    fn json(&self) -> Value {
-        Value::String(self.to_exact_string())
-    }
-    fn text(&self) -> String {
-        self.to_exact_string()
-    }
-    fn of(q: &Rational) -> Self {
-        q.clone()
-    }
-}
-
-impl Print for f64 {
-    fn json(&self) -> Value {
-        serde_json::Number::from_f64(*self).map_or(Value::Null, Value::Number)
-    }
-    /// The shortest text that reads back to the same `f64` (Rust's formatting), in
-    /// exponent form outside `[1e-5, 1e16)` so that `1e-91` is not 91 zeros long.
-    fn text(&self) -> String {
-        let a = self.abs();
-        if *self == 0.0 || (1e-5..1e16).contains(&a) || !a.is_finite() {
-            format!("{self}")
-        } else {
-            format!("{self:e}")
-        }
-    }
-    fn of(q: &Rational) -> Self {
-        q.to_f64()
-    }
-}
-
-pub(crate) fn json_vec<T: Print>(v: &[T]) -> Value {
-    Value::Array(v.iter().map(Print::json).collect())
-}
-
-pub(crate) fn json_exact_vec<T: Print>(v: &[Rational]) -> Value {
-    Value::Array(v.iter().map(|q| T::of(q).json()).collect())
-}
-
-pub(crate) fn text_vec<T: Print>(v: &[T], sep: &str) -> String {
-    v.iter().map(Print::text).collect::<Vec<_>>().join(sep)
-}
+/// The number printing of the writers, for the commands that still format their own
+/// output (`cdv`).
+pub(crate) use polardual::io::print::Print;
 
 /// Runs `f` with a [`Progress`](polardual::progress::Progress) that drives a progress bar
 /// on a terminal (standard error), and reports nowhere otherwise.

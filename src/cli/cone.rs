@@ -2,9 +2,7 @@
 
 use super::common::*;
 use polardual::cone::{Cone, ConeError};
-use polardual::io::Kind;
-use polardual::Rational;
-use serde_json::Value;
+use polardual::io::{self, Kind};
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -41,47 +39,10 @@ pub(crate) fn cone(file: &Path, vector: &str, json: bool) -> ExitCode {
         Ok(vc) => vc,
         Err(e) => return usage_error(&format!("{}: --vector: {e}", parsed.file)),
     };
-    if json {
-        let vec = |v: &[Rational]| Value::Array(v.iter().map(Print::json).collect());
-        let rays: Vec<Value> = cone.rays().iter().map(|r| vec(r)).collect();
-        let out = serde_json::json!({
-            "dimension": d,
-            "rays": rays,
-            "vector": vec(&v),
-            "location": vc.location.name(),
-            "mu": vec(&vc.mu),
-            "omega": vc.omega.json(),
-            "redundant": cone.redundant(),
-        });
-        emit(&format!("{out:#}\n"));
+    emit(&if json {
+        io::report::cone_json(&cone, &v, &vc)
     } else {
-        let mut s = format!(
-            "# polardual cone: dimension {d}; sum of mu_j r_j = omega v, one mu per {}\n",
-            match parsed.kind() {
-                Kind::V => "input ray row",
-                Kind::H => "extreme ray (hull order)",
-            }
-        );
-        if !cone.redundant().is_empty() {
-            s.push_str(&format!(
-                "# rays that are not extreme (mu 0): {}\n",
-                cone.redundant()
-                    .iter()
-                    .map(usize::to_string)
-                    .collect::<Vec<_>>()
-                    .join(" ")
-            ));
-        }
-        for (j, r) in cone.rays().iter().enumerate() {
-            s.push_str(&format!("ray {j} {}\n", text_vec(r, " ")));
-        }
-        s.push_str(&format!(
-            "location {}\nomega {}\nmu {}\n",
-            vc.location.name(),
-            vc.omega.text(),
-            text_vec(&vc.mu, " ")
-        ));
-        emit(&s);
-    }
+        io::report::cone_text(parsed.kind(), &cone, &vc)
+    });
     ExitCode::SUCCESS
 }

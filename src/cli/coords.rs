@@ -3,10 +3,11 @@
 
 use super::common::*;
 use indicatif::{ProgressBar, ProgressStyle};
-use polardual::io::{InputOrder, Parsed, PointReader, Reported};
-use polardual::wachspress::{CoordError, Coordinates, Location, Options};
+use polardual::coordinates::{CoordError, Coordinates, Options};
+use polardual::io::print::Print;
+use polardual::io::report::{self, CoordsFormat};
+use polardual::io::{InputOrder, Parsed, PointReader};
 use polardual::Rational;
-use serde_json::Value;
 use std::io::{BufRead, BufWriter, IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -88,124 +89,6 @@ impl Sink {
     }
 }
 
-/// The header of the output: JSON up to `"points": [`, or `#` comment lines for text.
-pub(crate) fn coords_header<T: Print>(
-    a: &CoordsArgs,
-    d: usize,
-    order: &InputOrder<Rational>,
-) -> String {
-    if a.json {
-        let vertices: Vec<Value> = order
-            .vertices()
-            .iter()
-            .map(|v| json_exact_vec::<T>(v))
-            .collect();
-        let mut s = format!(
-            "{{\n  \"dimension\": {d},\n  \"vertices\": {},\n",
-            Value::Array(vertices)
-        );
-        if !order.rays().is_empty() {
-            let rays: Vec<Value> = order
-                .rays()
-                .iter()
-                .map(|v| json_exact_vec::<T>(v))
-                .collect();
-            s.push_str(&format!("  \"rays\": {},\n", Value::Array(rays)));
-        }
-        s.push_str(&format!(
-            "  \"redundant\": {},\n  \"points\": [",
-            serde_json::json!(order.redundant())
-        ));
-        s
-    } else {
-        let who = match order.vertex_rows() {
-            Some(rows) => format!(
-                "input point rows {}",
-                rows.iter()
-                    .map(usize::to_string)
-                    .collect::<Vec<_>>()
-                    .join(" ")
-            ),
-            None => format!("the {} vertices in hull order", order.vertices().len()),
-        };
-        let mut s = format!(
-            "# polardual coords: dimension {d}; per point: location, then one coordinate for each of {who}"
-        );
-        if !order.rays().is_empty() {
-            s.push_str(
-                ", then `rays` and one coefficient per input ray row (sum of coordinate times vertex plus coefficient times ray = the point)",
-            );
-        }
-        if a.opts.gradient {
-            s.push_str(", then `gradients` and one comma-separated gradient per coordinate");
-        }
-        s.push('\n');
-        if !order.redundant().is_empty() {
-            s.push_str(&format!(
-                "# redundant input rows (coordinate 0): {}\n",
-                order
-                    .redundant()
-                    .iter()
-                    .map(usize::to_string)
-                    .collect::<Vec<_>>()
-                    .join(" ")
-            ));
-        }
-        s
-    }
-}
-
-/// One point of the output: a JSON object (without separator) or a text line.
-pub(crate) fn coords_entry<T: Print>(
-    a: &CoordsArgs,
-    x: &[Rational],
-    location: Location,
-    r: &Reported<T>,
-    with_rays: bool,
-) -> String {
-    if a.json {
-        let mut s = format!(
-            "{{\"x\": {}, \"location\": \"{}\", \"weights\": {}, \"coordinates\": {}",
-            json_exact_vec::<T>(x),
-            location.name(),
-            json_vec(&r.weights),
-            json_vec(&r.coordinates)
-        );
-        if with_rays {
-            s.push_str(&format!(
-                ", \"ray_weights\": {}, \"ray_coordinates\": {}",
-                json_vec(&r.ray_weights),
-                json_vec(&r.ray_coordinates)
-            ));
-        }
-        if a.opts.gradient {
-            let g = match &r.gradients {
-                Some(g) => Value::Array(g.iter().map(|v| json_vec(v)).collect()),
-                None => Value::Null,
-            };
-            s.push_str(&format!(", \"gradients\": {g}"));
-        }
-        s.push('}');
-        s
-    } else {
-        let mut s = format!("{} {}", location.name(), text_vec(&r.coordinates, " "));
-        if with_rays {
-            s.push_str(&format!(" rays {}", text_vec(&r.ray_coordinates, " ")));
-        }
-        if a.opts.gradient {
-            match &r.gradients {
-                Some(g) => {
-                    let gs: Vec<String> = g.iter().map(|v| text_vec(v, ",")).collect();
-                    s.push_str(&format!(" gradients {}", gs.join(" ")));
-                }
-                None => s.push_str(" gradients none"),
-            }
-        }
-        s.push('\n');
-        s
-    }
-}
-
 /// `coords FILE (--at X | --points PTS) [--gradient] [--f64] [--extend] [--json]`.
 pub(crate) fn coords(a: &CoordsArgs) -> ExitCode {
     let (parsed, p) = match load(&a.file) {
@@ -243,21 +126,20 @@ pub(crate) fn coords_run<T: Print>(
         None => None,
     };
     let mut sink = Sink::new();
-    let header = coords_header::<T>(a, d, order);
+    let f = CoordsFormat {
+        json: a.json,
+        gradient: a.opts.gradient,
+    };
+    let header = report::coords_header::<T>(f, d, order);
     let mut first = true;
     // Prints one evaluated point; `false` once output fails (e.g. a closed pipe).
     let mut print = |sink: &mut Sink, x: &[Rational], c: &Coordinates<T>| {
-        let r = order.report(c);
-        let body = coords_entry(a, x, c.location, &r, with_rays);
-        let sep = match (a.json, first) {
-            (true, true) => "\n    ",
-            (true, false) => ",\n    ",
-            (false, _) => "",
-        };
+        let body = report::coords_entry(f, x, c.location, &order.report(c), with_rays);
+        let sep = report::coords_separator(f, first);
         first = false;
         sink.put(sep) && sink.put(&body)
     };
-    let footer = if a.json { "\n  ]\n}\n" } else { "" };
+    let footer = report::coords_footer(f);
     if let Some(x) = single {
         let c = match evaluate(&x) {
             Ok(c) => c,
@@ -296,7 +178,7 @@ pub(crate) fn coords_run<T: Print>(
                 bar.finish_and_clear();
                 let msg = e.to_string();
                 if started {
-                    sink.put(&incomplete_marker(a.json, n, e.line, &msg));
+                    sink.put(&report::coords_incomplete(f, n, e.line, &msg));
                 }
                 return sink.finish(usage_error(&msg));
             }
@@ -308,7 +190,7 @@ pub(crate) fn coords_run<T: Print>(
                 let origin = point_origin(Some((&name, pt.line)));
                 let msg = coord_error_message(&origin, &e, order, parsed);
                 if started {
-                    sink.put(&incomplete_marker(a.json, n, Some(pt.line), &msg));
+                    sink.put(&report::coords_incomplete(f, n, Some(pt.line), &msg));
                 }
                 return sink.finish(usage_error(&msg));
             }
@@ -329,20 +211,6 @@ pub(crate) fn coords_run<T: Print>(
     bar.finish_and_clear();
     sink.put(footer);
     sink.finish(ExitCode::SUCCESS)
-}
-
-/// The end of a `coords --points` output cut short by a bad point after `n` good ones:
-/// text gets a last `# incomplete:` line; JSON closes the `points` array and adds an
-/// `"incomplete"` object (`points_written`, `line` of PTS, `error`), so the document
-/// stays valid JSON and says that it is not complete. The exit status stays 2.
-pub(crate) fn incomplete_marker(json: bool, n: u64, line: Option<usize>, msg: &str) -> String {
-    if json {
-        let obj = serde_json::json!({ "points_written": n, "line": line, "error": msg });
-        format!("\n  ],\n  \"incomplete\": {obj}\n}}\n")
-    } else {
-        let at = line.map_or_else(String::new, |l| format!(" at line {l} of the points"));
-        format!("# incomplete: output stopped{at} ({n} points written above): {msg}\n")
-    }
 }
 
 /// A progress bar over the bytes of PTS on a terminal; hidden otherwise.

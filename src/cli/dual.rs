@@ -4,7 +4,6 @@ use super::args::DualOut;
 use super::common::*;
 use polardual::io;
 use polardual::{Rational, Scalar};
-use serde_json::Value;
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -39,37 +38,9 @@ pub(crate) fn dual(
             Ok(pd) => pd,
             Err(e) => return usage_error(&format!("{}: {e}", file.display())),
         };
-    match out.unwrap_or(DualOut::Ext) {
-        DualOut::Ext => {
-            // the vertices of the dual polytope itself: one per facet of P, and the origin
-            // when P is unbounded
-            let rows: Vec<polardual::Generator<Rational>> = pd
-                .dual
-                .vertices()
-                .iter()
-                .cloned()
-                .map(polardual::Generator::Point)
-                .collect();
-            emit(&io::write_ext_rows(d, &rows));
-        }
-        DualOut::Json => {
-            let vec = |v: &[Rational]| Value::Array(v.iter().map(Print::json).collect());
-            let mat = |m: &[Vec<Rational>]| Value::Array(m.iter().map(|r| vec(r)).collect());
-            let json = serde_json::json!({
-                "dimension": d,
-                "x": vec(&x),
-                "vertices": mat(p.vertices()),
-                "rays": mat(p.rays()),
-                "dual_vertices": mat(&pd.dual_vertices),
-                "origin_is_dual_vertex": pd.origin_vertex.is_some(),
-                "pyramid_weights": vec(&pd.pyramid_weights),
-                "area_vectors": mat(&pd.area_vectors),
-                "ray_weights": vec(&pd.ray_weights),
-                "ray_area_vectors": mat(&pd.ray_area_vectors),
-                "volume": pd.volume.json(),
-            });
-            emit(&format!("{json:#}\n"));
-        }
-    }
+    emit(&match out.unwrap_or(DualOut::Ext) {
+        DualOut::Ext => io::report::dual_ext(&pd),
+        DualOut::Json => io::report::dual_json(&p, &x, &pd),
+    });
     ExitCode::SUCCESS
 }

@@ -20,7 +20,7 @@ pub(crate) fn hull(file: &Path, out: Option<HullOut>) -> ExitCode {
     match out {
         HullOut::Ine => emit(&io::write_ine(&p)),
         HullOut::Ext => emit(&io::write_ext(&p)),
-        HullOut::Json => emit(&format!("{:#}\n", io::write_json(&p))),
+        HullOut::Json => emit(&io::report::hull_json(&p)),
     }
     ExitCode::SUCCESS
 }

@@ -8,6 +8,9 @@
 //! - [`write_ine`], [`write_ext`], [`write_json`]: a [`Polytope`](crate::Polytope) in each format; the
 //!   readers read them back to the same rows.
 //!
+//! - [`report`]: the writers of every command's results (text and JSON), numbers printed
+//!   by [`print::Print`]; the command line only hands its results to them.
+//!
 //! - [`points`]: point and value files (`--at`, `--points`, `--values`), read as a stream
 //!   ([`PointReader`], [`parse_row`]), and [`InputOrder`], which reports per-vertex results
 //!   against the input rows.
@@ -26,6 +29,8 @@ mod number;
 mod off;
 pub mod output;
 pub mod points;
+pub mod print;
+pub mod report;
 mod write;
 
 pub use cdd::{read_cdd, read_cdd_with};
