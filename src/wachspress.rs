@@ -356,6 +356,31 @@ impl<Q: ExactScalar> Polytope<Q> {
     pub fn wachspress_simplex_count(&self, max_simplices: usize) -> Result<usize, CoordError> {
         closed_form_count(self, max_simplices)
     }
+
+    /// Exact Wachspress coordinates at one point `x` of `P` (eq. (3)), the common case in
+    /// one call: [`Polytope::try_wachspress`] with the default budget
+    /// [`MAX_WACHSPRESS_SIMPLICES`], then [`Wachspress::at`] (no gradients, no exterior
+    /// extension). For many points build the evaluator once ([`Polytope::wachspress`])
+    /// and call [`Wachspress::at`] for each; for gradients or points outside use
+    /// [`Wachspress::coordinates`] with [`Options`].
+    ///
+    /// ```
+    /// use polardual::{Polytope, Rational, Scalar};
+    /// let q = |a: i64, b: i64| Rational::from_ratio(a, b);
+    /// // the triangle (0,0), (1,0), (0,1): Wachspress coordinates on a simplex are the
+    /// // barycentric ones, (1 − x − y, x, y)
+    /// let tri = vec![vec![q(0, 1), q(0, 1)], vec![q(1, 1), q(0, 1)], vec![q(0, 1), q(1, 1)]];
+    /// let p = Polytope::from_vertices(&tri).unwrap();
+    /// let c = p.wachspress_at(&[q(1, 4), q(1, 2)]).unwrap();
+    /// assert_eq!(c.coordinates, vec![q(1, 4), q(1, 4), q(1, 2)]);
+    /// ```
+    ///
+    /// # Errors
+    /// [`CoordError::TooLarge`] beyond the simplex budget; [`CoordError::WrongDimension`];
+    /// [`CoordError::Outside`] for a point outside `P`.
+    pub fn wachspress_at(&self, x: &[Q]) -> Result<Coordinates<Q>, CoordError> {
+        self.try_wachspress(MAX_WACHSPRESS_SIMPLICES)?.at(x)
+    }
 }
 
 impl<Q: ExactScalar> Wachspress<Q> {
@@ -372,6 +397,27 @@ impl<Q: ExactScalar> Wachspress<Q> {
     /// The closed-form terms of vertex `i`.
     pub fn vertex_terms(&self, i: usize) -> &[Term<Q>] {
         &self.exact.vertex_terms[i]
+    }
+
+    /// Exact weights and coordinates at a point `x` of `P`, with the default [`Options`]:
+    /// no gradients (`gradients` is `None`) and no exterior extension (a point outside `P`
+    /// is [`CoordError::Outside`]). The same as
+    /// `self.coordinates(x, &Options::default())`.
+    ///
+    /// # Errors
+    /// [`CoordError::WrongDimension`], [`CoordError::Outside`].
+    pub fn at(&self, x: &[Q]) -> Result<Coordinates<Q>, CoordError> {
+        self.coordinates(x, &Options::default())
+    }
+
+    /// [`Wachspress::at`] evaluated in `f64` ([`Wachspress::coordinates_f64`] with the
+    /// default [`Options`]): the location and the combinatorics are decided exactly, the
+    /// numbers rounded.
+    ///
+    /// # Errors
+    /// As [`Wachspress::at`], and [`CoordError::NotRepresentableInF64`].
+    pub fn at_f64(&self, x: &[Q]) -> Result<Coordinates<f64>, CoordError> {
+        self.coordinates_f64(x, &Options::default())
     }
 
     /// Exact weights, coordinates and (optionally) gradients at `x`.

@@ -53,6 +53,48 @@ fn cgal_pentagon() {
 }
 
 #[test]
+fn calls_without_options_use_the_defaults() {
+    // the CGAL pentagon of `cgal_pentagon`: at (1/2, 1/2) the coordinates are
+    // 1/4, 1/4, 1/6, 1/6, 1/6 (CGAL's published values)
+    let p = Polytope::from_vertices(&pts(&[
+        &[(0, 1), (0, 1)],
+        &[(1, 1), (0, 1)],
+        &[(5, 4), (3, 4)],
+        &[(1, 2), (3, 2)],
+        &[(-1, 4), (3, 4)],
+    ]))
+    .unwrap();
+    let x = vec![r(1, 2), r(1, 2)];
+    let expected = vec![r(1, 4), r(1, 4), r(1, 6), r(1, 6), r(1, 6)];
+    let c = p.wachspress_at(&x).unwrap();
+    assert_eq!(c.coordinates, expected);
+    assert_eq!(c.gradients, None, "no gradients by default");
+    let w = p.wachspress();
+    assert_eq!(w.at(&x).unwrap(), c);
+    assert_eq!(
+        w.at_f64(&x).unwrap(),
+        w.coordinates_f64(&x, &Options::default()).unwrap()
+    );
+    // inside, each f64 coordinate is within the documented relative bound γ_N of the exact
+    let gamma = w.f64_relative_error_bound();
+    for (b, e) in w.at_f64(&x).unwrap().coordinates.iter().zip(&expected) {
+        assert!((b - e.to_f64()).abs() <= gamma * e.to_f64(), "{b} vs {e:?}");
+    }
+    // (2, 0) violates the facet through (1, 0) and (5/4, 3/4): refused without --extend
+    assert!(matches!(
+        w.at(&[r(2, 1), r(0, 1)]),
+        Err(CoordError::Outside { .. })
+    ));
+    assert!(matches!(
+        p.wachspress_at(&[r(1, 2)]),
+        Err(CoordError::WrongDimension {
+            expected: 2,
+            got: 1
+        })
+    ));
+}
+
+#[test]
 fn cube_gives_the_trilinear_interpolant() {
     // MATH.md: on [−1,1]^3, b_v(x) = Π_k (1 + v_k x_k)/8
     let mut v = Vec::new();
