@@ -5,7 +5,9 @@
 //! through the same generic code — over `f64`.
 //!
 //! Layers, bottom to top (a module imports only from below): [`scalar`], [`linalg`],
-//! [`polytope`], [`io`], [`check`]. See `ARCHITECTURE.md`.
+//! [`polytope`], [`coordinates`] (the result types both routes share), [`dual`] and
+//! [`wachspress`] (the two routes, which meet only in [`check`]), [`cone`], [`cdv`], [`io`]
+//! (readers and writers), [`check`]. See `ARCHITECTURE.md`.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
