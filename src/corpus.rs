@@ -4,7 +4,7 @@
 //! H-representation (inequalities `a·y ≤ b`) — with a note saying what it is and why it
 //! is there. `polardual verify` runs every identity of [`crate::check`] on every case.
 //!
-//! The corpus covers, in dimensions 2 to 6: simplices, cubes, cross-polytopes (the
+//! The corpus covers, in dimensions 1 to 6: a segment and a half-line; simplices, cubes, cross-polytopes (the
 //! octahedron `cross_3` and the 4-cross-polytope `cross_4` have non-simple vertices); boxes
 //! with unequal rational sides; the CGAL reference pentagon; random rational polytopes up to
 //! dimension 5; the cyclic polytopes `C(12, 4)` and `C(10, 6)`; the 24-cell; prisms and
@@ -249,6 +249,28 @@ pub fn corpus_in<Q: ExactScalar>() -> Vec<Case<Q>> {
             ray(&[0, 0, 1]),
         ],
         "triangle × ray in R³: conv(0, e_1, e_2) + cone(e_3)".into(),
+    ));
+    out.push(v_case(
+        "segment_1".into(),
+        vec![
+            qpoint(&[(5, 2)]),
+            qpoint(&[(1, 3)]),
+            qpoint(&[(-2, 3)]),
+            point(&[0]),
+        ],
+        "the segment [−2/3, 5/2] in R¹ (dimension 1): points 5/2, 1/3 (redundant), −2/3, 0 (redundant); coordinates are the linear interpolation".into(),
+    ));
+    out.push(h_case(
+        "half_line_1_h".into(),
+        vec![
+            Inequality {
+                a: vq(&[-3]),
+                b: Q::from_i64(-1),
+            },
+            ineq(&[-1], 2),
+        ],
+        "the half-line y ≥ 1/3 in R¹ by −3y ≤ −1 and the redundant −y ≤ 2: one vertex, one ray"
+            .into(),
     ));
     out.push(v_case(
         "cone_square_apex_111".into(),

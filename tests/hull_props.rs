@@ -1307,7 +1307,8 @@ proptest! {
     }
 
     /// Malformed rows are named: a row of the wrong length, a zero ray, a contradictory
-    /// inequality `0·y ≤ −1`; and dimension 1 is refused.
+    /// inequality `0·y ≤ −1`; and dimension 0 is refused (dimension 1 is
+    /// supported, see tests/dimension1.rs).
     #[test]
     fn malformed_rows_are_named(
         (pts, at, extra) in any_dim(small_integer_set).prop_flat_map(|pts| {
@@ -1338,8 +1339,8 @@ proptest! {
             Polytope::from_inequalities(&h).err(),
             Some(PolytopeError::ContradictoryRow { row: at.min(p.facets().len()) })
         );
-        let line: Vec<Vec<Rational>> = pts.iter().map(|v| vec![v[0].clone()]).collect();
-        prop_assert_eq!(Polytope::from_vertices(&line).err(), Some(PolytopeError::DimensionTooSmall { dim: 1 }));
+        let empty: Vec<Vec<Rational>> = pts.iter().map(|_| vec![]).collect();
+        prop_assert_eq!(Polytope::from_vertices(&empty).err(), Some(PolytopeError::DimensionTooSmall { dim: 0 }));
     }
 }
 

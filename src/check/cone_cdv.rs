@@ -189,6 +189,9 @@ fn cone_run<Q: ExactScalar>(p: &Polytope<Q>) -> Result<(Outcome, Outcome), Strin
             ("on a ray", &on_ray),
             ("on a facet", &on_facet),
         ] {
+            if p.dim() == 1 && what == "on a facet" {
+                continue; // d = 1: the cone's only facet is its apex 0
+            }
             let at = |e: String| format!("vertex {i}, vector {what}: {e}");
             let a = cone.vector_coordinates(v).map_err(|e| at(e.to_string()))?;
             let b = cone

@@ -536,7 +536,7 @@ pub fn check_f_vector_consistent<Q: ExactScalar>(h: &HullView<Q>) -> Check {
 fn f_consistent<Q: ExactScalar>(h: &HullView<Q>) -> Result<(), String> {
     let d = h.dim;
     let f = &h.f_vector;
-    if d < 2 || f.len() < d || f.len() > d + 1 {
+    if d < 1 || f.len() < d || f.len() > d + 1 {
         return Err(format!("f-vector {f:?} has the wrong length for d = {d}"));
     }
     if f.len() == d + 1 && f[d] != 1 {
@@ -553,10 +553,12 @@ fn f_consistent<Q: ExactScalar>(h: &HullView<Q>) -> Result<(), String> {
         ));
     }
     let e = h.edges.len() + h.ray_edges.len();
-    if f[1] != e {
+    // d = 1: the only 1-face is the polyhedron itself, absent from f
+    let f1 = f.get(1).copied().unwrap_or(1);
+    if f1 != e {
         return Err(format!(
             "f_1 = {} but there are {} bounded and {} unbounded edges",
-            f[1],
+            f1,
             h.edges.len(),
             h.ray_edges.len()
         ));
@@ -687,7 +689,7 @@ fn facets_tight<Q: ExactScalar>(h: &HullView<Q>) -> Result<(), String> {
         return Err(e);
     }
     let d = h.dim;
-    if h.facets.len() < 2 {
+    if h.facets.len() < d.min(2) {
         return Err(format!("only {} facets", h.facets.len()));
     }
     for (k, f) in h.facets.iter().enumerate() {
@@ -1305,8 +1307,10 @@ pub fn sample_points<Q: ExactScalar>(p: &Polytope<Q>) -> Vec<(SampleKind, Vec<Q>
         ),
     ];
     let nf = p.facets().len();
-    let mut facets = vec![0];
-    if nf > 1 {
+    // d = 1: the facets are vertices and the only edge is P itself (no boundary samples)
+    let boundary = p.dim() > 1;
+    let mut facets = if boundary { vec![0] } else { vec![] };
+    if nf > 1 && boundary {
         facets.push(nf - 1);
     }
     for k in facets {
@@ -1320,7 +1324,7 @@ pub fn sample_points<Q: ExactScalar>(p: &Polytope<Q>) -> Vec<(SampleKind, Vec<Q>
         );
         out.push((SampleKind::Facet(k), x));
     }
-    if let Some(&(i, j)) = p.edges().first() {
+    if let Some(&(i, j)) = p.edges().first().filter(|_| boundary) {
         let x = combination(p, &[i, j], |pos| [2, 5][pos], &[], |_| Q::zero());
         out.push((
             SampleKind::Edge {
@@ -1329,7 +1333,7 @@ pub fn sample_points<Q: ExactScalar>(p: &Polytope<Q>) -> Vec<(SampleKind, Vec<Q>
             },
             x,
         ));
-    } else if let Some(&(i, r)) = p.ray_edges().first() {
+    } else if let Some(&(i, r)) = p.ray_edges().first().filter(|_| boundary) {
         let x = combination(p, &[i], |_| 1, &[r], |_| Q::from_ratio(2, 7));
         out.push((
             SampleKind::Edge {

@@ -160,7 +160,7 @@ pub struct Parsed<Q> {
     /// The file name or path (`"<input>"` when read from a string without a name).
     pub file: String,
     /// The ambient dimension `d` (cdd `n − 1`; the row length for OFF/JSON). Not yet
-    /// validated: the polytope layer rejects `d < 2`.
+    /// validated: the polytope layer rejects `d = 0`.
     pub dim: usize,
     /// The rows, in input order.
     pub rows: Rows<Q>,

@@ -313,7 +313,7 @@ struct Homogeneous<Q: ExactScalar> {
 }
 
 fn check_dim(d: usize, limits: &Limits) -> Result<(), PolytopeError> {
-    if d < 2 {
+    if d < 1 {
         return Err(PolytopeError::DimensionTooSmall { dim: d });
     }
     if d > limits.max_dim {
@@ -531,7 +531,16 @@ fn build<Q: ExactScalar>(
             facet_rays[f].push(r);
         }
     }
-    let (edges, ray_edges) = edges(&vertex_facets, &ray_facets, &facet_vertices, &facet_rays);
+    let (edges, ray_edges) = if d == 1 {
+        // a segment or a half-line: the polyhedron itself is the only 1-face, and its two
+        // extreme generators share no facet (each facet is one endpoint)
+        let nv = vertex_gen.len();
+        let pairs = (0..nv).flat_map(|i| (i + 1..nv).map(move |j| (i, j)));
+        let to_rays = (0..nv).flat_map(|i| (0..ray_gen.len()).map(move |r| (i, r)));
+        (pairs.collect(), to_rays.collect())
+    } else {
+        edges(&vertex_facets, &ray_facets, &facet_vertices, &facet_rays)
+    };
     let inequalities = facets
         .iter()
         .map(|f| Inequality {

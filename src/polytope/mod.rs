@@ -33,7 +33,7 @@ pub enum PolytopeError {
     #[error("the input has no rows")]
     Empty,
     /// The ambient dimension is below the supported minimum.
-    #[error("dimension {dim} is not supported (need at least 2)")]
+    #[error("dimension {dim} is not supported (need at least 1)")]
     DimensionTooSmall {
         /// The dimension given.
         dim: usize,
