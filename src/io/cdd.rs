@@ -1,25 +1,29 @@
 //! cdd `.ext` / `.ine` reader.
 //!
-//! Layout (as in cddlib, read line by line):
+//! Layout (as in cddlib):
 //!
 //! ```text
 //! * free text before `begin`: comments, `filename: …`, titles, blank lines
 //! V-representation            (or H-representation; optional if the caller gives a hint)
 //! linearity k i1 … ik         (optional; 1-based row numbers)
 //! begin
-//! m n numtype                 (numtype: integer | rational | real)
-//! row 1: n numbers
-//! …
-//! row m
+//! m n numtype                 (numtype: integer | rational | real; m may be lrs's `*****`)
+//! m rows of n numbers each, as one stream of numbers: a row may continue on the next line
 //! end
 //! anything after `end` (cdd options) is ignored
 //! ```
 //!
 //! Before `begin`, a line counts as the keyword or `linearity` only if that is its first
 //! word (`begin`, `end`, keywords and numtypes are matched case-insensitively); lines
-//! starting with `*` are comments. Inside the block, blank lines and `*` lines are skipped
-//! and each row is one line of exactly `n` numbers in the syntax of
-//! [`parse_number`](super::parse_number) — under every numtype (tolerant and exact).
+//! starting with `*` are comments. The header `m n numtype` is one line. After it, as
+//! cddlib reads them, the numbers form one stream regardless of line breaks (cddlib's own
+//! `kkd*.ine` examples wrap long rows): every `n` consecutive numbers are a row, until the
+//! word `end`; blank lines and `*` lines are skipped. Each number is in the syntax of
+//! [`parse_number`](super::parse_number) under every numtype (tolerant and exact). The
+//! header `***** n numtype` that lrs writes (the row count unknown) means: rows until
+//! `end`. A row's source line is the line of its first entry; an error names the line of
+//! the token where it is detected (a bad number, a row beyond `m`), and a short last row
+//! the line of `end`.
 //!
 //! V rows `t v…`: `t = 0` is the ray `v`, `t > 0` the point `v/t` (cdd's homogeneous
 //! form; usually `t = 1`), `t < 0` an error. H rows `b c…` mean `b + c·y ≥ 0`, i.e. the
@@ -40,8 +44,30 @@ fn first_word(line: &str) -> Option<&str> {
     line.split_ascii_whitespace().next()
 }
 
-fn word_is(line: &str, w: &str) -> bool {
-    first_word(line).is_some_and(|f| f.eq_ignore_ascii_case(w))
+fn is_numtype(w: &str) -> bool {
+    ["integer", "rational", "real"]
+        .iter()
+        .any(|t| w.eq_ignore_ascii_case(t))
+}
+
+/// lrs's header `***** n numtype` (the row count unknown): stars only, then two words, the
+/// last a numtype.
+fn is_lrs_header(line: &str) -> bool {
+    let w: Vec<&str> = line.split_ascii_whitespace().take(4).collect();
+    w.len() == 3 && w[0].bytes().all(|b| b == b'*') && is_numtype(w[2])
+}
+
+/// A last row with fewer than `n` entries, found at `end` or at the end of the file.
+fn short_row(line: usize, row: usize, expected: usize, got: usize, at_eof: bool) -> ParseError {
+    ParseError::at(
+        line,
+        ErrorKind::ShortLastRow {
+            row,
+            expected,
+            got,
+            at_eof,
+        },
+    )
 }
 
 /// Parses a count within `limit`: decimal digits (a leading `+` only if `plus_ok`; the
@@ -181,12 +207,13 @@ pub fn read_cdd_with<Q: ExactScalar>(
         (None, None) => return Err(ParseError::at(begin_no, ErrorKind::NoRepresentation)),
     };
 
-    // Header: the first non-blank, non-comment line after `begin`.
+    // Header: the first non-blank, non-comment line after `begin` (lrs writes its
+    // `***** n numtype`, which looks like a comment, where the row count is unknown).
     let mut header = None;
     let mut last_no = begin_no;
     for (no, line) in lines.by_ref() {
         last_no = no;
-        if line.trim().is_empty() || is_comment(line) {
+        if line.trim().is_empty() || (is_comment(line) && !is_lrs_header(line)) {
             continue;
         }
         header = Some((no, line));
@@ -200,30 +227,32 @@ pub fn read_cdd_with<Q: ExactScalar>(
             },
         ));
     };
-    let tokens: Vec<&str> = hline.split_ascii_whitespace().take(4).collect();
+    let tokens: Vec<&str> = hline.split_ascii_whitespace().collect();
     if tokens.len() != 3 {
         return Err(ParseError::at(
             hno,
             ErrorKind::BadHeader {
                 reason: format!(
-                    "expected `m n numtype` (3 words), found {}",
-                    if tokens.len() > 3 {
-                        "more".to_string()
-                    } else {
-                        tokens.len().to_string()
-                    }
+                    "expected `m n numtype` (3 words) on this line, found {} word{}",
+                    tokens.len(),
+                    if tokens.len() == 1 { "" } else { "s" }
                 ),
             },
         ));
     }
-    let m = parse_count(
-        tokens[0],
-        "m (the row count)",
-        hno,
-        limits.max_rows,
-        false,
-        true,
-    )?;
+    // `None`: lrs's `*****`, rows counted until `end`
+    let m = if is_lrs_header(hline) {
+        None
+    } else {
+        Some(parse_count(
+            tokens[0],
+            "m (the row count)",
+            hno,
+            limits.max_rows,
+            false,
+            true,
+        )?)
+    };
     let n = parse_count(
         tokens[1],
         "n (the column count)",
@@ -236,10 +265,7 @@ pub fn read_cdd_with<Q: ExactScalar>(
         return Err(ParseError::at(hno, ErrorKind::TooFewColumns { n }));
     }
     let numtype = tokens[2];
-    if !["integer", "rational", "real"]
-        .iter()
-        .any(|t| numtype.eq_ignore_ascii_case(t))
-    {
+    if !is_numtype(numtype) {
         return Err(ParseError::at(
             hno,
             ErrorKind::UnknownNumtype {
@@ -248,7 +274,8 @@ pub fn read_cdd_with<Q: ExactScalar>(
         ));
     }
 
-    // Linearity, now that m is known.
+    // Linearity: the indices now, their range against m (or, for `*****`, against the
+    // rows found, after reading them).
     let mut linearity = Vec::new();
     if let Some((lno, toks)) = &linearity_line {
         let bad = |reason: String| ParseError::at(*lno, ErrorKind::BadLinearity { reason });
@@ -271,15 +298,16 @@ pub fn read_cdd_with<Q: ExactScalar>(
                 idx.len()
             )));
         }
+        let bound = m.unwrap_or(limits.max_rows);
         for t in idx {
             match t.parse::<usize>() {
-                Ok(i) if (1..=m).contains(&i) => linearity.push(i - 1),
+                Ok(i) if (1..=bound).contains(&i) => linearity.push(i - 1),
                 _ => {
                     return Err(ParseError::at(
                         *lno,
                         ErrorKind::LinearityOutOfRange {
                             index: snippet(t, 40),
-                            m,
+                            m: bound,
                         },
                     ))
                 }
@@ -289,81 +317,98 @@ pub fn read_cdd_with<Q: ExactScalar>(
         linearity.dedup();
     }
 
-    // Rows.
+    // Rows: as cddlib, a stream of numbers regardless of line breaks, `n` to a row, up to
+    // `end`. A row's line is the line of its first entry; an error names the line of the
+    // token where it is found (for a short last row, the line of `end`).
     let mut gens: Vec<Generator<Q>> = Vec::new();
     let mut ineqs: Vec<Inequality<Q>> = Vec::new();
     let mut row_lines: Vec<usize> = Vec::new();
+    let mut entries: Vec<Q> = Vec::with_capacity(n);
     let mut ended = false;
-    for (no, line) in lines.by_ref() {
+    'lines: for (no, line) in lines.by_ref() {
         last_no = no;
-        if line.trim().is_empty() || is_comment(line) {
+        if is_comment(line) {
             continue;
         }
-        let got = row_lines.len();
-        if word_is(line, "end") {
-            if got < m {
-                return Err(ParseError::at(
-                    no,
-                    ErrorKind::TooFewRows {
-                        expected: m,
-                        got,
-                        at_eof: false,
-                    },
-                ));
+        for tok in line.split_ascii_whitespace() {
+            let row = gens.len() + ineqs.len(); // rows completed; row_lines may hold one more
+            if tok.eq_ignore_ascii_case("end") {
+                if !entries.is_empty() {
+                    return Err(short_row(no, row, n, entries.len(), false));
+                }
+                if let Some(m) = m.filter(|&m| row < m) {
+                    return Err(ParseError::at(
+                        no,
+                        ErrorKind::TooFewRows {
+                            expected: m,
+                            got: row,
+                            at_eof: false,
+                        },
+                    ));
+                }
+                ended = true;
+                break 'lines;
             }
-            ended = true;
-            break;
-        }
-        if got == m {
-            return Err(ParseError::at(no, ErrorKind::TooManyRows { expected: m }));
-        }
-        let row = got;
-        let count = line.split_ascii_whitespace().take(n + 1).count();
-        if count != n {
-            let got_entries = line.split_ascii_whitespace().count();
-            return Err(ParseError::at(
-                no,
-                ErrorKind::WrongEntryCount {
-                    row,
-                    expected: n,
-                    got: got_entries,
-                },
-            ));
-        }
-        let mut entries: Vec<Q> = Vec::with_capacity(n);
-        for (entry, tok) in line.split_ascii_whitespace().enumerate() {
+            if entries.is_empty() {
+                match m {
+                    Some(m) if row == m => {
+                        return Err(ParseError::at(no, ErrorKind::TooManyRows { expected: m }))
+                    }
+                    None if row == limits.max_rows => {
+                        return Err(ParseError::at(
+                            no,
+                            ErrorKind::LimitExceeded {
+                                what: "the number of rows (counted until `end`)",
+                                value: (row + 1).to_string(),
+                                limit: limits.max_rows,
+                            },
+                        ))
+                    }
+                    _ => row_lines.push(no),
+                }
+            }
+            let entry = entries.len();
             let x = parse_number_with::<Q>(tok, &limits.number)
                 .map_err(|error| ParseError::at(no, ErrorKind::BadNumber { row, entry, error }))?;
             entries.push(x);
-        }
-        let mut rest = entries.split_off(1);
-        let lead = entries.pop().unwrap_or_else(Q::zero);
-        match kind {
-            Kind::V => match lead.sign() {
-                Ordering::Equal => gens.push(Generator::Ray(rest)),
-                Ordering::Greater => {
-                    if linearity.binary_search(&row).is_ok() {
-                        return Err(ParseError::at(no, ErrorKind::LinearityPoint { row }));
+            if entries.len() < n {
+                continue;
+            }
+            let start = row_lines[row];
+            let mut rest = entries.split_off(1);
+            let lead = entries.pop().unwrap_or_else(Q::zero);
+            match kind {
+                Kind::V => match lead.sign() {
+                    Ordering::Equal => gens.push(Generator::Ray(rest)),
+                    Ordering::Greater => {
+                        if linearity.binary_search(&row).is_ok() {
+                            return Err(ParseError::at(start, ErrorKind::LinearityPoint { row }));
+                        }
+                        if lead != Q::one() {
+                            rest = rest.iter().map(|x| x.div(&lead)).collect();
+                        }
+                        gens.push(Generator::Point(rest));
                     }
-                    if lead != Q::one() {
-                        rest = rest.iter().map(|x| x.div(&lead)).collect();
+                    Ordering::Less => {
+                        return Err(ParseError::at(
+                            start,
+                            ErrorKind::NegativeLeadingEntry { row },
+                        ))
                     }
-                    gens.push(Generator::Point(rest));
-                }
-                Ordering::Less => {
-                    return Err(ParseError::at(no, ErrorKind::NegativeLeadingEntry { row }))
-                }
-            },
-            Kind::H => ineqs.push(Inequality {
-                a: rest.iter().map(|c| c.neg()).collect(),
-                b: lead,
-            }),
+                },
+                Kind::H => ineqs.push(Inequality {
+                    a: rest.iter().map(|c| c.neg()).collect(),
+                    b: lead,
+                }),
+            }
         }
-        row_lines.push(no);
     }
+    let got = gens.len() + ineqs.len();
     if !ended {
-        let got = row_lines.len();
-        if got < m {
+        if !entries.is_empty() {
+            return Err(short_row(last_no, got, n, entries.len(), true));
+        }
+        if let Some(m) = m.filter(|&m| got < m) {
             return Err(ParseError::at(
                 last_no,
                 ErrorKind::TooFewRows {
@@ -374,6 +419,19 @@ pub fn read_cdd_with<Q: ExactScalar>(
             ));
         }
         return Err(ParseError::at(last_no, ErrorKind::MissingEnd));
+    }
+    if m.is_none() {
+        if let (Some((lno, _)), Some(&last)) = (&linearity_line, linearity.last()) {
+            if last >= got {
+                return Err(ParseError::at(
+                    *lno,
+                    ErrorKind::LinearityOutOfRange {
+                        index: (last + 1).to_string(),
+                        m: got,
+                    },
+                ));
+            }
+        }
     }
     Ok(Parsed {
         file: "<input>".to_string(),

@@ -112,6 +112,20 @@ pub enum ErrorKind {
         /// The number found.
         got: usize,
     },
+    /// A cdd file whose numbers run out in the middle of a row, at `end` (the line of
+    /// `end`) or at the end of the file (its last line). cdd rows may continue on the
+    /// next line, so only the last row can be short.
+    #[error("the last row has only {got} of its {expected} entries before {}", if *at_eof { "the end of the file" } else { "`end`" })]
+    ShortLastRow {
+        /// The 0-based data row.
+        row: usize,
+        /// The number of entries of a row (cdd `n`).
+        expected: usize,
+        /// The entries found.
+        got: usize,
+        /// `true` if the file ended, `false` if `end` came.
+        at_eof: bool,
+    },
     /// An entry that is not a number.
     #[error("entry {} of the row: {error}", entry + 1)]
     BadNumber {
