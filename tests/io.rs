@@ -431,26 +431,30 @@ fn cdd_error_limits_before_allocation() {
 #[test]
 fn cdd_error_rows() {
     let v = |body: &str| format!("V-representation\nbegin\n2 3 rational\n{body}");
-    // Wrong entry count on line 5 (row 1).
+    // Rows are a stream of numbers (as cddlib reads them): "1 0 0" is row 0 and "1 2" the
+    // start of row 1, which `end` on line 6 cuts short at 2 of 3 entries.
     assert_eq!(
         cdd_err(&v("1 0 0\n1 2\nend\n"), None),
         (
-            Some(5),
-            ErrorKind::WrongEntryCount {
+            Some(6),
+            ErrorKind::ShortLastRow {
                 row: 1,
                 expected: 3,
-                got: 2
+                got: 2,
+                at_eof: false
             }
         )
     );
+    // "1 0 0 0": row 0 is "1 0 0", row 1 starts with "0" and the file ends (line 4).
     assert_eq!(
         cdd_err(&v("1 0 0 0\n"), None),
         (
             Some(4),
-            ErrorKind::WrongEntryCount {
-                row: 0,
+            ErrorKind::ShortLastRow {
+                row: 1,
                 expected: 3,
-                got: 4
+                got: 1,
+                at_eof: true
             }
         )
     );
@@ -938,11 +942,12 @@ fn io_error_display_is_one_line_file_line_cause() {
         None,
     )
     .unwrap_err();
+    // row 1 ("1 2", line 5) is cut short by `end` on line 6
     assert_eq!(
         err.to_string(),
-        "cube.ext:5: expected 3 entries on this row, found 2"
+        "cube.ext:6: the last row has only 2 of its 3 entries before `end`"
     );
-    assert_eq!(err.parse_error().and_then(|e| e.line), Some(5));
+    assert_eq!(err.parse_error().and_then(|e| e.line), Some(6));
     let err = read_str::<Rational>("a.ext", "", Some(Format::Cdd(None))).unwrap_err();
     assert_eq!(err.to_string(), "a.ext: the file is empty");
     let err = read_str::<Rational>("p.json", "{\"vertices\": [[\"inf\"]]}", None).unwrap_err();
@@ -1115,4 +1120,215 @@ proptest! {
         let expected: Vec<Generator<Rational>> = rows.into_iter().map(Generator::Point).collect();
         prop_assert_eq!(gens(&p), expected.as_slice());
     }
+}
+
+/// cdd rows continue on the next line: cddlib reads a stream of numbers, `n` to a row.
+#[test]
+fn cdd_rows_continue_on_next_line() {
+    // Hand layout: line 4 "0 1" starts row 0; line 5 "0 0 0" ends row 0 = (0, 1, 0) and
+    // starts row 1; line 6 "1 1 -1 -1" ends row 1 = (0, 0, 1) and holds row 2 = (1, -1, -1)
+    // from its second number. H rows `b c…` are `b + c·y ≥ 0`, i.e. a = −c.
+    let wrapped = cdd(
+        "H-representation\nbegin\n3 3 rational\n0 1\n0 0 0\n1 1 -1 -1\nend\n",
+        None,
+    )
+    .unwrap();
+    let one_per_line = cdd(
+        "H-representation\nbegin\n3 3 rational\n0 1 0\n0 0 1\n1 -1 -1\nend\n",
+        None,
+    )
+    .unwrap();
+    let triangle = vec![
+        Inequality {
+            a: zs(&[-1, 0]),
+            b: z(0),
+        },
+        Inequality {
+            a: zs(&[0, -1]),
+            b: z(0),
+        },
+        Inequality {
+            a: zs(&[1, 1]),
+            b: z(1),
+        },
+    ];
+    assert_eq!(wrapped.rows, Rows::Inequalities(triangle));
+    assert_eq!(wrapped.rows, one_per_line.rows);
+    // each row's line is the line of its first entry
+    assert_eq!(wrapped.lines, vec![4, 5, 6]);
+    assert_eq!(one_per_line.lines, vec![4, 5, 6]);
+
+    // A file fixture (written by hand, see its comments): the 3-simplex with sides
+    // N = 123456789012345678901234567890, rows split across lines, a comment and a blank
+    // line inside a row. Hand count of the numbers: line 7: 0 | line 8: 1 0 0 | line 9:
+    // 0 0 1 0 0 0 | (10 comment, 11 blank) | line 12: 0 1 | line 13: N | line 14: -1 -1 -1.
+    // Stream: 0 1 0 0 · 0 0 1 0 · 0 0 0 1 · N -1 -1 -1, rows starting on lines 7, 9, 9, 13.
+    let p = read_file::<Rational>(&data("wrapped_simplex.ine")).unwrap();
+    let n: Rational = "123456789012345678901234567890".parse().unwrap();
+    let neg = |k: usize| -> Vec<Rational> { (0..3).map(|i| z(-((i == k) as i64))).collect() };
+    assert_eq!(
+        p.rows,
+        Rows::Inequalities(vec![
+            Inequality { a: neg(0), b: z(0) },
+            Inequality { a: neg(1), b: z(0) },
+            Inequality { a: neg(2), b: z(0) },
+            Inequality {
+                a: zs(&[1, 1, 1]),
+                b: n.clone()
+            },
+        ])
+    );
+    assert_eq!(p.lines, vec![7, 9, 9, 13]);
+    // and the hull of it: the vertices 0 and N e_i (hand: the simplex's corners)
+    let poly = polardual::Polytope::from_inequalities(&p.into_inequalities().unwrap()).unwrap();
+    let mut got = poly.vertices().to_vec();
+    got.sort();
+    let e = |k: usize| -> Vec<Rational> {
+        (0..3)
+            .map(|i| if i == k { n.clone() } else { z(0) })
+            .collect()
+    };
+    assert_eq!(got, vec![zs(&[0, 0, 0]), e(2), e(1), e(0)]);
+}
+
+/// Errors in a stream of wrapped rows name the line of the offending token.
+#[test]
+fn cdd_wrapped_row_errors_name_the_line() {
+    let v = |m: usize, body: &str| format!("V-representation\nbegin\n{m} 3 rational\n{body}");
+    // row 0 = (1, 0, 0) over lines 4–5; row 1 = (1, 1/0, …): the bad number is entry 1 of
+    // row 1, on line 5
+    assert!(matches!(
+        cdd_err(&v(2, "1 0\n0 1 1/0\nend\n"), None),
+        (
+            Some(5),
+            ErrorKind::BadNumber {
+                row: 1,
+                entry: 1,
+                error: NumberError::ZeroDenominator { .. }
+            }
+        )
+    ));
+    // row 1 starts on line 4 with the leading entry −1 and ends on line 5: reported at 4
+    assert_eq!(
+        cdd_err(&v(2, "1 0 0 -1\n1 0\nend\n"), None),
+        (Some(4), ErrorKind::NegativeLeadingEntry { row: 1 })
+    );
+    // m = 1: row 0 = (1, 0, 0) ends with the first number of line 5; its second number "5"
+    // is where `end` was expected
+    assert_eq!(
+        cdd_err(&v(1, "1 0\n0 5\nend\n"), None),
+        (Some(5), ErrorKind::TooManyRows { expected: 1 })
+    );
+    // `end` in the middle of a line cuts row 1 short (2 of 3 numbers): the line of `end`
+    assert_eq!(
+        cdd_err(&v(2, "1 0 0\n1 2 end\n"), None),
+        (
+            Some(5),
+            ErrorKind::ShortLastRow {
+                row: 1,
+                expected: 3,
+                got: 2,
+                at_eof: false
+            }
+        )
+    );
+    // a linearity point is reported at the line where its row starts
+    assert_eq!(
+        cdd_err(
+            "V-representation\nlinearity 1 2\nbegin\n2 3 rational\n0 1 0 1\n1 1\nend\n",
+            None
+        ),
+        (Some(5), ErrorKind::LinearityPoint { row: 1 })
+    );
+    // the header is one line of exactly 3 words; the count is reported
+    let e = cdd(
+        "V-representation\nbegin\n2 3 integer extra\n1 0 0\nend\n",
+        None,
+    )
+    .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "line 3: malformed header: expected `m n numtype` (3 words) on this line, found 4 words"
+    );
+}
+
+/// lrs writes `***** n numtype` (row count unknown): rows are counted until `end`.
+#[test]
+fn cdd_lrs_header_counts_rows_until_end() {
+    // tests/data/io/lrs_square.ext is what `lrs` 7.1 printed for the H-representation of
+    // [−1, 1]² (its `|x| ≤ 1, |y| ≤ 1` rows), kept verbatim as an input; before this
+    // header was understood, polardual skipped `*****` as a comment, took ` 1 -1 -1 ` for
+    // the header and reported "found more". The four corners, in lrs's order (hand).
+    let p = read_file::<Rational>(&data("lrs_square.ext")).unwrap();
+    let pt = |x: i64, y: i64| Generator::Point(zs(&[x, y]));
+    assert_eq!(
+        p.rows,
+        Rows::Generators(vec![pt(-1, -1), pt(1, -1), pt(-1, 1), pt(1, 1)])
+    );
+    assert_eq!(p.lines, vec![8, 9, 10, 11]);
+    assert_eq!(p.dim, 2);
+    // the same with wrapped rows and a ray: "1 0 0 0" is the point (0, 0) and the
+    // start of the ray (0, 1) (lines 4, 4)
+    let q = cdd(
+        "V-representation\nbegin\n***** 3 rational\n1 0 0 0\n0 1\nend\n",
+        None,
+    )
+    .unwrap();
+    assert_eq!(
+        q.rows,
+        Rows::Generators(vec![pt(0, 0), Generator::Ray(zs(&[0, 1]))])
+    );
+    assert_eq!(q.lines, vec![4, 4]);
+    // a short last row, at `end` (line 5) and at the end of the file (line 4)
+    assert_eq!(
+        cdd_err(
+            "V-representation\nbegin\n***** 3 rational\n1 0 0 1\nend\n",
+            None
+        ),
+        (
+            Some(5),
+            ErrorKind::ShortLastRow {
+                row: 1,
+                expected: 3,
+                got: 1,
+                at_eof: false
+            }
+        )
+    );
+    assert_eq!(
+        cdd_err("V-representation\nbegin\n***** 3 rational\n1 0 0\n", None),
+        (Some(4), ErrorKind::MissingEnd)
+    );
+    // zero rows is a valid read (the polytope layer reports the emptiness)
+    let empty = cdd("V-representation\nbegin\n***** 3 rational\nend\n", None).unwrap();
+    assert!(empty.is_empty());
+    // the row count is still bounded: with max_rows = 2 the third row (line 6) fails
+    let small = ReadLimits {
+        max_rows: 2,
+        ..ReadLimits::default()
+    };
+    let e = read_cdd_with::<Rational>(
+        "V-representation\nbegin\n***** 3 rational\n1 0 0\n1 1 0\n1 0 1\nend\n",
+        None,
+        &small,
+    )
+    .unwrap_err();
+    assert_eq!(e.line, Some(6));
+    assert!(matches!(e.kind, ErrorKind::LimitExceeded { limit: 2, .. }));
+    // linearity indices are checked against the rows found: row 3 of 2 (the line of
+    // `linearity`, 2)
+    assert!(matches!(
+        cdd_err(
+            "V-representation\nlinearity 1 3\nbegin\n***** 3 rational\n0 1 0\n0 0 1\nend\n",
+            None
+        ),
+        (Some(2), ErrorKind::LinearityOutOfRange { m: 2, .. })
+    ));
+    // and accepted when in range: row 2 (1-based) is the ray (0, 1), a line
+    let lin = cdd(
+        "V-representation\nlinearity 1 2\nbegin\n***** 3 rational\n1 0 0\n0 0 1\nend\n",
+        None,
+    )
+    .unwrap();
+    assert_eq!(lin.linearity, vec![1]);
 }
