@@ -263,12 +263,16 @@ fn hull_bad_inputs_exit_2_naming_file_and_line() {
     let f = write_temp("empty.ext", "");
     assert_one_line_error(&run(&["hull", f.to_str().unwrap()]), &["empty.ext"]);
 
-    // wrong column count: line 7 has 3 entries, expected 4
+    // wrong column count: the row of line 7 has 3 entries, expected 4; rows may continue on
+    // the next line (as cddlib reads them), so it is cut short by `end` on line 8
     let f = write_temp(
         "cols.ext",
         "V-representation\nbegin\n4 4 integer\n1 0 0 0\n1 1 0 0\n1 0 1 0\n1 0 1\nend\n",
     );
-    assert_one_line_error(&run(&["hull", f.to_str().unwrap()]), &["cols.ext:7:"]);
+    assert_one_line_error(
+        &run(&["hull", f.to_str().unwrap()]),
+        &["cols.ext:8:", "from line 7"],
+    );
 
     // duplicate point: line 8 repeats line 4
     let f = write_temp(

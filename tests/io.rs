@@ -439,6 +439,7 @@ fn cdd_error_rows() {
             Some(6),
             ErrorKind::ShortLastRow {
                 row: 1,
+                start: 5,
                 expected: 3,
                 got: 2,
                 at_eof: false
@@ -452,6 +453,7 @@ fn cdd_error_rows() {
             Some(4),
             ErrorKind::ShortLastRow {
                 row: 1,
+                start: 4,
                 expected: 3,
                 got: 1,
                 at_eof: true
@@ -945,7 +947,7 @@ fn io_error_display_is_one_line_file_line_cause() {
     // row 1 ("1 2", line 5) is cut short by `end` on line 6
     assert_eq!(
         err.to_string(),
-        "cube.ext:6: the last row has only 2 of its 3 entries before `end`"
+        "cube.ext:6: the last row (from line 5) has only 2 of its 3 entries before `end`"
     );
     assert_eq!(err.parse_error().and_then(|e| e.line), Some(6));
     let err = read_str::<Rational>("a.ext", "", Some(Format::Cdd(None))).unwrap_err();
@@ -1226,6 +1228,7 @@ fn cdd_wrapped_row_errors_name_the_line() {
             Some(5),
             ErrorKind::ShortLastRow {
                 row: 1,
+                start: 5,
                 expected: 3,
                 got: 2,
                 at_eof: false
@@ -1289,6 +1292,7 @@ fn cdd_lrs_header_counts_rows_until_end() {
             Some(5),
             ErrorKind::ShortLastRow {
                 row: 1,
+                start: 4,
                 expected: 3,
                 got: 1,
                 at_eof: false

@@ -58,11 +58,19 @@ fn is_lrs_header(line: &str) -> bool {
 }
 
 /// A last row with fewer than `n` entries, found at `end` or at the end of the file.
-fn short_row(line: usize, row: usize, expected: usize, got: usize, at_eof: bool) -> ParseError {
+fn short_row(
+    line: usize,
+    row: usize,
+    start: usize,
+    expected: usize,
+    got: usize,
+    at_eof: bool,
+) -> ParseError {
     ParseError::at(
         line,
         ErrorKind::ShortLastRow {
             row,
+            start,
             expected,
             got,
             at_eof,
@@ -334,7 +342,7 @@ pub fn read_cdd_with<Q: ExactScalar>(
             let row = gens.len() + ineqs.len(); // rows completed; row_lines may hold one more
             if tok.eq_ignore_ascii_case("end") {
                 if !entries.is_empty() {
-                    return Err(short_row(no, row, n, entries.len(), false));
+                    return Err(short_row(no, row, row_lines[row], n, entries.len(), false));
                 }
                 if let Some(m) = m.filter(|&m| row < m) {
                     return Err(ParseError::at(
@@ -406,7 +414,14 @@ pub fn read_cdd_with<Q: ExactScalar>(
     let got = gens.len() + ineqs.len();
     if !ended {
         if !entries.is_empty() {
-            return Err(short_row(last_no, got, n, entries.len(), true));
+            return Err(short_row(
+                last_no,
+                got,
+                row_lines[got],
+                n,
+                entries.len(),
+                true,
+            ));
         }
         if let Some(m) = m.filter(|&m| got < m) {
             return Err(ParseError::at(

@@ -115,10 +115,12 @@ pub enum ErrorKind {
     /// A cdd file whose numbers run out in the middle of a row, at `end` (the line of
     /// `end`) or at the end of the file (its last line). cdd rows may continue on the
     /// next line, so only the last row can be short.
-    #[error("the last row has only {got} of its {expected} entries before {}", if *at_eof { "the end of the file" } else { "`end`" })]
+    #[error("the last row (from line {start}) has only {got} of its {expected} entries before {}", if *at_eof { "the end of the file" } else { "`end`" })]
     ShortLastRow {
         /// The 0-based data row.
         row: usize,
+        /// The 1-based line where the row starts.
+        start: usize,
         /// The number of entries of a row (cdd `n`).
         expected: usize,
         /// The entries found.
