@@ -839,8 +839,8 @@ fn box_multilinear_can_fail() {
     assert!(!check::check_box_multilinear(&p, &s).holds);
 }
 
-/// Every bounded corpus case in dimensions 2–5 gets the coordinate checks, simplices and
-/// boxes their closed-form comparison.
+/// Every corpus case in dimensions 1–5 gets the coordinate checks, simplices and boxes
+/// their closed-form comparison.
 #[test]
 fn corpus_has_the_coordinate_checks() {
     let reports = check::verify_corpus();
@@ -850,7 +850,7 @@ fn corpus_has_the_coordinate_checks() {
             .checks
             .iter()
             .any(|c| c.identity == check::PARTITION_OF_UNITY);
-        assert_eq!(has, (2..=5).contains(&r.dimension), "{}", r.name);
+        assert_eq!(has, (1..=5).contains(&r.dimension), "{}", r.name);
     }
     for n in [
         "simplex_2",

@@ -149,8 +149,8 @@ pub enum ErrorKind {
         /// `true` if the file ended, `false` if `end` came early.
         at_eof: bool,
     },
-    /// Another row where `end` was expected.
-    #[error("expected `end` after {expected} rows, found another row")]
+    /// Another number where `end` was expected (after `m` rows of `n` numbers).
+    #[error("expected `end` after {expected} rows, found another number (a row has the header's n numbers and may continue on the next line)")]
     TooManyRows {
         /// The promised count.
         expected: usize,
