@@ -364,7 +364,7 @@ pub fn check_f_vector_consistent<Q: ExactScalar>(h: &HullView<Q>) -> Check {
 fn f_consistent<Q: ExactScalar>(h: &HullView<Q>) -> Result<(), String> {
     let d = h.dim;
     let f = &h.f_vector;
-    if d < 2 || f.len() < d || f.len() > d + 1 {
+    if d < 1 || f.len() < d || f.len() > d + 1 {
         return Err(format!("f-vector {f:?} has the wrong length for d = {d}"));
     }
     if f.len() == d + 1 && f[d] != 1 {
@@ -381,10 +381,12 @@ fn f_consistent<Q: ExactScalar>(h: &HullView<Q>) -> Result<(), String> {
         ));
     }
     let e = h.edges.len() + h.ray_edges.len();
-    if f[1] != e {
+    // d = 1: the only 1-face is the polyhedron itself, absent from f
+    let f1 = f.get(1).copied().unwrap_or(1);
+    if f1 != e {
         return Err(format!(
             "f_1 = {} but there are {} bounded and {} unbounded edges",
-            f[1],
+            f1,
             h.edges.len(),
             h.ray_edges.len()
         ));
@@ -515,7 +517,7 @@ fn facets_tight<Q: ExactScalar>(h: &HullView<Q>) -> Result<(), String> {
         return Err(e);
     }
     let d = h.dim;
-    if h.facets.len() < 2 {
+    if h.facets.len() < d.min(2) {
         return Err(format!("only {} facets", h.facets.len()));
     }
     for (k, f) in h.facets.iter().enumerate() {

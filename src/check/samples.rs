@@ -150,8 +150,10 @@ pub fn sample_points<Q: ExactScalar>(p: &Polytope<Q>) -> Vec<(SampleKind, Vec<Q>
         ),
     ];
     let nf = p.facets().len();
-    let mut facets = vec![0];
-    if nf > 1 {
+    // d = 1: the facets are vertices and the only edge is P itself (no boundary samples)
+    let boundary = p.dim() > 1;
+    let mut facets = if boundary { vec![0] } else { vec![] };
+    if nf > 1 && boundary {
         facets.push(nf - 1);
     }
     for k in facets {
@@ -165,7 +167,7 @@ pub fn sample_points<Q: ExactScalar>(p: &Polytope<Q>) -> Vec<(SampleKind, Vec<Q>
         );
         out.push((SampleKind::Facet(k), x));
     }
-    if let Some(&(i, j)) = p.edges().first() {
+    if let Some(&(i, j)) = p.edges().first().filter(|_| boundary) {
         let x = combination(p, &[i, j], |pos| [2, 5][pos], &[], |_| Q::zero());
         out.push((
             SampleKind::Edge {
@@ -174,7 +176,7 @@ pub fn sample_points<Q: ExactScalar>(p: &Polytope<Q>) -> Vec<(SampleKind, Vec<Q>
             },
             x,
         ));
-    } else if let Some(&(i, r)) = p.ray_edges().first() {
+    } else if let Some(&(i, r)) = p.ray_edges().first().filter(|_| boundary) {
         let x = combination(p, &[i], |_| 1, &[r], |_| Q::from_ratio(2, 7));
         out.push((
             SampleKind::Edge {

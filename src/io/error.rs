@@ -112,6 +112,22 @@ pub enum ErrorKind {
         /// The number found.
         got: usize,
     },
+    /// A cdd file whose numbers run out in the middle of a row, at `end` (the line of
+    /// `end`) or at the end of the file (its last line). cdd rows may continue on the
+    /// next line, so only the last row can be short.
+    #[error("the last row (from line {start}) has only {got} of its {expected} entries before {}", if *at_eof { "the end of the file" } else { "`end`" })]
+    ShortLastRow {
+        /// The 0-based data row.
+        row: usize,
+        /// The 1-based line where the row starts.
+        start: usize,
+        /// The number of entries of a row (cdd `n`).
+        expected: usize,
+        /// The entries found.
+        got: usize,
+        /// `true` if the file ended, `false` if `end` came.
+        at_eof: bool,
+    },
     /// An entry that is not a number.
     #[error("entry {} of the row: {error}", entry + 1)]
     BadNumber {
@@ -133,8 +149,8 @@ pub enum ErrorKind {
         /// `true` if the file ended, `false` if `end` came early.
         at_eof: bool,
     },
-    /// Another row where `end` was expected.
-    #[error("expected `end` after {expected} rows, found another row")]
+    /// Another number where `end` was expected (after `m` rows of `n` numbers).
+    #[error("expected `end` after {expected} rows, found another number (a row has the header's n numbers and may continue on the next line)")]
     TooManyRows {
         /// The promised count.
         expected: usize,
