@@ -104,6 +104,7 @@ fn main() -> ExitCode {
             max_facets_at_vertex,
             max_ldl_operations,
             max_schur_work,
+            matrix,
         } => cli::cdv::cdv(
             &file,
             json,
@@ -121,6 +122,7 @@ fn main() -> ExitCode {
                 InertiaArg::Ldl => InertiaMethod::Ldl,
                 InertiaArg::Schur => InertiaMethod::Schur,
             }),
+            matrix,
         ),
     }
 }

@@ -155,6 +155,12 @@ pub(crate) enum Command {
         /// estimated above N word operations, before it starts (exit 2).
         #[arg(long, value_name = "N", default_value_t = polardual::linalg::schur::MAX_SCHUR_WORK)]
         max_schur_work: u64,
+        /// How `--json` writes M: `dense` (`"matrix"`: n rows of n entries), `sparse`
+        /// (`"entries"`: `[i, j, "p/q"]` for every non-zero entry, both (i, j) and (j, i),
+        /// rows in order, j ascending), or `auto` (dense up to 1 000 vertices, sparse
+        /// above).
+        #[arg(long, value_enum, default_value_t = MatrixArg::Auto)]
+        matrix: MatrixArg,
     },
 }
 
@@ -167,4 +173,15 @@ pub(crate) enum InertiaArg {
     Ldl,
     /// Schur-complement certificate.
     Schur,
+}
+
+/// `--matrix` of `cdv --json`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum MatrixArg {
+    /// Dense up to `cli::cdv::DENSE_MATRIX_MAX_VERTICES` vertices, sparse above.
+    Auto,
+    /// `"matrix"`: all n × n entries.
+    Dense,
+    /// `"entries"`: the non-zero entries `[i, j, "p/q"]`.
+    Sparse,
 }

@@ -1,6 +1,7 @@
 //! `cdv FILE [--json] [--certificate OUT]`: the Colin de Verdière matrix and its
 //! certified inertia.
 
+use super::args::MatrixArg;
 use super::common::*;
 use polardual::cdv::{
     cdv_matrix_with, CdvError, CdvInertia, CdvLimits, InertiaLimits, InertiaMethod,
@@ -10,6 +11,11 @@ use polardual::Rational;
 use serde_json::Value;
 use std::path::Path;
 use std::process::ExitCode;
+
+/// `cdv --json --matrix auto` writes the dense `"matrix"` up to this many vertices and the
+/// sparse `"entries"` above (a dense matrix of 1 000 vertices is about 4 MB of JSON; of
+/// 10 000, about 400 MB).
+pub(crate) const DENSE_MATRIX_MAX_VERTICES: usize = 1000;
 
 /// `cdv FILE [--json] [--certificate OUT]`: the Colin de Verdière matrix by the cone
 /// construction (eqs. (7), (8)), its exact checks and its certified inertia. Indices are
@@ -22,6 +28,7 @@ pub(crate) fn cdv(
     limits: &CdvLimits,
     inertia_limits: &InertiaLimits,
     method: Option<InertiaMethod>,
+    matrix: MatrixArg,
 ) -> ExitCode {
     let with_inertia = method.is_some();
     // refuse a bad --certificate path before minutes of work
@@ -135,28 +142,50 @@ pub(crate) fn cdv(
             "inertia_method": cert.as_ref().map(|(_, c)| c.method()),
             "checks": Value::Object(checks_obj),
         });
-        // the dense matrix is written row by row from the sparse rows (n² strings would
-        // not fit a JSON tree in memory for large n)
+        let sparse = match matrix {
+            MatrixArg::Dense => false,
+            MatrixArg::Sparse => true,
+            MatrixArg::Auto => n > DENSE_MATRIX_MAX_VERTICES,
+        };
+        let mut out = out;
+        out["matrix_format"] = Value::from(if sparse { "sparse" } else { "dense" });
         let rest = out.to_string();
-        emit("{\"matrix\":[");
-        for (i, row) in m.rows().iter().enumerate() {
-            let mut line = String::with_capacity(4 * n + 2);
-            line.push_str(if i == 0 { "[" } else { ",[" });
-            let mut next = row.iter().peekable();
-            for j in 0..n {
-                if j > 0 {
-                    line.push(',');
+        if sparse {
+            // every non-zero entry, (i, j) and (j, i) alike, rows in order and j ascending
+            emit("{\"entries\":[");
+            let mut first = true;
+            for (i, row) in m.rows().iter().enumerate() {
+                let mut line = String::new();
+                for (j, x) in row {
+                    line.push_str(if first { "[" } else { ",[" });
+                    first = false;
+                    line.push_str(&format!("{i},{j},{}]", x.json()));
                 }
-                match next.peek() {
-                    Some((c, x)) if *c == j => {
-                        line.push_str(&x.json().to_string());
-                        next.next();
-                    }
-                    _ => line.push_str("\"0\""),
-                }
+                emit(&line);
             }
-            line.push(']');
-            emit(&line);
+        } else {
+            // the dense matrix is written row by row from the sparse rows (n² strings would
+            // not fit a JSON tree in memory for large n)
+            emit("{\"matrix\":[");
+            for (i, row) in m.rows().iter().enumerate() {
+                let mut line = String::with_capacity(4 * n + 2);
+                line.push_str(if i == 0 { "[" } else { ",[" });
+                let mut next = row.iter().peekable();
+                for j in 0..n {
+                    if j > 0 {
+                        line.push(',');
+                    }
+                    match next.peek() {
+                        Some((c, x)) if *c == j => {
+                            line.push_str(&x.json().to_string());
+                            next.next();
+                        }
+                        _ => line.push_str("\"0\""),
+                    }
+                }
+                line.push(']');
+                emit(&line);
+            }
         }
         emit(&format!("],{}\n", &rest[1..]));
     } else {
