@@ -13,6 +13,7 @@ pub mod cdv;
 pub mod check;
 pub mod cone;
 pub mod corpus;
+pub mod draw;
 pub mod dual;
 pub mod fuzz;
 pub mod io;

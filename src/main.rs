@@ -124,5 +124,23 @@ fn main() -> ExitCode {
             }),
             matrix,
         ),
+        Command::Draw {
+            file,
+            at,
+            field,
+            output,
+            max_vertices,
+            grid,
+        } => cli::draw::draw(
+            &file,
+            at.as_deref(),
+            field,
+            &output,
+            &polardual::draw::DrawOptions {
+                max_vertices,
+                grid,
+                ..Default::default()
+            },
+        ),
     }
 }

@@ -162,6 +162,30 @@ pub(crate) enum Command {
         #[arg(long, value_enum, default_value_t = MatrixArg::Auto)]
         matrix: MatrixArg,
     },
+    /// An SVG picture: in 2D, P with x, its polar dual d[P - x] and the dual pyramids
+    /// shaded by the coordinates (exact values in the legend), or with --field a heat map
+    /// of one coordinate; in 3D, orthographic wireframes of P and d[P - x].
+    Draw {
+        /// Input file (a bounded polygon or 3-polytope).
+        file: PathBuf,
+        /// The point x (default: the vertex centroid), strictly inside P; with --field it
+        /// is only marked and may lie on the boundary.
+        #[arg(long, allow_hyphen_values = true, value_name = "X")]
+        at: Option<String>,
+        /// Draw a heat map of b_i over the polygon, with contour lines every 0.1 (i is a
+        /// 0-based vertex index).
+        #[arg(long, value_name = "i")]
+        field: Option<usize>,
+        /// The SVG file to write.
+        #[arg(short = 'o', long = "output", value_name = "OUT.svg", required = true)]
+        output: PathBuf,
+        /// Refuse polytopes with more than N vertices or facets (exit 2).
+        #[arg(long, value_name = "N", default_value_t = polardual::draw::MAX_DRAW_VERTICES)]
+        max_vertices: usize,
+        /// Grid cells along the longer side of P for --field (1 to 1000).
+        #[arg(long, value_name = "N", default_value_t = polardual::draw::FIELD_GRID)]
+        grid: usize,
+    },
 }
 
 /// `--inertia` of `cdv`.

@@ -7,6 +7,7 @@ pub(crate) mod cdv;
 pub(crate) mod common;
 pub(crate) mod cone;
 pub(crate) mod coords;
+pub(crate) mod draw;
 pub(crate) mod dual;
 pub(crate) mod hull;
 pub(crate) mod verify;
