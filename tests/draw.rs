@@ -376,11 +376,11 @@ fn field_contours_follow_the_bilinear_function() {
         assert_eq!(level, (k + 1) as f64 / 10.0);
         let d = c.attr("d").unwrap();
         let nums: Vec<f64> = d
-            .split(|ch: char| ch == 'M' || ch == 'L' || ch == ' ')
+            .split(['M', 'L', ' '])
             .filter(|t| !t.is_empty())
             .map(|t| t.parse().unwrap())
             .collect();
-        assert!(nums.len() >= 4 && nums.len() % 2 == 0);
+        assert!(nums.len() >= 4 && nums.len().is_multiple_of(2));
         for p in nums.chunks(2) {
             let (u, v) = ((p[0] - x0) / s, (y0 - p[1]) / s);
             let b = (1.0 - u) * (1.0 - v);

@@ -42,15 +42,13 @@ fn inside<Q: ExactScalar>(p: &Polytope<Q>, c: &[Q], y: Vec<Q>) -> Vec<Q> {
     }
 }
 
+/// A segment between two pixels.
+type Segment = ((f64, f64), (f64, f64));
+
 /// One marching-squares segment per crossing pair in the cell with corner values
 /// `c = [bottom-left, bottom-right, top-right, top-left]` at pixel positions `at`, for the
 /// level `level`; a saddle is resolved by the mean of the corners.
-fn cell_segments(
-    c: [f64; 4],
-    at: [(f64, f64); 4],
-    level: f64,
-    out: &mut Vec<((f64, f64), (f64, f64))>,
-) {
+fn cell_segments(c: [f64; 4], at: [(f64, f64); 4], level: f64, out: &mut Vec<Segment>) {
     let above: Vec<bool> = c.iter().map(|&v| v >= level).collect();
     let cross = |e: usize| -> Option<(f64, f64)> {
         let (a, b) = (e, (e + 1) % 4);

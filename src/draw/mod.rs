@@ -304,7 +304,7 @@ pub(crate) fn shades<Q: Scalar>(b: &[Q]) -> Vec<f64> {
 }
 
 /// About the width of one character of the legend's 13-pixel font.
-const CHAR: f64 = 7.4;
+const CHAR: f64 = 8.3;
 
 /// The legend: one swatch and `v_i: b = p/q ≈ decimal` per vertex, in up to three
 /// columns, starting at pixel row `top`: `(svg, height)`. An entry too long for one line
