@@ -259,13 +259,16 @@ pub(crate) fn field<Q: ExactScalar>(
             svg::num(a),
             svg::num(b)
         );
-        let (lx, ly) = super::outward(&frame, cf, (v[0], v[1]), if k == i { 22.0 } else { 14.0 });
-        let text = if k == i {
-            format!("v{k} (b = 1)")
-        } else {
-            format!("v{k}")
-        };
-        svg::label(&mut out, lx, ly, 12.0, "vertex-label", &text);
+        if k == i || vf.len() <= super::MAX_LABELLED {
+            let (lx, ly) =
+                super::outward(&frame, cf, (v[0], v[1]), if k == i { 22.0 } else { 14.0 });
+            let text = if k == i {
+                format!("v{k} (b = 1)")
+            } else {
+                format!("v{k}")
+            };
+            svg::label(&mut out, lx, ly, 12.0, "vertex-label", &text);
+        }
     }
     if let Some(x) = x {
         let xf = to_f64(x);

@@ -24,6 +24,9 @@
 //! ([`view_basis`], also stated as `data-right`, `data-up`). Pixel coordinates are printed
 //! with 2 decimals.
 //!
+//! Above 40 vertices (or dual vertices) the vertex labels are left out; the legend always
+//! lists every coordinate.
+//!
 //! The combinatorics (which triangle belongs to which vertex, which edges are hidden) are
 //! decided exactly; only positions on the picture are rounded.
 
@@ -285,6 +288,10 @@ fn header(out: &mut String, width: f64, height: f64, what: &str) {
     );
 }
 
+/// Above this many vertices (or dual vertices) the pictures carry no vertex labels (the
+/// legend still lists every coordinate).
+const MAX_LABELLED: usize = 40;
+
 /// Width of a picture with two panels.
 const WIDTH: f64 = 1000.0;
 /// Side of a panel.
@@ -437,7 +444,8 @@ fn dual_2d<Q: ExactScalar>(p: &Polytope<Q>, pd: &PolarDual<Q>, b: &[Q]) -> Strin
     );
     let (xp, yp) = left.map(x[0], x[1]);
     let c = centroid(&ring);
-    for &i in &verts {
+    let labels = n <= MAX_LABELLED;
+    for &i in verts.iter().filter(|_| labels) {
         let (a, bb) = left.map(v[i][0], v[i][1]);
         let _ = writeln!(
             out,
@@ -456,8 +464,10 @@ fn dual_2d<Q: ExactScalar>(p: &Polytope<Q>, pd: &PolarDual<Q>, b: &[Q]) -> Strin
             svg::num(a),
             svg::num(bb)
         );
-        let (lx, ly) = outward(&left, c, (v[i][0], v[i][1]), 14.0);
-        svg::label(&mut out, lx, ly, 13.0, "vertex-label", &format!("v{i}"));
+        if labels {
+            let (lx, ly) = outward(&left, c, (v[i][0], v[i][1]), 14.0);
+            svg::label(&mut out, lx, ly, 13.0, "vertex-label", &format!("v{i}"));
+        }
     }
     let _ = writeln!(
         out,
@@ -467,11 +477,13 @@ fn dual_2d<Q: ExactScalar>(p: &Polytope<Q>, pd: &PolarDual<Q>, b: &[Q]) -> Strin
     );
     svg::label(&mut out, xp + 12.0, yp - 10.0, 14.0, "point-label", "x");
     svg::scale_bar(&mut out, &left, 32.0, TOP + PANEL - 14.0, PANEL);
-    let _ = writeln!(
-        out,
-        "<text x=\"20\" y=\"{}\" font-size=\"11\" fill=\"#555555\">dashed: from x to each vertex v_i (v_i − x is normal to the dual edge F*_i)</text>",
-        svg::num(TOP + PANEL + 14.0)
-    );
+    if labels {
+        let _ = writeln!(
+            out,
+            "<text x=\"20\" y=\"{}\" font-size=\"11\" fill=\"#555555\">dashed: from x to each vertex v_i (v_i − x is normal to the dual edge F*_i)</text>",
+            svg::num(TOP + PANEL + 14.0)
+        );
+    }
     out.push_str("</g>\n");
     // right: d[P − x]
     let mut pts: Vec<(f64, f64)> = q.iter().map(|q| (q[0], q[1])).collect();
@@ -493,9 +505,10 @@ fn dual_2d<Q: ExactScalar>(p: &Polytope<Q>, pd: &PolarDual<Q>, b: &[Q]) -> Strin
         let t = shade[i];
         let _ = writeln!(
             out,
-            "<polygon class=\"pyramid\" data-vertex=\"{i}\" data-facets=\"{f} {g}\" points=\"{}\" fill=\"{}\" stroke=\"white\" stroke-width=\"1\"/>",
+            "<polygon class=\"pyramid\" data-vertex=\"{i}\" data-facets=\"{f} {g}\" points=\"{}\" fill=\"{}\" stroke=\"white\" stroke-width=\"{}\"/>",
             svg::points_attr(&right, &tri),
-            svg::colour(t)
+            svg::colour(t),
+            if labels { 1.0 } else { 0.3 }
         );
     }
     let dual_ring: Vec<(f64, f64)> = facets.iter().map(|&f| (q[f][0], q[f][1])).collect();
@@ -504,7 +517,7 @@ fn dual_2d<Q: ExactScalar>(p: &Polytope<Q>, pd: &PolarDual<Q>, b: &[Q]) -> Strin
         "<polygon id=\"dual-polygon\" points=\"{}\" fill=\"none\" stroke=\"black\" stroke-width=\"2\" stroke-linejoin=\"round\"/>",
         svg::points_attr(&right, &dual_ring)
     );
-    for k in 0..n {
+    for k in (0..n).filter(|_| labels) {
         let (f, g) = (facets[k], facets[(k + 1) % n]);
         let i = verts[(k + 1) % n];
         let (cx, cy) = centroid(&[(0.0, 0.0), (q[f][0], q[f][1]), (q[g][0], q[g][1])]);
@@ -526,15 +539,17 @@ fn dual_2d<Q: ExactScalar>(p: &Polytope<Q>, pd: &PolarDual<Q>, b: &[Q]) -> Strin
             svg::num(a),
             svg::num(bb)
         );
-        let (lx, ly) = outward(&right, (0.0, 0.0), (q[f][0], q[f][1]), 16.0);
-        svg::label(
-            &mut out,
-            lx,
-            ly,
-            12.0,
-            "dual-vertex-label",
-            &format!("p{f}"),
-        );
+        if labels {
+            let (lx, ly) = outward(&right, (0.0, 0.0), (q[f][0], q[f][1]), 16.0);
+            svg::label(
+                &mut out,
+                lx,
+                ly,
+                12.0,
+                "dual-vertex-label",
+                &format!("p{f}"),
+            );
+        }
     }
     let (ox, oy) = right.map(0.0, 0.0);
     let _ = writeln!(

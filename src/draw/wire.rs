@@ -1,7 +1,7 @@
 //! 3D: orthographic wireframes of `P` and `d[P − x]` seen from [`super::VIEW_DIRECTION`].
 
 use super::svg::{self, Frame};
-use super::{header, legend, point_text, to_f64, PANEL, TOP, VIEW_DIRECTION, WIDTH};
+use super::{header, legend, point_text, to_f64, MAX_LABELLED, PANEL, TOP, VIEW_DIRECTION, WIDTH};
 use crate::dual::PolarDual;
 use crate::polytope::Polytope;
 use crate::scalar::{ExactScalar, Scalar};
@@ -119,7 +119,7 @@ pub(crate) fn dual_3d<Q: ExactScalar>(p: &Polytope<Q>, pd: &PolarDual<Q>, b: &[Q
         .iter()
         .map(|v| project(&to_f64(v), &basis))
         .collect();
-    let labels = p.vertices().len() <= 60 && dual.vertices().len() <= 60;
+    let labels = p.vertices().len() <= MAX_LABELLED && dual.vertices().len() <= MAX_LABELLED;
     let (legend_svg, legend_height) = legend(b, TOP + PANEL + 30.0);
     let height = TOP + PANEL + 30.0 + legend_height + 10.0;
     let mut out = String::new();
