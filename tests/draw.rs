@@ -497,8 +497,33 @@ fn bad_input_exit_2() {
     // the output is the input: refused before any work, the input untouched
     assert_one_line_error(&run(&["draw", &sq, "-o", &sq]), &["square.ext"]);
     assert_eq!(std::fs::read_to_string(&sq).unwrap(), SQUARE);
-    // no -o
+    // no -o; -o a directory; -o in a directory that does not exist
     assert_one_line_error(&run(&["draw", &sq]), &["--output"]);
+    let d = dir.display().to_string();
+    assert_one_line_error(&run(&["draw", &sq, "-o", &d]), &[&d]);
+    let missing = dir.join("no-such-dir").join("o.svg");
+    assert_one_line_error(
+        &run(&["draw", &sq, "-o", missing.to_str().unwrap()]),
+        &["no-such-dir"],
+    );
+    // a polygon too large for f64: refused, not drawn with infinite coordinates
+    let huge = write_temp(
+        "huge.ext",
+        &format!(
+            "V-representation\nbegin\n3 3 integer\n1 0 0\n1 1{z} 0\n1 0 1{z}\nend\n",
+            z = "0".repeat(400)
+        ),
+    );
+    assert_one_line_error(
+        &run(&["draw", &huge, "-o", &out_s]),
+        &["huge.ext", "range of f64"],
+    );
+    // x so close to an edge that the dual vertex a_f/ℓ_f(x) is beyond f64
+    let close = format!("1/1{},1/2", "0".repeat(400));
+    assert_one_line_error(
+        &run(&["draw", &sq, "--at", &close, "-o", &out_s]),
+        &["square.ext", "polar dual", "range of f64"],
+    );
     // unbounded: the positive quadrant with apex (0,0)
     let quad = write_temp(
         "quadrant.ext",

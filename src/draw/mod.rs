@@ -112,6 +112,10 @@ pub enum DrawError {
     /// The point is outside `P` (for [`field_svg`], where it is only marked).
     #[error("the point is outside the polytope: it violates facet {0}")]
     Outside(usize),
+    /// A coordinate to draw is beyond the range of `f64` (or the picture would collapse to
+    /// a point): `P`, or `d[P − x]` when `x` is extremely close to the boundary.
+    #[error("the {0} cannot be drawn: a coordinate is beyond the range of f64")]
+    Range(&'static str),
     /// The polar dual could not be built (e.g. `x` not interior).
     #[error("{0}")]
     Dual(#[from] DualError),
@@ -193,7 +197,9 @@ pub fn polar_dual_svg<Q: ExactScalar>(
     opts: &DrawOptions,
 ) -> Result<String, DrawError> {
     check_drawable(p, false, opts)?;
+    drawable_range(p.vertices(), "polytope")?;
     let pd = polar_dual_within(p, x, opts.max_simplices)?;
+    drawable_range(&pd.dual_vertices, "polar dual")?;
     let b = pd.coordinates();
     Ok(match p.dim() {
         2 => dual_2d(p, &pd, &b),
@@ -214,6 +220,7 @@ pub fn field_svg<Q: ExactScalar>(
     opts: &DrawOptions,
 ) -> Result<String, DrawError> {
     check_drawable(p, true, opts)?;
+    drawable_range(p.vertices(), "polytope")?;
     if i >= p.vertices().len() {
         return Err(DrawError::NoSuchVertex {
             index: i,
@@ -239,6 +246,21 @@ pub fn field_svg<Q: ExactScalar>(
         }
     }
     field::field(p, i, x, opts.grid)
+}
+
+/// [`DrawError::Range`] unless every coordinate of `points` is a finite `f64` and their
+/// spread is a normal `f64` (so that the scale of the picture is finite).
+fn drawable_range<Q: Scalar>(points: &[Vec<Q>], what: &'static str) -> Result<(), DrawError> {
+    let f: Vec<Vec<f64>> = points.iter().map(|v| to_f64(v)).collect();
+    let dim = f.first().map_or(0, Vec::len);
+    for k in 0..dim {
+        let lo = f.iter().map(|v| v[k]).fold(f64::INFINITY, f64::min);
+        let hi = f.iter().map(|v| v[k]).fold(f64::NEG_INFINITY, f64::max);
+        if !(lo.is_finite() && hi.is_finite() && (hi - lo).is_normal()) {
+            return Err(DrawError::Range(what));
+        }
+    }
+    Ok(())
 }
 
 /// `b − a·x`.
@@ -324,7 +346,13 @@ fn legend<Q: Scalar>(b: &[Q], top: f64) -> (String, f64) {
         .enumerate()
         .map(|(i, bi)| {
             let exact = bi.to_exact_string();
-            let text = format!("v{i}: b = {exact} ≈ {:.6}", bi.to_f64());
+            let f = bi.to_f64();
+            let approx = if f == 0.0 || f >= 1e-4 {
+                format!("{f:.6}")
+            } else {
+                format!("{f:.4e}")
+            };
+            let text = format!("v{i}: b = {exact} ≈ {approx}");
             (exact, text)
         })
         .collect();
