@@ -16,6 +16,7 @@ pub mod check;
 pub mod cone;
 pub mod coordinates;
 pub mod corpus;
+pub mod draw;
 pub mod dual;
 pub mod fuzz;
 pub mod io;

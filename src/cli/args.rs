@@ -155,6 +155,36 @@ pub(crate) enum Command {
         /// estimated above N word operations, before it starts (exit 2).
         #[arg(long, value_name = "N", default_value_t = polardual::linalg::schur::MAX_SCHUR_WORK)]
         max_schur_work: u64,
+        /// How `--json` writes M: `dense` (`"matrix"`: n rows of n entries), `sparse`
+        /// (`"entries"`: `[i, j, "p/q"]` for every non-zero entry, both (i, j) and (j, i),
+        /// rows in order, j ascending), or `auto` (dense up to 1 000 vertices, sparse
+        /// above).
+        #[arg(long, value_enum, default_value_t = MatrixArg::Auto)]
+        matrix: MatrixArg,
+    },
+    /// An SVG picture: in 2D, P with x, its polar dual d[P - x] and the dual pyramids
+    /// shaded by the coordinates (exact values in the legend), or with --field a heat map
+    /// of one coordinate; in 3D, orthographic wireframes of P and d[P - x].
+    Draw {
+        /// Input file (a bounded polygon or 3-polytope).
+        file: PathBuf,
+        /// The point x (default: the vertex centroid), strictly inside P; with --field it
+        /// is only marked and may lie on the boundary.
+        #[arg(long, allow_hyphen_values = true, value_name = "X")]
+        at: Option<String>,
+        /// Draw a heat map of b_i over the polygon, with contour lines every 0.1 (i is a
+        /// 0-based vertex index).
+        #[arg(long, value_name = "i")]
+        field: Option<usize>,
+        /// The SVG file to write.
+        #[arg(short = 'o', long = "output", value_name = "OUT.svg", required = true)]
+        output: PathBuf,
+        /// Refuse polytopes with more than N vertices or facets (exit 2).
+        #[arg(long, value_name = "N", default_value_t = polardual::draw::MAX_DRAW_VERTICES)]
+        max_vertices: usize,
+        /// Grid cells along the longer side of P for --field (1 to 1000).
+        #[arg(long, value_name = "N", default_value_t = polardual::draw::FIELD_GRID)]
+        grid: usize,
     },
 }
 
@@ -167,4 +197,15 @@ pub(crate) enum InertiaArg {
     Ldl,
     /// Schur-complement certificate.
     Schur,
+}
+
+/// `--matrix` of `cdv --json`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum MatrixArg {
+    /// Dense up to `cli::cdv::DENSE_MATRIX_MAX_VERTICES` vertices, sparse above.
+    Auto,
+    /// `"matrix"`: all n × n entries.
+    Dense,
+    /// `"entries"`: the non-zero entries `[i, j, "p/q"]`.
+    Sparse,
 }
