@@ -93,6 +93,22 @@ fn main() -> ExitCode {
             json,
             max_simplices,
         }),
+        Command::Golden {
+            file,
+            points,
+            output,
+            gradient,
+            extend,
+            notes,
+            max_simplices,
+        } => cli::golden::golden(&cli::golden::GoldenArgs {
+            file,
+            points,
+            output,
+            opts: polardual::oracle::golden::GoldenOptions { extend, gradient },
+            notes,
+            max_simplices,
+        }),
         Command::Cone { file, vector, json } => cli::cone::cone(&file, &vector, json),
         Command::Cdv {
             file,

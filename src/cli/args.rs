@@ -109,6 +109,31 @@ pub(crate) enum Command {
         #[arg(long, value_name = "N", default_value_t = polardual::wachspress::MAX_WACHSPRESS_SIMPLICES)]
         max_simplices: usize,
     },
+    /// Write an exact golden file (docs/GOLDEN.md): the polytope, the points and their
+    /// exact Wachspress coordinates, for regression tests in any language.
+    Golden {
+        /// Input file.
+        file: PathBuf,
+        /// A file of points, one per line (or a JSON array of arrays); `-` is stdin.
+        #[arg(long, required = true, value_name = "PTS")]
+        points: PathBuf,
+        /// The golden file to write (atomically; never one of the inputs).
+        #[arg(short = 'o', long = "output", required = true, value_name = "OUT.json")]
+        output: PathBuf,
+        /// Also the exact gradients (at interior and exterior points).
+        #[arg(long)]
+        gradient: bool,
+        /// Allow points outside P (exterior extension).
+        #[arg(long)]
+        extend: bool,
+        /// A provenance note stored in the file (repeatable).
+        #[arg(long = "note", value_name = "TEXT")]
+        notes: Vec<String>,
+        /// Refuse polytopes whose Wachspress closed form needs more simplices than this
+        /// (exit 2), as for `coords`.
+        #[arg(long, value_name = "N", default_value_t = polardual::wachspress::MAX_WACHSPRESS_SIMPLICES)]
+        max_simplices: usize,
+    },
     /// Vector coordinates of a vector in a pointed cone.
     Cone {
         /// Input file (rays).

@@ -8,5 +8,6 @@ pub(crate) mod common;
 pub(crate) mod cone;
 pub(crate) mod coords;
 pub(crate) mod dual;
+pub(crate) mod golden;
 pub(crate) mod hull;
 pub(crate) mod verify;
