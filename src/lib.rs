@@ -17,6 +17,7 @@ pub mod dual;
 pub mod fuzz;
 pub mod io;
 pub mod linalg;
+pub mod oracle;
 pub mod polytope;
 pub mod progress;
 pub mod scalar;
