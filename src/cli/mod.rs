@@ -4,6 +4,8 @@
 
 pub(crate) mod args;
 pub(crate) mod cdv;
+#[allow(dead_code)] // called from `check` once the integrator wires `run_golden`
+pub(crate) mod check_golden;
 pub(crate) mod common;
 pub(crate) mod cone;
 pub(crate) mod coords;

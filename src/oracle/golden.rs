@@ -988,6 +988,23 @@ fn show(v: &[Rational]) -> String {
 /// # Errors
 /// [`GoldenError`] with the line and JSON path of the first problem.
 pub fn parse_golden(text: &str) -> Result<Golden, GoldenError> {
+    parse_golden_file(text).map(|f| f.golden)
+}
+
+/// A golden file as read: the value and where each point is in the text.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GoldenFile {
+    /// The document.
+    pub golden: Golden,
+    /// The 1-based line where each entry of `points` starts.
+    pub point_lines: Vec<usize>,
+}
+
+/// [`parse_golden`], keeping the line of each point (for error messages that name it).
+///
+/// # Errors
+/// As [`parse_golden`].
+pub fn parse_golden_file(text: &str) -> Result<GoldenFile, GoldenError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let root = parse_json(text)?;
     let top = Fields::new(
@@ -1061,15 +1078,20 @@ pub fn parse_golden(text: &str) -> Result<Golden, GoldenError> {
 
     let (n, p) = top.req("points")?;
     let mut points = Vec::new();
+    let mut point_lines = Vec::new();
     for (k, v) in as_array(n, &p)?.iter().enumerate() {
         points.push(read_point(v, &format!("points[{k}]"), &polytope, &options)?);
+        point_lines.push(v.line);
     }
-    Ok(Golden {
-        polardual,
-        provenance,
-        polytope,
-        options,
-        points,
+    Ok(GoldenFile {
+        golden: Golden {
+            polardual,
+            provenance,
+            polytope,
+            options,
+            points,
+        },
+        point_lines,
     })
 }
 
@@ -1426,7 +1448,7 @@ fn read_point(
 ///
 /// # Errors
 /// [`GoldenFileError`], whose `Display` names the file and, for content errors, the line.
-pub fn read_golden_file(path: &Path, max_bytes: u64) -> Result<Golden, GoldenFileError> {
+pub fn read_golden_file(path: &Path, max_bytes: u64) -> Result<GoldenFile, GoldenFileError> {
     let stdin = path.as_os_str() == "-";
     let file = if stdin {
         "<stdin>".to_string()
@@ -1472,7 +1494,7 @@ pub fn read_golden_file(path: &Path, max_bytes: u64) -> Result<Golden, GoldenFil
             });
         }
     };
-    parse_golden(text).map_err(|error| GoldenFileError::Invalid { file, error })
+    parse_golden_file(text).map_err(|error| GoldenFileError::Invalid { file, error })
 }
 
 /// Fuzz entry point: [`parse_golden`] on arbitrary bytes; when they parse, the written
