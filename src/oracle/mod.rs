@@ -62,6 +62,9 @@ use crate::wachspress::{CoordError, Location};
 use crate::Rational;
 use serde_json::{json, Value};
 
+pub mod values;
+pub use values::{ValuesError, ValuesErrorKind, ValuesReader, ValuesRow};
+
 /// The default tolerance, `1e-10`, on the absolute (or relative) error of a coordinate.
 ///
 /// Why this value: a correct `f64` implementation of the closed form loses a few units in
