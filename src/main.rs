@@ -122,5 +122,32 @@ fn main() -> ExitCode {
                 InertiaArg::Schur => InertiaMethod::Schur,
             }),
         ),
+        Command::Check {
+            file,
+            points,
+            values,
+            tol,
+            relative,
+            weights,
+            gradients,
+            extend,
+            json,
+            golden,
+            max_simplices,
+        } => cli::check::check(&cli::check::CheckArgs {
+            file,
+            points,
+            values,
+            gradients,
+            golden,
+            opts: polardual::oracle::Options {
+                tol,
+                relative,
+                weights,
+                extend,
+            },
+            json,
+            max_simplices,
+        }),
     }
 }

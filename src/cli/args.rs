@@ -156,6 +156,46 @@ pub(crate) enum Command {
         #[arg(long, value_name = "N", default_value_t = polardual::linalg::schur::MAX_SCHUR_WORK)]
         max_schur_work: u64,
     },
+    /// Judge another implementation's coordinates against the exact ones (exit 1 if a
+    /// point is beyond the tolerance). VALS: one row per point of PTS, in input vertex
+    /// order: plain numbers, or the output of `coords` (text or `--json`).
+    Check {
+        /// Input file (not needed with --golden).
+        #[arg(required_unless_present = "golden")]
+        file: Option<PathBuf>,
+        /// The points, one per line (or a JSON array of arrays); `-` for standard input.
+        #[arg(long, value_name = "PTS", required_unless_present = "golden")]
+        points: Option<PathBuf>,
+        /// The other implementation's values, one row per point of PTS.
+        #[arg(long, value_name = "VALS")]
+        values: PathBuf,
+        /// Tolerance on each coordinate's error (compared exactly); the default 1e-10 passes
+        /// honest f64 rounding and fails an error of 1e-9.
+        #[arg(long, value_name = "T", default_value_t = polardual::oracle::DEFAULT_TOL)]
+        tol: f64,
+        /// Judge the relative error (the absolute error where the exact value is 0).
+        #[arg(long)]
+        relative: bool,
+        /// VALS holds unnormalized weights: normalize them before comparing.
+        #[arg(long)]
+        weights: bool,
+        /// Also judge gradients: one row per point, the gradients of the coordinates
+        /// flattened vertex by vertex (or `coords --gradient` output).
+        #[arg(long, value_name = "GRADS")]
+        gradients: Option<PathBuf>,
+        /// Allow points outside P (judged against the exterior extension).
+        #[arg(long)]
+        extend: bool,
+        /// JSON report.
+        #[arg(long)]
+        json: bool,
+        /// Judge against a golden file instead of FILE and PTS.
+        #[arg(long, value_name = "G", conflicts_with_all = ["file", "points", "extend", "gradients"])]
+        golden: Option<PathBuf>,
+        /// Refuse polytopes whose Wachspress closed form needs more simplices than this.
+        #[arg(long, value_name = "N", default_value_t = polardual::wachspress::MAX_WACHSPRESS_SIMPLICES)]
+        max_simplices: usize,
+    },
 }
 
 /// `--inertia` of `cdv`.

@@ -4,6 +4,7 @@
 
 pub(crate) mod args;
 pub(crate) mod cdv;
+pub(crate) mod check;
 pub(crate) mod common;
 pub(crate) mod cone;
 pub(crate) mod coords;
