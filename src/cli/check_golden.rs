@@ -5,10 +5,10 @@
 
 use super::common::{emit, usage_error, Limits, LIMITS};
 use super::coords::progress_bar;
-use polardual::io::{PointErrorKind, PointReader};
 use polardual::oracle::golden::read_golden_file;
-use polardual::oracle::{Judge, Options, Sample};
+use polardual::oracle::{Judge, Options, Sample, ValuesReader};
 use polardual::{Rational, Scalar};
+
 use std::io::BufRead;
 use std::path::Path;
 use std::process::ExitCode;
@@ -53,13 +53,11 @@ pub(crate) fn run(golden: &Path, values: &Path, opts: Options, json: bool) -> Ex
     let r = g.polytope.rays.len();
     let bar = progress_bar(values);
     let mut judge = Judge::new(opts);
-    let mut reader = PointReader::<_, Rational>::new(&vname, src, None);
+    let mut reader = ValuesReader::new(&vname, src);
     let mut k = 0usize;
     while let Some(item) = reader.next() {
         let row = match item {
             Ok(row) => row,
-            // a golden file without points is judged against an empty VALS
-            Err(e) if g.points.is_empty() && matches!(e.kind, PointErrorKind::Empty) => break,
             Err(e) => {
                 bar.finish_and_clear();
                 return usage_error(&e.to_string());
@@ -74,13 +72,19 @@ pub(crate) fn run(golden: &Path, values: &Path, opts: Options, json: bool) -> Ex
                 g.points.len()
             ));
         };
-        let expected: Vec<Rational> = if r > 0 && row.coords.len() == n + r {
+        // the values, then the ray coefficients: a `rays` section of a `coords` row, or
+        // n + r plain values
+        let mut given = row.values.clone();
+        if let Some(rays) = &row.rays {
+            given.extend(rays.iter().cloned());
+        }
+        let expected: Vec<Rational> = if r > 0 && given.len() == n + r {
             pt.coordinates
                 .iter()
                 .chain(&pt.ray_coordinates)
                 .cloned()
                 .collect()
-        } else if row.coords.len() == n {
+        } else if given.len() == n && row.rays.is_none() {
             pt.coordinates.clone()
         } else {
             bar.finish_and_clear();
@@ -92,7 +96,7 @@ pub(crate) fn run(golden: &Path, values: &Path, opts: Options, json: bool) -> Ex
             return usage_error(&format!(
                 "{vname}:{}: the row has {} values, expected {expected} for point {k} on {gname}:{gline}",
                 row.line,
-                row.coords.len()
+                given.len()
             ));
         };
         let mut wsum = Rational::zero();
@@ -102,7 +106,7 @@ pub(crate) fn run(golden: &Path, values: &Path, opts: Options, json: bool) -> Ex
         let sample = Sample {
             x: &pt.x,
             expected: &expected,
-            given: &row.coords,
+            given: &given,
             vertex_entries: Some(n),
             weight_sum: Some(&wsum),
             location: Some(pt.location),
@@ -114,6 +118,26 @@ pub(crate) fn run(golden: &Path, values: &Path, opts: Options, json: bool) -> Ex
                 "{vname}:{}: {e} (the point on {gname}:{gline})",
                 row.line
             ));
+        }
+        // gradients, when the row has them (`coords --gradient` output) and the golden too
+        match (&row.gradients, &pt.gradients) {
+            (Some(gv), Some(ge)) if !gv.is_empty() => {
+                if let Err(e) = judge.add_gradients_at(
+                    &pt.x,
+                    ge,
+                    gv,
+                    Some(pt.location),
+                    Some((gline, row.line)),
+                ) {
+                    bar.finish_and_clear();
+                    return usage_error(&format!(
+                        "{vname}:{}: {e} (the point on {gname}:{gline})",
+                        row.line
+                    ));
+                }
+            }
+            (Some(_), _) => judge.skip_gradients(),
+            (None, _) => {}
         }
         k += 1;
         if k.is_multiple_of(512) {
