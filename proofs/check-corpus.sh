@@ -6,6 +6,8 @@
 #   cdv --certificate        -> P M P^T = L D L^T, block signs, M V = 0, inertia (1, d, n-d-1)
 #   cdv --inertia schur --certificate
 #                            -> M V = 0, M-matrix interior, bounded Schur complement, inertia
+#   golden --points          -> per point: partition of unity, linear precision, signs,
+#                               location against the facets (and tests/data/golden/*.json)
 # Usage: bash proofs/check-corpus.sh [WORKDIR]   (exit 0 only if every file checks out)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,6 +22,7 @@ for f in "$work"/in/*.ext "$work"/in/*.ine; do
     case "$base" in *.cone.ext|*.cdv.ext) continue ;; esac
     name=${base%.*}
     "$pd" coords "$f" --points "$work/in/$name.points" --json >"$work/out/$name.coords.json"
+    "$pd" golden "$f" --points "$work/in/$name.points" -o "$work/out/$name.golden.json"
     "$pd" cone "$work/in/$name.cone.ext" --vector "$(cat "$work/in/$name.cone.vector")" --json \
         >"$work/out/$name.cone.json"
     if [ -f "$work/in/$name.cdv.ext" ]; then
@@ -30,4 +33,5 @@ for f in "$work"/in/*.ext "$work"/in/*.ine; do
     n=$((n + 1))
 done
 echo "ran the CLI on $n corpus cases; checking $(ls "$work"/out | wc -l) outputs"
-cargo run --release --quiet --manifest-path proofs/checker/Cargo.toml -- "$work"/out/*.json
+cargo run --release --quiet --manifest-path proofs/checker/Cargo.toml -- "$work"/out/*.json \
+    tests/data/golden/*.json

@@ -9,7 +9,8 @@
 //! * a CdV inertia certificate by a Schur complement
 //!   (`"format": "polardual-cdv-schur-certificate-1"`): [`schur`];
 //! * `polardual coords --json` output (has `"points"`): [`coords`];
-//! * `polardual cone --json` output (has `"mu"`): [`cone`].
+//! * `polardual cone --json` output (has `"mu"`): [`cone`];
+//! * a golden file (`"format": "polardual-golden"`): [`golden`].
 //!
 //! A document that cannot be read as its format is [`Malformed`] (exit status 2); a
 //! readable document whose numbers violate an identity gives an [`Outcome`] with
@@ -21,6 +22,7 @@
 pub mod cdv;
 pub mod cone;
 pub mod coords;
+pub mod golden;
 pub mod json;
 pub mod schur;
 
@@ -45,6 +47,8 @@ pub enum Kind {
     Coords,
     /// `polardual cone --json` output.
     Cone,
+    /// A golden file (`polardual golden`, `"format": "polardual-golden"`).
+    Golden,
 }
 
 /// The result of checking one readable document.
@@ -94,8 +98,12 @@ pub fn check_value(v: &Value) -> Result<Outcome, Malformed> {
         if f == CDV_SCHUR_FORMAT {
             return schur::check(o);
         }
+        if f == golden::GOLDEN_FORMAT {
+            return golden::check(o);
+        }
         return Err(Malformed(format!(
-            "unknown format {f:?} (this checker reads {CDV_FORMAT:?} and {CDV_SCHUR_FORMAT:?})"
+            "unknown format {f:?} (this checker reads {CDV_FORMAT:?}, {CDV_SCHUR_FORMAT:?} and {:?})",
+            golden::GOLDEN_FORMAT
         )));
     }
     if o.contains_key("points") {

@@ -8,7 +8,7 @@ use std::process::ExitCode;
 fn main() -> ExitCode {
     let files: Vec<String> = std::env::args().skip(1).collect();
     if files.is_empty() || files.iter().any(|f| f == "-h" || f == "--help") {
-        eprintln!("error: usage: polardual-checker FILE... (each a polardual JSON document: cdv certificate, coords --json or cone --json output)");
+        eprintln!("error: usage: polardual-checker FILE... (each a polardual JSON document: cdv certificate, coords --json or cone --json output, golden file)");
         return ExitCode::from(2);
     }
     let mut failed = false;
