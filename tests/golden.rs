@@ -120,6 +120,7 @@ fn every_golden_is_rederived_from_its_own_polytope() {
 // Independent derivations
 
 /// Solves `A y = b` by Gaussian elimination over the rationals (square, nonsingular).
+#[allow(clippy::needless_range_loop)] // matrix indices read best as indices
 fn solve(mut a: Vec<Vec<Rational>>, mut b: Vec<Rational>) -> Vec<Rational> {
     let n = b.len();
     for c in 0..n {
@@ -143,6 +144,7 @@ fn solve(mut a: Vec<Vec<Rational>>, mut b: Vec<Rational>) -> Vec<Rational> {
 
 /// Barycentric coordinates of `x` in the simplex `v` (d + 1 vertices): the solution of
 /// `Σ λ_i v_i = x`, `Σ λ_i = 1`.
+#[allow(clippy::needless_range_loop)]
 fn barycentric(v: &[Vec<Rational>], x: &[Rational]) -> Vec<Rational> {
     let d = x.len();
     let mut a = vec![vec![Rational::one(); d + 1]; d + 1];
