@@ -171,7 +171,7 @@ pub(crate) enum Command {
         values: PathBuf,
         /// Tolerance on each coordinate's error (compared exactly); the default 1e-10 passes
         /// honest f64 rounding and fails an error of 1e-9.
-        #[arg(long, value_name = "T", default_value_t = polardual::oracle::DEFAULT_TOL)]
+        #[arg(long, value_name = "T", allow_hyphen_values = true, default_value_t = polardual::oracle::DEFAULT_TOL)]
         tol: f64,
         /// Judge the relative error (the absolute error where the exact value is 0).
         #[arg(long)]

@@ -10,7 +10,8 @@
 //!   the same, where a row may start with the location word (`interior`, `boundary`,
 //!   `vertex`, `exterior`) and may continue with a `rays` section (the ray coefficients)
 //!   and a `gradients` section (one comma-separated gradient per coordinate, or `none`).
-//!   The `#` header lines are comments.
+//!   The `#` header lines are comments. A row `none` (or `LOCATION none`) is a row
+//!   without values: a gradients row for a point that has no gradient.
 //! - **JSON array of arrays** (first character `[`): `[[0.25, "3/4"], …]`, read by
 //!   [`PointReader`].
 //! - **`coords --json` output** (first character `{`): the document as `coords` prints it,
@@ -224,6 +225,10 @@ fn parse_text_row(text: &str, limits: &PointsLimits) -> Result<RowParts, ValuesE
         Some(at) => (&head[..at], Some(&head[at + "rays".len()..])),
         None => (head, None),
     };
+    if grads.is_none() && vals.trim() == "none" {
+        // a gradients row without a gradient (a boundary point)
+        return Ok((location, Vec::new(), None, Some(Vec::new())));
+    }
     let mut values = Vec::new();
     parse_numbers(vals, "", limits, &mut values)?;
     if values.is_empty() {
