@@ -729,3 +729,24 @@ fn golden_points_are_the_points_of_coords() {
         assert_eq!(c["location"].as_str(), Some(p.location.name()));
     }
 }
+
+#[test]
+fn the_reader_bounds_its_work_before_checking() {
+    use polardual::oracle::golden::{parse_golden_file_with, MAX_NUMBER_DIGITS};
+    let text = std::fs::read_to_string(root().join("tests/data/golden/cube.json")).unwrap();
+    // cube.json: 6 facets, 8 rows, d = 3, 7 points: 6·8·4 + 7·(6·4 + 8·3·4 + 8·4) = 1 256
+    assert!(parse_golden_file_with(&text, 1_256).is_ok());
+    let e = parse_golden_file_with(&text, 1_255).unwrap_err();
+    assert_eq!(e.path, "polytope");
+    assert_eq!(e.line, Some(line_of(&text, "\"polytope\"")));
+    assert!(e.message.contains("about 1256 multiply-adds"), "{e}");
+    // one number longer than the cap
+    let long = format!("\"1{}\"", "0".repeat(MAX_NUMBER_DIGITS));
+    let bad = text.replacen(
+        "[\"-1\", \"-1\", \"-1\"],",
+        &format!("[\"-1\", \"-1\", {long}],"),
+        1,
+    );
+    let e = parse_golden(&bad).unwrap_err();
+    assert_eq!(e.path, "polytope.vertices[0][2]", "{e}");
+}

@@ -56,6 +56,19 @@ pub const VERSION: u64 = 1;
 /// nests at most 5 deep).
 pub const MAX_DEPTH: usize = 16;
 
+/// The largest number of digits in each of `p` and `q` of one number the reader accepts
+/// (the text is at most about twice as long). Exact coordinates of real goldens have at
+/// most a few thousand digits; the cap keeps each rational operation of the checks short.
+pub const MAX_NUMBER_DIGITS: usize = 100_000;
+
+/// The default budget of the reader's integrity checks, in multiply-adds of rationals,
+/// estimated from the counts in the file before any check runs: facets × vertex and ray
+/// rows × (d + 1) for the facet check, plus per point about facets × (d + 1) (the slacks)
+/// + 3 × rows × d (linear precision, the vertex lookup) + 4 × rows (sums, weights) + rows
+/// × d for gradients. About 20 s at the default; a valid golden of 10 000 points on a
+/// 24-cell needs about 10⁷.
+pub const MAX_CHECK_WORK: u64 = 200_000_000;
+
 /// A golden file: everything in it, in order (see `docs/GOLDEN.md`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Golden {
@@ -864,7 +877,7 @@ fn as_rational(n: &Node, path: &str) -> Result<Rational, GoldenError> {
     }
     // no exponent in the canonical syntax: the value is as long as the text
     let limits = NumberLimits {
-        max_digits: usize::MAX,
+        max_digits: MAX_NUMBER_DIGITS,
         max_exponent: 0,
     };
     let q: Rational = match parse_number_with(s, &limits) {
@@ -1005,6 +1018,23 @@ pub struct GoldenFile {
 /// # Errors
 /// As [`parse_golden`].
 pub fn parse_golden_file(text: &str) -> Result<GoldenFile, GoldenError> {
+    parse_golden_file_with(text, MAX_CHECK_WORK)
+}
+
+fn array_len(n: Option<(&Node, String)>) -> u64 {
+    match n.map(|(n, _)| &n.v) {
+        Some(J::Arr(a)) => a.len() as u64,
+        _ => 0,
+    }
+}
+
+/// [`parse_golden_file`] with a budget for the integrity checks (see [`MAX_CHECK_WORK`]),
+/// checked before they run.
+///
+/// # Errors
+/// As [`parse_golden`]; a file whose checks are estimated above `max_check_work` is
+/// refused before any check.
+pub fn parse_golden_file_with(text: &str, max_check_work: u64) -> Result<GoldenFile, GoldenError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let root = parse_json(text)?;
     let top = Fields::new(
@@ -1066,7 +1096,46 @@ pub fn parse_golden_file(text: &str) -> Result<GoldenFile, GoldenError> {
         notes,
     };
 
-    let polytope = read_polytope(top.req("polytope")?)?;
+    // the budget of the checks, from the counts alone
+    let (pn, pp) = top.req("polytope")?;
+    if let J::Obj(_) = pn.v {
+        let f = Fields::new(
+            pn,
+            &pp,
+            &[],
+            &[
+                "dimension",
+                "vertices",
+                "rays",
+                "redundant_vertices",
+                "redundant_rays",
+                "facets",
+            ],
+        )?;
+        let d = match f.get("dimension") {
+            Some((n, p)) => as_index(n, &p)? as u64,
+            None => 0,
+        };
+        let rows = array_len(f.get("vertices")) + array_len(f.get("rays"));
+        let facets = array_len(f.get("facets"));
+        let points = array_len(top.get("points"));
+        let per_point = facets
+            .saturating_mul(d + 1)
+            .saturating_add(rows.saturating_mul(d).saturating_mul(4))
+            .saturating_add(rows.saturating_mul(4));
+        let work = facets
+            .saturating_mul(rows)
+            .saturating_mul(d + 1)
+            .saturating_add(points.saturating_mul(per_point));
+        if work > max_check_work {
+            return err_at(
+                pn.line,
+                &pp,
+                format!("the integrity checks of this file would take about {work} multiply-adds ({facets} facets, {rows} vertex and ray rows, dimension {d}, {points} points), more than the limit {max_check_work}"),
+            );
+        }
+    }
+    let polytope = read_polytope((pn, pp))?;
 
     let (on, op) = top.req("options")?;
     let of = Fields::new(on, &op, &["extend", "gradient"], &[])?;
