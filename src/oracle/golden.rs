@@ -56,6 +56,12 @@ pub const VERSION: u64 = 1;
 /// nests at most 5 deep).
 pub const MAX_DEPTH: usize = 16;
 
+/// The largest number of JSON values (numbers, strings, arrays, objects, …) in a golden
+/// file the reader accepts. The reader holds the document as a tree of about 60 bytes per
+/// value plus the text of the numbers, so this caps its memory near 400 MB whatever the
+/// file size limit. A golden of 10 000 points on a 24-cell has about 1.2 million values.
+pub const MAX_JSON_VALUES: usize = 5_000_000;
+
 /// The largest number of digits in each of `p` and `q` of one number the reader accepts
 /// (the text is at most about twice as long). Exact coordinates of real goldens have at
 /// most a few thousand digits; the cap keeps each rational operation of the checks short.
@@ -439,6 +445,8 @@ struct Lexer<'a> {
     s: &'a [u8],
     i: usize,
     line: usize,
+    /// JSON values read so far.
+    values: usize,
 }
 
 fn err_at<T>(line: usize, path: &str, message: impl Into<String>) -> Result<T, GoldenError> {
@@ -483,6 +491,13 @@ impl<'a> Lexer<'a> {
     fn value(&mut self, path: &str, depth: usize) -> Result<Node, GoldenError> {
         self.ws();
         let line = self.line;
+        self.values += 1;
+        if self.values > MAX_JSON_VALUES {
+            return self.fail(
+                path,
+                format!("more than {MAX_JSON_VALUES} values (MAX_JSON_VALUES): too large for a golden file"),
+            );
+        }
         let v = match self.peek() {
             None => return self.fail(path, "unexpected end of input"),
             Some(b'{') => {
@@ -697,6 +712,7 @@ fn parse_json(text: &str) -> Result<Node, GoldenError> {
         s: text.as_bytes(),
         i: 0,
         line: 1,
+        values: 0,
     };
     let node = lx.value("", 0)?;
     lx.ws();
