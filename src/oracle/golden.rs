@@ -68,11 +68,11 @@ pub const MAX_JSON_VALUES: usize = 5_000_000;
 pub const MAX_NUMBER_DIGITS: usize = 100_000;
 
 /// The default budget of the reader's integrity checks, in multiply-adds of rationals,
-/// estimated from the counts in the file before any check runs: facets × vertex and ray
-/// rows × (d + 1) for the facet check, plus per point about facets × (d + 1) (the slacks)
-/// + 3 × rows × d (linear precision, the vertex lookup) + 4 × rows (sums, weights) + rows
-/// × d for gradients. About 20 s at the default; a valid golden of 10 000 points on a
-/// 24-cell needs about 10⁷.
+/// estimated from the counts in the file before any check runs: for the facet check,
+/// facets times vertex and ray rows times `d + 1`; per point, facets times `d + 1` (the
+/// slacks), four times rows times `d` (linear precision, the vertex lookup, gradients) and
+/// four times rows (sums, weights). About 20 s at the default; a valid golden of 10 000
+/// points on the 24-cell needs about 6·10⁶.
 pub const MAX_CHECK_WORK: u64 = 200_000_000;
 
 /// A golden file: everything in it, in order (see `docs/GOLDEN.md`).
