@@ -93,6 +93,22 @@ fn main() -> ExitCode {
             json,
             max_simplices,
         }),
+        Command::Golden {
+            file,
+            points,
+            output,
+            gradient,
+            extend,
+            notes,
+            max_simplices,
+        } => cli::golden::golden(&cli::golden::GoldenArgs {
+            file,
+            points,
+            output,
+            opts: polardual::oracle::golden::GoldenOptions { extend, gradient },
+            notes,
+            max_simplices,
+        }),
         Command::Cone { file, vector, json } => cli::cone::cone(&file, &vector, json),
         Command::Cdv {
             file,
@@ -142,5 +158,32 @@ fn main() -> ExitCode {
                 ..Default::default()
             },
         ),
+        Command::Check {
+            file,
+            points,
+            values,
+            tol,
+            relative,
+            weights,
+            gradients,
+            extend,
+            json,
+            golden,
+            max_simplices,
+        } => cli::check::check(&cli::check::CheckArgs {
+            file,
+            points,
+            values,
+            gradients,
+            golden,
+            opts: polardual::oracle::Options {
+                tol,
+                relative,
+                weights,
+                extend,
+            },
+            json,
+            max_simplices,
+        }),
     }
 }
