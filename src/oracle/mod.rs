@@ -62,6 +62,8 @@ use crate::wachspress::{CoordError, Location};
 use crate::Rational;
 use serde_json::{json, Value};
 
+#[cfg(feature = "proptest")]
+pub mod proptest;
 pub mod values;
 pub use values::{ValuesError, ValuesErrorKind, ValuesReader, ValuesRow};
 
