@@ -62,7 +62,7 @@ fn the_verdict_compares_with_the_tolerance_exactly() {
 
 #[test]
 fn default_tolerance_passes_rounding_and_fails_1e9() {
-    assert!(DEFAULT_TOL < 1e-9 && DEFAULT_TOL > 1e-14);
+    const { assert!(DEFAULT_TOL < 1e-9 && DEFAULT_TOL > 1e-14) };
     let mut j = Judge::new(Options::default());
     let e = [q(1, 3), q(2, 3)];
     j.add_f64(&[], &e, &[1.0 / 3.0, 2.0 / 3.0]).unwrap();

@@ -205,12 +205,7 @@ where
             vec(vec(1u8..=5, 1..=6), n_interior),
         )
     });
-    let judge = |pts: &[Vec<Rational>],
-                 w: &[Vec<u8>]|
-     -> Result<
-        Option<Report>,
-        (Polytope<Rational>, Option<Report>, Option<OracleError>),
-    > {
+    let judge = |pts: &[Vec<Rational>], w: &[Vec<u8>]| -> Result<Option<Report>, Failed> {
         let Ok(p) = Polytope::from_vertices(pts) else {
             return Ok(None);
         };
@@ -229,8 +224,8 @@ where
         }
         match compare(&p, &points, |x| f(&p, x), &opts) {
             Ok(r) if r.passed() => Ok(Some(r)),
-            Ok(r) => Err((p, Some(r), None)),
-            Err(e) => Err((p, None, Some(e))),
+            Ok(r) => Err(Box::new((p, Some(r), None))),
+            Err(e) => Err(Box::new((p, None, Some(e)))),
         }
     };
     let mut runner = TestRunner::new_with_rng(
@@ -246,18 +241,21 @@ where
     );
     let result = runner.run(&strategy, |(pts, w)| match judge(&pts, &w) {
         Ok(_) => Ok(()),
-        Err((p, r, e)) => Err(TestCaseError::fail(format!(
-            "{} vertices in dimension {}: {}",
-            p.vertices().len(),
-            p.dim(),
-            e.map_or_else(
-                || r.map_or_else(String::new, |r| format!(
-                    "{} points beyond tolerance",
-                    r.beyond_tolerance
-                )),
-                |e| e.to_string()
-            )
-        ))),
+        Err(b) => {
+            let (p, r, e) = *b;
+            Err(TestCaseError::fail(format!(
+                "{} vertices in dimension {}: {}",
+                p.vertices().len(),
+                p.dim(),
+                e.map_or_else(
+                    || r.map_or_else(String::new, |r| format!(
+                        "{} points beyond tolerance",
+                        r.beyond_tolerance
+                    )),
+                    |e| e.to_string()
+                )
+            )))
+        }
     });
     match result {
         Ok(()) => Ok(()),
@@ -265,7 +263,7 @@ where
             let message = reason.to_string();
             let again = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| judge(&pts, &w)));
             let (polytope, report, error) = match again {
-                Ok(Err(x)) => x,
+                Ok(Err(x)) => *x,
                 // a panic of `f` (or a flaky `f` that passed this time): no report
                 _ => match Polytope::from_vertices(&pts) {
                     Ok(p) => (p, None, None),
@@ -289,6 +287,9 @@ where
         })),
     }
 }
+
+/// A failing case: the polytope, the report or the error of `compare`.
+type Failed = Box<(Polytope<Rational>, Option<Report>, Option<OracleError>)>;
 
 fn seed_bytes(seed: u64) -> [u8; 32] {
     let mut b = [0u8; 32];

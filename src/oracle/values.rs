@@ -413,18 +413,7 @@ impl<R: BufRead> ValuesReader<R> {
         }
     }
 
-    fn json_row(
-        &self,
-        t: &str,
-    ) -> Result<
-        (
-            Option<Location>,
-            Vec<Rational>,
-            Option<Vec<Rational>>,
-            Option<Vec<Rational>>,
-        ),
-        ValuesErrorKind,
-    > {
+    fn json_row(&self, t: &str) -> Result<RowParts, ValuesErrorKind> {
         let v: Value = serde_json::from_str(t).map_err(|e| ValuesErrorKind::Json(e.to_string()))?;
         let location = v
             .get("location")
