@@ -58,6 +58,10 @@ pub struct Config {
     pub options: Options,
     /// The seed of proptest's random number generator (deterministic runs). Default 0.
     pub seed: u64,
+    /// The most shrinking steps after a failure (set here, not from `PROPTEST_*`
+    /// environment variables, so the smallest case does not depend on the environment).
+    /// Default 4096.
+    pub max_shrink_iters: u32,
 }
 
 impl Default for Config {
@@ -70,6 +74,7 @@ impl Default for Config {
             exterior: false,
             options: Options::default(),
             seed: 0,
+            max_shrink_iters: 4096,
         }
     }
 }
@@ -232,6 +237,7 @@ where
         ::proptest::test_runner::Config {
             cases: config.cases,
             failure_persistence: None,
+            max_shrink_iters: config.max_shrink_iters,
             ..::proptest::test_runner::Config::default()
         },
         ::proptest::test_runner::TestRng::from_seed(
