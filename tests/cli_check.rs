@@ -418,3 +418,62 @@ fn golden_is_parsed_but_not_built_on_this_branch() {
     let o = check(&["--golden", "g.json", "--values", &v]);
     assert_one_line_error(&o, &["check --golden: not built yet"]);
 }
+
+#[test]
+fn boundary_points_do_not_enter_the_weight_scale() {
+    let file = write_temp("square.ext", SQUARE);
+    // (0,0): Σ w = 4 (see above), given weights 1 1 1 1 → scale 1; the edge point (1,0),
+    // coordinates 0 1/2 1/2 0, given weights 0 5 5 0: judged, but polardual's weights
+    // there are the edge's own, so it sets no scale
+    let pts = write_temp("pts.txt", "0 0\n1 0\n");
+    let vals = write_temp("vals.txt", "1 1 1 1\n0 5 5 0\n");
+    let r = json_ok(&check(&[
+        &file,
+        "--points",
+        &pts,
+        "--values",
+        &vals,
+        "--weights",
+        "--json",
+    ]));
+    assert_eq!(r["max_abs_error"], 0.0);
+    assert_eq!(
+        (r["scale"]["min"].as_f64(), r["scale"]["max"].as_f64()),
+        (Some(1.0), Some(1.0))
+    );
+}
+
+#[test]
+fn unbounded_input_with_ray_coefficients_and_h_input() {
+    // the quadrant x, y >= 0 with vertex 0 and rays e1, e2: at (1, 2) the vertex coordinate
+    // is 1 and the ray coefficients are 1, 2 (x = 1·0 + 1·e1 + 2·e2, the only way)
+    let file = write_temp(
+        "quadrant.ext",
+        "V-representation\nbegin\n3 3 integer\n1 0 0\n0 1 0\n0 0 1\nend\n",
+    );
+    let pts = write_temp("pts.txt", "1 2\n");
+    for vals in ["1\n", "1 1 2\n", "interior 1 rays 1 2\n"] {
+        let v = write_temp("vals.txt", vals);
+        let r = json_ok(&check(&[&file, "--points", &pts, "--values", &v, "--json"]));
+        assert_eq!(r["max_abs_error"], 0.0, "{vals:?}");
+    }
+    let v = write_temp("vals.txt", "interior 1 rays 1 3\n");
+    let r = json(
+        &check(&[&file, "--points", &pts, "--values", &v, "--json"]),
+        1,
+    );
+    assert_eq!(r["worst"]["entry"], 2);
+    // an H-representation: the square as 4 inequalities; coordinates in the hull's
+    // vertex order, which `coords` prints — so its output is the reference order
+    let h = write_temp(
+        "square.ine",
+        "H-representation\nbegin\n4 3 integer\n1 -1 0\n1 1 0\n1 0 -1\n1 0 1\nend\n",
+    );
+    let pts = write_temp("pts.txt", "1/2 1/3\n");
+    let o = run(&["coords", &h, "--points", &pts, "--f64"]);
+    let v = write_temp("vals.txt", &stdout(&o));
+    assert_eq!(
+        check(&[&h, "--points", &pts, "--values", &v]).status.code(),
+        Some(0)
+    );
+}

@@ -300,7 +300,10 @@ pub struct Sample<'a> {
     /// How many leading entries are vertex values (the rest are ray coefficients); in
     /// weights mode only these are summed to normalize. `None`: all.
     pub vertex_entries: Option<usize>,
-    /// polardual's weight sum `Σ w` at the point, for the weight scale.
+    /// polardual's weight sum `Σ w` at the point, for the weight scale (weights mode):
+    /// `Some(w)` with `w ≠ 0` records the scale `Σ given / w`; `Some(0)` records no scale
+    /// for this point (a boundary point, where polardual's weights are the face's own and
+    /// not on the scale of the interior); `None` records `Σ given` itself.
     pub weight_sum: Option<&'a Rational>,
     /// Where the point lies, for the report.
     pub location: Option<Location>,
@@ -537,19 +540,23 @@ impl Judge {
                 return Err(OracleError::ZeroWeightSum { index });
             }
             let scale = match s.weight_sum {
-                Some(w) if !w.is_zero() => sum.div(w),
-                _ => {
+                Some(w) if !w.is_zero() => Some(sum.div(w)),
+                // polardual's weights are not on the scale of the others (boundary)
+                Some(_) => None,
+                None => {
                     self.scale_relative = false;
-                    sum.clone()
+                    Some(sum.clone())
                 }
             };
-            self.scale = Some(match self.scale.take() {
-                None => (scale.clone(), scale),
-                Some((lo, hi)) => (
-                    if scale < lo { scale.clone() } else { lo },
-                    if scale > hi { scale } else { hi },
-                ),
-            });
+            if let Some(scale) = scale {
+                self.scale = Some(match self.scale.take() {
+                    None => (scale.clone(), scale),
+                    Some((lo, hi)) => (
+                        if scale < lo { scale.clone() } else { lo },
+                        if scale > hi { scale } else { hi },
+                    ),
+                });
+            }
             normalized = s.given.iter().map(|g| g.div(&sum)).collect::<Vec<_>>();
             &normalized[..]
         } else {
@@ -918,7 +925,12 @@ pub fn compare<F: Fn(&[f64]) -> Vec<f64>>(
             .coordinates(&xr, &wopts)
             .map_err(|error| OracleError::Coordinates { index, error })?;
         let given = exact_values(index, &f(&xf))?;
-        let sum = c.weights.iter().fold(Rational::zero(), |acc, w| acc.add(w));
+        // on the boundary polardual's weights are the face's own: no scale there
+        let sum = if matches!(c.location, Location::Interior | Location::Exterior) {
+            c.weights.iter().fold(Rational::zero(), |acc, w| acc.add(w))
+        } else {
+            Rational::zero()
+        };
         judge.add_sample(&Sample {
             x: &xr,
             expected: &c.coordinates,
