@@ -162,14 +162,11 @@ fn verify_json_has_the_documented_fields() {
 
 #[test]
 fn commands_not_built_yet_are_unknown_subcommands() {
-    // `check` and `draw` (DESIGN.md) are not offered until they work: no command in
-    // `--help` answers "not implemented" (issue 9).
+    // `draw` (DESIGN.md) is not offered until it works: no command in `--help` answers
+    // "not implemented" (issue 9). (`check` exists: tests/cli_check.rs.)
     let f = write_temp("cube.ext", CUBE_EXT);
     let f = f.to_str().expect("utf-8 path");
-    for args in [
-        vec!["check", f, "--points", f, "--values", f, "--tol", "1e-9"],
-        vec!["draw", f, "-o", "out.svg"],
-    ] {
+    for args in [vec!["draw", f, "-o", "out.svg"]] {
         let o = run(&args);
         assert_one_line_error(&o, &[&format!("unrecognized subcommand '{}'", args[0])]);
     }
