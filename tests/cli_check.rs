@@ -477,3 +477,22 @@ fn unbounded_input_with_ray_coefficients_and_h_input() {
         Some(0)
     );
 }
+
+#[test]
+fn endless_or_huge_values_stop_with_an_error() {
+    let file = write_temp("square.ext", SQUARE);
+    let pts = write_temp("pts.txt", "0 0\n0 0\n");
+    // a 2 MiB line, and 2 MiB of blank lines after a good row: both over the 1 MiB row limit
+    let long = write_temp(
+        "vals.txt",
+        &format!("1/4 1/4 1/4 1/4\n{}\n", "1 ".repeat(1 << 20)),
+    );
+    let o = check(&[&file, "--points", &pts, "--values", &long]);
+    assert_one_line_error(&o, &["vals.txt:2", "longer than", "pts.txt:2"]);
+    let blank = write_temp(
+        "vals.txt",
+        &format!("1/4 1/4 1/4 1/4\n{}", "\n".repeat(2 << 20)),
+    );
+    let o = check(&[&file, "--points", &pts, "--values", &blank]);
+    assert_one_line_error(&o, &["vals.txt:", "longer than", "pts.txt:2"]);
+}

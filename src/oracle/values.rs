@@ -79,8 +79,8 @@ pub enum ValuesErrorKind {
         /// The limit.
         limit: usize,
     },
-    /// A line longer than the limit.
-    #[error("the line is longer than {limit} bytes")]
+    /// A line longer than the limit, or a run of blank lines and comments longer than it.
+    #[error("the line (with the blank lines and comments before it) is longer than {limit} bytes")]
     RowTooLong {
         /// The limit.
         limit: usize,
@@ -127,6 +127,8 @@ pub struct ValuesReader<R> {
     line: usize,
     rows: usize,
     bytes: u64,
+    /// Bytes since the end of the last row.
+    gap: u64,
     buf: Vec<u8>,
 }
 
@@ -319,6 +321,7 @@ impl<R: BufRead> ValuesReader<R> {
             line: 0,
             rows: 0,
             bytes: 0,
+            gap: 0,
             buf: Vec::new(),
         }
     }
@@ -370,6 +373,15 @@ impl<R: BufRead> ValuesReader<R> {
             self.line += 1;
             let line = self.line;
             self.bytes += buf.len() as u64 + 1;
+            // blank lines and comments count towards the next row's length, so an endless
+            // run of them stops (as in `PointReader`)
+            self.gap += buf.len() as u64 + 1;
+            if self.gap > self.limits.max_row_bytes as u64 {
+                let limit = self.limits.max_row_bytes;
+                return Some(Err(
+                    self.fail(Some(line), ValuesErrorKind::RowTooLong { limit })
+                ));
+            }
             match r {
                 Ok(true) => {}
                 Ok(false) => {
@@ -399,6 +411,7 @@ impl<R: BufRead> ValuesReader<R> {
             return Some(match parsed {
                 Ok((location, values, rays, gradients)) => {
                     self.rows += 1;
+                    self.gap = 0;
                     Ok(ValuesRow {
                         index: self.rows - 1,
                         line,
