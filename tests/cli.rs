@@ -166,10 +166,8 @@ fn commands_not_built_yet_are_unknown_subcommands() {
     // "not implemented" (issue 9). (`check` exists: tests/cli_check.rs.)
     let f = write_temp("cube.ext", CUBE_EXT);
     let f = f.to_str().expect("utf-8 path");
-    for args in [vec!["draw", f, "-o", "out.svg"]] {
-        let o = run(&args);
-        assert_one_line_error(&o, &[&format!("unrecognized subcommand '{}'", args[0])]);
-    }
+    let o = run(&["draw", f, "-o", "out.svg"]);
+    assert_one_line_error(&o, &["unrecognized subcommand 'draw'"]);
 }
 
 #[test]
