@@ -1,7 +1,7 @@
 //! Property tests of *your* implementation against the exact coordinates (feature
 //! `proptest`): [`check_implementation`] drives a function over random polytopes in 2–5D
 //! (from [`crate::strategies`]) and over interior, boundary, vertex and (optionally)
-//! exterior points of each, judges every polytope with [`compare`](super::compare), and on
+//! exterior points of each, judges every polytope with [`compare`], and on
 //! a failure shrinks to the smallest failing polytope (fewest vertices, lowest dimension,
 //! smallest coordinates — the strategies shrink the number of points, since a point set is
 //! a `proptest` `vec`, and every coordinate towards 0).
@@ -189,7 +189,7 @@ pub fn sample_points(
 /// Drives `f` — your implementation: the polytope (its vertices in
 /// [`Polytope::vertices`] order, which is the order of the returned values) and a point in
 /// `f64` — over random polytopes and points (see [`Config`]), judging each polytope with
-/// [`compare`](super::compare). `Ok(())` when every case passed; otherwise the smallest
+/// [`compare`]. `Ok(())` when every case passed; otherwise the smallest
 /// failing case after shrinking. A panic of `f` counts as a failure.
 ///
 /// Exterior points where the extension is undefined (on a facet hyperplane, at a pole) are
