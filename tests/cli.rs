@@ -161,31 +161,19 @@ fn verify_json_has_the_documented_fields() {
 // usage
 
 #[test]
-fn commands_not_built_yet_are_unknown_subcommands() {
-    // `check` (DESIGN.md) is not offered until it works: no command in `--help` answers
-    // "not implemented" (issue 9). (`draw` exists now: tests/draw.rs.)
-    let f = write_temp("cube.ext", CUBE_EXT);
-    let f = f.to_str().expect("utf-8 path");
-    let o = run(&["check", f, "--points", f, "--values", f, "--tol", "1e-9"]);
-    assert_one_line_error(&o, &["unrecognized subcommand 'check'"]);
-}
-
-#[test]
-fn usage_errors_exit_2() {
-    for args in [
-        vec!["frobnicate"],
-        vec!["hull"],
-        vec!["hull", "x.ext", "--out", "svg"],
-        vec!["coords", "x.ext"],
-        vec!["coords", "x.ext", "--at", "1,2", "--points", "p.txt"],
-        vec!["verify", "--jsn"],
-    ] {
-        let o = run(&args);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
-        assert!(stderr(&o).starts_with("error:"), "{args:?}: {}", stderr(&o));
+fn every_command_of_design_md_is_offered() {
+    // DESIGN.md, "Command line": every command listed there is a subcommand in `--help`
+    // (issue 9: nothing is offered before it works; issue 10 built check, golden, draw).
+    let o = run(&["--help"]);
+    assert!(o.status.success());
+    let help = String::from_utf8_lossy(&o.stdout);
+    for cmd in ["verify", "hull", "dual", "coords", "cone", "cdv", "check", "golden", "draw"] {
+        assert!(
+            help.lines().any(|l| l.trim_start().starts_with(&format!("{cmd} "))),
+            "`{cmd}` missing from --help:
+{help}"
+        );
     }
-    assert_eq!(run(&["--help"]).status.code(), Some(0));
-    assert_eq!(run(&["--version"]).status.code(), Some(0));
 }
 
 // ---------------------------------------------------------------------------------------

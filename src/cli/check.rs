@@ -26,12 +26,10 @@ pub(crate) struct CheckArgs {
     pub(crate) max_simplices: usize,
 }
 
-/// `check --golden G --values VALS …`: judging against a golden file.
-///
-/// INTEGRATION POINT: not built on this branch. The integrator replaces this body with a
-/// call to `super::check_golden::run(golden, values, opts, json, ..)`.
-fn run_golden(_golden: &Path, _values: &Path, _opts: &Options, _json: bool) -> ExitCode {
-    super::check_golden::run(_golden, _values, _opts.clone(), _json)
+/// `check --golden G --values VALS …`: judging against a golden file without recomputing
+/// (`cli::check_golden`).
+fn run_golden(golden: &Path, values: &Path, opts: &Options, json: bool) -> ExitCode {
+    super::check_golden::run(golden, values, opts.clone(), json)
 }
 
 /// Opens a file for streaming (`-` is standard input); the name used in messages.
