@@ -167,9 +167,12 @@ fn every_command_of_design_md_is_offered() {
     let o = run(&["--help"]);
     assert!(o.status.success());
     let help = String::from_utf8_lossy(&o.stdout);
-    for cmd in ["verify", "hull", "dual", "coords", "cone", "cdv", "check", "golden", "draw"] {
+    for cmd in [
+        "verify", "hull", "dual", "coords", "cone", "cdv", "check", "golden", "draw",
+    ] {
         assert!(
-            help.lines().any(|l| l.trim_start().starts_with(&format!("{cmd} "))),
+            help.lines()
+                .any(|l| l.trim_start().starts_with(&format!("{cmd} "))),
             "`{cmd}` missing from --help:
 {help}"
         );
