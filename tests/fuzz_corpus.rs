@@ -49,3 +49,23 @@ fn hull_seeds_decode_to_the_intended_cases() {
 fn cdv_corpus() {
     assert!(replay("cdv", polardual::fuzz::cdv) > 0);
 }
+
+#[test]
+fn hull_brute_corpus() {
+    assert!(replay("hull_brute", polardual::fuzz::hull_brute) > 0);
+}
+
+#[test]
+fn wachspress_corpus() {
+    assert!(replay("wachspress", polardual::fuzz::wachspress) > 0);
+}
+
+#[test]
+fn f64_corpus() {
+    assert!(replay("f64", polardual::fuzz::float) > 0);
+}
+
+#[test]
+fn cone_corpus() {
+    assert!(replay("cone", polardual::fuzz::cone) > 0);
+}
