@@ -20,7 +20,8 @@ cargo fuzz build "${flags[@]}"
 
 bin=target/x86_64-unknown-linux-gnu/release
 mkdir -p "$OUT"
-for target in $(cargo fuzz list); do
+# example_* targets are templates for users (see fuzz/fuzz_targets/example_user.rs)
+for target in $(cargo fuzz list | grep -v "^example_"); do
     cp "$bin/$target" "$OUT/"
     if [ -d "corpus/$target" ] && [ -n "$(ls -A "corpus/$target")" ]; then
         rm -f "$OUT/${target}_seed_corpus.zip"

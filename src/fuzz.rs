@@ -463,7 +463,7 @@ fn det_i(m: &[Vec<i128>]) -> i128 {
                             .collect()
                     })
                     .collect();
-                let s = if j % 2 == 0 { 1 } else { -1 };
+                let s = if j.is_multiple_of(2) { 1 } else { -1 };
                 s * m[0][j] * det_i(&minor)
             })
             .sum(),
@@ -539,7 +539,7 @@ fn brute_facets(rows: &[Vec<i128>]) -> Vec<Vec<i128>> {
                             .collect()
                     })
                     .collect();
-                let sign = if (m - 1 + j) % 2 == 0 { 1 } else { -1 };
+                let sign = if (m - 1 + j).is_multiple_of(2) { 1 } else { -1 };
                 sign * det_i(&minor)
             })
             .collect();
