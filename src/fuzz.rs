@@ -1143,10 +1143,15 @@ fn within(exact: &Rational, got: f64, bound: f64) -> bool {
 ///
 /// Also: the fast path and the `WideF64` route give the same numbers bit for bit (with
 /// gradients), as the library promises; and scaling the polytope and the point by `2^k`
-/// (`k` from a byte, `−128..=127`) gives the same coordinates bit for bit, or a refusal
-/// (the slacks scale by `2^k` exactly, the primitive facet normals and the closed-form
-/// coefficients do not change, and every operation of the unbounded-exponent evaluation
-/// commutes with an exact power of two).
+/// (`k` from a byte, `0..=127`) gives the same coordinates bit for bit, or a refusal
+/// (the slacks scale by `2^k` exactly; the facet rows `(b, a)` are made primitive and
+/// `a` already is, so the normals, their order and the closed-form coefficients do not
+/// change; and every operation of the unbounded-exponent evaluation commutes with an
+/// exact power of two). Shrinking (`k < 0`) is not such an identity: the primitive row
+/// of a shrunk facet has `b = 1` and a normal scaled by a facet-dependent factor, the
+/// facets may come in another order, and the products `Π ℓ_f` are then rounded in
+/// another order (the campaign found a last-bit difference at `k = −56`, kept as the
+/// test `f64_shrinking_is_not_bitwise_invariant`).
 ///
 /// # Panics
 /// On an error beyond the bound, a refusal, or a difference between the routes.
@@ -1244,12 +1249,8 @@ pub fn float(data: &[u8]) {
         );
     }
     // scaling by an exact power of two
-    let k = rest.get(24).copied().unwrap_or(0) as i8 as i32;
-    let s = if k >= 0 {
-        pow2(k)
-    } else {
-        Rational::one().div(&pow2(-k))
-    };
+    let k = (rest.get(24).copied().unwrap_or(0) % 128) as i32;
+    let s = pow2(k);
     let scale = |v: &[Rational]| -> Vec<Rational> { v.iter().map(|c| c.mul(&s)).collect() };
     let rows: Vec<Generator<Rational>> = verts.iter().map(|v| Generator::Point(scale(v))).collect();
     let q = Polytope::from_generators(&rows).expect("a scaled polytope");
@@ -1284,7 +1285,9 @@ fn pow2(k: i32) -> Rational {
 /// dropped. The rest gives the vector: byte 0 picks an arbitrary vector (coordinates
 /// `b % 9 − 4`), a positive combination of the rays on one brute-force facet (a boundary
 /// vector, when the cone is pointed), of all rays, or a positive multiple of one ray.
-fn decode_cone(data: &[u8]) -> Option<(usize, Vec<Vec<i128>>, Vec<i128>)> {
+/// Returns the dimension, the rays and the vector; `None` when the bytes run out or no
+/// ray is left.
+pub fn decode_cone(data: &[u8]) -> Option<(usize, Vec<Vec<i128>>, Vec<i128>)> {
     let (&head, rest) = data.split_first()?;
     let (&count, rest) = rest.split_first()?;
     let d = 2 + (head % 3) as usize;
@@ -1304,6 +1307,9 @@ fn decode_cone(data: &[u8]) -> Option<(usize, Vec<Vec<i128>>, Vec<i128>)> {
             continue;
         }
         rays.push(r);
+    }
+    if rays.is_empty() {
+        return None;
     }
     let at = |i: usize| tail.get(i).copied().unwrap_or(0);
     let combo = |which: &[usize]| -> Vec<i128> {
