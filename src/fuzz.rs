@@ -771,6 +771,7 @@ pub enum PointKind {
 ///
 /// ```
 /// use polardual::fuzz::{decode_point, decode_polytope, PointKind};
+/// use polardual::{Rational, Scalar};
 /// // d = 2, 3 points: (0,0), (3,0), (0,3) (byte b gives b % 7 − 3)
 /// let bytes = [0, 0, 3, 3, 6, 3, 3, 6, /* the point: */ 0, 1, 1, 1];
 /// let (p, rest) = decode_polytope(&bytes).unwrap();
@@ -779,7 +780,7 @@ pub enum PointKind {
 /// assert_eq!(kind, PointKind::Interior);
 /// let c = p.wachspress().coordinates(&x, &Default::default()).unwrap();
 /// // equal weights 2, 2, 2 on the three vertices: the centroid, b = (1/3, 1/3, 1/3)
-/// assert!(c.coordinates.iter().all(|b| *b == polardual::Rational::from_ratio(1, 3)));
+/// assert!(c.coordinates.iter().all(|b| *b == Rational::from_ratio(1, 3)));
 /// ```
 pub fn decode_polytope(data: &[u8]) -> Option<(Polytope<Rational>, &[u8])> {
     let (&head, rest) = data.split_first()?;
