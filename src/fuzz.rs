@@ -29,9 +29,11 @@ pub fn parse(data: &[u8]) {
     golden_round_trip(data);
 }
 
-/// The hook of [`parse`] for the golden-file reader and writer (`polardual::oracle::golden`,
-/// added by the integrator as one call here). Empty until then.
-pub fn golden_round_trip(_data: &[u8]) {}
+/// The golden-file reader and writer on arbitrary bytes: no panic, and a file that parses
+/// is written back and parses to an equal value ([`crate::oracle::golden::fuzz_roundtrip`]).
+pub fn golden_round_trip(data: &[u8]) {
+    crate::oracle::golden::fuzz_roundtrip(data);
+}
 
 /// A small parsed polytope, built, written by the crate's writers and read back.
 fn polytope_round_trip(data: &[u8]) {
