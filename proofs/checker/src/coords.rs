@@ -1,7 +1,7 @@
 //! `polardual coords --json` output: partition of unity, linear precision (with rays),
 //! weights proportional to coordinates, signs by location, redundant rows, gradients.
 
-use crate::json::{self, show, Read};
+use crate::json::{self, show, show_vec, Read};
 use crate::{Kind, Outcome};
 use num_rational::BigRational;
 use num_traits::{One, Zero};
@@ -55,6 +55,65 @@ pub struct Coords {
     pub points: Vec<Point>,
 }
 
+/// The fields a point has both in a `coords --json` document and in a golden file, read
+/// in this order with the same paths in the messages.
+pub(crate) struct PointFields {
+    /// `x`.
+    pub x: Vec<BigRational>,
+    /// `location`.
+    pub location: Location,
+    /// `weights`.
+    pub weights: Vec<BigRational>,
+    /// `coordinates`.
+    pub coordinates: Vec<BigRational>,
+}
+
+/// Reads `x`, `location`, `weights` and `coordinates` of the point object `po` at `path`
+/// (`points[k]`).
+///
+/// # Errors
+/// A missing field, a wrong JSON type, a bad number, an unknown location.
+pub(crate) fn read_point_fields(po: &Map<String, Value>, path: &str) -> Read<PointFields> {
+    let sub = |name: &str| format!("{path}.{name}");
+    let x = json::rational_vec(json::field(po, "x", path)?, &sub("x"))?;
+    let loc = json::string(json::field(po, "location", path)?, &sub("location"))?;
+    let location = match loc {
+        "interior" => Location::Interior,
+        "boundary" => Location::Boundary,
+        "vertex" => Location::Vertex,
+        "exterior" => Location::Exterior,
+        other => {
+            return Err(json::Malformed(format!(
+                "{path}.location: {other:?} is not interior, boundary, vertex or exterior"
+            )))
+        }
+    };
+    let weights = json::rational_vec(json::field(po, "weights", path)?, &sub("weights"))?;
+    let coordinates =
+        json::rational_vec(json::field(po, "coordinates", path)?, &sub("coordinates"))?;
+    Ok(PointFields {
+        x,
+        location,
+        weights,
+        coordinates,
+    })
+}
+
+/// Reads the optional `gradients` of the point object `po` at `path`: absent or null is
+/// `None`.
+///
+/// # Errors
+/// A wrong JSON type or a bad number.
+pub(crate) fn read_gradients(
+    po: &Map<String, Value>,
+    path: &str,
+) -> Read<Option<Vec<Vec<BigRational>>>> {
+    match po.get("gradients") {
+        None | Some(Value::Null) => Ok(None),
+        Some(v) => Ok(Some(json::rational_rows(v, &format!("{path}.gradients"))?)),
+    }
+}
+
 /// Read the document.
 ///
 /// # Errors
@@ -78,22 +137,12 @@ pub fn read(o: &Map<String, Value>) -> Read<Coords> {
         let path = format!("points[{k}]");
         let po = json::object(p, &path)?;
         let sub = |name: &str| format!("{path}.{name}");
-        let x = json::rational_vec(json::field(po, "x", &path)?, &sub("x"))?;
-        let loc = json::string(json::field(po, "location", &path)?, &sub("location"))?;
-        let location = match loc {
-            "interior" => Location::Interior,
-            "boundary" => Location::Boundary,
-            "vertex" => Location::Vertex,
-            "exterior" => Location::Exterior,
-            other => {
-                return Err(json::Malformed(format!(
-                    "{path}.location: {other:?} is not interior, boundary, vertex or exterior"
-                )))
-            }
-        };
-        let weights = json::rational_vec(json::field(po, "weights", &path)?, &sub("weights"))?;
-        let coordinates =
-            json::rational_vec(json::field(po, "coordinates", &path)?, &sub("coordinates"))?;
+        let PointFields {
+            x,
+            location,
+            weights,
+            coordinates,
+        } = read_point_fields(po, &path)?;
         let ray_weights = match po.get("ray_weights") {
             None | Some(Value::Null) => None,
             Some(v) => Some(json::rational_vec(v, &sub("ray_weights"))?),
@@ -107,10 +156,7 @@ pub fn read(o: &Map<String, Value>) -> Read<Coords> {
             None | Some(Value::Null) => None,
             Some(v) => Some(json::rational_vec(v, &sub("ray_coordinates"))?),
         };
-        let gradients = match po.get("gradients") {
-            None | Some(Value::Null) => None,
-            Some(v) => Some(json::rational_rows(v, &sub("gradients"))?),
-        };
+        let gradients = read_gradients(po, &path)?;
         points.push(Point {
             x,
             location,
@@ -142,11 +188,6 @@ pub fn check(o: &Map<String, Value>) -> Read<Outcome> {
         summary,
         failures,
     })
-}
-
-fn show_vec(v: &[BigRational]) -> String {
-    let parts: Vec<String> = v.iter().map(show).collect();
-    format!("({})", parts.join(", "))
 }
 
 /// All the checks: `(summary, failures)`.

@@ -7,7 +7,9 @@
 //! Read with this crate's own JSON helpers and `num-rational`; nothing is shared with
 //! polardual's reader.
 
-use crate::json::{self, dot, show, Malformed, Read};
+pub use crate::coords::Location;
+use crate::coords::{read_gradients, read_point_fields, PointFields};
+use crate::json::{self, dot, show, show_vec, Malformed, Read};
 use crate::{Kind, Outcome};
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
@@ -18,19 +20,6 @@ pub const GOLDEN_FORMAT: &str = "polardual-golden";
 
 /// The only version this checker reads.
 pub const GOLDEN_VERSION: usize = 1;
-
-/// Where a point lies, as written.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Location {
-    /// Strictly inside.
-    Interior,
-    /// On the boundary, not a vertex.
-    Boundary,
-    /// At a vertex.
-    Vertex,
-    /// Outside.
-    Exterior,
-}
 
 /// One point of the golden file.
 #[derive(Clone, Debug)]
@@ -127,29 +116,17 @@ pub fn read(o: &Map<String, Value>) -> Read<Golden> {
         let path = format!("points[{k}]");
         let po = json::object(v, &path)?;
         let sub = |name: &str| format!("{path}.{name}");
-        let x = json::rational_vec(json::field(po, "x", &path)?, &sub("x"))?;
-        let location = match json::string(json::field(po, "location", &path)?, &sub("location"))? {
-            "interior" => Location::Interior,
-            "boundary" => Location::Boundary,
-            "vertex" => Location::Vertex,
-            "exterior" => Location::Exterior,
-            other => {
-                return Err(Malformed(format!(
-                    "{path}.location: {other:?} is not interior, boundary, vertex or exterior"
-                )))
-            }
-        };
-        let weights = json::rational_vec(json::field(po, "weights", &path)?, &sub("weights"))?;
-        let coordinates =
-            json::rational_vec(json::field(po, "coordinates", &path)?, &sub("coordinates"))?;
+        let PointFields {
+            x,
+            location,
+            weights,
+            coordinates,
+        } = read_point_fields(po, &path)?;
         let ray_coordinates = match po.get("ray_coordinates") {
             None => Vec::new(),
             Some(v) => json::rational_vec(v, &sub("ray_coordinates"))?,
         };
-        let gradients = match po.get("gradients") {
-            None | Some(Value::Null) => None,
-            Some(v) => Some(json::rational_rows(v, &sub("gradients"))?),
-        };
+        let gradients = read_gradients(po, &path)?;
         points.push(Point {
             x,
             location,
@@ -184,11 +161,6 @@ pub fn check(o: &Map<String, Value>) -> Read<Outcome> {
         summary,
         failures,
     })
-}
-
-fn show_vec(v: &[BigRational]) -> String {
-    let parts: Vec<String> = v.iter().map(show).collect();
-    format!("({})", parts.join(", "))
 }
 
 /// Shapes of the polytope section; the first problem, if any.

@@ -211,6 +211,12 @@ pub fn show(x: &BigRational) -> String {
     }
 }
 
+/// A vector as `(a, b, ...)` in the output syntax, for failure messages.
+pub fn show_vec(v: &[BigRational]) -> String {
+    let parts: Vec<String> = v.iter().map(show).collect();
+    format!("({})", parts.join(", "))
+}
+
 /// `Σ_k a_k b_k`.
 pub fn dot(a: &[BigRational], b: &[BigRational]) -> BigRational {
     a.iter()
