@@ -579,24 +579,47 @@ fn dual_2d<Q: ExactScalar>(p: &Polytope<Q>, pd: &PolarDual<Q>, b: &[Q]) -> Strin
             );
         }
     }
+    close_dual_panel(
+        &mut out,
+        &right,
+        rx,
+        4.0,
+        "p_f = a_f / ℓ_f(x), one per edge f of P; red: the origin (x); label i: the pyramid of v_i",
+        &legend_svg,
+    );
+    out
+}
+
+/// Ends the dual panel whose frame is `right` (left edge `rx`) and the picture: the
+/// origin (the point x) as a red dot of radius `origin_r`, the scale bar, the `caption`
+/// under the panel, the panel's `</g>`, the legend and `</svg>`. Shared by the 2D picture
+/// and the 3D wireframes.
+fn close_dual_panel(
+    out: &mut String,
+    right: &Frame,
+    rx: f64,
+    origin_r: f64,
+    caption: &str,
+    legend_svg: &str,
+) {
     let (ox, oy) = right.map(0.0, 0.0);
     let _ = writeln!(
         out,
-        "<circle id=\"origin\" cx=\"{}\" cy=\"{}\" r=\"4\" fill=\"#d62728\"/>",
+        "<circle id=\"origin\" cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"#d62728\"/>",
         svg::num(ox),
-        svg::num(oy)
+        svg::num(oy),
+        svg::num(origin_r)
     );
-    svg::scale_bar(&mut out, &right, rx + 12.0, TOP + PANEL - 14.0, PANEL);
+    svg::scale_bar(out, right, rx + 12.0, TOP + PANEL - 14.0, PANEL);
     let _ = writeln!(
         out,
-        "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#555555\">p_f = a_f / ℓ_f(x), one per edge f of P; red: the origin (x); label i: the pyramid of v_i</text>",
+        "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#555555\">{caption}</text>",
         svg::num(rx),
         svg::num(TOP + PANEL + 14.0)
     );
     out.push_str("</g>\n");
-    out.push_str(&legend_svg);
+    out.push_str(legend_svg);
     out.push_str("</svg>\n");
-    out
 }
 
 /// The mean of the points.

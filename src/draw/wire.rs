@@ -1,7 +1,10 @@
 //! 3D: orthographic wireframes of `P` and `d[P − x]` seen from [`super::VIEW_DIRECTION`].
 
 use super::svg::{self, Frame};
-use super::{header, legend, point_text, to_f64, MAX_LABELLED, PANEL, TOP, VIEW_DIRECTION, WIDTH};
+use super::{
+    close_dual_panel, header, legend, point_text, to_f64, MAX_LABELLED, PANEL, TOP, VIEW_DIRECTION,
+    WIDTH,
+};
 use crate::dual::PolarDual;
 use crate::polytope::Polytope;
 use crate::scalar::{ExactScalar, Scalar};
@@ -295,22 +298,13 @@ pub(crate) fn dual_3d<Q: ExactScalar>(p: &Polytope<Q>, pd: &PolarDual<Q>, b: &[Q
             );
         }
     }
-    let (ox, oy) = right.map(0.0, 0.0);
-    let _ = writeln!(
-        out,
-        "<circle id=\"origin\" cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#d62728\"/>",
-        svg::num(ox),
-        svg::num(oy)
+    close_dual_panel(
+        &mut out,
+        &right,
+        rx,
+        3.5,
+        "p_f = a_f / ℓ_f(x), one per facet f of P; red: the origin (x); label i: the facet F*_i of v_i",
+        &legend_svg,
     );
-    svg::scale_bar(&mut out, &right, rx + 12.0, TOP + PANEL - 14.0, PANEL);
-    let _ = writeln!(
-        out,
-        "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#555555\">p_f = a_f / ℓ_f(x), one per facet f of P; red: the origin (x); label i: the facet F*_i of v_i</text>",
-        svg::num(rx),
-        svg::num(TOP + PANEL + 14.0)
-    );
-    out.push_str("</g>\n");
-    out.push_str(&legend_svg);
-    out.push_str("</svg>\n");
     out
 }
