@@ -1006,6 +1006,29 @@ fn dot(a: &[Rational], b: &[Rational]) -> Rational {
     s
 }
 
+/// `Σ_k v_k`.
+fn total(v: &[Rational]) -> Rational {
+    let mut s = Rational::zero();
+    for q in v {
+        s.add_assign(q);
+    }
+    s
+}
+
+/// The first of the row indices `rows` whose entry of `values` is not zero.
+fn first_nonzero(rows: &[usize], values: &[Rational]) -> Option<usize> {
+    rows.iter().copied().find(|&i| !values[i].is_zero())
+}
+
+/// `acc += Σ_k coefs_k rows_k` (rows and coefficients zipped, entries zipped with `acc`).
+fn add_combination(acc: &mut [Rational], coefs: &[Rational], rows: &[Vec<Rational>]) {
+    for (c, row) in coefs.iter().zip(rows) {
+        for (a, r) in acc.iter_mut().zip(row) {
+            a.add_mul_assign(c, r);
+        }
+    }
+}
+
 fn show(v: &[Rational]) -> String {
     let parts: Vec<String> = v.iter().map(|q| snippet(&exact_string(q))).collect();
     format!("({})", parts.join(", "))
@@ -1370,10 +1393,7 @@ fn read_point(
     }
 
     // partition of unity
-    let mut sum = Rational::zero();
-    for c in &coordinates {
-        sum.add_assign(c);
-    }
+    let sum = total(&coordinates);
     if sum != Rational::one() {
         return err_at(
             cn.line,
@@ -1385,10 +1405,7 @@ fn read_point(
         );
     }
     // weights proportional to the coordinates: b_i = w_i / Σ w
-    let mut wsum = Rational::zero();
-    for w in &weights {
-        wsum.add_assign(w);
-    }
+    let wsum = total(&weights);
     if wsum.is_zero() {
         return err_at(wn.line, &wp, "the weights sum to 0");
     }
@@ -1400,22 +1417,14 @@ fn read_point(
         );
     }
     // redundant rows have coordinate 0
-    if let Some(&i) = poly
-        .redundant_vertices
-        .iter()
-        .find(|&&i| !coordinates[i].is_zero())
-    {
+    if let Some(i) = first_nonzero(&poly.redundant_vertices, &coordinates) {
         return err_at(
             cn.line,
             &cp,
             format!("coordinates[{i}] belongs to a redundant vertex row and must be 0"),
         );
     }
-    if let Some(&j) = poly
-        .redundant_rays
-        .iter()
-        .find(|&&j| !ray_coordinates[j].is_zero())
-    {
+    if let Some(j) = first_nonzero(&poly.redundant_rays, &ray_coordinates) {
         return err_at(
             line,
             &format!("{path}.ray_coordinates"),
@@ -1424,16 +1433,8 @@ fn read_point(
     }
     // linear precision: Σ b_i v_i + Σ c_j r_j = x
     let mut rec = vec![Rational::zero(); d];
-    for (b, v) in coordinates.iter().zip(&poly.vertices) {
-        for (acc, vk) in rec.iter_mut().zip(v) {
-            acc.add_mul_assign(b, vk);
-        }
-    }
-    for (c, r) in ray_coordinates.iter().zip(&poly.rays) {
-        for (acc, rk) in rec.iter_mut().zip(r) {
-            acc.add_mul_assign(c, rk);
-        }
-    }
+    add_combination(&mut rec, &coordinates, &poly.vertices);
+    add_combination(&mut rec, &ray_coordinates, &poly.rays);
     if rec != x {
         return err_at(
             cn.line,
