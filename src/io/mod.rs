@@ -328,28 +328,7 @@ pub fn read_file_with<Q: ExactScalar>(
     path: &Path,
     limits: &ReadLimits,
 ) -> Result<Parsed<Q>, IoError> {
-    let stdin = path.as_os_str() == "-";
-    let file = if stdin {
-        "<stdin>".to_string()
-    } else {
-        path.display().to_string()
-    };
-    let read = if stdin {
-        read_bounded(std::io::stdin().lock(), limits.max_file_bytes)
-    } else {
-        match std::fs::File::open(path) {
-            Ok(f) => {
-                if f.metadata().is_ok_and(|m| m.is_dir()) {
-                    return Err(IoError::Read {
-                        file,
-                        source: std::io::Error::other("is a directory"),
-                    });
-                }
-                read_bounded(f, limits.max_file_bytes)
-            }
-            Err(source) => return Err(IoError::Read { file, source }),
-        }
-    };
+    let (file, read) = output::read_path_bounded(path, limits.max_file_bytes);
     let bytes = match read {
         Ok(b) => b,
         Err(ReadError::TooLarge { limit }) => return Err(IoError::TooLarge { file, limit }),

@@ -251,6 +251,25 @@ pub enum ReadError {
     Io(#[from] std::io::Error),
 }
 
+/// Reads the file at `path` (`-`: standard input) with [`read_bounded`] under `limit`.
+/// Returns the name to show for it (`<stdin>` or the path) with the bytes or the error; a
+/// directory and a file that does not open are [`ReadError::Io`].
+pub(crate) fn read_path_bounded(path: &Path, limit: u64) -> (String, Result<Vec<u8>, ReadError>) {
+    if path.as_os_str() == "-" {
+        let read = read_bounded(std::io::stdin().lock(), limit);
+        return ("<stdin>".to_string(), read);
+    }
+    let file = path.display().to_string();
+    let read = match File::open(path) {
+        Ok(f) if f.metadata().is_ok_and(|m| m.is_dir()) => {
+            Err(ReadError::Io(std::io::Error::other("is a directory")))
+        }
+        Ok(f) => read_bounded(f, limit),
+        Err(source) => Err(ReadError::Io(source)),
+    };
+    (file, read)
+}
+
 /// Reads all of `src`, counting bytes as they arrive: stops with
 /// [`ReadError::TooLarge`] as soon as more than `limit` bytes have arrived (so a pipe or a
 /// device such as `/dev/zero` cannot exhaust memory), and with [`ReadError::Binary`] at

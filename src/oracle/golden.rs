@@ -37,7 +37,8 @@
 //! ```
 
 use crate::io::{
-    exact_string, parse_number_with, read_bounded, InputOrder, NumberLimits, ReadError, Rows,
+    exact_string, output::read_path_bounded, parse_number_with, InputOrder, NumberLimits,
+    ReadError, Rows,
 };
 use crate::polytope::{Generator, Inequality, Polytope};
 use crate::scalar::{ExactInt, ExactScalar, Int, Rational, Scalar};
@@ -1530,33 +1531,12 @@ fn read_point(
 }
 
 /// Reads and validates a golden file, at most `max_bytes` bytes counted as they arrive
-/// ([`read_bounded`]); the path `-` is standard input.
+/// ([`read_bounded`](crate::io::read_bounded)); the path `-` is standard input.
 ///
 /// # Errors
 /// [`GoldenFileError`], whose `Display` names the file and, for content errors, the line.
 pub fn read_golden_file(path: &Path, max_bytes: u64) -> Result<GoldenFile, GoldenFileError> {
-    let stdin = path.as_os_str() == "-";
-    let file = if stdin {
-        "<stdin>".to_string()
-    } else {
-        path.display().to_string()
-    };
-    let read = if stdin {
-        read_bounded(std::io::stdin().lock(), max_bytes)
-    } else {
-        match std::fs::File::open(path) {
-            Ok(f) => {
-                if f.metadata().is_ok_and(|m| m.is_dir()) {
-                    return Err(GoldenFileError::Read {
-                        file,
-                        source: std::io::Error::other("is a directory"),
-                    });
-                }
-                read_bounded(f, max_bytes)
-            }
-            Err(source) => return Err(GoldenFileError::Read { file, source }),
-        }
-    };
+    let (file, read) = read_path_bounded(path, max_bytes);
     let bytes = match read {
         Ok(b) => b,
         Err(ReadError::TooLarge { limit }) => {
