@@ -32,26 +32,6 @@ fn run_golden(golden: &Path, values: &Path, opts: &Options, json: bool) -> ExitC
     super::check_golden::run(golden, values, opts.clone(), json)
 }
 
-/// Opens a file for streaming (`-` is standard input); the name used in messages.
-fn open(path: &Path) -> Result<(String, Box<dyn BufRead>), ExitCode> {
-    if path.as_os_str() == "-" {
-        return Ok((
-            "<stdin>".to_string(),
-            Box::new(std::io::BufReader::new(std::io::stdin().lock())),
-        ));
-    }
-    match std::fs::File::open(path) {
-        Ok(f) => Ok((
-            path.display().to_string(),
-            Box::new(std::io::BufReader::with_capacity(1 << 16, f)),
-        )),
-        Err(e) => Err(usage_error(&format!(
-            "{}: cannot read: {e}",
-            path.display()
-        ))),
-    }
-}
-
 /// The lockstep reader of a values file (VALS or GRADS): the next row for the point at
 /// `pts_at` (`PTS:LINE`), or the one `error:` line naming both files.
 struct Lockstep {
@@ -63,7 +43,7 @@ struct Lockstep {
 
 impl Lockstep {
     fn new(path: &Path) -> Result<Self, ExitCode> {
-        let (name, src) = open(path)?;
+        let (name, src) = open_stream(path)?;
         Ok(Lockstep {
             reader: ValuesReader::new(&name, src),
             name,
@@ -140,7 +120,7 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
         Ok(e) => e,
         Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
     };
-    let (pts_name, pts_src) = match open(pts) {
+    let (pts_name, pts_src) = match open_stream(pts) {
         Ok(x) => x,
         Err(code) => return code,
     };

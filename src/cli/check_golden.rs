@@ -3,13 +3,12 @@
 //! recomputing anything. The golden file is read whole (bounded by `--max-input-bytes`)
 //! and validated; VALS is streamed row by row, in lockstep with the golden's points.
 
-use super::common::{emit, usage_error, Limits, LIMITS};
+use super::common::{emit, open_stream, usage_error, Limits, LIMITS};
 use super::coords::progress_bar;
 use polardual::oracle::golden::read_golden_file;
 use polardual::oracle::{Judge, Options, Sample, ValuesReader};
 use polardual::{Rational, Scalar};
 
-use std::io::BufRead;
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -32,22 +31,12 @@ pub(crate) fn run(golden: &Path, values: &Path, opts: Options, json: bool) -> Ex
         golden.display().to_string()
     };
     let g = &file.golden;
-    let (vname, src): (String, Box<dyn BufRead>) = if values.as_os_str() == "-" {
-        if golden.as_os_str() == "-" {
-            return usage_error("--golden and --values cannot both be standard input");
-        }
-        (
-            "<stdin>".to_string(),
-            Box::new(std::io::BufReader::new(std::io::stdin().lock())),
-        )
-    } else {
-        match std::fs::File::open(values) {
-            Ok(f) => (
-                values.display().to_string(),
-                Box::new(std::io::BufReader::with_capacity(1 << 16, f)),
-            ),
-            Err(e) => return usage_error(&format!("{}: cannot read: {e}", values.display())),
-        }
+    if values.as_os_str() == "-" && golden.as_os_str() == "-" {
+        return usage_error("--golden and --values cannot both be standard input");
+    }
+    let (vname, src) = match open_stream(values) {
+        Ok(x) => x,
+        Err(code) => return code,
     };
     let n = g.polytope.vertices.len();
     let r = g.polytope.rays.len();

@@ -3,7 +3,7 @@
 
 use polardual::io::{self, Kind, Parsed};
 use polardual::{Polytope, PolytopeError, Rational};
-use std::io::Write;
+use std::io::{BufRead, Write};
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -54,6 +54,27 @@ pub(crate) fn parse_point(
 pub(crate) fn usage_error(msg: &str) -> ExitCode {
     eprintln!("error: {msg}");
     ExitCode::from(2)
+}
+
+/// Opens a file for streaming (`-` is standard input): the name used in messages and a
+/// buffered reader; a file that does not open is the one `error:` line and status 2.
+pub(crate) fn open_stream(path: &Path) -> Result<(String, Box<dyn BufRead>), ExitCode> {
+    if path.as_os_str() == "-" {
+        return Ok((
+            "<stdin>".to_string(),
+            Box::new(std::io::BufReader::new(std::io::stdin().lock())),
+        ));
+    }
+    match std::fs::File::open(path) {
+        Ok(f) => Ok((
+            path.display().to_string(),
+            Box::new(std::io::BufReader::with_capacity(1 << 16, f)),
+        )),
+        Err(e) => Err(usage_error(&format!(
+            "{}: cannot read: {e}",
+            path.display()
+        ))),
+    }
 }
 
 /// Reads FILE and builds the exact polytope; on failure prints the one `error:` line and

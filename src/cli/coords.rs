@@ -8,7 +8,7 @@ use polardual::io::print::Print;
 use polardual::io::report::{self, CoordsFormat};
 use polardual::io::{InputOrder, Parsed, PointReader};
 use polardual::Rational;
-use std::io::{BufRead, BufWriter, IsTerminal, Write};
+use std::io::{BufWriter, IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -153,19 +153,9 @@ pub(crate) fn coords_run<T: Print>(
     let Some(pts) = &a.points else {
         return usage_error("coords needs --at X or --points PTS");
     };
-    let (name, src): (String, Box<dyn BufRead>) = if pts.as_os_str() == "-" {
-        (
-            "<stdin>".to_string(),
-            Box::new(std::io::BufReader::new(std::io::stdin().lock())),
-        )
-    } else {
-        match std::fs::File::open(pts) {
-            Ok(f) => (
-                pts.display().to_string(),
-                Box::new(std::io::BufReader::with_capacity(1 << 16, f)),
-            ),
-            Err(e) => return usage_error(&format!("{}: cannot read: {e}", pts.display())),
-        }
+    let (name, src) = match open_stream(pts) {
+        Ok(x) => x,
+        Err(code) => return code,
     };
     let bar = progress_bar(pts);
     let mut reader = PointReader::<_, Rational>::new(&name, src, Some(d));

@@ -1,7 +1,7 @@
 //! `golden FILE --points PTS -o OUT.json [--gradient] [--extend] [--note TEXT]...`: an exact
 //! golden file (`docs/GOLDEN.md`), written atomically, the points streamed from PTS.
 
-use super::common::{load, usage_error};
+use super::common::{load, open_stream, usage_error};
 use super::coords::{coord_error_message, point_origin, progress_bar};
 use polardual::io::{check_output, write_atomic, InputOrder, PointReader};
 use polardual::oracle::golden::{
@@ -9,7 +9,6 @@ use polardual::oracle::golden::{
     Provenance,
 };
 use polardual::Rational;
-use std::io::BufRead;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -40,19 +39,9 @@ pub(crate) fn golden(a: &GoldenArgs) -> ExitCode {
         Ok(e) => e,
         Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
     };
-    let (name, src): (String, Box<dyn BufRead>) = if a.points.as_os_str() == "-" {
-        (
-            "<stdin>".to_string(),
-            Box::new(std::io::BufReader::new(std::io::stdin().lock())),
-        )
-    } else {
-        match std::fs::File::open(&a.points) {
-            Ok(f) => (
-                a.points.display().to_string(),
-                Box::new(std::io::BufReader::with_capacity(1 << 16, f)),
-            ),
-            Err(e) => return usage_error(&format!("{}: cannot read: {e}", a.points.display())),
-        }
+    let (name, src) = match open_stream(&a.points) {
+        Ok(x) => x,
+        Err(code) => return code,
     };
     let head = Golden {
         polardual: env!("CARGO_PKG_VERSION").to_string(),
