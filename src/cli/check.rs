@@ -6,7 +6,7 @@
 
 use super::common::*;
 use super::coords::{coord_error_message, progress_bar};
-use polardual::io::{InputOrder, PointReader};
+use polardual::io::PointReader;
 use polardual::oracle::{Judge, Options, OracleError, Sample, ValuesReader, ValuesRow};
 use polardual::wachspress::Location;
 use polardual::{Rational, Scalar};
@@ -111,14 +111,14 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
             "check: at most one of --points, --values, --gradients can be - (standard input)",
         );
     }
-    let (parsed, p) = match load(file) {
+    let Loaded {
+        parsed,
+        p: _,
+        order,
+        eval,
+    } = match load_wachspress(file, a.max_simplices) {
         Ok(x) => x,
         Err(code) => return code,
-    };
-    let order = InputOrder::new(&p, &parsed.rows);
-    let eval = match p.try_wachspress(a.max_simplices) {
-        Ok(e) => e,
-        Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
     };
     let (pts_name, pts_src) = match open_stream(pts) {
         Ok(x) => x,

@@ -1,7 +1,8 @@
 //! What every command shares: reading FILE with the command line's limits, the one
 //! `error:` line, writing to standard output, and a progress bar on a terminal.
 
-use polardual::io::{self, Kind, Parsed};
+use polardual::io::{self, InputOrder, Kind, Parsed};
+use polardual::wachspress::Wachspress;
 use polardual::{Polytope, PolytopeError, Rational};
 use std::io::{BufRead, Write};
 use std::path::Path;
@@ -75,6 +76,36 @@ pub(crate) fn open_stream(path: &Path) -> Result<(String, Box<dyn BufRead>), Exi
             path.display()
         ))),
     }
+}
+
+/// FILE read and built, with its input order and its exact Wachspress evaluator
+/// ([`load_wachspress`]).
+pub(crate) struct Loaded {
+    /// What the reader returned.
+    pub parsed: Parsed<Rational>,
+    /// The exact polytope.
+    pub p: Polytope<Rational>,
+    /// The input order of its vertex and ray rows.
+    pub order: InputOrder<Rational>,
+    /// The evaluator.
+    pub eval: Wachspress<Rational>,
+}
+
+/// [`load`], then the input order and the evaluator with at most `max_simplices`
+/// simplices; on failure prints the one `error:` line (naming FILE) and returns status 2.
+pub(crate) fn load_wachspress(file: &Path, max_simplices: usize) -> Result<Loaded, ExitCode> {
+    let (parsed, p) = load(file)?;
+    let order = InputOrder::new(&p, &parsed.rows);
+    let eval = match p.try_wachspress(max_simplices) {
+        Ok(e) => e,
+        Err(e) => return Err(usage_error(&format!("{}: {e}", parsed.file))),
+    };
+    Ok(Loaded {
+        parsed,
+        p,
+        order,
+        eval,
+    })
 }
 
 /// Reads FILE and builds the exact polytope; on failure prints the one `error:` line and

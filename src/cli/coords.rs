@@ -91,14 +91,14 @@ impl Sink {
 
 /// `coords FILE (--at X | --points PTS) [--gradient] [--f64] [--extend] [--json]`.
 pub(crate) fn coords(a: &CoordsArgs) -> ExitCode {
-    let (parsed, p) = match load(&a.file) {
+    let Loaded {
+        parsed,
+        p: _,
+        order,
+        eval,
+    } = match load_wachspress(&a.file, a.max_simplices) {
         Ok(x) => x,
         Err(code) => return code,
-    };
-    let order = InputOrder::new(&p, &parsed.rows);
-    let eval = match p.try_wachspress(a.max_simplices) {
-        Ok(e) => e,
-        Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
     };
     if a.float {
         coords_run::<f64>(a, &parsed, &order, &|x| eval.coordinates_f64(x, &a.opts))

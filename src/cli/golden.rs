@@ -1,9 +1,9 @@
 //! `golden FILE --points PTS -o OUT.json [--gradient] [--extend] [--note TEXT]...`: an exact
 //! golden file (`docs/GOLDEN.md`), written atomically, the points streamed from PTS.
 
-use super::common::{load, open_stream, usage_error};
+use super::common::{load_wachspress, open_stream, usage_error, Loaded};
 use super::coords::{coord_error_message, point_origin, progress_bar};
-use polardual::io::{check_output, write_atomic, InputOrder, PointReader};
+use polardual::io::{check_output, write_atomic, PointReader};
 use polardual::oracle::golden::{
     golden_point, golden_polytope, write_head, write_point, write_tail, Golden, GoldenOptions,
     Provenance,
@@ -30,14 +30,14 @@ pub(crate) fn golden(a: &GoldenArgs) -> ExitCode {
     if let Err(e) = check_output(&a.output, &inputs, false) {
         return usage_error(&e.to_string());
     }
-    let (parsed, p) = match load(&a.file) {
+    let Loaded {
+        parsed,
+        p,
+        order,
+        eval,
+    } = match load_wachspress(&a.file, a.max_simplices) {
         Ok(x) => x,
         Err(code) => return code,
-    };
-    let order = InputOrder::new(&p, &parsed.rows);
-    let eval = match p.try_wachspress(a.max_simplices) {
-        Ok(e) => e,
-        Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
     };
     let (name, src) = match open_stream(&a.points) {
         Ok(x) => x,
