@@ -72,13 +72,7 @@ fn polytope_round_trip(data: &[u8]) {
         },
         ..limits.clone()
     };
-    let gens: Vec<Generator<Rational>> = p
-        .vertices()
-        .iter()
-        .cloned()
-        .map(Generator::Point)
-        .chain(p.rays().iter().cloned().map(Generator::Ray))
-        .collect();
+    let gens = crate::io::generator_rows(&p);
     let json = write_json(&p).to_string();
     let back = read_str_with::<Rational>("<json>", &json, None, &relaxed)
         .unwrap_or_else(|e| panic!("the written JSON does not read: {e}\n{json}"));

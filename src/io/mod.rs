@@ -43,6 +43,7 @@ pub use points::{
     parse_row, parse_row_with, InputOrder, Point, PointErrorKind, PointReader, PointsError,
     PointsLimits, Reported,
 };
+pub(crate) use write::generator_rows;
 pub use write::{
     write_cdv_certificate, write_cdv_schur_certificate, write_ext, write_ext_rows, write_ine,
     write_ine_rows, write_json,

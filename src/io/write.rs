@@ -97,14 +97,18 @@ pub fn write_ine<Q: ExactScalar>(p: &Polytope<Q>) -> String {
 /// The vertices then the extreme rays of `p` in cdd `.ext` format (see
 /// [`write_ext_rows`]), in vertex and ray order.
 pub fn write_ext<Q: ExactScalar>(p: &Polytope<Q>) -> String {
-    let rows: Vec<Generator<Q>> = p
-        .vertices()
+    write_ext_rows(p.dim(), &generator_rows(p))
+}
+
+/// The vertices then the extreme rays of `p` as generator rows, in vertex and ray order
+/// (what [`write_ext`] writes).
+pub(crate) fn generator_rows<Q: ExactScalar>(p: &Polytope<Q>) -> Vec<Generator<Q>> {
+    p.vertices()
         .iter()
         .cloned()
         .map(Generator::Point)
         .chain(p.rays().iter().cloned().map(Generator::Ray))
-        .collect();
-    write_ext_rows(p.dim(), &rows)
+        .collect()
 }
 
 fn strings<Q: Scalar>(v: &[Q]) -> Value {
