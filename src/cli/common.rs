@@ -1,9 +1,10 @@
 //! What every command shares: reading FILE with the command line's limits, the one
 //! `error:` line, writing to standard output, and a progress bar on a terminal.
 
-use polardual::io::{self, Kind, Parsed};
+use polardual::io::{self, InputOrder, Kind, Parsed};
+use polardual::wachspress::Wachspress;
 use polardual::{Polytope, PolytopeError, Rational};
-use std::io::Write;
+use std::io::{BufRead, Write};
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -54,6 +55,57 @@ pub(crate) fn parse_point(
 pub(crate) fn usage_error(msg: &str) -> ExitCode {
     eprintln!("error: {msg}");
     ExitCode::from(2)
+}
+
+/// Opens a file for streaming (`-` is standard input): the name used in messages and a
+/// buffered reader; a file that does not open is the one `error:` line and status 2.
+pub(crate) fn open_stream(path: &Path) -> Result<(String, Box<dyn BufRead>), ExitCode> {
+    if path.as_os_str() == "-" {
+        return Ok((
+            "<stdin>".to_string(),
+            Box::new(std::io::BufReader::new(std::io::stdin().lock())),
+        ));
+    }
+    match std::fs::File::open(path) {
+        Ok(f) => Ok((
+            path.display().to_string(),
+            Box::new(std::io::BufReader::with_capacity(1 << 16, f)),
+        )),
+        Err(e) => Err(usage_error(&format!(
+            "{}: cannot read: {e}",
+            path.display()
+        ))),
+    }
+}
+
+/// FILE read and built, with its input order and its exact Wachspress evaluator
+/// ([`load_wachspress`]).
+pub(crate) struct Loaded {
+    /// What the reader returned.
+    pub parsed: Parsed<Rational>,
+    /// The exact polytope.
+    pub p: Polytope<Rational>,
+    /// The input order of its vertex and ray rows.
+    pub order: InputOrder<Rational>,
+    /// The evaluator.
+    pub eval: Wachspress<Rational>,
+}
+
+/// [`load`], then the input order and the evaluator with at most `max_simplices`
+/// simplices; on failure prints the one `error:` line (naming FILE) and returns status 2.
+pub(crate) fn load_wachspress(file: &Path, max_simplices: usize) -> Result<Loaded, ExitCode> {
+    let (parsed, p) = load(file)?;
+    let order = InputOrder::new(&p, &parsed.rows);
+    let eval = match p.try_wachspress(max_simplices) {
+        Ok(e) => e,
+        Err(e) => return Err(usage_error(&format!("{}: {e}", parsed.file))),
+    };
+    Ok(Loaded {
+        parsed,
+        p,
+        order,
+        eval,
+    })
 }
 
 /// Reads FILE and builds the exact polytope; on failure prints the one `error:` line and

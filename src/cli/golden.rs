@@ -1,15 +1,14 @@
 //! `golden FILE --points PTS -o OUT.json [--gradient] [--extend] [--note TEXT]...`: an exact
 //! golden file (`docs/GOLDEN.md`), written atomically, the points streamed from PTS.
 
-use super::common::{load, usage_error};
+use super::common::{load_wachspress, open_stream, usage_error, Loaded};
 use super::coords::{coord_error_message, point_origin, progress_bar};
-use polardual::io::{check_output, write_atomic, InputOrder, PointReader};
+use polardual::io::{check_output, write_atomic, PointReader};
 use polardual::oracle::golden::{
     golden_point, golden_polytope, write_head, write_point, write_tail, Golden, GoldenOptions,
     Provenance,
 };
 use polardual::Rational;
-use std::io::BufRead;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -31,28 +30,18 @@ pub(crate) fn golden(a: &GoldenArgs) -> ExitCode {
     if let Err(e) = check_output(&a.output, &inputs, false) {
         return usage_error(&e.to_string());
     }
-    let (parsed, p) = match load(&a.file) {
+    let Loaded {
+        parsed,
+        p,
+        order,
+        eval,
+    } = match load_wachspress(&a.file, a.max_simplices) {
         Ok(x) => x,
         Err(code) => return code,
     };
-    let order = InputOrder::new(&p, &parsed.rows);
-    let eval = match p.try_wachspress(a.max_simplices) {
-        Ok(e) => e,
-        Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
-    };
-    let (name, src): (String, Box<dyn BufRead>) = if a.points.as_os_str() == "-" {
-        (
-            "<stdin>".to_string(),
-            Box::new(std::io::BufReader::new(std::io::stdin().lock())),
-        )
-    } else {
-        match std::fs::File::open(&a.points) {
-            Ok(f) => (
-                a.points.display().to_string(),
-                Box::new(std::io::BufReader::with_capacity(1 << 16, f)),
-            ),
-            Err(e) => return usage_error(&format!("{}: cannot read: {e}", a.points.display())),
-        }
+    let (name, src) = match open_stream(&a.points) {
+        Ok(x) => x,
+        Err(code) => return code,
     };
     let head = Golden {
         polardual: env!("CARGO_PKG_VERSION").to_string(),
