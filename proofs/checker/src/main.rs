@@ -3,6 +3,7 @@
 
 #![forbid(unsafe_code)]
 
+use std::io::Write;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -13,6 +14,9 @@ fn main() -> ExitCode {
     }
     let mut failed = false;
     let mut malformed = false;
+    // a closed pipe (`checker … | head -1`) only ends the printing: every file is still
+    // checked and the exit status still says how they fared
+    let mut stdout_open = true;
     for f in &files {
         let text = match std::fs::read_to_string(f) {
             Ok(t) => t,
@@ -24,7 +28,15 @@ fn main() -> ExitCode {
         };
         match polardual_checker::check_str(&text) {
             Ok(o) => {
-                println!("{f}: {}", o.line());
+                if stdout_open {
+                    if let Err(e) = writeln!(std::io::stdout().lock(), "{f}: {}", o.line()) {
+                        stdout_open = false;
+                        if e.kind() != std::io::ErrorKind::BrokenPipe {
+                            eprintln!("error: standard output: {e}");
+                            malformed = true;
+                        }
+                    }
+                }
                 failed |= !o.ok();
             }
             Err(e) => {

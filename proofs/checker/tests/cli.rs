@@ -135,3 +135,33 @@ fn malformed_or_unreadable_exits_2_with_an_error_line() {
     assert_eq!(code, 2);
     assert!(err.starts_with("error: usage"));
 }
+
+#[test]
+fn a_closed_or_full_standard_output_never_panics() {
+    let ok = write("cone_ok_out.json", CONE_OK);
+    let bad = write("cone_bad_out.json", CONE_BAD);
+    // /dev/full: the write fails with ENOSPC; one error line, exit 2 (not a panic, 101)
+    let full = std::fs::File::create("/dev/full").unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_polardual-checker"))
+        .args([&ok, &bad])
+        .stdout(full)
+        .output()
+        .unwrap();
+    let err = String::from_utf8(o.stderr).unwrap();
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.starts_with("error: standard output:"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    // a pipe closed before the first line: every file is still checked, and the status
+    // says a check failed (CONE_BAD's mu_2 = 2 breaks Σ mu_j r_j = omega v)
+    let mut child = Command::new(env!("CARGO_BIN_EXE_polardual-checker"))
+        .args([&ok, &bad])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8(o.stderr).unwrap();
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
