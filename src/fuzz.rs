@@ -586,7 +586,7 @@ pub fn decode_small_points(data: &[u8]) -> Option<(usize, Vec<Vec<i64>>)> {
 
 /// The hull of at most 10 small-integer points in 2–4D against brute force (written
 /// here, independent of the hull engine): the facets are the cone facets of the
-/// homogenized points `(1, p)` found from every `d`-subset ([`brute_facets`]); a point is a
+/// homogenized points `(1, p)` found from every `d`-subset (`brute_facets`); a point is a
 /// vertex iff the facets through it have normals of rank `d` (it is then the only point
 /// of their intersection, a 0-dimensional face); two vertices span an edge iff the facets
 /// through both have rank `d − 1`. Checked: the same facets as primitive integer rows
@@ -989,7 +989,7 @@ fn face_chart(p: &Polytope<Rational>, face: &[usize], mix: u8) -> Vec<Vec<i128>>
 /// - non-negativity: `b_i > 0` exactly on the vertices of the smallest face;
 /// - a vertex gets the Kronecker delta;
 /// - on the boundary, the coordinates equal those of the face as a polytope of its own,
-///   in a chart chosen here ([`face_chart`]; Wachspress coordinates are affine invariant);
+///   in a chart chosen here (`face_chart`; Wachspress coordinates are affine invariant);
 /// - inside and outside, `Σ ∇b_i = 0` and `Σ v_i ∇b_iᵀ = I`;
 /// - without the extension, a point outside is refused naming its first violated facet.
 ///
@@ -1340,7 +1340,7 @@ pub fn decode_cone(data: &[u8]) -> Option<(usize, Vec<Vec<i128>>, Vec<i128>)> {
 }
 
 /// Vector coordinates in a cone of small integer rays against brute force
-/// ([`decode_cone`]; the cone's facets found from every `d − 1` rays, [`brute_facets`]):
+/// ([`decode_cone`]; the cone's facets found from every `d − 1` rays, `brute_facets`):
 /// - rays spanning less than `R^d` are refused as not full-dimensional, with the span's
 ///   dimension; a cone whose facet normals span less than `R^d` (it contains the lines
 ///   orthogonal to them) is refused as not pointed, with the lineality's dimension;
