@@ -60,13 +60,18 @@ fn main() -> ExitCode {
         },
     });
     match cli.command {
-        Command::Verify { json, emit } => {
+        Command::Verify {
+            json,
+            emit,
+            threads,
+            shard,
+        } => {
             if let Some(dir) = emit {
                 if let Err(e) = polardual::check::emit_corpus(&dir) {
                     return usage_error(&e);
                 }
             }
-            cli::verify::verify(json)
+            cli::verify::verify(json, threads, shard)
         }
         Command::Hull { file, out } => cli::hull::hull(&file, out),
         Command::Dual {
@@ -84,6 +89,8 @@ fn main() -> ExitCode {
             extend,
             json,
             max_simplices,
+            threads,
+            shard,
         } => cli::coords::coords(&cli::coords::CoordsArgs {
             file,
             at,
@@ -92,6 +99,8 @@ fn main() -> ExitCode {
             float,
             json,
             max_simplices,
+            threads,
+            shard,
         }),
         Command::Golden {
             file,
@@ -170,6 +179,8 @@ fn main() -> ExitCode {
             json,
             golden,
             max_simplices,
+            threads,
+            shard,
         } => cli::check::check(&cli::check::CheckArgs {
             file,
             points,
@@ -184,6 +195,8 @@ fn main() -> ExitCode {
             },
             json,
             max_simplices,
+            threads,
+            shard,
         }),
     }
 }

@@ -207,3 +207,24 @@ pub fn check_case<Q: ExactScalar>(case: &Case<Q>) -> CaseReport {
 pub fn verify_corpus() -> Vec<CaseReport> {
     corpus().iter().map(check_case::<Rational>).collect()
 }
+
+/// [`verify_corpus`] on the cases `range` of the corpus (0-based, in corpus order; clipped
+/// to the corpus), the cases checked in parallel on the threads of the current `rayon`
+/// pool. The reports come back in corpus order and each is the one [`check_case`] gives,
+/// so the result does not depend on the number of threads.
+pub fn verify_cases(range: std::ops::Range<usize>) -> Vec<CaseReport> {
+    use rayon::prelude::*;
+    let cases = corpus();
+    let end = range.end.min(cases.len());
+    let start = range.start.min(end);
+    cases[start..end]
+        .par_iter()
+        .with_max_len(1)
+        .map(check_case::<Rational>)
+        .collect()
+}
+
+/// The number of cases of the built-in corpus (what `verify --shard k/n` slices).
+pub fn corpus_len() -> usize {
+    corpus().len()
+}

@@ -57,6 +57,14 @@ pub(crate) enum Command {
         /// polytopes) for re-checking the CLI's output with proofs/checker.
         #[arg(long, value_name = "DIR")]
         emit: Option<PathBuf>,
+        /// Worker threads (default: one per core); `--threads 1` is the sequential run. The
+        /// output is byte-identical for every N.
+        #[arg(long, value_name = "N", value_parser = crate::cli::common::parse_threads)]
+        threads: Option<usize>,
+        /// Only the k-th (1-based) of n equal contiguous slices of the corpus cases (README, "Splitting
+        /// a batch"): rows floor((k-1)R/n) to floor(kR/n) - 1 of the R rows.
+        #[arg(long, value_name = "k/n", value_parser = crate::cli::common::parse_shard)]
+        shard: Option<crate::cli::common::Shard>,
     },
     /// Exact V <-> H conversion of a polyhedron.
     Hull {
@@ -108,6 +116,14 @@ pub(crate) enum Command {
         /// (exit 2): about 5 s and 80 MB per 250 000.
         #[arg(long, value_name = "N", default_value_t = polardual::wachspress::MAX_WACHSPRESS_SIMPLICES)]
         max_simplices: usize,
+        /// Worker threads (default: one per core); `--threads 1` is the sequential run. The
+        /// output is byte-identical for every N.
+        #[arg(long, value_name = "N", value_parser = crate::cli::common::parse_threads)]
+        threads: Option<usize>,
+        /// Only the k-th (1-based) of n equal contiguous slices of the points of PTS (README, "Splitting
+        /// a batch"): rows floor((k-1)R/n) to floor(kR/n) - 1 of the R rows.
+        #[arg(long, value_name = "k/n", value_parser = crate::cli::common::parse_shard)]
+        shard: Option<crate::cli::common::Shard>,
     },
     /// Write an exact golden file (docs/GOLDEN.md): the polytope, the points and their
     /// exact Wachspress coordinates, for regression tests in any language.
@@ -250,6 +266,14 @@ pub(crate) enum Command {
         /// Refuse polytopes whose Wachspress closed form needs more simplices than this.
         #[arg(long, value_name = "N", default_value_t = polardual::wachspress::MAX_WACHSPRESS_SIMPLICES)]
         max_simplices: usize,
+        /// Worker threads (default: one per core); `--threads 1` is the sequential run. The
+        /// output is byte-identical for every N.
+        #[arg(long, value_name = "N", value_parser = crate::cli::common::parse_threads)]
+        threads: Option<usize>,
+        /// Only the k-th (1-based) of n equal contiguous slices of the points of PTS (or of the golden file), with their VALS rows (README, "Splitting
+        /// a batch"): rows floor((k-1)R/n) to floor(kR/n) - 1 of the R rows.
+        #[arg(long, value_name = "k/n", value_parser = crate::cli::common::parse_shard)]
+        shard: Option<crate::cli::common::Shard>,
     },
 }
 

@@ -6,10 +6,11 @@
 
 use super::common::*;
 use super::coords::{coord_error_message, progress_bar};
-use polardual::io::PointReader;
+use polardual::io::{Point, PointReader};
 use polardual::oracle::{Judge, Options, OracleError, Sample, ValuesReader, ValuesRow};
 use polardual::wachspress::Location;
 use polardual::{Rational, Scalar};
+use rayon::prelude::*;
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -24,26 +25,37 @@ pub(crate) struct CheckArgs {
     pub(crate) opts: Options,
     pub(crate) json: bool,
     pub(crate) max_simplices: usize,
+    /// `--threads N` (`None`: one per core).
+    pub(crate) threads: Option<usize>,
+    /// `--shard k/n`.
+    pub(crate) shard: Option<Shard>,
 }
 
 /// `check --golden G --values VALS …`: judging against a golden file without recomputing
 /// (`cli::check_golden`).
-fn run_golden(golden: &Path, values: &Path, opts: &Options, json: bool) -> ExitCode {
-    super::check_golden::run(golden, values, opts.clone(), json)
+fn run_golden(a: &CheckArgs, golden: &Path) -> ExitCode {
+    super::check_golden::run(
+        golden,
+        &a.values,
+        a.opts.clone(),
+        a.json,
+        a.threads,
+        a.shard,
+    )
 }
 
 /// The lockstep reader of a values file (VALS or GRADS): the next row for the point at
 /// `pts_at` (`PTS:LINE`), or the one `error:` line naming both files.
 struct Lockstep {
     name: String,
-    reader: ValuesReader<Box<dyn BufRead>>,
+    reader: ValuesReader<Box<dyn BufRead + Send>>,
     rows: usize,
     last_line: usize,
 }
 
 impl Lockstep {
     fn new(path: &Path) -> Result<Self, ExitCode> {
-        let (name, src) = open_stream(path)?;
+        let (name, src) = open_stream_send(path)?;
         Ok(Lockstep {
             reader: ValuesReader::new(&name, src),
             name,
@@ -97,7 +109,7 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
         ));
     }
     if let Some(g) = &a.golden {
-        return run_golden(g, &a.values, &a.opts, a.json);
+        return run_golden(a, g);
     }
     let (Some(file), Some(pts)) = (&a.file, &a.points) else {
         return usage_error("check needs FILE and --points PTS (or --golden G)");
@@ -120,7 +132,30 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
         Ok(x) => x,
         Err(code) => return code,
     };
-    let (pts_name, pts_src) = match open_stream(pts) {
+    let d = parsed.dim;
+    let pool = match thread_pool(a.threads) {
+        Ok(p) => p,
+        Err(code) => return code,
+    };
+    // the slice of PTS to judge: all, or the shard's (its rows counted first)
+    let (lo, hi, last) = match a.shard {
+        None => (0, u64::MAX, true),
+        Some(shard) => {
+            let values_name = if a.values.as_os_str() == "-" {
+                "<stdin>".to_string()
+            } else {
+                a.values.display().to_string()
+            };
+            match count_rows(pts, d, &format!(" (values: {values_name})")) {
+                Ok(rows) => {
+                    let r = shard.range(rows);
+                    (r.start, r.end, shard.is_last())
+                }
+                Err(code) => return code,
+            }
+        }
+    };
+    let (pts_name, pts_src) = match open_stream_send(pts) {
         Ok(x) => x,
         Err(code) => return code,
     };
@@ -132,42 +167,192 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
         Ok(x) => x,
         Err(code) => return code,
     };
-    let d = parsed.dim;
-    let n_v = order.vertices().len();
-    let n_r = order.rays().len();
-    let wopts = polardual::wachspress::Options {
-        gradient: grads.is_some(),
-        extend: a.opts.extend,
+    let vals_name = vals.name.clone();
+    let ctx = PointContext {
+        pts_name: &pts_name,
+        vals_name: &vals_name,
+        grads_name: grads.as_ref().map(|g| g.name.clone()),
+        n_v: order.vertices().len(),
+        n_r: order.rays().len(),
+        parsed: &parsed,
+        order: &order,
+        eval: &eval,
+        wopts: polardual::wachspress::Options {
+            gradient: grads.is_some(),
+            extend: a.opts.extend,
+        },
     };
-    let mut judge = Judge::new(a.opts.clone());
+    let mut judge = Judge::new(a.opts.clone()).fresh_at(lo);
     let mut reader = PointReader::<_, Rational>::new(&pts_name, pts_src, Some(d));
     let bar = progress_bar(pts);
     let mut pts_last = None;
     let mut n: u64 = 0;
-    let fail = |msg: String| {
-        bar.finish_and_clear();
-        usage_error(&msg)
+    // read: PTS, VALS (and GRADS) in lockstep, a chunk of the slice at a time; rows before
+    // the slice are read and skipped; a read error ends the input
+    let read = |chunk: &mut Vec<Input>| {
+        while chunk.len() < CHUNK && n < hi {
+            let pt = match reader.next() {
+                None => return false,
+                Some(Ok(pt)) => pt,
+                Some(Err(e)) => {
+                    chunk.push(Input::Fail(format!("{e} (values: {})", vals.name)));
+                    return false;
+                }
+            };
+            pts_last = Some(pt.line);
+            let pts_at = format!("{pts_name}:{}", pt.line);
+            let row = match vals.next_for(&pts_at, n) {
+                Ok(r) => r,
+                Err(msg) => {
+                    chunk.push(Input::Fail(msg));
+                    return false;
+                }
+            };
+            let grow = grads.as_mut().map(|g| g.next_for(&pts_at, n));
+            let grads_failed = grow.as_ref().is_some_and(Result::is_err);
+            if n >= lo {
+                chunk.push(Input::Point {
+                    index: n,
+                    pt,
+                    row,
+                    grow,
+                });
+            } else if grads_failed {
+                // a skipped row's GRADS error: reported as the unsharded run would
+                if let Some(Err(msg)) = grow {
+                    chunk.push(Input::Fail(msg));
+                }
+                return false;
+            }
+            n += 1;
+            if grads_failed {
+                return false;
+            }
+        }
+        bar.set_position(reader.bytes_read());
+        bar.set_message(format!("{n} points"));
+        n < hi
     };
-    while let Some(item) = reader.next() {
-        let pt = match item {
-            Ok(pt) => pt,
-            Err(e) => return fail(format!("{e} (values: {})", vals.name)),
+    // work: the chunk judged in consecutive pieces in parallel, each by a judge of its own
+    let template = &judge.fresh_at(0);
+    let work = |chunk: Vec<Input>| -> Vec<(Judge, Option<String>)> {
+        chunk
+            .into_par_iter()
+            .chunks(PIECE)
+            .map(|piece| {
+                let first = piece.iter().find_map(Input::index).unwrap_or(0);
+                let mut j = template.fresh_at(first);
+                for item in piece {
+                    if let Err(msg) = ctx.judge(&mut j, item) {
+                        return (j, Some(msg));
+                    }
+                }
+                (j, None)
+            })
+            .collect()
+    };
+    // write: the pieces merged in input order; the first error (of the earliest point) stops
+    let mut failed: Option<String> = None;
+    let write = |pieces: Vec<(Judge, Option<String>)>| {
+        for (j, err) in pieces {
+            judge.merge(j);
+            if let Some(msg) = err {
+                failed = Some(msg);
+                return false;
+            }
+        }
+        true
+    };
+    pipeline(&pool, read, work, write);
+    bar.finish_and_clear();
+    if let Some(msg) = failed {
+        return usage_error(&msg);
+    }
+    if last {
+        if let Err(msg) = vals.finish(&pts_name, n, pts_last) {
+            return usage_error(&msg);
+        }
+        if let Some(g) = grads.as_mut() {
+            if let Err(msg) = g.finish(&pts_name, n, pts_last) {
+                return usage_error(&msg);
+            }
+        }
+    }
+    let report = judge.report();
+    let text = if a.json {
+        let mut s = serde_json::to_string_pretty(&report.to_json()).unwrap_or_default();
+        s.push('\n');
+        s
+    } else {
+        report.to_text()
+    };
+    emit(&text);
+    if report.passed() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    }
+}
+
+/// Points per piece of a chunk judged by one judge of its own (then merged in order).
+const PIECE: usize = 64;
+
+/// One row of the lockstep read of `check`.
+enum Input {
+    /// A point of the slice: its 0-based index in PTS, the point, its VALS row and, with
+    /// `--gradients`, its GRADS row (or the error reading it, reported after the point's
+    /// values are judged, as the sequential run does).
+    Point {
+        index: u64,
+        pt: Point<Rational>,
+        row: ValuesRow,
+        grow: Option<Result<ValuesRow, String>>,
+    },
+    /// A read error: the input ends here.
+    Fail(String),
+}
+
+impl Input {
+    fn index(&self) -> Option<u64> {
+        match self {
+            Input::Point { index, .. } => Some(*index),
+            Input::Fail(_) => None,
+        }
+    }
+}
+
+/// What judging one point needs besides the judge.
+struct PointContext<'a> {
+    pts_name: &'a str,
+    vals_name: &'a str,
+    grads_name: Option<String>,
+    n_v: usize,
+    n_r: usize,
+    parsed: &'a polardual::io::Parsed<Rational>,
+    order: &'a polardual::io::InputOrder<Rational>,
+    eval: &'a polardual::wachspress::Wachspress<Rational>,
+    wopts: polardual::wachspress::Options,
+}
+
+impl PointContext<'_> {
+    /// Judges one point (exact coordinates, then the values, then the gradients); the
+    /// error is the one `error:` line's text.
+    fn judge(&self, judge: &mut Judge, item: Input) -> Result<(), String> {
+        let (pt, row, grow) = match item {
+            Input::Point { pt, row, grow, .. } => (pt, row, grow),
+            Input::Fail(msg) => return Err(msg),
         };
-        pts_last = Some(pt.line);
-        let pts_at = format!("{pts_name}:{}", pt.line);
-        let row = match vals.next_for(&pts_at, n) {
-            Ok(r) => r,
-            Err(msg) => return fail(msg),
-        };
-        let vals_at = format!("{}:{}", vals.name, row.line);
-        let c = match eval.coordinates(&pt.coords, &wopts) {
+        let (n_v, n_r) = (self.n_v, self.n_r);
+        let pts_at = format!("{}:{}", self.pts_name, pt.line);
+        let vals_at = format!("{}:{}", self.vals_name, row.line);
+        let c = match self.eval.coordinates(&pt.coords, &self.wopts) {
             Ok(c) => c,
             Err(e) => {
-                let msg = coord_error_message(&pts_at, &e, &order, &parsed);
-                return fail(format!("{msg} (values: {vals_at})"));
+                let msg = coord_error_message(&pts_at, &e, self.order, self.parsed);
+                return Err(format!("{msg} (values: {vals_at})"));
             }
         };
-        let r = order.report(&c);
+        let r = self.order.report(&c);
         // the values: the vertex entries, then the ray coefficients when given
         let mut expected = r.coordinates.clone();
         let mut given = row.values;
@@ -187,10 +372,10 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
             } else {
                 String::new()
             };
-            return fail(format!(
+            return Err(format!(
                 "{vals_at}: the row has {} values, expected {n_v}{with_rays}: one per input vertex row of {} (the values of the point at {pts_at})",
                 given.len(),
-                parsed.file
+                self.parsed.file
             ));
         }
         let open_point = matches!(c.location, Location::Interior | Location::Exterior);
@@ -210,14 +395,11 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
             lines: Some((pt.line, row.line)),
         };
         if let Err(e) = judge.add_sample(&sample) {
-            return fail(oracle_message(&e, &vals_at, &pts_at));
+            return Err(oracle_message(&e, &vals_at, &pts_at));
         }
-        if let Some(g) = grads.as_mut() {
-            let grow = match g.next_for(&pts_at, n) {
-                Ok(r) => r,
-                Err(msg) => return fail(msg),
-            };
-            let g_at = format!("{}:{}", g.name, grow.line);
+        if let (Some(grow), Some(gname)) = (grow, &self.grads_name) {
+            let grow = grow?;
+            let g_at = format!("{gname}:{}", grow.line);
             match &r.gradients {
                 Some(exact) if open_point => {
                     let given = grow.gradients.unwrap_or(grow.values);
@@ -229,40 +411,13 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
                         Some((pt.line, grow.line)),
                     );
                     if let Err(e) = res {
-                        return fail(oracle_message(&e, &g_at, &pts_at));
+                        return Err(oracle_message(&e, &g_at, &pts_at));
                     }
                 }
                 _ => judge.skip_gradients(),
             }
         }
-        n += 1;
-        if n.is_multiple_of(512) {
-            bar.set_position(reader.bytes_read());
-            bar.set_message(format!("{n} points"));
-        }
-    }
-    bar.finish_and_clear();
-    if let Err(msg) = vals.finish(&pts_name, n, pts_last) {
-        return usage_error(&msg);
-    }
-    if let Some(g) = grads.as_mut() {
-        if let Err(msg) = g.finish(&pts_name, n, pts_last) {
-            return usage_error(&msg);
-        }
-    }
-    let report = judge.report();
-    let text = if a.json {
-        let mut s = serde_json::to_string_pretty(&report.to_json()).unwrap_or_default();
-        s.push('\n');
-        s
-    } else {
-        report.to_text()
-    };
-    emit(&text);
-    if report.passed() {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(1)
+        Ok(())
     }
 }
 

@@ -3,11 +3,15 @@
 //! recomputing anything. The golden file is read whole (bounded by `--max-input-bytes`)
 //! and validated; VALS is streamed row by row, in lockstep with the golden's points.
 
-use super::common::{emit, open_stream, usage_error, Limits, LIMITS};
+use super::common::{
+    emit, open_stream_send, pipeline, thread_pool, usage_error, Limits, Shard, CHUNK, LIMITS,
+};
 use super::coords::progress_bar;
 use polardual::oracle::golden::read_golden_file;
-use polardual::oracle::{Judge, Options, Sample, ValuesReader};
+use polardual::oracle::golden::GoldenFile;
+use polardual::oracle::{Judge, Options, Sample, ValuesReader, ValuesRow};
 use polardual::{Rational, Scalar};
+use rayon::prelude::*;
 
 use std::path::Path;
 use std::process::ExitCode;
@@ -19,7 +23,19 @@ use std::process::ExitCode;
 /// A VALS row has one value per vertex of the golden file (`polytope.vertices`, in order),
 /// or, for a polyhedron with rays, optionally followed by one per ray
 /// (`ray_coordinates`).
-pub(crate) fn run(golden: &Path, values: &Path, opts: Options, json: bool) -> ExitCode {
+///
+/// With `shard`, only the golden's points of that slice are judged, against the same rows
+/// of VALS (which still holds one row per point of the whole golden file; the rows before
+/// the slice are read and skipped). The work runs on `threads` threads (`None`: one per
+/// core) with the same report for every number.
+pub(crate) fn run(
+    golden: &Path,
+    values: &Path,
+    opts: Options,
+    json: bool,
+    threads: Option<usize>,
+    shard: Option<Shard>,
+) -> ExitCode {
     let limit = LIMITS.get_or_init(Limits::default).read.max_file_bytes;
     let file = match read_golden_file(golden, limit) {
         Ok(f) => f,
@@ -34,108 +50,100 @@ pub(crate) fn run(golden: &Path, values: &Path, opts: Options, json: bool) -> Ex
     if values.as_os_str() == "-" && golden.as_os_str() == "-" {
         return usage_error("--golden and --values cannot both be standard input");
     }
-    let (vname, src) = match open_stream(values) {
+    let pool = match thread_pool(threads) {
+        Ok(p) => p,
+        Err(code) => return code,
+    };
+    let (vname, src) = match open_stream_send(values) {
         Ok(x) => x,
         Err(code) => return code,
     };
-    let n = g.polytope.vertices.len();
-    let r = g.polytope.rays.len();
+    let total = g.points.len();
+    let (lo, hi, last) = match shard {
+        None => (0, total, true),
+        Some(s) => {
+            let r = s.range(total as u64);
+            (r.start as usize, r.end as usize, s.is_last())
+        }
+    };
+    let ctx = RowContext {
+        file: &file,
+        gname: &gname,
+        vname: &vname,
+    };
     let bar = progress_bar(values);
-    let mut judge = Judge::new(opts);
+    let mut judge = Judge::new(opts).fresh_at(lo as u64);
     let mut reader = ValuesReader::new(&vname, src);
     let mut k = 0usize;
-    while let Some(item) = reader.next() {
-        let row = match item {
-            Ok(row) => row,
-            Err(e) => {
-                bar.finish_and_clear();
-                return usage_error(&e.to_string());
-            }
-        };
-        let (Some(pt), Some(&gline)) = (g.points.get(k), file.point_lines.get(k)) else {
-            bar.finish_and_clear();
-            return usage_error(&format!(
-                "{vname}:{}: row {} of the values has no point in {gname}, which has {} points",
-                row.line,
-                k + 1,
-                g.points.len()
-            ));
-        };
-        // the values, then the ray coefficients: a `rays` section of a `coords` row, or
-        // n + r plain values
-        let mut given = row.values.clone();
-        if let Some(rays) = &row.rays {
-            given.extend(rays.iter().cloned());
-        }
-        let expected: Vec<Rational> = if r > 0 && given.len() == n + r {
-            pt.coordinates
-                .iter()
-                .chain(&pt.ray_coordinates)
-                .cloned()
-                .collect()
-        } else if given.len() == n && row.rays.is_none() {
-            pt.coordinates.clone()
-        } else {
-            bar.finish_and_clear();
-            let expected = if r > 0 {
-                format!("{n} (one per vertex) or {} (then one per ray)", n + r)
-            } else {
-                format!("{n} (one per vertex)")
-            };
-            return usage_error(&format!(
-                "{vname}:{}: the row has {} values, expected {expected} for point {k} on {gname}:{gline}",
-                row.line,
-                given.len()
-            ));
-        };
-        let mut wsum = Rational::zero();
-        for w in &pt.weights {
-            wsum.add_assign(w);
-        }
-        let sample = Sample {
-            x: &pt.x,
-            expected: &expected,
-            given: &given,
-            vertex_entries: Some(n),
-            weight_sum: Some(&wsum),
-            location: Some(pt.location),
-            lines: Some((gline, row.line)),
-        };
-        if let Err(e) = judge.add_sample(&sample) {
-            bar.finish_and_clear();
-            return usage_error(&format!(
-                "{vname}:{}: {e} (the point on {gname}:{gline})",
-                row.line
-            ));
-        }
-        // gradients, when the row has them (`coords --gradient` output) and the golden too
-        match (&row.gradients, &pt.gradients) {
-            (Some(gv), Some(ge)) if !gv.is_empty() => {
-                if let Err(e) = judge.add_gradients_at(
-                    &pt.x,
-                    ge,
-                    gv,
-                    Some(pt.location),
-                    Some((gline, row.line)),
-                ) {
-                    bar.finish_and_clear();
-                    return usage_error(&format!(
-                        "{vname}:{}: {e} (the point on {gname}:{gline})",
-                        row.line
-                    ));
+    // read: the rows of VALS, a chunk of the slice at a time (the last shard reads on to
+    // the end, where an extra row is an error)
+    let read = |chunk: &mut Vec<Result<(usize, ValuesRow), String>>| {
+        while chunk.len() < CHUNK && (last || k < hi) {
+            let row = match reader.next() {
+                None => return false,
+                Some(Ok(row)) => row,
+                Some(Err(e)) => {
+                    chunk.push(Err(e.to_string()));
+                    return false;
                 }
+            };
+            if k >= total {
+                chunk.push(Err(format!(
+                    "{vname}:{}: row {} of the values has no point in {gname}, which has {total} points",
+                    row.line,
+                    k + 1,
+                )));
+                return false;
             }
-            (Some(_), _) => judge.skip_gradients(),
-            (None, _) => {}
+            if k >= lo {
+                chunk.push(Ok((k, row)));
+            }
+            k += 1;
         }
-        k += 1;
-        if k.is_multiple_of(512) {
-            bar.set_position(reader.bytes_read());
-            bar.set_message(format!("{k} points"));
+        bar.set_position(reader.bytes_read());
+        bar.set_message(format!("{k} points"));
+        last || k < hi
+    };
+    // work: consecutive pieces judged in parallel, each by a judge of its own
+    let template = &judge.fresh_at(0);
+    let work = |chunk: Vec<Result<(usize, ValuesRow), String>>| -> Vec<(Judge, Option<String>)> {
+        chunk
+            .into_par_iter()
+            .chunks(PIECE)
+            .map(|piece| {
+                let first = piece
+                    .iter()
+                    .find_map(|r| r.as_ref().ok())
+                    .map_or(0, |r| r.0);
+                let mut j = template.fresh_at(first as u64);
+                for item in piece {
+                    let r = item.and_then(|(k, row)| ctx.judge(&mut j, k, &row));
+                    if let Err(msg) = r {
+                        return (j, Some(msg));
+                    }
+                }
+                (j, None)
+            })
+            .collect()
+    };
+    // write: merged in order; the first error (of the earliest row) stops
+    let mut failed: Option<String> = None;
+    let write = |pieces: Vec<(Judge, Option<String>)>| {
+        for (j, err) in pieces {
+            judge.merge(j);
+            if let Some(msg) = err {
+                failed = Some(msg);
+                return false;
+            }
         }
-    }
+        true
+    };
+    pipeline(&pool, read, work, write);
     bar.finish_and_clear();
-    if k < g.points.len() {
+    if let Some(msg) = failed {
+        return usage_error(&msg);
+    }
+    if k < hi {
         let gline = file.point_lines.get(k).copied().unwrap_or(0);
         return usage_error(&format!(
             "{vname}: ends after {k} rows, but {gname} has {} points (point {k} is on {gname}:{gline})",
@@ -157,5 +165,99 @@ pub(crate) fn run(golden: &Path, values: &Path, opts: Options, json: bool) -> Ex
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
+    }
+}
+
+/// Points per piece of a chunk judged by one judge of its own (then merged in order).
+const PIECE: usize = 64;
+
+/// What judging one row of VALS needs besides the judge.
+struct RowContext<'a> {
+    file: &'a GoldenFile,
+    gname: &'a str,
+    vname: &'a str,
+}
+
+impl RowContext<'_> {
+    /// Judges row `k` of VALS against point `k` of the golden file; the error is the one
+    /// `error:` line's text.
+    fn judge(&self, judge: &mut Judge, k: usize, row: &ValuesRow) -> Result<(), String> {
+        let (gname, vname) = (self.gname, self.vname);
+        let g = &self.file.golden;
+        let n = g.polytope.vertices.len();
+        let r = g.polytope.rays.len();
+        let (Some(pt), Some(&gline)) = (g.points.get(k), self.file.point_lines.get(k)) else {
+            return Err(format!(
+                "{vname}:{}: row {} of the values has no point in {gname}, which has {} points",
+                row.line,
+                k + 1,
+                g.points.len()
+            ));
+        };
+        // the values, then the ray coefficients: a `rays` section of a `coords` row, or
+        // n + r plain values
+        let mut given = row.values.clone();
+        if let Some(rays) = &row.rays {
+            given.extend(rays.iter().cloned());
+        }
+        let expected: Vec<Rational> = if r > 0 && given.len() == n + r {
+            pt.coordinates
+                .iter()
+                .chain(&pt.ray_coordinates)
+                .cloned()
+                .collect()
+        } else if given.len() == n && row.rays.is_none() {
+            pt.coordinates.clone()
+        } else {
+            let expected = if r > 0 {
+                format!("{n} (one per vertex) or {} (then one per ray)", n + r)
+            } else {
+                format!("{n} (one per vertex)")
+            };
+            return Err(format!(
+                "{vname}:{}: the row has {} values, expected {expected} for point {k} on {gname}:{gline}",
+                row.line,
+                given.len()
+            ));
+        };
+        let mut wsum = Rational::zero();
+        for w in &pt.weights {
+            wsum.add_assign(w);
+        }
+        let sample = Sample {
+            x: &pt.x,
+            expected: &expected,
+            given: &given,
+            vertex_entries: Some(n),
+            weight_sum: Some(&wsum),
+            location: Some(pt.location),
+            lines: Some((gline, row.line)),
+        };
+        if let Err(e) = judge.add_sample(&sample) {
+            return Err(format!(
+                "{vname}:{}: {e} (the point on {gname}:{gline})",
+                row.line
+            ));
+        }
+        // gradients, when the row has them (`coords --gradient` output) and the golden too
+        match (&row.gradients, &pt.gradients) {
+            (Some(gv), Some(ge)) if !gv.is_empty() => {
+                if let Err(e) = judge.add_gradients_at(
+                    &pt.x,
+                    ge,
+                    gv,
+                    Some(pt.location),
+                    Some((gline, row.line)),
+                ) {
+                    return Err(format!(
+                        "{vname}:{}: {e} (the point on {gname}:{gline})",
+                        row.line
+                    ));
+                }
+            }
+            (Some(_), _) => judge.skip_gradients(),
+            (None, _) => {}
+        }
+        Ok(())
     }
 }

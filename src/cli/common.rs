@@ -214,3 +214,175 @@ pub(crate) fn with_progress<R>(f: impl FnOnce(&polardual::progress::Progress) ->
     bar.finish_and_clear();
     r
 }
+
+/// `--shard k/n` of the batch commands: the `k`-th (1-based) of `n` equal contiguous
+/// slices of the rows of the point file (of the corpus cases for `verify`).
+///
+/// Of `R` rows, shard `k` holds the 0-based rows `⌊(k−1)·R/n⌋ ≤ i < ⌊k·R/n⌋`: the slices
+/// are consecutive, cover every row once, and differ in size by at most one (with `n > R`
+/// some are empty).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Shard {
+    /// 1-based index of the slice.
+    pub(crate) k: u64,
+    /// Number of slices.
+    pub(crate) n: u64,
+}
+
+impl Shard {
+    /// The 0-based rows `[lo, hi)` of this shard among `rows` rows.
+    pub(crate) fn range(&self, rows: u64) -> std::ops::Range<u64> {
+        let at = |j: u64| (u128::from(j) * u128::from(rows) / u128::from(self.n)) as u64;
+        at(self.k - 1)..at(self.k)
+    }
+
+    /// Whether this is the last slice (the one that ends the file).
+    pub(crate) fn is_last(&self) -> bool {
+        self.k == self.n
+    }
+}
+
+/// Parses `--shard k/n` (`1 ≤ k ≤ n`); the message becomes the one `error:` line.
+pub(crate) fn parse_shard(text: &str) -> Result<Shard, String> {
+    let bad = || format!("'{text}' is not k/n with whole numbers 1 <= k <= n (e.g. 2/8)");
+    let (k, n) = text.split_once('/').ok_or_else(bad)?;
+    let num = |s: &str| -> Result<u64, String> {
+        if s.is_empty() || !s.bytes().all(|b| b.is_ascii_digit()) {
+            return Err(bad());
+        }
+        s.parse::<u64>().map_err(|_| bad())
+    };
+    let (k, n) = (num(k)?, num(n)?);
+    if n == 0 {
+        return Err(format!(
+            "'{text}': the number of shards n must be at least 1"
+        ));
+    }
+    if k == 0 || k > n {
+        return Err(format!(
+            "'{text}': the shard k must be between 1 and n = {n} (shards are numbered from 1)"
+        ));
+    }
+    Ok(Shard { k, n })
+}
+
+/// Parses `--threads N` (`N ≥ 1`).
+pub(crate) fn parse_threads(text: &str) -> Result<usize, String> {
+    match text.parse::<usize>() {
+        Ok(0) => Err("'0': the number of threads must be at least 1".to_string()),
+        Ok(n) if n <= MAX_THREADS => Ok(n),
+        Ok(n) => Err(format!(
+            "'{n}': at most {MAX_THREADS} threads (one per core is fastest)"
+        )),
+        Err(_) => Err(format!("'{text}' is not a whole number of threads")),
+    }
+}
+
+/// The largest `--threads`: a work limit, checked before any thread starts.
+pub(crate) const MAX_THREADS: usize = 1024;
+
+/// The thread pool of `--threads N` (`None`: one thread per core); a pool that cannot
+/// start is the one `error:` line and status 2.
+pub(crate) fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, ExitCode> {
+    let mut b = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        b = b.num_threads(n);
+    }
+    b.build()
+        .map_err(|e| usage_error(&format!("--threads: cannot start the threads: {e}")))
+}
+
+/// Points per chunk of the batch pipeline ([`pipeline`]): memory is `O(CHUNK)` rows (two
+/// chunks in flight), never `O(file)`.
+pub(crate) const CHUNK: usize = 2048;
+
+/// The bounded pipeline of the batch commands, on `pool`: `read` fills a chunk of at most
+/// [`CHUNK`] items (returning whether more may follow), `work` turns a whole chunk into its
+/// result (in parallel, inside), and `write` consumes the results in input order (returning
+/// `false` to stop). While chunk `i` is worked on, the result of chunk `i − 1` is written
+/// and chunk `i + 1` is read, so at most three chunks are alive. With one thread this is
+/// exactly the sequential loop: read, work, write, in input order.
+pub(crate) fn pipeline<I: Send, O: Send>(
+    pool: &rayon::ThreadPool,
+    read: impl FnMut(&mut Vec<I>) -> bool + Send,
+    work: impl Fn(Vec<I>) -> O + Sync,
+    write: impl FnMut(O) -> bool + Send,
+) {
+    let (mut read, mut write) = (read, write);
+    pool.install(|| {
+        let mut cur = Vec::with_capacity(CHUNK);
+        let mut more = read(&mut cur);
+        let mut pending: Option<O> = None;
+        while !cur.is_empty() || pending.is_some() {
+            let mut next = Vec::new();
+            let input = std::mem::take(&mut cur);
+            let previous = pending.take();
+            let (done, (stop, more_after)) = rayon::join(
+                || (!input.is_empty()).then(|| work(input)),
+                || {
+                    let stop = previous.is_some_and(|o| !write(o));
+                    let m = more && !stop && {
+                        next.reserve(CHUNK);
+                        read(&mut next)
+                    };
+                    (stop, m)
+                },
+            );
+            if stop {
+                return;
+            }
+            pending = done;
+            cur = next;
+            more = more_after;
+        }
+    });
+}
+
+/// Opens a file for streaming like [`open_stream`], as a reader that may move to another
+/// thread (the batch pipeline reads while the pool evaluates).
+pub(crate) fn open_stream_send(path: &Path) -> Result<(String, Box<dyn BufRead + Send>), ExitCode> {
+    if path.as_os_str() == "-" {
+        return Ok((
+            "<stdin>".to_string(),
+            Box::new(std::io::BufReader::with_capacity(1 << 16, std::io::stdin())),
+        ));
+    }
+    match std::fs::File::open(path) {
+        Ok(f) => Ok((
+            path.display().to_string(),
+            Box::new(std::io::BufReader::with_capacity(1 << 16, f)),
+        )),
+        Err(e) => Err(usage_error(&format!(
+            "{}: cannot read: {e}",
+            path.display()
+        ))),
+    }
+}
+
+/// The number of rows of the point file PTS, for `--shard`: a first pass with the same
+/// reader (and limits) as the evaluation, so a shard knows its slice before any output.
+/// PTS must be a regular file (standard input and pipes cannot be read twice); an
+/// unreadable row is its one `error:` line (followed by `suffix`) and status 2, in every
+/// shard, before anything is printed.
+pub(crate) fn count_rows(path: &Path, dim: usize, suffix: &str) -> Result<u64, ExitCode> {
+    let regular = path.as_os_str() != "-" && std::fs::metadata(path).is_ok_and(|m| m.is_file());
+    if !regular {
+        let name = if path.as_os_str() == "-" {
+            "<stdin>".to_string()
+        } else {
+            path.display().to_string()
+        };
+        return Err(usage_error(&format!(
+            "--shard: {name} is not a regular file: a shard counts the rows of the point file first, which needs a file that can be read twice (save the stream to a file)"
+        )));
+    }
+    let (name, src) = open_stream(path)?;
+    let mut rows = 0u64;
+    for item in io::PointReader::<_, Rational>::new(&name, src, Some(dim)) {
+        if let Err(e) = item {
+            return Err(usage_error(&format!("{e}{suffix}")));
+        }
+        rows += 1;
+    }
+    Ok(rows)
+}

@@ -6,8 +6,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use polardual::coordinates::{CoordError, Coordinates, Options};
 use polardual::io::print::Print;
 use polardual::io::report::{self, CoordsFormat};
-use polardual::io::{InputOrder, Parsed, PointReader};
+use polardual::io::{InputOrder, Parsed, Point, PointReader, PointsError};
 use polardual::Rational;
+use rayon::prelude::*;
 use std::io::{BufWriter, IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -21,6 +22,10 @@ pub(crate) struct CoordsArgs {
     pub(crate) float: bool,
     pub(crate) json: bool,
     pub(crate) max_simplices: usize,
+    /// `--threads N` (`None`: one per core).
+    pub(crate) threads: Option<usize>,
+    /// `--shard k/n`.
+    pub(crate) shard: Option<Shard>,
 }
 
 /// Where a point came from, for error messages: `--at` or `PTS:LINE`.
@@ -55,14 +60,14 @@ pub(crate) fn coord_error_message(
 
 /// The buffered standard output of `coords`, remembering the first write error.
 pub(crate) struct Sink {
-    out: BufWriter<std::io::StdoutLock<'static>>,
+    out: BufWriter<std::io::Stdout>,
     error: Option<std::io::Error>,
 }
 
 impl Sink {
     fn new() -> Self {
         Sink {
-            out: BufWriter::with_capacity(1 << 16, std::io::stdout().lock()),
+            out: BufWriter::with_capacity(1 << 16, std::io::stdout()),
             error: None,
         }
     }
@@ -113,7 +118,7 @@ pub(crate) fn coords_run<T: Print>(
     a: &CoordsArgs,
     parsed: &Parsed<Rational>,
     order: &InputOrder<Rational>,
-    evaluate: &dyn Fn(&[Rational]) -> Result<Coordinates<T>, CoordError>,
+    evaluate: &(dyn Fn(&[Rational]) -> Result<Coordinates<T>, CoordError> + Sync),
 ) -> ExitCode {
     let d = parsed.dim;
     let with_rays = !order.rays().is_empty();
@@ -153,54 +158,131 @@ pub(crate) fn coords_run<T: Print>(
     let Some(pts) = &a.points else {
         return usage_error("coords needs --at X or --points PTS");
     };
-    let (name, src) = match open_stream(pts) {
+    let pool = match thread_pool(a.threads) {
+        Ok(p) => p,
+        Err(code) => return code,
+    };
+    // the slice of the rows of PTS to evaluate: all, or the shard's (counted first)
+    let (lo, hi, last) = match a.shard {
+        None => (0, u64::MAX, true),
+        Some(shard) => match count_rows(pts, d, "") {
+            Ok(rows) => {
+                let r = shard.range(rows);
+                (r.start, r.end, shard.is_last())
+            }
+            Err(code) => return code,
+        },
+    };
+    let (name, src) = match open_stream_send(pts) {
         Ok(x) => x,
         Err(code) => return code,
     };
     let bar = progress_bar(pts);
     let mut reader = PointReader::<_, Rational>::new(&name, src, Some(d));
-    let mut started = false;
-    let mut n: u64 = 0;
-    while let Some(item) = reader.next() {
-        let pt = match item {
-            Ok(pt) => pt,
-            Err(e) => {
-                bar.finish_and_clear();
-                let msg = e.to_string();
-                if started {
-                    sink.put(&report::coords_incomplete(f, n, e.line, &msg));
+    // read: the next chunk of rows of the slice (a read error ends the input)
+    let mut index: u64 = 0;
+    let read = |chunk: &mut Vec<Result<(u64, Point<Rational>), PointsError>>| {
+        while chunk.len() < CHUNK && index < hi {
+            match reader.next() {
+                None => return false,
+                Some(Err(e)) => {
+                    chunk.push(Err(e));
+                    return false;
                 }
-                return sink.finish(usage_error(&msg));
-            }
-        };
-        let c = match evaluate(&pt.coords) {
-            Ok(c) => c,
-            Err(e) => {
-                bar.finish_and_clear();
-                let origin = point_origin(Some((&name, pt.line)));
-                let msg = coord_error_message(&origin, &e, order, parsed);
-                if started {
-                    sink.put(&report::coords_incomplete(f, n, Some(pt.line), &msg));
+                Some(Ok(pt)) => {
+                    if index >= lo {
+                        chunk.push(Ok((index, pt)));
+                    }
+                    index += 1;
                 }
-                return sink.finish(usage_error(&msg));
             }
-        };
-        if !started {
-            started = true;
-            sink.put(&header);
         }
-        if !print(&mut sink, &pt.coords, &c) {
-            break;
+        bar.set_position(reader.bytes_read());
+        bar.set_message(format!("{index} points"));
+        index < hi
+    };
+    // work: each point evaluated and printed, in parallel, kept in input order
+    let work = |chunk: Vec<Result<(u64, Point<Rational>), PointsError>>| -> Vec<Printed> {
+        chunk
+            .into_par_iter()
+            .map(|item| match item {
+                Err(e) => Printed::Stop {
+                    line: e.line,
+                    msg: e.to_string(),
+                },
+                Ok((i, pt)) => match evaluate(&pt.coords) {
+                    Ok(c) => {
+                        let mut text = report::coords_separator(f, i == 0).to_string();
+                        text.push_str(&report::coords_entry(
+                            f,
+                            &pt.coords,
+                            c.location,
+                            &order.report(&c),
+                            with_rays,
+                        ));
+                        Printed::Point {
+                            first: i == 0,
+                            text,
+                        }
+                    }
+                    Err(e) => {
+                        let origin = point_origin(Some((&name, pt.line)));
+                        Printed::Stop {
+                            line: Some(pt.line),
+                            msg: coord_error_message(&origin, &e, order, parsed),
+                        }
+                    }
+                },
+            })
+            .collect()
+    };
+    // write: in input order; the first error (of the earliest point) ends the output
+    // the header went out with row 0 (in this shard or an earlier one)
+    let mut started = lo > 0;
+    let mut written = lo;
+    let mut failed: Option<String> = None;
+    let write = |printed: Vec<Printed>| {
+        for p in printed {
+            match p {
+                Printed::Point { first, text } => {
+                    if first {
+                        started = true;
+                        sink.put(&header);
+                    }
+                    if !sink.put(&text) {
+                        return false;
+                    }
+                    written += 1;
+                }
+                Printed::Stop { line, msg } => {
+                    if started {
+                        sink.put(&report::coords_incomplete(f, written, line, &msg));
+                    }
+                    failed = Some(msg);
+                    return false;
+                }
+            }
         }
-        n += 1;
-        if n.is_multiple_of(512) {
-            bar.set_position(reader.bytes_read());
-            bar.set_message(format!("{n} points"));
-        }
-    }
+        true
+    };
+    pipeline(&pool, read, work, write);
     bar.finish_and_clear();
-    sink.put(footer);
+    if let Some(msg) = failed {
+        return sink.finish(usage_error(&msg));
+    }
+    if last {
+        sink.put(footer);
+    }
     sink.finish(ExitCode::SUCCESS)
+}
+
+/// One evaluated row of `coords --points`, ready to write.
+enum Printed {
+    /// Its text, with the separator before it; `first`: row 0 of PTS (the header goes
+    /// before it).
+    Point { first: bool, text: String },
+    /// An unreadable row or a point that cannot be evaluated: the output stops here.
+    Stop { line: Option<usize>, msg: String },
 }
 
 /// A progress bar over the bytes of PTS on a terminal; hidden otherwise.

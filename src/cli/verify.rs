@@ -1,13 +1,24 @@
-//! `verify [--json] [--emit DIR]`: every identity on the built-in corpus.
+//! `verify [--json] [--emit DIR] [--threads N] [--shard k/n]`: every identity on the
+//! built-in corpus, the cases checked in parallel and reported in corpus order.
 
 use super::common::*;
-use polardual::check::verify_corpus;
+use polardual::check::{corpus_len, verify_cases};
 use polardual::io::report::{verify_json, verify_table, verify_totals, CaseLine};
 use std::process::ExitCode;
 
-/// Runs every identity on the corpus and prints the report (exit 1 if one fails).
-pub(crate) fn verify(json: bool) -> ExitCode {
-    let reports = verify_corpus();
+/// Runs every identity on the corpus (or on the cases of `shard`) on `threads` threads
+/// and prints the report (exit 1 if one fails).
+pub(crate) fn verify(json: bool, threads: Option<usize>, shard: Option<Shard>) -> ExitCode {
+    let pool = match thread_pool(threads) {
+        Ok(p) => p,
+        Err(code) => return code,
+    };
+    let all = corpus_len();
+    let range = shard.map_or(0..all, |s| {
+        let r = s.range(all as u64);
+        r.start as usize..r.end as usize
+    });
+    let reports = pool.install(|| verify_cases(range));
     let lines: Vec<CaseLine<'_>> = reports.iter().map(|r| r.line()).collect();
     emit(&if json {
         verify_json(&lines)

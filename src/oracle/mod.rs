@@ -406,6 +406,44 @@ impl Tally {
     }
 }
 
+impl Histogram {
+    /// Adds `other`'s counts bin by bin.
+    fn absorb(&mut self, other: &Histogram) {
+        self.exact += other.exact;
+        self.below += other.below;
+        for (a, b) in self.decades.iter_mut().zip(&other.decades) {
+            *a += b;
+        }
+        self.large += other.large;
+    }
+}
+
+impl Tally {
+    /// Appends `later`, whose points all come after this tally's: the result is what
+    /// judging all of them here, in order, would have given (the worst point stays the
+    /// first of the largest errors, since `later` replaces it only when strictly worse).
+    fn absorb(&mut self, later: Tally) {
+        self.points += later.points;
+        if let Some(v) = &later.max_abs {
+            bigger(&mut self.max_abs, v);
+        }
+        if let Some(v) = &later.max_rel {
+            bigger(&mut self.max_rel, v);
+        }
+        self.beyond += later.beyond;
+        if self.first_beyond.is_none() {
+            self.first_beyond = later.first_beyond;
+        }
+        self.histogram.absorb(&later.histogram);
+        if let Some(w) = later.worst_err {
+            if self.worst_err.as_ref().is_none_or(|mine| w > *mine) {
+                self.worst_err = Some(w);
+                self.worst = later.worst;
+            }
+        }
+    }
+}
+
 /// What every tally needs to know.
 #[derive(Clone, Debug)]
 struct Context {
@@ -634,6 +672,68 @@ impl Judge {
     pub fn skip_gradients(&mut self) {
         self.gradients.get_or_insert_with(Tally::default);
         self.gradients_skipped += 1;
+    }
+
+    /// An empty judge with the same options whose first point gets the index `first`: the
+    /// piece of a batch that starts at point `first`, judged apart (on another thread, say)
+    /// and appended with [`Judge::merge`]. Cheaper than [`Judge::new`] (nothing is
+    /// recomputed).
+    ///
+    /// ```
+    /// use polardual::oracle::{Judge, Options};
+    /// use polardual::{Rational, Scalar};
+    /// let q = |p, d| Rational::from_ratio(p, d);
+    /// let (x, e) = ([q(3, 4)], [q(1, 4), q(3, 4)]);
+    /// // the segment [0, 1] at x = 3/4: coordinates 1/4, 3/4 (linear interpolation)
+    /// let mut whole = Judge::new(Options::default());
+    /// whole.add_f64(&x, &e, &[0.25, 0.75]).unwrap();
+    /// whole.add_f64(&x, &e, &[0.25 + 1e-9, 0.75]).unwrap();
+    /// // the same two points judged as two pieces
+    /// let mut first = Judge::new(Options::default());
+    /// first.add_f64(&x, &e, &[0.25, 0.75]).unwrap();
+    /// let mut second = first.fresh_at(1);
+    /// second.add_f64(&x, &e, &[0.25 + 1e-9, 0.75]).unwrap();
+    /// first.merge(second);
+    /// assert_eq!(first.report(), whole.report());
+    /// assert_eq!(first.report().worst_point.map(|w| w.index), Some(1));
+    /// ```
+    pub fn fresh_at(&self, first: u64) -> Judge {
+        Judge {
+            opts: self.opts.clone(),
+            ctx: self.ctx.clone(),
+            values: Tally::default(),
+            gradients: None,
+            gradients_skipped: 0,
+            scale: None,
+            scale_relative: true,
+            next: first,
+        }
+    }
+
+    /// Appends `later`, a judge of the points that come right after this one's (made by
+    /// [`Judge::fresh_at`]`(self.points())`, or a continuation of such a piece): afterwards
+    /// this judge reports exactly what it would have reported had every point of `later`
+    /// been added to it, in order. Merging pieces in their order is how a batch is judged
+    /// in parallel with the same report, worst point and first index beyond the
+    /// tolerance as one sequential judge.
+    pub fn merge(&mut self, later: Judge) {
+        debug_assert!(
+            later.values.points == 0 || later.next - later.values.points == self.next,
+            "Judge::merge: the pieces must be consecutive"
+        );
+        self.values.absorb(later.values);
+        if let Some(g) = later.gradients {
+            self.gradients.get_or_insert_with(Tally::default).absorb(g);
+        }
+        self.gradients_skipped += later.gradients_skipped;
+        if let Some((lo, hi)) = later.scale {
+            self.scale = Some(match self.scale.take() {
+                None => (lo, hi),
+                Some((a, b)) => (if lo < a { lo } else { a }, if hi > b { hi } else { b }),
+            });
+        }
+        self.scale_relative &= later.scale_relative;
+        self.next = self.next.max(later.next);
     }
 
     /// The report so far.
@@ -902,46 +1002,101 @@ pub fn compare<F: Fn(&[f64]) -> Vec<f64>>(
     opts: &Options,
 ) -> Result<Report, OracleError> {
     let eval = p.wachspress();
-    let wopts = crate::wachspress::Options {
-        gradient: false,
-        extend: opts.extend,
-    };
     let mut judge = Judge::new(opts.clone());
-    let d = p.dim();
     for (i, x) in points.iter().enumerate() {
-        let index = i as u64;
-        if x.len() != d {
-            return Err(OracleError::Dimension {
-                index,
-                expected: d,
-                got: x.len(),
-            });
-        }
-        let xf: Vec<f64> = x.iter().map(Scalar::to_f64).collect();
-        // the exact value of the point the function sees
-        let xr = exact_values(index, &xf).map_err(|_| OracleError::Coordinates {
-            index,
-            error: CoordError::NotRepresentableInF64("point"),
-        })?;
-        let c = eval
-            .coordinates(&xr, &wopts)
-            .map_err(|error| OracleError::Coordinates { index, error })?;
-        let given = exact_values(index, &f(&xf))?;
-        // on the boundary polardual's weights are the face's own: no scale there
-        let sum = if matches!(c.location, Location::Interior | Location::Exterior) {
-            c.weights.iter().fold(Rational::zero(), |acc, w| acc.add(w))
-        } else {
-            Rational::zero()
-        };
-        judge.add_sample(&Sample {
-            x: &xr,
-            expected: &c.coordinates,
-            given: &given,
-            vertex_entries: None,
-            weight_sum: Some(&sum),
-            location: Some(c.location),
-            lines: None,
-        })?;
+        compare_one(&mut judge, &eval, p.dim(), i as u64, x, &f)?;
     }
     Ok(judge.report())
+}
+
+/// [`compare`] on all threads of the current `rayon` pool: the points are judged in
+/// consecutive pieces merged in order ([`Judge::merge`]), so the report is identical to
+/// [`compare`]'s, and so is the error (that of the first failing point, in order).
+///
+/// ```
+/// use polardual::oracle::{compare, compare_parallel, Options};
+/// use polardual::{Polytope, Rational, Scalar};
+/// let q = |p, d| Rational::from_ratio(p, d);
+/// // the triangle (0,0), (1,0), (0,1): the coordinates are 1 − x − y, x, y
+/// let p = Polytope::from_vertices(&[vec![q(0, 1), q(0, 1)], vec![q(1, 1), q(0, 1)], vec![q(0, 1), q(1, 1)]]).unwrap();
+/// let pts: Vec<Vec<Rational>> = (0..1000).map(|k| vec![q(k % 7, 8), q(k % 3, 8)]).collect();
+/// let f = |x: &[f64]| vec![1.0 - x[0] - x[1], x[0] + x[0] * 1e-12, x[1]];
+/// let par = compare_parallel(&p, &pts, f, &Options::default()).unwrap();
+/// assert_eq!(par, compare(&p, &pts, f, &Options::default()).unwrap());
+/// ```
+pub fn compare_parallel<F: Fn(&[f64]) -> Vec<f64> + Sync>(
+    p: &Polytope<Rational>,
+    points: &[Vec<Rational>],
+    f: F,
+    opts: &Options,
+) -> Result<Report, OracleError> {
+    use rayon::prelude::*;
+    /// Points per piece: large enough that a piece's bookkeeping is negligible.
+    const PIECE: usize = 256;
+    let eval = p.wachspress();
+    let mut judge = Judge::new(opts.clone());
+    let template = &judge;
+    let pieces: Vec<Result<Judge, OracleError>> = points
+        .par_chunks(PIECE)
+        .enumerate()
+        .map(|(c, chunk)| {
+            let first = (c * PIECE) as u64;
+            let mut piece = template.fresh_at(first);
+            for (k, x) in chunk.iter().enumerate() {
+                compare_one(&mut piece, &eval, p.dim(), first + k as u64, x, &f)?;
+            }
+            Ok(piece)
+        })
+        .collect();
+    for piece in pieces {
+        judge.merge(piece?);
+    }
+    Ok(judge.report())
+}
+
+/// One point of [`compare`], at index `index`.
+fn compare_one<F: Fn(&[f64]) -> Vec<f64>>(
+    judge: &mut Judge,
+    eval: &crate::wachspress::Wachspress<Rational>,
+    d: usize,
+    index: u64,
+    x: &[Rational],
+    f: &F,
+) -> Result<(), OracleError> {
+    let wopts = crate::wachspress::Options {
+        gradient: false,
+        extend: judge.opts.extend,
+    };
+    if x.len() != d {
+        return Err(OracleError::Dimension {
+            index,
+            expected: d,
+            got: x.len(),
+        });
+    }
+    let xf: Vec<f64> = x.iter().map(Scalar::to_f64).collect();
+    // the exact value of the point the function sees
+    let xr = exact_values(index, &xf).map_err(|_| OracleError::Coordinates {
+        index,
+        error: CoordError::NotRepresentableInF64("point"),
+    })?;
+    let c = eval
+        .coordinates(&xr, &wopts)
+        .map_err(|error| OracleError::Coordinates { index, error })?;
+    let given = exact_values(index, &f(&xf))?;
+    // on the boundary polardual's weights are the face's own: no scale there
+    let sum = if matches!(c.location, Location::Interior | Location::Exterior) {
+        c.weights.iter().fold(Rational::zero(), |acc, w| acc.add(w))
+    } else {
+        Rational::zero()
+    };
+    judge.add_sample(&Sample {
+        x: &xr,
+        expected: &c.coordinates,
+        given: &given,
+        vertex_entries: None,
+        weight_sum: Some(&sum),
+        location: Some(c.location),
+        lines: None,
+    })
 }
