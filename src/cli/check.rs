@@ -211,12 +211,12 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
             let grow = grads.as_mut().map(|g| g.next_for(&pts_at, n));
             let grads_failed = grow.as_ref().is_some_and(Result::is_err);
             if n >= lo {
-                chunk.push(Input::Point {
+                chunk.push(Input::Point(Box::new(PointRows {
                     index: n,
                     pt,
                     row,
                     grow,
-                });
+                })));
             } else if grads_failed {
                 // a skipped row's GRADS error: reported as the unsharded run would
                 if let Some(Err(msg)) = grow {
@@ -302,20 +302,23 @@ enum Input {
     /// A point of the slice: its 0-based index in PTS, the point, its VALS row and, with
     /// `--gradients`, its GRADS row (or the error reading it, reported after the point's
     /// values are judged, as the sequential run does).
-    Point {
-        index: u64,
-        pt: Point<Rational>,
-        row: ValuesRow,
-        grow: Option<Result<ValuesRow, String>>,
-    },
+    Point(Box<PointRows>),
     /// A read error: the input ends here.
     Fail(String),
+}
+
+/// The rows of one point of [`Input::Point`].
+struct PointRows {
+    index: u64,
+    pt: Point<Rational>,
+    row: ValuesRow,
+    grow: Option<Result<ValuesRow, String>>,
 }
 
 impl Input {
     fn index(&self) -> Option<u64> {
         match self {
-            Input::Point { index, .. } => Some(*index),
+            Input::Point(p) => Some(p.index),
             Input::Fail(_) => None,
         }
     }
@@ -339,7 +342,7 @@ impl PointContext<'_> {
     /// error is the one `error:` line's text.
     fn judge(&self, judge: &mut Judge, item: Input) -> Result<(), String> {
         let (pt, row, grow) = match item {
-            Input::Point { pt, row, grow, .. } => (pt, row, grow),
+            Input::Point(p) => (p.pt, p.row, p.grow),
             Input::Fail(msg) => return Err(msg),
         };
         let (n_v, n_r) = (self.n_v, self.n_r);
