@@ -5,11 +5,21 @@ Standard library only; every number is exact (int or fractions.Fraction).
 Run from anywhere:  python3 benches/compare/gen.py [OUTDIR]
 The output is deterministic (fixed seed), so re-running reproduces the committed files.
 benches/compare/expected.py then writes the *.expected.json answers (from scdd_gmp).
+
+The peer scripts (benches/compare/*.sh) write their larger inputs with subcommands, each
+deterministic, so every run and every tool reads identical files:
+  gen.py polygon N OUT.ext            convex polygon: N = 5 the CGAL pentagon, else a lattice
+                                      N-gon (N even; see lattice_polygon)
+  gen.py points2d POLY.ext N OUT      N interior points of the polygon, coordinates p/64
+  gen.py sphere3 N OUT.ext            N points on the unit 2-sphere (as benches/common/sphere.rs)
+  gen.py cube3 N OUT.ext              the 8 corners of [-1,1]^3, then N random interior points
+  gen.py hullnd OUTDIR [--quick]      cubes, cross-polytopes, cyclic polytopes, sphere points, 3-8D
 """
 import itertools
 import random
 import sys
 from fractions import Fraction
+from math import lcm
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -21,7 +31,7 @@ def fmt(x):
     return str(x.numerator) if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
 
 
-def write(outdir, name, kind, rows, comment, linearity=()):
+def write(outdir, name, kind, rows, comment, linearity=(), path=None):
     """kind 'V' or 'H'; rows are full cdd rows (V: [1, v..] / [0, r..]; H: [b, -a..])."""
     if kind == "V":  # duplicate points are an error for polardual; repeated H rows are a test case
         assert len({tuple(Fraction(x) for x in r) for r in rows}) == len(rows), f"{name}: duplicates"
@@ -36,7 +46,7 @@ def write(outdir, name, kind, rows, comment, linearity=()):
     lines.append(f"{len(rows)} {len(rows[0])} {numtype}")
     lines += [" ".join(fmt(x) for x in r) for r in rows]
     lines.append("end")
-    path = Path(outdir) / (name + (".ext" if kind == "V" else ".ine"))
+    path = Path(path) if path else Path(outdir) / (name + (".ext" if kind == "V" else ".ine"))
     path.write_text("\n".join(lines) + "\n")
     return path
 
@@ -179,5 +189,170 @@ def main():
           "an equality, `linearity`), plus one redundant point inside it.")
 
 
+# ---------------------------------------------------------------- peer bench inputs
+def lattice_polygon(n):
+    """Strictly convex lattice n-gon (n even): the n/2 shortest primitive integer directions
+    of the open upper half-plane (ties by angle), with their negatives, sorted by angle and
+    summed up; every edge has a different direction, so every vertex is strict. Shifted so
+    that the vertex centroid is (almost) at the origin."""
+    assert n % 2 == 0 and n >= 4
+    from math import atan2, gcd as g2
+    dirs, r = [], 1
+    while len(dirs) < n // 2:
+        dirs = [(a, b) for a in range(-r, r + 1) for b in range(0, r + 1)
+                if (b > 0 or a > 0) and g2(a, b) == 1]
+        r += 1
+    dirs.sort(key=lambda v: (v[0] ** 2 + v[1] ** 2, atan2(v[1], v[0])))
+    dirs = dirs[: n // 2]
+    edges = sorted(dirs + [(-a, -b) for a, b in dirs], key=lambda v: atan2(v[1], v[0]))
+    verts, x, y = [], 0, 0
+    for a, b in edges:
+        verts.append((x, y))
+        x, y = x + a, y + b
+    assert (x, y) == (0, 0)
+    cx = round(Fraction(sum(v[0] for v in verts), n))
+    cy = round(Fraction(sum(v[1] for v in verts), n))
+    return [(vx - cx, vy - cy) for vx, vy in verts]
+
+
+def polygon(n):
+    if n == 5:  # the pentagon of CGAL's Wachspress_coordinates_2 example
+        return [(0, 0), (1, 0), (Fraction(5, 4), Fraction(3, 4)), (Fraction(1, 2), Fraction(3, 2)),
+                (Fraction(-1, 4), Fraction(3, 4))]
+    return lattice_polygon(n)
+
+
+def read_ext_points(path):
+    rows, state = [], 0
+    for line in Path(path).read_text().splitlines():
+        f = line.split()
+        if not f or f[0].startswith("*"):
+            continue
+        if state == 0 and f[0] == "begin":
+            state = 1
+        elif state == 1:
+            state = 2
+        elif state == 2:
+            if f[0] == "end":
+                break
+            rows.append([Fraction(x) for x in f[1:]])
+    return rows
+
+
+def points2d(poly_path, n, out, denom=64, seed=20261217):
+    """n points p/denom strictly inside the (counter-clockwise) polygon, by rejection from
+    its bounding box with exact integer orientation tests; random.Random(seed)."""
+    vs = read_ext_points(poly_path)
+    scale = denom * lcm(*(x.denominator for v in vs for x in v))
+    iv = [(int(v[0] * scale), int(v[1] * scale)) for v in vs]
+    k = scale // denom
+    edges = [(iv[i], iv[(i + 1) % len(iv)]) for i in range(len(iv))]
+    lo = [min(v[j] for v in iv) // k for j in (0, 1)]
+    hi = [max(v[j] for v in iv) // k for j in (0, 1)]
+    rng = random.Random(seed)
+    lines = []
+    while len(lines) < n:
+        px, py = rng.randint(lo[0], hi[0]), rng.randint(lo[1], hi[1])
+        X, Y = px * k, py * k
+        if all((bx - ax) * (Y - ay) - (by - ay) * (X - ax) > 0 for (ax, ay), (bx, by) in edges):
+            lines.append(f"{fmt(Fraction(px, denom))} {fmt(Fraction(py, denom))}")
+    Path(out).write_text("\n".join(lines) + "\n")
+
+
+def sphere3(n):
+    """The points of benches/common/sphere.rs, in the same order: inverse stereographic images
+    (2a, 2b, 1 - a^2 - b^2)/(1 + a^2 + b^2) of grid points (a, b) = (i, j)/97, |i|, |j| <= 200,
+    picked by the same 64-bit LCG."""
+    seen, out, s, m = set(), [], 0x2545F4914F6CDD1D, (1 << 64) - 1
+    while len(out) < n:
+        s = (s * 6364136223846793005 + 1442695040888963407) & m
+        a, b = (s >> 33) % 401 - 200, (s >> 13) % 401 - 200
+        if (a, b) in seen:
+            continue
+        seen.add((a, b))
+        den = 97 * 97 + a * a + b * b  # (x, y, z) = (2*97a, 2*97b, 97^2 - a^2 - b^2) / den
+        out.append((Fraction(2 * 97 * a, den), Fraction(2 * 97 * b, den), Fraction(97 * 97 - a * a - b * b, den)))
+    return out
+
+
+def cube3(n, seed=20261217):
+    """The 8 corners of [-1,1]^3 (rows 0..7), then n distinct random points p/q strictly
+    inside (|p| < q <= 1000); random.Random(seed). The hull is the cube: 6 facets."""
+    rng = random.Random(seed)
+    out = [list(p) for p in itertools.product((-1, 1), repeat=3)]
+    seen = {tuple(map(Fraction, p)) for p in out}
+    while len(out) < n + 8:
+        p = []
+        for _ in range(3):
+            q = rng.randint(2, 1000)
+            p.append(Fraction(rng.randint(-q + 1, q - 1), q))
+        if tuple(p) not in seen:
+            seen.add(tuple(p))
+            out.append(p)
+    return out
+
+
+def sphere_nd(n, d, seed):
+    """n distinct rational points on the unit sphere S^{d-1} (inverse stereographic image of
+    random small rationals); random.Random(seed). Every point is a vertex."""
+    rng = random.Random(seed)
+    seen, out = set(), []
+    while len(out) < n:
+        t = [Fraction(rng.randint(-9, 9), rng.randint(1, 5)) for _ in range(d - 1)]
+        r2 = sum(x * x for x in t)
+        p = tuple([2 * x / (1 + r2) for x in t] + [(1 - r2) / (1 + r2)])
+        if p not in seen:
+            seen.add(p)
+            out.append(list(p))
+    return out
+
+
+def hullnd(outdir, quick=False):
+    """The 3-8D bench set of hull.sh (V inputs, bounded, full-dimensional)."""
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    made = []
+
+    def w(name, rows, comment):
+        made.append(write(outdir, name, "V", pts(rows), comment))
+
+    for d in ((3, 5) if quick else (3, 4, 5, 6, 7, 8)):
+        w(f"cube{d}", cube(d), f"{d}-cube [-1,1]^{d}: its {2 ** d} vertices.")
+        w(f"cross{d}", cross(d), f"{d}-dimensional cross-polytope +-e_i: {2 ** d} facets.")
+    cyc = [(20, 4), (16, 6)] if quick else [(40, 4), (60, 4), (20, 6), (30, 6), (14, 8), (18, 8)]
+    for n, d in cyc:
+        w(f"cyclic_{n}_{d}", cyclic(n, d), f"Cyclic polytope C({n},{d}): (t, t^2, .., t^{d}), t = 1..{n}.")
+    sph = [(100, 3), (40, 5)] if quick else [(1000, 3), (200, 4), (80, 5), (40, 6), (25, 7), (20, 8)]
+    for n, d in sph:
+        w(f"sphere{d}_{n}", sphere_nd(n, d, seed=1000 * d + n),
+          f"{n} rational points on the unit sphere in R^{d}; random.Random({1000 * d + n}).")
+    return made
+
+
+def cli():
+    a = sys.argv[1:]
+    if not a or a[0] not in ("polygon", "points2d", "sphere3", "cube3", "hullnd"):
+        return main()
+    cmd = a[0]
+    if cmd == "polygon":
+        n, out = int(a[1]), a[2]
+        write(None, f"polygon{n}", "V", pts(polygon(n)),
+              "CGAL's pentagon (Wachspress_coordinates_2 example)" if n == 5 else
+              f"strictly convex lattice {n}-gon, counter-clockwise (gen.py lattice_polygon)", path=out)
+    elif cmd == "points2d":
+        points2d(a[1], int(a[2]), a[3])
+    elif cmd == "sphere3":
+        n, out = int(a[1]), a[2]
+        write(None, f"sphere3_{n}", "V", pts(sphere3(n)),
+              f"{n} rational points on the unit 2-sphere (benches/common/sphere.rs)", path=out)
+    elif cmd == "cube3":
+        n, out = int(a[1]), a[2]
+        write(None, f"cube3_{n}", "V", pts(cube3(n)),
+              f"the 8 corners of [-1,1]^3, then {n} random interior points", path=out)
+    elif cmd == "hullnd":
+        for p in hullnd(a[1], quick="--quick" in a):
+            print(p)
+
+
 if __name__ == "__main__":
-    main()
+    cli()
