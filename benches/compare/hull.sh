@@ -1,68 +1,70 @@
 #!/usr/bin/env bash
-# Exact V<->H conversion: polardual vs scdd_gmp (cddlib) vs lrs (lrslib).
+# Exact V<->H conversion: polardual vs scdd_gmp (cddlib), lrs (lrslib) and normaliz.
 #
-#   benches/compare/hull.sh [--peers-only] [FILE...]    (default: tests/data/hull/*.ext *.ine)
+#   benches/compare/hull.sh [--quick] [--peers-only] [FILE...]
 #
-# Runs each tool on each file (.ext: V->H, .ine: H->V), times it, puts every output in
-# canonical form with normalize.py (facets, equalities, vertices, rays, incidences; exact),
-# compares the canonical forms pairwise and prints one table. Exit 1 if any pair differs or
-# a tool fails. --peers-only: compare scdd_gmp and lrs only (no polardual build or run).
-# Environment: POLARDUAL (binary, default target/release/polardual, built if missing),
-# OUT (work directory, default target/compare/hull: outputs, canonical forms, logs).
+# Default files: tests/data/hull/*.ext *.ine, then the 3-8D bench set that gen.py hullnd
+# writes to target/compare/inputs/hullnd (cubes, cross-polytopes, cyclic polytopes C(n,d),
+# rational sphere points); --quick: tests/data/hull without its two slowest files and the
+# small `hullnd --quick` set, one run each (< 1 minute).
+# Runs each tool on each file (.ext: V->H, .ine: H->V; normaliz only V->H of points: the
+# support hyperplanes of the cone over them, via normaliz_io.py, single-threaded -x=1 like
+# the others), times it (whole process, best of REPS for runs under REPEAT_BELOW s), puts
+# every output in canonical form with normalize.py (facets, equalities, vertices, rays,
+# incidences; exact), compares the canonical forms pairwise and prints one table with
+# polardual's time over the fastest peer's. Exit 1 if any pair differs or a tool fails.
+# --peers-only: the peers only (no polardual build or run).
+# Environment: POLARDUAL (default target/release/polardual, built if missing), OUT
+# (default target/compare; this script uses OUT/hull), PD_ARGS (extra polardual flags),
+# REPS (default 3), TIMEOUT (s per run, default 1800), REPEAT_BELOW (default 20).
 set -euo pipefail
-
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-root=$(cd "$here/../.." && pwd)
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 peers_only=0
+quick=0
 files=()
 for a in "$@"; do
   case $a in
     --peers-only) peers_only=1 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    --quick) quick=1 ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     -*) echo "error: unknown option $a" >&2; exit 2 ;;
     *) files+=("$(cd "$(dirname "$a")" && pwd)/$(basename "$a")") ;;
   esac
 done
+need scdd_gmp libcdd-tools
+need lrs lrslib
+need normaliz normaliz
+reps=${REPS:-3}
+[ $quick = 0 ] || reps=1
 if [ ${#files[@]} -eq 0 ]; then
   files=("$root"/tests/data/hull/*.ext "$root"/tests/data/hull/*.ine)
+  if [ $quick = 1 ]; then  # the two slowest (cdd: seconds) are in the full run only
+    files=("${files[@]/*cyclic_30_6.ext}"); files=("${files[@]/*sphere4_100.ext}")
+    mapfile -t files < <(printf '%s\n' "${files[@]}" | grep .)
+  fi
+  nd="$cmp_out/inputs/hullnd"
+  stamp="$nd/.stamp$quick"
+  if [ ! -f "$stamp" ] || [ "$here/gen.py" -nt "$stamp" ]; then
+    rm -rf "$nd"; mkdir -p "$nd"
+    if [ $quick = 1 ]; then python3 "$here/gen.py" hullnd "$nd" --quick >/dev/null
+    else python3 "$here/gen.py" hullnd "$nd" >/dev/null; fi
+    : >"$stamp"
+  fi
+  mapfile -t gen_files < <(ls "$nd"/*.ext)
+  files+=("${gen_files[@]}")
 fi
-
-if ! command -v scdd_gmp >/dev/null || ! command -v lrs >/dev/null; then
-  echo "installing peers: libcdd-tools lrslib" >&2
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq >&2
-  apt-get install -y -qq libcdd-tools lrslib >&2
-fi
+read -r -a pd_args <<<"${PD_ARGS:-}"
 
 pd=""
-if [ $peers_only -eq 0 ]; then
-  pd=${POLARDUAL:-$root/target/release/polardual}
-  if [ ! -x "$pd" ]; then
-    echo "building polardual (cargo build --release)" >&2
-    (cd "$root" && cargo build --release --quiet >&2)
-  fi
-fi
-
-out=${OUT:-$root/target/compare/hull}
+[ $peers_only = 1 ] || polardual_bin
+out="$cmp_out/hull"
 mkdir -p "$out"
 norm=(python3 "$here/normalize.py")
 
-now() { date +%s.%N; }
-elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b - a }'; }
-ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b < 0.001) b = 0.001; printf "%.2f", a / b }'; }
-
-# run TOOL_NAME LOGFILE CMD...: runs CMD, sets $t (seconds) and $ok (1 on exit 0)
-run() {
-  local log=$1; shift
-  local t0 t1
-  t0=$(now)
-  if "$@" 2>"$log"; then ok=1; else ok=0; fi
-  t1=$(now)
-  t=$(elapsed "$t0" "$t1")
-}
-
-fmt='%-26s %-4s %4s %6s %7s %8s %8s %8s %8s %8s  %s\n'
-printf "$fmt" file conv dim in out "t_cdd" "t_lrs" "t_pd" "pd/cdd" "pd/lrs" result
+[ -z "$pd" ] || echo "polardual: $pd ($("$pd" --version)) ${PD_ARGS:+with $PD_ARGS}"
+echo "peers: scdd_gmp (cddlib $(dpkg-query -W -f='${Version}' libcdd-tools 2>/dev/null)), lrs (lrslib $(dpkg-query -W -f='${Version}' lrslib 2>/dev/null)), normaliz $(dpkg-query -W -f='${Version}' normaliz 2>/dev/null) -x=1"
+fmt='%-24s %-4s %3s %5s %6s %8s %8s %8s %8s %7s %-4s  %s\n'
+printf "$fmt" file conv dim in out t_cdd t_lrs t_nmz t_pd pd/best best result
 failed=()
 for f in "${files[@]}"; do
   name=$(basename "$f")
@@ -76,20 +78,27 @@ for f in "${files[@]}"; do
   # scdd_gmp writes BASE.ine/.ext (+ .iad .ead .icd .ecd) next to its input: use a copy
   cp "$f" "$w/in.${name##*.}"
   tools=(cdd lrs)
-  (
-    cd "$w"
-    run cdd.log scdd_gmp "in.${name##*.}" >/dev/null
-    [ $ok -eq 1 ] && [ -f "in.$oext" ] && mv "in.$oext" cdd.out || : >cdd.fail
-    echo "$t" >cdd.time
-  )
-  run "$w/lrs.log" lrs "$f" >"$w/lrs.out"
-  [ $ok -eq 1 ] || : >"$w/lrs.fail"
-  echo "$t" >"$w/lrs.time"
+  declare -A tt=()
+  timed $reps "$w/cdd.stdout" env -C "$w" scdd_gmp "in.${name##*.}"
+  if [ $ok = 1 ] && [ -f "$w/in.$oext" ]; then mv "$w/in.$oext" "$w/cdd.out"; else : >"$w/cdd.fail"; fi
+  tt[cdd]=$t
+  timed $reps "$w/lrs.out" lrs "$f"
+  [ $ok = 1 ] || : >"$w/lrs.fail"
+  tt[lrs]=$t
+  # normaliz: bounded V input only (points, no rays or linearity)
+  tt[nmz]=-
+  if [ $conv = "V>H" ] && python3 "$here/normaliz_io.py" to-in "$f" "$w/nmz.in" 2>/dev/null; then
+    tools+=(nmz)
+    timed $reps "$w/nmz.stdout" normaliz -s -x=1 --cst "$w/nmz"
+    if [ $ok = 1 ] && python3 "$here/normaliz_io.py" from-cst "$w/nmz.cst" "$w/nmz.out" 2>"$w/nmz.conv.log"; then :; else : >"$w/nmz.fail"; fi
+    tt[nmz]=$t
+  fi
+  tt[pd]=-
   if [ -n "$pd" ]; then
     tools+=(pd)
-    run "$w/pd.log" "$pd" hull "$f" --out "$oext" >"$w/pd.out"
-    [ $ok -eq 1 ] || : >"$w/pd.fail"
-    echo "$t" >"$w/pd.time"
+    timed $reps "$w/pd.out" "$pd" hull "$f" --out "$oext" "${pd_args[@]}"
+    [ $ok = 1 ] || : >"$w/pd.fail"
+    tt[pd]=$t
   fi
 
   status=AGREE
@@ -97,20 +106,20 @@ for f in "${files[@]}"; do
   # polardual supports full-dimensional input only: on input the peers find to be
   # lower-dimensional, a clear "not full-dimensional" error (exit 2) is the right answer
   lowdim_ok=0
-  if [ -f "$w/pd.fail" ] && grep -q "not full-dimensional" "$w/pd.log" 2>/dev/null; then
+  if [ -f "$w/pd.fail" ] && grep -q "not full-dimensional" "$w/pd.out.log" 2>/dev/null; then
     lowdim_ok=1
-    tools=(cdd lrs)
-    notes+=("polardual rejects it as specified: $(grep -m1 '^error:' "$w/pd.log")")
+    tools=("${tools[@]/pd}")
+    notes+=("polardual rejects it as specified: $(grep -m1 '^error:' "$w/pd.out.log")")
   fi
-  for tool in "${tools[@]}"; do
+  for tool in ${tools[@]}; do
     if [ -f "$w/$tool.fail" ]; then
-      status=DIFFER; notes+=("$tool failed (see $w/$tool.log)")
+      status=DIFFER; notes+=("$tool failed (see $w/$tool.*log)")
     elif ! "${norm[@]}" "$w/$tool.out" --input "$f" >"$w/$tool.canon" 2>"$w/$tool.norm.log"; then
       : >"$w/$tool.fail"; status=DIFFER; notes+=("$tool output rejected: $(head -1 "$w/$tool.norm.log")")
     fi
   done
   good=()
-  for tool in "${tools[@]}"; do [ -f "$w/$tool.fail" ] || good+=("$tool"); done
+  for tool in ${tools[@]}; do [ -f "$w/$tool.fail" ] || good+=("$tool"); done
   for ((i = 0; i < ${#good[@]}; i++)); do
     for ((j = i + 1; j < ${#good[@]}; j++)); do
       a=${good[i]}; b=${good[j]}
@@ -131,11 +140,15 @@ for f in "${files[@]}"; do
     fi
   fi
   nin=$(awk 'tolower($1) == "begin" { getline; print $1; exit }' "$f")
-  tc=$(cat "$w/cdd.time"); tl=$(cat "$w/lrs.time")
-  tp=- r1=- r2=-
-  if [ -n "$pd" ]; then
-    tp=$(cat "$w/pd.time"); r1=$(ratio "$tp" "$tc"); r2=$(ratio "$tp" "$tl")
-  fi
+  best=- tb=-
+  for tool in cdd lrs nmz; do
+    [ "${tt[$tool]}" != - ] && [ ! -f "$w/$tool.fail" ] || continue
+    if [ "$tb" = - ] || awk -v a="${tt[$tool]}" -v b="$tb" 'BEGIN { exit !(a < b) }'; then
+      tb=${tt[$tool]}; best=$tool
+    fi
+  done
+  r=-
+  [ -z "$pd" ] || [ -f "$w/pd.fail" ] || r=$(ratio "${tt[pd]}" "$tb")
   if [ $lowdim_ok = 1 ] && [ $status = AGREE ]; then
     # only valid if the peers agree that the input is lower-dimensional
     if awk '$1 == "equalities" && $2 > 0 { found = 1 } END { exit !found }' "$w/cdd.canon"; then
@@ -144,16 +157,17 @@ for f in "${files[@]}"; do
       status=DIFFER
     fi
   fi
-  printf "$fmt" "$name" "$conv" "$dim" "$nin" "$nout" "$tc" "$tl" "$tp" "$r1" "$r2" "$status"
+  printf "$fmt" "$name" "$conv" "$dim" "$nin" "$nout" "${tt[cdd]}" "${tt[lrs]}" "${tt[nmz]}" "${tt[pd]}" "$r" "$best" "$status"
   for n in "${notes[@]+"${notes[@]}"}"; do echo "    $n"; done
   [ $status = AGREE ] || [ $status = REJECTED-LOWDIM ] || failed+=("$name")
+  unset tt
 done
 
 # the same polyhedron given both ways (NAME.ext and NAME.ine) must have one canonical form
 for f in "${files[@]}"; do
   case $f in *.ext) ;; *) continue ;; esac
   g=${f%.ext}.ine; a="$out/$(basename "$f")"; b="$out/$(basename "$g")"
-  [ -d "$b" ] || continue
+  [ -f "$g" ] && [ -d "$b" ] || continue
   for tool in cdd lrs pd; do
     if [ -f "$a/$tool.canon" ] && [ -f "$b/$tool.canon" ] && [ ! -f "$a/$tool.fail" ] && [ ! -f "$b/$tool.fail" ]; then
       if diff "$a/$tool.canon" "$b/$tool.canon" >"$a/$tool-ext-ine.diff"; then
@@ -167,9 +181,9 @@ for f in "${files[@]}"; do
   done
 done
 
-echo
+echo "(times in s, best of $reps; pd/best: polardual over the fastest peer, < 1: polardual faster)"
 if [ ${#failed[@]} -eq 0 ]; then
-  echo "all ${#files[@]} files: AGREE (tools: cdd lrs${pd:+ polardual}); outputs in $out"
+  echo "all ${#files[@]} files: AGREE (tools: cdd lrs normaliz${pd:+ polardual}); outputs in $out"
 else
   echo "${#failed[@]} of ${#files[@]} files DIFFER: ${failed[*]}; outputs in $out"
   exit 1
