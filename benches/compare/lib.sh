@@ -77,7 +77,11 @@ timed() {
   done
 }
 
-ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a == "-" || b == "-" || a == "" || b == "") { print "-"; exit } if (b < 0.001) b = 0.001; printf "%.2f", a / b }'; }
+ratio() {  # a lower bound ">t" (timeout) gives a lower bound ">r"
+  local a=${1#>} pre=""
+  [ "$a" = "$1" ] || pre=">"
+  awk -v a="$a" -v b="$2" -v p="$pre" 'BEGIN { if (a == "-" || b == "-" || a == "" || b == "") { print "-"; exit } if (b < 0.001) b = 0.001; printf "%s%.2f", p, a / b }'
+}
 
 # growth exponent log(t2/t1)/log(n2/n1)
 growth() { awk -v t1="$1" -v t2="$2" -v n1="$3" -v n2="$4" 'BEGIN { if (t1 <= 0 || t2 <= 0) { print "-"; exit } printf "%.2f", log(t2 / t1) / log(n2 / n1) }'; }
