@@ -75,7 +75,7 @@ done
 line=""
 for ((i = 1; i < ${#sizes[@]}; i++)); do
   a=${sizes[i-1]} b=${sizes[i]}
-  line+=" $a->$b: $(growth "${T[$a]#>}" "${T[$b]#>}" "$a" "$b")"
+  line+=" $a->$b: $(growth "${T[$a]}" "${T[$b]}" "$a" "$b")"
 done
 [ -z "$line" ] || echo "growth exponent of t_cdv:$line"
 echo "(wall times in s; MB = peak resident memory from /usr/bin/time -v; hull% = t_hull/t_cdv; outputs in $w)"

@@ -83,7 +83,7 @@ for kind in sphere cube; do
   line=""
   for ((i = 1; i < ${#sizes[@]}; i++)); do
     a=${sizes[i-1]} b=${sizes[i]}
-    line+=" $a->$b: $(growth "${T[$kind$a]#>}" "${T[$kind$b]#>}" "$a" "$b")"
+    line+=" $a->$b: $(growth "${T[$kind$a]}" "${T[$kind$b]}" "$a" "$b")"
   done
   [ -z "$line" ] || echo "polardual growth exponent ($kind):$line"
 done

@@ -83,8 +83,14 @@ ratio() {  # a lower bound ">t" (timeout) gives a lower bound ">r"
   awk -v a="$a" -v b="$2" -v p="$pre" 'BEGIN { if (a == "-" || b == "-" || a == "" || b == "") { print "-"; exit } if (b < 0.001) b = 0.001; printf "%s%.2f", p, a / b }'
 }
 
-# growth exponent log(t2/t1)/log(n2/n1)
-growth() { awk -v t1="$1" -v t2="$2" -v n1="$3" -v n2="$4" 'BEGIN { if (t1 <= 0 || t2 <= 0) { print "-"; exit } printf "%.2f", log(t2 / t1) / log(n2 / n1) }'; }
+# growth exponent log(t2/t1)/log(n2/n1); t2 = ">t" (timed out) gives a lower bound ">e",
+# t1 = ">t" gives "-" (nothing known)
+growth() {
+  local t1=$1 t2=${2#>} pre=""
+  [ "$t2" = "$2" ] || pre=">"
+  case $t1 in ">"*) echo "-"; return ;; esac
+  awk -v t1="$t1" -v t2="$t2" -v n1="$3" -v n2="$4" -v p="$pre" 'BEGIN { if (t1 <= 0 || t2 <= 0) { print "-"; exit } printf "%s%.2f", p, log(t2 / t1) / log(n2 / n1) }'
+}
 
 # input file from gen.py, written only when missing or older than gen.py
 gen() {
