@@ -771,35 +771,39 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
     }
 
     /// Every exact check of the module documentation.
+    ///
+    /// The rows of `M` are built once ([`CdvMatrix::rows`], sparse, sorted) and shared by
+    /// the checks; each check is one pass over them.
     pub fn checks(&self) -> CdvChecks {
+        let rows = self.rows();
         CdvChecks {
             symmetric: self.check_symmetric(),
-            edge_pattern: self.check_edge_pattern(),
-            mv_zero: self.check_mv_zero(),
-            row_sums: self.check_row_sums(),
-            total: self.check_total(),
+            edge_pattern: self.check_edge_pattern(&rows),
+            mv_zero: self.check_mv_zero(&rows),
+            row_sums: self.check_row_sums(&rows),
+            total: self.check_total(&rows),
         }
     }
 
-    fn check_edge_pattern(&self) -> Result<(), String> {
+    fn check_edge_pattern(&self, rows: &[Vec<(usize, Q)>]) -> Result<(), String> {
         let n = self.n();
         let mut adjacent = vec![Vec::new(); n];
         for &(i, j) in &self.edges {
             adjacent[i].push(j);
             adjacent[j].push(i);
         }
-        for (i, row) in self.rows().iter().enumerate() {
+        for a in &mut adjacent {
+            a.sort_unstable();
+        }
+        for (i, row) in rows.iter().enumerate() {
             for (j, _) in row {
-                if *j == i {
-                    continue;
-                }
-                if !adjacent[i].contains(j) {
+                if *j != i && adjacent[i].binary_search(j).is_err() {
                     return Err(format!("M[{i}][{j}] ≠ 0 but v_{i}v_{j} is not an edge"));
                 }
             }
             for &j in &adjacent[i] {
-                match row.iter().find(|(c, _)| *c == j) {
-                    Some((_, v)) if v.sign() == Ordering::Greater => {}
+                match row.binary_search_by_key(&j, |(c, _)| *c) {
+                    Ok(k) if row[k].1.sign() == Ordering::Greater => {}
                     _ => {
                         return Err(format!(
                             "M[{i}][{j}] is not positive on the edge v_{i}v_{j}"
@@ -811,9 +815,9 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
         Ok(())
     }
 
-    fn check_mv_zero(&self) -> Result<(), String> {
+    fn check_mv_zero(&self, rows: &[Vec<(usize, Q)>]) -> Result<(), String> {
         let d = self.p.dim();
-        for (i, row) in self.rows().iter().enumerate() {
+        for (i, row) in rows.iter().enumerate() {
             for k in 0..d {
                 let s = row.iter().fold(Q::zero(), |s, (j, m)| {
                     s.add(&m.mul(&self.p.vertices()[*j][k]))
@@ -826,7 +830,7 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
         Ok(())
     }
 
-    fn check_row_sums(&self) -> Result<(), String> {
+    fn check_row_sums(&self, rows: &[Vec<(usize, Q)>]) -> Result<(), String> {
         let zero = vec![Q::zero(); self.p.dim()];
         let w = self
             .p
@@ -834,7 +838,7 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
             .coordinates(&zero, &Options::default())
             .map_err(|e| e.to_string())?
             .weights;
-        for (i, row) in self.rows().iter().enumerate() {
+        for (i, row) in rows.iter().enumerate() {
             let s = row.iter().fold(Q::zero(), |s, (_, m)| s.add(m));
             if s != w[i] {
                 return Err(format!(
@@ -847,13 +851,9 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
         Ok(())
     }
 
-    fn check_total(&self) -> Result<(), String> {
+    fn check_total(&self, rows: &[Vec<(usize, Q)>]) -> Result<(), String> {
         let expected = Q::from_i64(self.p.dim() as i64).mul(&dual_volume(&self.p));
-        let total = self
-            .rows()
-            .iter()
-            .flatten()
-            .fold(Q::zero(), |s, (_, m)| s.add(m));
+        let total = rows.iter().flatten().fold(Q::zero(), |s, (_, m)| s.add(m));
         if total != expected {
             return Err(format!(
                 "1ᵀM1 = {} but d·vol(d[P]) = {}",
@@ -869,7 +869,54 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
 /// `p_f = a_f / b_f` and one facet `{p_f : f ∋ v_i}` per vertex of `P`, so a pulling
 /// triangulation ([`Pull::Min`], pulling a dual vertex, not the origin) of that face
 /// structure gives the volume without a new hull and without the dual pyramids.
+///
+/// The triangulation is the one [`pulling_triangulation`] gives for the whole dual, built
+/// one dual facet at a time: the pulled dual vertex `p_0` is joined to the triangulation of
+/// every dual facet not containing it, and that facet's own faces are found among its
+/// facets only (the ridges `{p_f : f ∋ v_i, v_j}`, one per edge `v_i v_j` of `P`), not
+/// among all `n` dual facets, so the cost is linear in the size of the face lattice
+/// (the same simplices, so the same exact sum, as [`dual_volume_global`]).
 pub fn dual_volume<Q: ExactScalar>(p: &Polytope<Q>) -> Q {
+    let d = p.dim();
+    let dual = dual_points(p);
+    let vf = p.vertex_facets();
+    let mut nbrs: Vec<Vec<usize>> = vec![Vec::new(); vf.len()];
+    for &(i, j) in p.edges() {
+        nbrs[i].push(j);
+        nbrs[j].push(i);
+    }
+    let all: Vec<usize> = (0..dual.len()).collect();
+    let mut vol = Q::zero();
+    let mut add = |s: &[usize]| {
+        let q0 = &dual[s[0]];
+        let rows: Vec<Vec<Q>> = s[1..].iter().map(|&k| sub(&dual[k], q0)).collect();
+        vol.add_assign(&det(&rows).abs());
+    };
+    if all.len() == d + 1 {
+        // the dual is a simplex (as in `pulling_triangulation`)
+        add(&all);
+    } else {
+        // Pull::Min pulls the smallest label of the whole dual
+        let a = 0;
+        for (i, f) in vf.iter().enumerate() {
+            if f.binary_search(&a).is_ok() {
+                continue;
+            }
+            let ridges: Vec<Vec<usize>> = nbrs[i].iter().map(|&j| vf[j].clone()).collect();
+            for mut s in pulling_triangulation(f, d - 1, &ridges, Pull::Min) {
+                s.push(a);
+                s.sort_unstable();
+                add(&s);
+            }
+        }
+    }
+    vol.div(&factorial::<Q>(d))
+}
+
+/// [`dual_volume`] by [`pulling_triangulation`] of the whole dual with all `n` dual facets
+/// as the face structure at every level (quadratic in `n`): the reference route that
+/// [`dual_volume`] is tested equal to.
+pub fn dual_volume_global<Q: ExactScalar>(p: &Polytope<Q>) -> Q {
     let d = p.dim();
     let dual = dual_points(p);
     let all: Vec<usize> = (0..dual.len()).collect();

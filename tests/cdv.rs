@@ -294,3 +294,35 @@ fn too_many_facets_at_a_vertex() {
         })
     ));
 }
+
+/// The dual volume built one dual facet at a time (faces found among that facet's ridges)
+/// equals the reference route, the pulling triangulation of the whole dual with all dual
+/// facets as the face structure ([`dual_volume_global`]), with `==` on every bounded corpus
+/// case (centred so that 0 is interior) and on random polytopes in 2–5D.
+#[test]
+fn dual_volume_local_equals_global_route() {
+    use polardual::cdv::dual_volume_global;
+    use polardual::corpus::{corpus, CaseInput};
+    let mut compared = 0;
+    for case in corpus() {
+        let p = match &case.input {
+            CaseInput::Generators(g) => Polytope::from_generators(g),
+            CaseInput::Inequalities(h) => Polytope::from_inequalities(h),
+        };
+        let Ok(p) = p else { continue };
+        if !p.is_bounded() {
+            continue;
+        }
+        // translated by its vertex centroid (an interior point), so that 0 is interior
+        let p = Polytope::from_vertices(&centred(p.vertices())).unwrap();
+        assert_eq!(dual_volume(&p), dual_volume_global(&p), "{}", case.name);
+        compared += 1;
+    }
+    assert!(compared >= 20, "only {compared} corpus cases compared");
+    for dim in [2usize, 3, 4, 5] {
+        proptest!(config(if dim < 5 { 16 } else { 6 }), |((pts, _) in polytope_with_interior_point(dim))| {
+            let p = Polytope::from_vertices(&centred(&pts)).unwrap();
+            prop_assert_eq!(dual_volume(&p), dual_volume_global(&p));
+        });
+    }
+}
