@@ -38,7 +38,7 @@ use crate::linalg::{det, dot, solve};
 use crate::polytope::triangulation::{pulling_triangulation, Pull};
 use crate::polytope::{Inequality, Polytope, RowRole};
 use crate::progress::Progress;
-use crate::scalar::{primitive_integer_vector, ExactScalar, Scalar};
+use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Scalar};
 use std::cmp::Ordering;
 
 /// Why the Colin de Verdière matrix of a polytope cannot be built.
@@ -411,6 +411,34 @@ pub fn cdv_matrix_with<Q: ExactScalar>(
     limits: &CdvLimits,
     progress: &Progress,
 ) -> Result<CdvMatrix<Q>, CdvError> {
+    build(p, limits, progress, true)
+}
+
+/// [`cdv_matrix`] with every vertex that is not simple done by the polar dual of its cone
+/// ([`crate::dual`]), in 3D too (where [`cdv_matrix_with`] uses the closed form of
+/// [`CdvMatrix`]'s module documentation): the general route, kept as the reference the
+/// 3D closed form is tested equal to.
+pub fn cdv_matrix_by_polar_duals<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    limits: &CdvLimits,
+) -> Result<CdvMatrix<Q>, CdvError> {
+    build(p, limits, &Progress::none(), false)
+}
+
+/// The simplices that the polar dual of the cone at a 3D vertex with `k` edges is charged
+/// against [`CdvLimits::max_simplices`]: `k − 2` for its base (the dual facet, a `k`-gon),
+/// `k` for its side triangles and `k − 2` for its volume (pulled from a base vertex), as
+/// [`dual_simplex_count`] counts them.
+fn simplices_3d(k: usize) -> usize {
+    3 * k - 4
+}
+
+fn build<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    limits: &CdvLimits,
+    progress: &Progress,
+    closed_form_3d: bool,
+) -> Result<CdvMatrix<Q>, CdvError> {
     validate(p)?;
     for (vertex, f) in p.vertex_facets().iter().enumerate() {
         if f.len() > limits.max_facets_at_a_vertex {
@@ -437,6 +465,20 @@ pub fn cdv_matrix_with<Q: ExactScalar>(
             cones.push(None);
             continue;
         }
+        if closed_form_3d && d == 3 {
+            let count = simplices_3d(nb.len());
+            if count > left {
+                return Err(CdvError::TooManySimplices {
+                    limit: limits.max_simplices,
+                    vertex: i,
+                    edges: nb.len(),
+                    facets: p.vertex_facets()[i].len(),
+                });
+            }
+            left -= count;
+            cones.push(None);
+            continue;
+        }
         let (cone, scale) = tangent_cone(p, i, nb);
         let count = dual_simplex_count(&cone, left).map_err(|_| CdvError::TooManySimplices {
             limit: limits.max_simplices,
@@ -454,6 +496,11 @@ pub fn cdv_matrix_with<Q: ExactScalar>(
         let vi = &p.vertices()[i];
         let minus: Vec<Q> = vi.iter().map(Q::neg).collect();
         let (mu, w) = match cone {
+            None if nb.len() > d => cone_3d(p, i, nb).ok_or_else(|| {
+                CdvError::Internal(format!(
+                    "the cone at vertex {i} is not a 3D cone with −v_{i} in its interior"
+                ))
+            })?,
             None => {
                 let rays: Vec<Vec<Q>> =
                     nb.iter().map(|&(j, _)| sub(&p.vertices()[j], vi)).collect();
@@ -537,6 +584,154 @@ fn simplicial_coordinates<Q: ExactScalar>(rays: &[Vec<Q>], v: &[Q]) -> Option<(V
         });
     let omega = denom.recip();
     let mu = c.iter().map(|ck| omega.mul(ck)).collect();
+    Some((mu, omega))
+}
+
+/// The vector coordinates `Σ_j μ_ij (v_j − v_i) = −ω_i v_i` at a vertex `v_i` of a
+/// 3-polytope with `k ≥ 3` edges, in the order of `nb`, by the cone construction in closed
+/// form (MATH.md, vector coordinates in a cone), in integers.
+///
+/// The edges at `v_i` are put in cyclic order `r_0, …, r_{k−1}` (consecutive edges share a
+/// facet of `P`; the facets through both ends of an edge, read off `P`'s incidences). Each
+/// `r_l` is replaced by its primitive integer direction `ρ_l` (`r_l = s_l ρ_l`), `v_i` by
+/// `V = q v_i` with `q` the common denominator. The cone's facet between `r_l` and
+/// `r_{l+1}` has the normal `n_l = ρ_l × ρ_{l+1}` (computed from the rays at `v_i`, not
+/// taken from `P`), oriented so that `T_l = n_l · V > 0`; its dual vertex is
+/// `p_l = q n_l / T_l`. The dual facet of `r_l` is the triangle `(0, p_{l−1}, p_l)`, with
+/// area vector `B_l = (p_{l−1} × p_l)/2 = q² det(ρ_{l−1}, ρ_l, ρ_{l+1}) ρ_l / (2 T_{l−1} T_l)`
+/// (by `(a × b) × (b × c) = det(a, b, c) b`), so
+/// `μ_l = |B_l · ρ_l| / |ρ_l|² / s_l = q² |det(ρ_{l−1}, ρ_l, ρ_{l+1})| / (2 T_{l−1} T_l s_l)`;
+/// `ω_i = 3 vol(conv(0, p_0, …, p_{k−1}))`, by the fan of the dual polygon from `p_0`:
+/// `ω_i = (q³/2) Σ_{l=1}^{k−2} |det(n_0, n_l, n_{l+1})| / (T_0 T_l T_{l+1})`. Only `μ_l` and
+/// `ω_i` are rationals. `None` if an edge does not lie on exactly two facets through `v_i`,
+/// the edges do not form one cycle, or some `T_l = 0`.
+fn cone_3d<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    i: usize,
+    nb: &[(usize, usize)],
+) -> Option<(Vec<Q>, Q)> {
+    type I<Q> = <Q as ExactScalar>::Int;
+    let k = nb.len();
+    let vf = p.vertex_facets();
+    let fi = &vf[i];
+    // the two facets through each edge, as positions in fi
+    let mut at_facet: Vec<Vec<usize>> = vec![Vec::new(); fi.len()];
+    let mut edge_facets: Vec<[usize; 2]> = Vec::with_capacity(k);
+    for (e, &(j, _)) in nb.iter().enumerate() {
+        let both: Vec<usize> = (0..fi.len())
+            .filter(|&l| vf[j].binary_search(&fi[l]).is_ok())
+            .collect();
+        if both.len() != 2 {
+            return None;
+        }
+        at_facet[both[0]].push(e);
+        at_facet[both[1]].push(e);
+        edge_facets.push([both[0], both[1]]);
+    }
+    if at_facet.iter().any(|a| a.len() != 2) {
+        return None;
+    }
+    // cyclic order of the edges
+    let mut order = Vec::with_capacity(k);
+    let (mut cur, mut via) = (0usize, edge_facets[0][1]);
+    for _ in 0..k {
+        order.push(cur);
+        let f = if edge_facets[cur][0] == via {
+            edge_facets[cur][1]
+        } else {
+            edge_facets[cur][0]
+        };
+        let next = if at_facet[f][0] == cur {
+            at_facet[f][1]
+        } else {
+            at_facet[f][0]
+        };
+        via = f;
+        cur = next;
+    }
+    if cur != order[0] {
+        return None;
+    }
+    let mut seen = vec![false; k];
+    for &e in &order {
+        if std::mem::replace(&mut seen[e], true) {
+            return None;
+        }
+    }
+    let vi = &p.vertices()[i];
+    // V = q v_i
+    let mut q = I::<Q>::one();
+    for x in vi {
+        let den = x.denom();
+        q = q.mul(&den.div_exact(&q.gcd(&den)));
+    }
+    let big_v: Vec<I<Q>> = vi
+        .iter()
+        .map(|x| x.numer().mul(&q.div_exact(&x.denom())))
+        .collect();
+    let mut rho: Vec<Vec<I<Q>>> = Vec::with_capacity(k);
+    let mut scale: Vec<Q> = Vec::with_capacity(k);
+    for &e in &order {
+        let r = sub(&p.vertices()[nb[e].0], vi);
+        let prim = primitive_integer_vector(&r);
+        let c = prim.iter().position(|x| !x.is_zero())?;
+        scale.push(r[c].div(&Q::from_int(&prim[c])));
+        rho.push(prim);
+    }
+    let cross = |a: &[I<Q>], b: &[I<Q>]| -> Vec<I<Q>> {
+        let mut x = a[1].mul(&b[2]);
+        x.sub_mul_assign(&a[2], &b[1]);
+        let mut y = a[2].mul(&b[0]);
+        y.sub_mul_assign(&a[0], &b[2]);
+        let mut z = a[0].mul(&b[1]);
+        z.sub_mul_assign(&a[1], &b[0]);
+        vec![x, y, z]
+    };
+    let dot = |a: &[I<Q>], b: &[I<Q>]| -> I<Q> {
+        let mut s = I::<Q>::zero();
+        for (x, y) in a.iter().zip(b) {
+            s.add_mul_assign(x, y);
+        }
+        s
+    };
+    // n_l between rho_l and rho_{l+1}, with T_l = n_l·V > 0
+    let mut n: Vec<Vec<I<Q>>> = Vec::with_capacity(k);
+    let mut t: Vec<I<Q>> = Vec::with_capacity(k);
+    for l in 0..k {
+        let mut nl = cross(&rho[l], &rho[(l + 1) % k]);
+        let mut tl = dot(&nl, &big_v);
+        match tl.sign() {
+            Ordering::Equal => return None,
+            Ordering::Less => {
+                nl = nl.iter().map(I::<Q>::neg).collect();
+                tl = tl.neg();
+            }
+            Ordering::Greater => {}
+        }
+        n.push(nl);
+        t.push(tl);
+    }
+    let two = I::<Q>::from_i64(2);
+    let q2 = q.mul(&q);
+    let mut mu_cyclic = Vec::with_capacity(k);
+    for l in 0..k {
+        let prev = (l + k - 1) % k;
+        let det = dot(&cross(&rho[prev], &rho[l]), &rho[(l + 1) % k]).abs();
+        let num = q2.mul(&det);
+        let den = two.mul(&t[prev]).mul(&t[l]);
+        mu_cyclic.push(Q::from_ints(&num, &den).div(&scale[l]));
+    }
+    let mut omega = Q::zero();
+    for l in 1..k - 1 {
+        let det = dot(&cross(&n[0], &n[l]), &n[l + 1]).abs();
+        let den = two.mul(&t[0]).mul(&t[l]).mul(&t[l + 1]);
+        omega.add_assign(&Q::from_ints(&det, &den));
+    }
+    omega = omega.mul(&Q::from_int(&q2.mul(&q)));
+    let mut mu = vec![Q::zero(); k];
+    for (l, &e) in order.iter().enumerate() {
+        mu[e] = mu_cyclic[l].clone();
+    }
     Some((mu, omega))
 }
 
@@ -1058,4 +1253,46 @@ pub fn closed_form_2d<Q: ExactScalar>(p: &Polytope<Q>) -> Result<Option<Vec<Vec<
         m[b][b] = det2(&v[a], &v[c]).neg().div(&dab.mul(&dbc));
     }
     Ok(Some(m))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::corpus::{corpus, CaseInput};
+    use crate::Rational;
+
+    /// The 3D charge `3k − 4` per vertex with `k` edges is the count of
+    /// [`dual_simplex_count`] on the vertex's cone, at every non-simple vertex of the
+    /// bounded 3D corpus cases.
+    #[test]
+    fn simplices_3d_is_the_polar_dual_count() {
+        let mut seen = 0;
+        for case in corpus() {
+            let CaseInput::Generators(g) = &case.input else {
+                continue;
+            };
+            let Ok(p) = Polytope::<Rational>::from_generators(g) else {
+                continue;
+            };
+            if p.dim() != 3 || !p.is_bounded() {
+                continue;
+            }
+            let n = p.vertices().len();
+            let mut nbrs: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n];
+            for (e, &(i, j)) in p.edges().iter().enumerate() {
+                nbrs[i].push((j, e));
+                nbrs[j].push((i, e));
+            }
+            for (i, nb) in nbrs.iter().enumerate() {
+                if nb.len() == 3 {
+                    continue;
+                }
+                let (cone, _) = tangent_cone(&p, i, nb);
+                let count = dual_simplex_count(&cone, usize::MAX).unwrap();
+                assert_eq!(simplices_3d(nb.len()), count, "{} vertex {i}", case.name);
+                seen += 1;
+            }
+        }
+        assert!(seen > 0);
+    }
 }

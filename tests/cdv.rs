@@ -326,3 +326,57 @@ fn dual_volume_local_equals_global_route() {
         });
     }
 }
+
+/// The 3D closed form of the cone construction (integer, from the rays at each vertex)
+/// equals the general route (the polar dual of every non-simple vertex's cone, as before
+/// the closed form) with `==` on `μ_ij`, `μ_ji` and `ω`: on every bounded 3D corpus case
+/// (centred), on random 3D polytopes and on rational points of the sphere.
+#[test]
+fn cone_3d_closed_form_equals_polar_dual_route() {
+    use polardual::cdv::{cdv_matrix_by_polar_duals, CdvLimits};
+    use polardual::corpus::{corpus, CaseInput};
+    let same = |p: &Polytope<Rational>| {
+        let fast = p.cdv_matrix().unwrap();
+        let slow = cdv_matrix_by_polar_duals(p, &CdvLimits::default()).unwrap();
+        fast.mu_ij == slow.mu_ij && fast.mu_ji == slow.mu_ji && fast.omega == slow.omega
+    };
+    let mut compared = 0;
+    for case in corpus() {
+        let p = match &case.input {
+            CaseInput::Generators(g) => Polytope::from_generators(g),
+            CaseInput::Inequalities(h) => Polytope::from_inequalities(h),
+        };
+        let Ok(p) = p else { continue };
+        if p.dim() != 3 || !p.is_bounded() {
+            continue;
+        }
+        let p = Polytope::from_vertices(&centred(p.vertices())).unwrap();
+        assert!(same(&p), "{}", case.name);
+        compared += 1;
+    }
+    assert!(compared >= 5, "only {compared} 3D corpus cases compared");
+    proptest!(config(32), |((pts, _) in polytope_with_interior_point(3))| {
+        let p = Polytope::from_vertices(&centred(&pts)).unwrap();
+        prop_assert!(same(&p));
+    });
+    // 200 rational points of the unit sphere (stereographic images of (a, b)/7): most
+    // vertices have more than 3 edges, so the closed form does most of the work
+    let mut pts = Vec::new();
+    'grid: for a in -7i64..=7 {
+        for b in -7i64..=7 {
+            let (qa, qb) = (qr(a, 7), qr(b, 7));
+            let r2 = qa.mul(&qa).add(&qb.mul(&qb));
+            let den = q(1).add(&r2);
+            pts.push(vec![
+                q(2).mul(&qa).div(&den),
+                q(2).mul(&qb).div(&den),
+                q(1).sub(&r2).div(&den),
+            ]);
+            if pts.len() == 200 {
+                break 'grid;
+            }
+        }
+    }
+    let p = Polytope::from_vertices(&pts).unwrap();
+    assert!(p.vertices().len() == 200 && same(&p));
+}
