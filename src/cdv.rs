@@ -34,7 +34,7 @@ use crate::linalg::inertia::{
 use crate::linalg::schur::{
     schur_certificate, schur_certificate_within, SchurCertificate, SchurError, MAX_SCHUR_WORK,
 };
-use crate::linalg::{det, dot, solve};
+use crate::linalg::{det, det_int, dot, solve};
 use crate::polytope::triangulation::{pulling_triangulation, Pull};
 use crate::polytope::{Inequality, Polytope, RowRole};
 use crate::progress::Progress;
@@ -1048,7 +1048,11 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
 
     fn check_total(&self, rows: &[Vec<(usize, Q)>]) -> Result<(), String> {
         let expected = Q::from_i64(self.p.dim() as i64).mul(&dual_volume(&self.p));
-        let total = rows.iter().flatten().fold(Q::zero(), |s, (_, m)| s.add(m));
+        let total = sum_balanced(
+            rows.iter()
+                .map(|row| row.iter().fold(Q::zero(), |s, (_, m)| s.add(m)))
+                .collect(),
+        );
         if total != expected {
             return Err(format!(
                 "1ᵀM1 = {} but d·vol(d[P]) = {}",
@@ -1073,19 +1077,29 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
 /// (the same simplices, so the same exact sum, as [`dual_volume_global`]).
 pub fn dual_volume<Q: ExactScalar>(p: &Polytope<Q>) -> Q {
     let d = p.dim();
-    let dual = dual_points(p);
+    // each simplex's volume in integers: with the primitive rows h_f = (b_f, a_f)
+    // (b_f > 0), det(p_{f_k} − p_{f_0}) = det[h_{f_0}; …; h_{f_d}] / Π_k b_{f_k}
+    let h: Vec<Vec<Q::Int>> = p
+        .facets()
+        .iter()
+        .map(|f| {
+            let mut row = vec![f.b.clone()];
+            row.extend(f.a.iter().cloned());
+            primitive_integer_vector(&row)
+        })
+        .collect();
     let vf = p.vertex_facets();
     let mut nbrs: Vec<Vec<usize>> = vec![Vec::new(); vf.len()];
     for &(i, j) in p.edges() {
         nbrs[i].push(j);
         nbrs[j].push(i);
     }
-    let all: Vec<usize> = (0..dual.len()).collect();
-    let mut vol = Q::zero();
+    let all: Vec<usize> = (0..h.len()).collect();
+    let mut terms = Vec::new();
     let mut add = |s: &[usize]| {
-        let q0 = &dual[s[0]];
-        let rows: Vec<Vec<Q>> = s[1..].iter().map(|&k| sub(&dual[k], q0)).collect();
-        vol.add_assign(&det(&rows).abs());
+        let rows: Vec<Vec<Q::Int>> = s.iter().map(|&f| h[f].clone()).collect();
+        let den = s.iter().fold(Q::Int::one(), |acc, &f| acc.mul(&h[f][0]));
+        terms.push(Q::from_ints(&det_int(&rows).abs(), &den));
     };
     if all.len() == d + 1 {
         // the dual is a simplex (as in `pulling_triangulation`)
@@ -1105,7 +1119,26 @@ pub fn dual_volume<Q: ExactScalar>(p: &Polytope<Q>) -> Q {
             }
         }
     }
-    vol.div(&factorial::<Q>(d))
+    sum_balanced(terms).div(&factorial::<Q>(d))
+}
+
+/// `Σ terms`, added in a balanced tree: rationals with unrelated denominators grow to the
+/// size of the whole sum, so adding them one by one to a running total costs
+/// quadratically in their number; pairwise rounds keep both operands of most additions
+/// small.
+fn sum_balanced<Q: Scalar>(mut terms: Vec<Q>) -> Q {
+    while terms.len() > 1 {
+        let mut next = Vec::with_capacity(terms.len().div_ceil(2));
+        let mut it = terms.into_iter();
+        while let Some(a) = it.next() {
+            next.push(match it.next() {
+                Some(b) => a.add(&b),
+                None => a,
+            });
+        }
+        terms = next;
+    }
+    terms.pop().unwrap_or_else(Q::zero)
 }
 
 /// [`dual_volume`] by [`pulling_triangulation`] of the whole dual with all `n` dual facets
