@@ -1,7 +1,8 @@
 //! Colin de Verdière matrices on hulls of rational points on the 2-sphere
-//! (`common/sphere.rs`): the matrix by the cone construction (two small exact hulls per
-//! vertex) against Lovász's closed formula on the same polytope (the baseline: one
-//! rational division per edge), and the certified inertia: the exact sparse `L D Lᵀ`
+//! (`common/sphere.rs`): the matrix by the cone construction (the 3D closed form in
+//! integers, and the general route through the polar dual of every vertex's cone) against
+//! Lovász's closed formula on the same polytope (the baseline: one rational division per
+//! edge), the exact checks against the same baseline, and the certified inertia: the exact sparse `L D Lᵀ`
 //! (baseline) against the Schur certificate (`linalg::schur`) on the same matrix, plus the
 //! Schur certificate alone at 1 000 vertices.
 //!
@@ -9,7 +10,7 @@
 //! `cargo run --release --example cdv_scaling` (see BENCHMARKS.md).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use polardual::cdv::lovasz_weights;
+use polardual::cdv::{cdv_matrix_by_polar_duals, lovasz_weights, CdvLimits};
 use polardual::Polytope;
 use std::hint::black_box;
 use std::time::Duration;
@@ -26,8 +27,19 @@ fn cdv(c: &mut Criterion) {
         g.bench_function(format!("matrix_cone_sphere3_{n}"), |b| {
             b.iter(|| black_box(p.cdv_matrix().expect("0 is interior")))
         });
+        g.bench_function(format!("matrix_polar_duals_sphere3_{n}"), |b| {
+            b.iter(|| {
+                black_box(
+                    cdv_matrix_by_polar_duals(&p, &CdvLimits::default()).expect("0 is interior"),
+                )
+            })
+        });
         g.bench_function(format!("matrix_lovasz_sphere3_{n}"), |b| {
             b.iter(|| black_box(lovasz_weights(&p).expect("0 is interior")))
+        });
+        let m = p.cdv_matrix().expect("0 is interior");
+        g.bench_function(format!("checks_sphere3_{n}"), |b| {
+            b.iter(|| black_box(m.checks().all_hold()))
         });
     }
     for n in [100usize, 200] {
