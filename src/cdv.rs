@@ -23,6 +23,12 @@
 //! - [`closed_form_2d`] (d = 2): the paper's tridiagonal (cyclic) formula, diagonal included.
 //!
 //! The checks ([`CdvMatrix::checks`]) are exact `==`.
+//!
+//! In 3D the cone at a vertex that is not simple has a closed form (the edges in cyclic
+//! order, integer normals from the rays at the vertex; see [`cdv_matrix_with`]), linear in
+//! the number of edges; in other dimensions the polar dual of the cone ([`crate::dual`])
+//! gives its coordinates. [`cdv_matrix_by_polar_duals`] takes the polar dual in 3D too and
+//! is the reference route the closed form is tested equal to.
 
 use crate::cone::ConeError;
 use crate::coordinates::Options;
@@ -405,7 +411,12 @@ pub fn cdv_matrix_within<Q: ExactScalar>(
 /// (all `c_k > 0`), `ω = 1 / (|det R| (d − 1)! Π_k c_k)` (the dual-pyramid weight
 /// `|det A| / ((d − 1)! Π_k ℓ_k)` with the facet normals `A = −R⁻¹`, whose slacks at
 /// `−v_i` are `c`) and `μ_k = ω c_k` (eq. (7): `Σ_k μ_k r_k = −ω v_i`). Elsewhere the
-/// polar dual of the cone at `−v_i` ([`crate::dual`]) gives `ω` and `μ`.
+/// polar dual of the cone at `−v_i` ([`crate::dual`]) gives `ω` and `μ`, except in 3D,
+/// where a closed form in integers does (`cone_3d` in the source: cyclic edge order, the
+/// area vectors of the dual facets and the fan volume of the dual polygon); there no cone
+/// is built and a vertex with `k` edges is charged the `3k − 4` simplices its polar dual
+/// would need against [`CdvLimits::max_simplices`], so the limit means the same in 3D as
+/// elsewhere.
 pub fn cdv_matrix_with<Q: ExactScalar>(
     p: &Polytope<Q>,
     limits: &CdvLimits,
