@@ -23,6 +23,12 @@
 //! - [`closed_form_2d`] (d = 2): the paper's tridiagonal (cyclic) formula, diagonal included.
 //!
 //! The checks ([`CdvMatrix::checks`]) are exact `==`.
+//!
+//! In 3D the cone at a vertex that is not simple has a closed form (the edges in cyclic
+//! order, integer normals from the rays at the vertex; see [`cdv_matrix_with`]), linear in
+//! the number of edges; in other dimensions the polar dual of the cone ([`crate::dual`])
+//! gives its coordinates. [`cdv_matrix_by_polar_duals`] takes the polar dual in 3D too and
+//! is the reference route the closed form is tested equal to.
 
 use crate::cone::ConeError;
 use crate::coordinates::Options;
@@ -34,11 +40,11 @@ use crate::linalg::inertia::{
 use crate::linalg::schur::{
     schur_certificate, schur_certificate_within, SchurCertificate, SchurError, MAX_SCHUR_WORK,
 };
-use crate::linalg::{det, dot, solve};
+use crate::linalg::{det, det_int, dot, solve};
 use crate::polytope::triangulation::{pulling_triangulation, Pull};
 use crate::polytope::{Inequality, Polytope, RowRole};
 use crate::progress::Progress;
-use crate::scalar::{primitive_integer_vector, ExactScalar, Scalar};
+use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Scalar};
 use std::cmp::Ordering;
 
 /// Why the Colin de Verdière matrix of a polytope cannot be built.
@@ -405,11 +411,44 @@ pub fn cdv_matrix_within<Q: ExactScalar>(
 /// (all `c_k > 0`), `ω = 1 / (|det R| (d − 1)! Π_k c_k)` (the dual-pyramid weight
 /// `|det A| / ((d − 1)! Π_k ℓ_k)` with the facet normals `A = −R⁻¹`, whose slacks at
 /// `−v_i` are `c`) and `μ_k = ω c_k` (eq. (7): `Σ_k μ_k r_k = −ω v_i`). Elsewhere the
-/// polar dual of the cone at `−v_i` ([`crate::dual`]) gives `ω` and `μ`.
+/// polar dual of the cone at `−v_i` ([`crate::dual`]) gives `ω` and `μ`, except in 3D,
+/// where a closed form in integers does (`cone_3d` in the source: cyclic edge order, the
+/// area vectors of the dual facets and the fan volume of the dual polygon); there no cone
+/// is built and a vertex with `k` edges is charged the `3k − 4` simplices its polar dual
+/// would need against [`CdvLimits::max_simplices`], so the limit means the same in 3D as
+/// elsewhere.
 pub fn cdv_matrix_with<Q: ExactScalar>(
     p: &Polytope<Q>,
     limits: &CdvLimits,
     progress: &Progress,
+) -> Result<CdvMatrix<Q>, CdvError> {
+    build(p, limits, progress, true)
+}
+
+/// [`cdv_matrix`] with every vertex that is not simple done by the polar dual of its cone
+/// ([`crate::dual`]), in 3D too (where [`cdv_matrix_with`] uses the closed form of
+/// [`CdvMatrix`]'s module documentation): the general route, kept as the reference the
+/// 3D closed form is tested equal to.
+pub fn cdv_matrix_by_polar_duals<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    limits: &CdvLimits,
+) -> Result<CdvMatrix<Q>, CdvError> {
+    build(p, limits, &Progress::none(), false)
+}
+
+/// The simplices that the polar dual of the cone at a 3D vertex with `k` edges is charged
+/// against [`CdvLimits::max_simplices`]: `k − 2` for its base (the dual facet, a `k`-gon),
+/// `k` for its side triangles and `k − 2` for its volume (pulled from a base vertex), as
+/// [`dual_simplex_count`] counts them.
+fn simplices_3d(k: usize) -> usize {
+    3 * k - 4
+}
+
+fn build<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    limits: &CdvLimits,
+    progress: &Progress,
+    closed_form_3d: bool,
 ) -> Result<CdvMatrix<Q>, CdvError> {
     validate(p)?;
     for (vertex, f) in p.vertex_facets().iter().enumerate() {
@@ -437,6 +476,20 @@ pub fn cdv_matrix_with<Q: ExactScalar>(
             cones.push(None);
             continue;
         }
+        if closed_form_3d && d == 3 {
+            let count = simplices_3d(nb.len());
+            if count > left {
+                return Err(CdvError::TooManySimplices {
+                    limit: limits.max_simplices,
+                    vertex: i,
+                    edges: nb.len(),
+                    facets: p.vertex_facets()[i].len(),
+                });
+            }
+            left -= count;
+            cones.push(None);
+            continue;
+        }
         let (cone, scale) = tangent_cone(p, i, nb);
         let count = dual_simplex_count(&cone, left).map_err(|_| CdvError::TooManySimplices {
             limit: limits.max_simplices,
@@ -454,6 +507,11 @@ pub fn cdv_matrix_with<Q: ExactScalar>(
         let vi = &p.vertices()[i];
         let minus: Vec<Q> = vi.iter().map(Q::neg).collect();
         let (mu, w) = match cone {
+            None if nb.len() > d => cone_3d(p, i, nb).ok_or_else(|| {
+                CdvError::Internal(format!(
+                    "the cone at vertex {i} is not a 3D cone with −v_{i} in its interior"
+                ))
+            })?,
             None => {
                 let rays: Vec<Vec<Q>> =
                     nb.iter().map(|&(j, _)| sub(&p.vertices()[j], vi)).collect();
@@ -537,6 +595,154 @@ fn simplicial_coordinates<Q: ExactScalar>(rays: &[Vec<Q>], v: &[Q]) -> Option<(V
         });
     let omega = denom.recip();
     let mu = c.iter().map(|ck| omega.mul(ck)).collect();
+    Some((mu, omega))
+}
+
+/// The vector coordinates `Σ_j μ_ij (v_j − v_i) = −ω_i v_i` at a vertex `v_i` of a
+/// 3-polytope with `k ≥ 3` edges, in the order of `nb`, by the cone construction in closed
+/// form (MATH.md, vector coordinates in a cone), in integers.
+///
+/// The edges at `v_i` are put in cyclic order `r_0, …, r_{k−1}` (consecutive edges share a
+/// facet of `P`; the facets through both ends of an edge, read off `P`'s incidences). Each
+/// `r_l` is replaced by its primitive integer direction `ρ_l` (`r_l = s_l ρ_l`), `v_i` by
+/// `V = q v_i` with `q` the common denominator. The cone's facet between `r_l` and
+/// `r_{l+1}` has the normal `n_l = ρ_l × ρ_{l+1}` (computed from the rays at `v_i`, not
+/// taken from `P`), oriented so that `T_l = n_l · V > 0`; its dual vertex is
+/// `p_l = q n_l / T_l`. The dual facet of `r_l` is the triangle `(0, p_{l−1}, p_l)`, with
+/// area vector `B_l = (p_{l−1} × p_l)/2 = q² det(ρ_{l−1}, ρ_l, ρ_{l+1}) ρ_l / (2 T_{l−1} T_l)`
+/// (by `(a × b) × (b × c) = det(a, b, c) b`), so
+/// `μ_l = |B_l · ρ_l| / |ρ_l|² / s_l = q² |det(ρ_{l−1}, ρ_l, ρ_{l+1})| / (2 T_{l−1} T_l s_l)`;
+/// `ω_i = 3 vol(conv(0, p_0, …, p_{k−1}))`, by the fan of the dual polygon from `p_0`:
+/// `ω_i = (q³/2) Σ_{l=1}^{k−2} |det(n_0, n_l, n_{l+1})| / (T_0 T_l T_{l+1})`. Only `μ_l` and
+/// `ω_i` are rationals. `None` if an edge does not lie on exactly two facets through `v_i`,
+/// the edges do not form one cycle, or some `T_l = 0`.
+fn cone_3d<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    i: usize,
+    nb: &[(usize, usize)],
+) -> Option<(Vec<Q>, Q)> {
+    type I<Q> = <Q as ExactScalar>::Int;
+    let k = nb.len();
+    let vf = p.vertex_facets();
+    let fi = &vf[i];
+    // the two facets through each edge, as positions in fi
+    let mut at_facet: Vec<Vec<usize>> = vec![Vec::new(); fi.len()];
+    let mut edge_facets: Vec<[usize; 2]> = Vec::with_capacity(k);
+    for (e, &(j, _)) in nb.iter().enumerate() {
+        let both: Vec<usize> = (0..fi.len())
+            .filter(|&l| vf[j].binary_search(&fi[l]).is_ok())
+            .collect();
+        if both.len() != 2 {
+            return None;
+        }
+        at_facet[both[0]].push(e);
+        at_facet[both[1]].push(e);
+        edge_facets.push([both[0], both[1]]);
+    }
+    if at_facet.iter().any(|a| a.len() != 2) {
+        return None;
+    }
+    // cyclic order of the edges
+    let mut order = Vec::with_capacity(k);
+    let (mut cur, mut via) = (0usize, edge_facets[0][1]);
+    for _ in 0..k {
+        order.push(cur);
+        let f = if edge_facets[cur][0] == via {
+            edge_facets[cur][1]
+        } else {
+            edge_facets[cur][0]
+        };
+        let next = if at_facet[f][0] == cur {
+            at_facet[f][1]
+        } else {
+            at_facet[f][0]
+        };
+        via = f;
+        cur = next;
+    }
+    if cur != order[0] {
+        return None;
+    }
+    let mut seen = vec![false; k];
+    for &e in &order {
+        if std::mem::replace(&mut seen[e], true) {
+            return None;
+        }
+    }
+    let vi = &p.vertices()[i];
+    // V = q v_i
+    let mut q = I::<Q>::one();
+    for x in vi {
+        let den = x.denom();
+        q = q.mul(&den.div_exact(&q.gcd(&den)));
+    }
+    let big_v: Vec<I<Q>> = vi
+        .iter()
+        .map(|x| x.numer().mul(&q.div_exact(&x.denom())))
+        .collect();
+    let mut rho: Vec<Vec<I<Q>>> = Vec::with_capacity(k);
+    let mut scale: Vec<Q> = Vec::with_capacity(k);
+    for &e in &order {
+        let r = sub(&p.vertices()[nb[e].0], vi);
+        let prim = primitive_integer_vector(&r);
+        let c = prim.iter().position(|x| !x.is_zero())?;
+        scale.push(r[c].div(&Q::from_int(&prim[c])));
+        rho.push(prim);
+    }
+    let cross = |a: &[I<Q>], b: &[I<Q>]| -> Vec<I<Q>> {
+        let mut x = a[1].mul(&b[2]);
+        x.sub_mul_assign(&a[2], &b[1]);
+        let mut y = a[2].mul(&b[0]);
+        y.sub_mul_assign(&a[0], &b[2]);
+        let mut z = a[0].mul(&b[1]);
+        z.sub_mul_assign(&a[1], &b[0]);
+        vec![x, y, z]
+    };
+    let dot = |a: &[I<Q>], b: &[I<Q>]| -> I<Q> {
+        let mut s = I::<Q>::zero();
+        for (x, y) in a.iter().zip(b) {
+            s.add_mul_assign(x, y);
+        }
+        s
+    };
+    // n_l between rho_l and rho_{l+1}, with T_l = n_l·V > 0
+    let mut n: Vec<Vec<I<Q>>> = Vec::with_capacity(k);
+    let mut t: Vec<I<Q>> = Vec::with_capacity(k);
+    for l in 0..k {
+        let mut nl = cross(&rho[l], &rho[(l + 1) % k]);
+        let mut tl = dot(&nl, &big_v);
+        match tl.sign() {
+            Ordering::Equal => return None,
+            Ordering::Less => {
+                nl = nl.iter().map(I::<Q>::neg).collect();
+                tl = tl.neg();
+            }
+            Ordering::Greater => {}
+        }
+        n.push(nl);
+        t.push(tl);
+    }
+    let two = I::<Q>::from_i64(2);
+    let q2 = q.mul(&q);
+    let mut mu_cyclic = Vec::with_capacity(k);
+    for l in 0..k {
+        let prev = (l + k - 1) % k;
+        let det = dot(&cross(&rho[prev], &rho[l]), &rho[(l + 1) % k]).abs();
+        let num = q2.mul(&det);
+        let den = two.mul(&t[prev]).mul(&t[l]);
+        mu_cyclic.push(Q::from_ints(&num, &den).div(&scale[l]));
+    }
+    let mut omega = Q::zero();
+    for l in 1..k - 1 {
+        let det = dot(&cross(&n[0], &n[l]), &n[l + 1]).abs();
+        let den = two.mul(&t[0]).mul(&t[l]).mul(&t[l + 1]);
+        omega.add_assign(&Q::from_ints(&det, &den));
+    }
+    omega = omega.mul(&Q::from_int(&q2.mul(&q)));
+    let mut mu = vec![Q::zero(); k];
+    for (l, &e) in order.iter().enumerate() {
+        mu[e] = mu_cyclic[l].clone();
+    }
     Some((mu, omega))
 }
 
@@ -771,35 +977,39 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
     }
 
     /// Every exact check of the module documentation.
+    ///
+    /// The rows of `M` are built once ([`CdvMatrix::rows`], sparse, sorted) and shared by
+    /// the checks; each check is one pass over them.
     pub fn checks(&self) -> CdvChecks {
+        let rows = self.rows();
         CdvChecks {
             symmetric: self.check_symmetric(),
-            edge_pattern: self.check_edge_pattern(),
-            mv_zero: self.check_mv_zero(),
-            row_sums: self.check_row_sums(),
-            total: self.check_total(),
+            edge_pattern: self.check_edge_pattern(&rows),
+            mv_zero: self.check_mv_zero(&rows),
+            row_sums: self.check_row_sums(&rows),
+            total: self.check_total(&rows),
         }
     }
 
-    fn check_edge_pattern(&self) -> Result<(), String> {
+    fn check_edge_pattern(&self, rows: &[Vec<(usize, Q)>]) -> Result<(), String> {
         let n = self.n();
         let mut adjacent = vec![Vec::new(); n];
         for &(i, j) in &self.edges {
             adjacent[i].push(j);
             adjacent[j].push(i);
         }
-        for (i, row) in self.rows().iter().enumerate() {
+        for a in &mut adjacent {
+            a.sort_unstable();
+        }
+        for (i, row) in rows.iter().enumerate() {
             for (j, _) in row {
-                if *j == i {
-                    continue;
-                }
-                if !adjacent[i].contains(j) {
+                if *j != i && adjacent[i].binary_search(j).is_err() {
                     return Err(format!("M[{i}][{j}] ≠ 0 but v_{i}v_{j} is not an edge"));
                 }
             }
             for &j in &adjacent[i] {
-                match row.iter().find(|(c, _)| *c == j) {
-                    Some((_, v)) if v.sign() == Ordering::Greater => {}
+                match row.binary_search_by_key(&j, |(c, _)| *c) {
+                    Ok(k) if row[k].1.sign() == Ordering::Greater => {}
                     _ => {
                         return Err(format!(
                             "M[{i}][{j}] is not positive on the edge v_{i}v_{j}"
@@ -811,9 +1021,9 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
         Ok(())
     }
 
-    fn check_mv_zero(&self) -> Result<(), String> {
+    fn check_mv_zero(&self, rows: &[Vec<(usize, Q)>]) -> Result<(), String> {
         let d = self.p.dim();
-        for (i, row) in self.rows().iter().enumerate() {
+        for (i, row) in rows.iter().enumerate() {
             for k in 0..d {
                 let s = row.iter().fold(Q::zero(), |s, (j, m)| {
                     s.add(&m.mul(&self.p.vertices()[*j][k]))
@@ -826,7 +1036,7 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
         Ok(())
     }
 
-    fn check_row_sums(&self) -> Result<(), String> {
+    fn check_row_sums(&self, rows: &[Vec<(usize, Q)>]) -> Result<(), String> {
         let zero = vec![Q::zero(); self.p.dim()];
         let w = self
             .p
@@ -834,7 +1044,7 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
             .coordinates(&zero, &Options::default())
             .map_err(|e| e.to_string())?
             .weights;
-        for (i, row) in self.rows().iter().enumerate() {
+        for (i, row) in rows.iter().enumerate() {
             let s = row.iter().fold(Q::zero(), |s, (_, m)| s.add(m));
             if s != w[i] {
                 return Err(format!(
@@ -847,13 +1057,13 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
         Ok(())
     }
 
-    fn check_total(&self) -> Result<(), String> {
+    fn check_total(&self, rows: &[Vec<(usize, Q)>]) -> Result<(), String> {
         let expected = Q::from_i64(self.p.dim() as i64).mul(&dual_volume(&self.p));
-        let total = self
-            .rows()
-            .iter()
-            .flatten()
-            .fold(Q::zero(), |s, (_, m)| s.add(m));
+        let total = sum_balanced(
+            rows.iter()
+                .map(|row| row.iter().fold(Q::zero(), |s, (_, m)| s.add(m)))
+                .collect(),
+        );
         if total != expected {
             return Err(format!(
                 "1ᵀM1 = {} but d·vol(d[P]) = {}",
@@ -869,7 +1079,83 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
 /// `p_f = a_f / b_f` and one facet `{p_f : f ∋ v_i}` per vertex of `P`, so a pulling
 /// triangulation ([`Pull::Min`], pulling a dual vertex, not the origin) of that face
 /// structure gives the volume without a new hull and without the dual pyramids.
+///
+/// The triangulation is the one [`pulling_triangulation`] gives for the whole dual, built
+/// one dual facet at a time: the pulled dual vertex `p_0` is joined to the triangulation of
+/// every dual facet not containing it, and that facet's own faces are found among its
+/// facets only (the ridges `{p_f : f ∋ v_i, v_j}`, one per edge `v_i v_j` of `P`), not
+/// among all `n` dual facets, so the cost is linear in the size of the face lattice
+/// (the same simplices, so the same exact sum, as [`dual_volume_global`]).
 pub fn dual_volume<Q: ExactScalar>(p: &Polytope<Q>) -> Q {
+    let d = p.dim();
+    // each simplex's volume in integers: with the primitive rows h_f = (b_f, a_f)
+    // (b_f > 0), det(p_{f_k} − p_{f_0}) = det[h_{f_0}; …; h_{f_d}] / Π_k b_{f_k}
+    let h: Vec<Vec<Q::Int>> = p
+        .facets()
+        .iter()
+        .map(|f| {
+            let mut row = vec![f.b.clone()];
+            row.extend(f.a.iter().cloned());
+            primitive_integer_vector(&row)
+        })
+        .collect();
+    let vf = p.vertex_facets();
+    let mut nbrs: Vec<Vec<usize>> = vec![Vec::new(); vf.len()];
+    for &(i, j) in p.edges() {
+        nbrs[i].push(j);
+        nbrs[j].push(i);
+    }
+    let all: Vec<usize> = (0..h.len()).collect();
+    let mut terms = Vec::new();
+    let mut add = |s: &[usize]| {
+        let rows: Vec<Vec<Q::Int>> = s.iter().map(|&f| h[f].clone()).collect();
+        let den = s.iter().fold(Q::Int::one(), |acc, &f| acc.mul(&h[f][0]));
+        terms.push(Q::from_ints(&det_int(&rows).abs(), &den));
+    };
+    if all.len() == d + 1 {
+        // the dual is a simplex (as in `pulling_triangulation`)
+        add(&all);
+    } else {
+        // Pull::Min pulls the smallest label of the whole dual
+        let a = 0;
+        for (i, f) in vf.iter().enumerate() {
+            if f.binary_search(&a).is_ok() {
+                continue;
+            }
+            let ridges: Vec<Vec<usize>> = nbrs[i].iter().map(|&j| vf[j].clone()).collect();
+            for mut s in pulling_triangulation(f, d - 1, &ridges, Pull::Min) {
+                s.push(a);
+                s.sort_unstable();
+                add(&s);
+            }
+        }
+    }
+    sum_balanced(terms).div(&factorial::<Q>(d))
+}
+
+/// `Σ terms`, added in a balanced tree: rationals with unrelated denominators grow to the
+/// size of the whole sum, so adding them one by one to a running total costs
+/// quadratically in their number; pairwise rounds keep both operands of most additions
+/// small.
+fn sum_balanced<Q: Scalar>(mut terms: Vec<Q>) -> Q {
+    while terms.len() > 1 {
+        let mut next = Vec::with_capacity(terms.len().div_ceil(2));
+        let mut it = terms.into_iter();
+        while let Some(a) = it.next() {
+            next.push(match it.next() {
+                Some(b) => a.add(&b),
+                None => a,
+            });
+        }
+        terms = next;
+    }
+    terms.pop().unwrap_or_else(Q::zero)
+}
+
+/// [`dual_volume`] by [`pulling_triangulation`] of the whole dual with all `n` dual facets
+/// as the face structure at every level (quadratic in `n`): the reference route that
+/// [`dual_volume`] is tested equal to.
+pub fn dual_volume_global<Q: ExactScalar>(p: &Polytope<Q>) -> Q {
     let d = p.dim();
     let dual = dual_points(p);
     let all: Vec<usize> = (0..dual.len()).collect();
@@ -1011,4 +1297,46 @@ pub fn closed_form_2d<Q: ExactScalar>(p: &Polytope<Q>) -> Result<Option<Vec<Vec<
         m[b][b] = det2(&v[a], &v[c]).neg().div(&dab.mul(&dbc));
     }
     Ok(Some(m))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::corpus::{corpus, CaseInput};
+    use crate::Rational;
+
+    /// The 3D charge `3k − 4` per vertex with `k` edges is the count of
+    /// [`dual_simplex_count`] on the vertex's cone, at every non-simple vertex of the
+    /// bounded 3D corpus cases.
+    #[test]
+    fn simplices_3d_is_the_polar_dual_count() {
+        let mut seen = 0;
+        for case in corpus() {
+            let CaseInput::Generators(g) = &case.input else {
+                continue;
+            };
+            let Ok(p) = Polytope::<Rational>::from_generators(g) else {
+                continue;
+            };
+            if p.dim() != 3 || !p.is_bounded() {
+                continue;
+            }
+            let n = p.vertices().len();
+            let mut nbrs: Vec<Vec<(usize, usize)>> = vec![Vec::new(); n];
+            for (e, &(i, j)) in p.edges().iter().enumerate() {
+                nbrs[i].push((j, e));
+                nbrs[j].push((i, e));
+            }
+            for (i, nb) in nbrs.iter().enumerate() {
+                if nb.len() == 3 {
+                    continue;
+                }
+                let (cone, _) = tangent_cone(&p, i, nb);
+                let count = dual_simplex_count(&cone, usize::MAX).unwrap();
+                assert_eq!(simplices_3d(nb.len()), count, "{} vertex {i}", case.name);
+                seen += 1;
+            }
+        }
+        assert!(seen > 0);
+    }
 }
