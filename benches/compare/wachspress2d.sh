@@ -15,7 +15,8 @@
 # (default target/compare), POINTS (default 100000), POINTS_EXACT_100 (exact points of
 # the 100-gon, default 2000: its exact coordinates have ~2 600 digits each, 52 MB of output
 # per 1 000 points), POLICY (CGAL policy: fast = FAST_WITH_EDGE_CASES, the default;
-# precise = PRECISE_WITH_EDGE_CASES), TIMEOUT, REPEAT_BELOW.
+# precise = PRECISE_WITH_EDGE_CASES), PD_ARGS (extra flags for both coords commands, e.g.
+# "--threads 1" once coords is parallel, for a one-thread comparison), TIMEOUT, REPEAT_BELOW.
 # --quick: pentagon and 20-gon, 2 000 points, one run each.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -23,7 +24,7 @@ quick=0
 for a in "$@"; do
   case $a in
     --quick) quick=1 ;;
-    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     *) echo "error: unknown argument $a" >&2; exit 2 ;;
   esac
 done
@@ -34,13 +35,14 @@ build_cpp wachspress2d
 cgal=$bin
 policy=${POLICY:-fast}
 npts=${POINTS:-100000}
+read -r -a pd_args <<<"${PD_ARGS:-}"
 sizes=(5 20 100)
 reps=3
 if [ $quick = 1 ]; then npts=2000; sizes=(5 20); reps=1; fi
 w="$cmp_out/wachspress2d"
 mkdir -p "$w"
 
-echo "polardual: $pd ($("$pd" --version))"
+echo "polardual: $pd ($("$pd" --version)) ${PD_ARGS:+with $PD_ARGS}"
 echo "peer: CGAL $(awk '$2 == "CGAL_VERSION" { print $3 }' /usr/include/CGAL/version.h) Wachspress_coordinates_2, policy $policy, g++ -O2 -DNDEBUG"
 fmt='%-5s %-6s %8s %9s %9s %8s  %s\n'
 printf "$fmt" n mode points t_pd t_cgal pd/cgal result
@@ -57,7 +59,7 @@ for n in "${sizes[@]}"; do
     d="$w/${n}_${mode}_$m"
     mkdir -p "$d"
     if [ $mode = exact ]; then
-      timed $reps "$d/pd.out" "$pd" coords "$P" --points "$X"; tp=$t; okp=$ok
+      timed $reps "$d/pd.out" "$pd" coords "$P" --points "$X" "${pd_args[@]}"; tp=$t; okp=$ok
       timed $reps "$d/cgal.out" "$cgal" epeck "$P" "$X" "$policy"; tc=$t; okc=$ok
       if [ $okp = 1 ] && [ $okc = 1 ]; then
         if res=$(python3 "$here/coords_diff.py" "$d/pd.out" "$d/cgal.out"); then :; else failed=1; fi
@@ -65,7 +67,7 @@ for n in "${sizes[@]}"; do
         res="FAILED (pd ok=$okp, cgal ok=$okc; logs in $d)"; failed=1
       fi
     else
-      timed $reps "$d/pd.out" "$pd" coords "$P" --points "$X" --f64; tp=$t; okp=$ok
+      timed $reps "$d/pd.out" "$pd" coords "$P" --points "$X" --f64 "${pd_args[@]}"; tp=$t; okp=$ok
       timed $reps "$d/cgal.out" "$cgal" epick "$P" "$X" "$policy"; tc=$t; okc=$ok
       res=""
       for tool in pd cgal; do
