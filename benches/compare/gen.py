@@ -336,6 +336,8 @@ def cli():
     cmd = a[0]
     if cmd == "polygon":
         n, out = int(a[1]), a[2]
+        if n != 5 and (n < 4 or n % 2):
+            sys.exit(f"error: gen.py polygon {n}: N must be 5 (CGAL's pentagon) or even and >= 4")
         write(None, f"polygon{n}", "V", pts(polygon(n)),
               "CGAL's pentagon (Wachspress_coordinates_2 example)" if n == 5 else
               f"strictly convex lattice {n}-gon, counter-clockwise (gen.py lattice_polygon)", path=out)
