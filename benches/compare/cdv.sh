@@ -22,7 +22,7 @@ sizes=()
 for a in "$@"; do
   case $a in
     --quick) quick=1 ;;
-    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0"; exit 0 ;;
     [0-9]*) sizes+=("$a") ;;
     *) echo "error: unknown argument $a" >&2; exit 2 ;;
   esac

@@ -26,7 +26,7 @@ for a in "$@"; do
   case $a in
     --peers-only) peers_only=1 ;;
     --quick) quick=1 ;;
-    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0"; exit 0 ;;
     -*) echo "error: unknown option $a" >&2; exit 2 ;;
     *) files+=("$(cd "$(dirname "$a")" && pwd)/$(basename "$a")") ;;
   esac
