@@ -13,8 +13,8 @@
 # for runs under REPEAT_BELOW s. Exit 1 if the exact answers differ or a tool fails.
 # Environment: POLARDUAL (default target/release/polardual, built if missing), OUT
 # (default target/compare), POINTS (default 100000), POINTS_EXACT_100 (exact points of
-# the 100-gon, default 2000: its exact coordinates have ~2 600 digits each, 52 MB of output
-# per 1 000 points), POLICY (CGAL policy: fast = FAST_WITH_EDGE_CASES, the default;
+# the 100-gon, default 2000: its exact coordinates take ~520 characters each, 52 MB of
+# output per 1 000 points), POLICY (CGAL policy: fast = FAST_WITH_EDGE_CASES, the default;
 # precise = PRECISE_WITH_EDGE_CASES), PD_ARGS (extra flags for both coords commands, e.g.
 # "--threads 1" once coords is parallel, for a one-thread comparison), TIMEOUT, REPEAT_BELOW.
 # --quick: pentagon and 20-gon, 2 000 points, one run each.
