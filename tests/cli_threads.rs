@@ -17,7 +17,7 @@ use std::process::Output;
 const PENTAGON: &str =
     "V-representation\nbegin\n5 3 rational\n1 0 0\n1 4 0\n1 5 3\n1 2 5\n1 -1 2\nend\n";
 
-/// More rows than two pipeline chunks (2048 each), so chunk borders are crossed.
+/// Many pipeline chunks (512 rows each), so chunk borders are crossed many times.
 const ROWS: usize = 5000;
 
 /// `ROWS` points inside the pentagon (the square [1, 3] × [1, 3] lies inside: each of its
@@ -122,7 +122,7 @@ fn coords_batch_lines_are_the_single_point_lines() {
     .expect("UTF-8");
     let rows: Vec<&str> = batch.lines().filter(|l| !l.starts_with('#')).collect();
     assert_eq!(rows.len(), ROWS);
-    for i in [0, 1, 2047, 2048, 2049, 4095, 4096, ROWS - 1] {
+    for i in [0, 1, 511, 512, 513, 2047, 2048, 4096, ROWS - 1] {
         let at = lines[i].replace(' ', ",");
         let single = stdout(&run(&["coords", &p, "--at", &at]));
         let line = single
@@ -227,6 +227,8 @@ fn bad_shard_and_thread_arguments_are_one_error_line() {
         let o = run(&["coords", &p, "--points", &pts, &arg]);
         assert_one_line_error(&o, &["--threads"]);
     }
+    let o = run(&["coords", &p, "--at", "1,1", "--shard", "1/2"]);
+    assert_one_line_error(&o, &["--shard", "--points"]);
     // a shard of standard input cannot count its rows first
     let o = run(&["coords", &p, "--points", "-", "--shard", "1/2"]);
     assert_one_line_error(&o, &["--shard", "<stdin>", "regular file"]);

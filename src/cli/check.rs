@@ -10,7 +10,6 @@ use polardual::io::{Point, PointReader};
 use polardual::oracle::{Judge, Options, OracleError, Sample, ValuesReader, ValuesRow};
 use polardual::wachspress::Location;
 use polardual::{Rational, Scalar};
-use rayon::prelude::*;
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -233,33 +232,25 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
         bar.set_message(format!("{n} points"));
         n < hi
     };
-    // work: the chunk judged in consecutive pieces in parallel, each by a judge of its own
+    // work: a chunk judged by a judge of its own (chunks run in parallel)
     let template = &judge.fresh_at(0);
-    let work = |chunk: Vec<Input>| -> Vec<(Judge, Option<String>)> {
-        chunk
-            .into_par_iter()
-            .chunks(PIECE)
-            .map(|piece| {
-                let first = piece.iter().find_map(Input::index).unwrap_or(0);
-                let mut j = template.fresh_at(first);
-                for item in piece {
-                    if let Err(msg) = ctx.judge(&mut j, item) {
-                        return (j, Some(msg));
-                    }
-                }
-                (j, None)
-            })
-            .collect()
-    };
-    // write: the pieces merged in input order; the first error (of the earliest point) stops
-    let mut failed: Option<String> = None;
-    let write = |pieces: Vec<(Judge, Option<String>)>| {
-        for (j, err) in pieces {
-            judge.merge(j);
-            if let Some(msg) = err {
-                failed = Some(msg);
-                return false;
+    let work = |chunk: Vec<Input>| -> (Judge, Option<String>) {
+        let first = chunk.iter().find_map(Input::index).unwrap_or(0);
+        let mut j = template.fresh_at(first);
+        for item in chunk {
+            if let Err(msg) = ctx.judge(&mut j, item) {
+                return (j, Some(msg));
             }
+        }
+        (j, None)
+    };
+    // write: the chunks' judges merged in input order; the first error (of the earliest point) stops
+    let mut failed: Option<String> = None;
+    let write = |(j, err): (Judge, Option<String>)| {
+        judge.merge(j);
+        if let Some(msg) = err {
+            failed = Some(msg);
+            return false;
         }
         true
     };
@@ -293,9 +284,6 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
         ExitCode::from(1)
     }
 }
-
-/// Points per piece of a chunk judged by one judge of its own (then merged in order).
-const PIECE: usize = 64;
 
 /// One row of the lockstep read of `check`.
 enum Input {

@@ -11,7 +11,6 @@ use polardual::oracle::golden::read_golden_file;
 use polardual::oracle::golden::GoldenFile;
 use polardual::oracle::{Judge, Options, Sample, ValuesReader, ValuesRow};
 use polardual::{Rational, Scalar};
-use rayon::prelude::*;
 
 use std::path::Path;
 use std::process::ExitCode;
@@ -104,37 +103,29 @@ pub(crate) fn run(
         bar.set_message(format!("{k} points"));
         last || k < hi
     };
-    // work: consecutive pieces judged in parallel, each by a judge of its own
+    // work: a chunk judged by a judge of its own (chunks run in parallel)
     let template = &judge.fresh_at(0);
-    let work = |chunk: Vec<Result<(usize, ValuesRow), String>>| -> Vec<(Judge, Option<String>)> {
-        chunk
-            .into_par_iter()
-            .chunks(PIECE)
-            .map(|piece| {
-                let first = piece
-                    .iter()
-                    .find_map(|r| r.as_ref().ok())
-                    .map_or(0, |r| r.0);
-                let mut j = template.fresh_at(first as u64);
-                for item in piece {
-                    let r = item.and_then(|(k, row)| ctx.judge(&mut j, k, &row));
-                    if let Err(msg) = r {
-                        return (j, Some(msg));
-                    }
-                }
-                (j, None)
-            })
-            .collect()
+    let work = |chunk: Vec<Result<(usize, ValuesRow), String>>| -> (Judge, Option<String>) {
+        let first = chunk
+            .iter()
+            .find_map(|r| r.as_ref().ok())
+            .map_or(0, |r| r.0);
+        let mut j = template.fresh_at(first as u64);
+        for item in chunk {
+            let r = item.and_then(|(k, row)| ctx.judge(&mut j, k, &row));
+            if let Err(msg) = r {
+                return (j, Some(msg));
+            }
+        }
+        (j, None)
     };
     // write: merged in order; the first error (of the earliest row) stops
     let mut failed: Option<String> = None;
-    let write = |pieces: Vec<(Judge, Option<String>)>| {
-        for (j, err) in pieces {
-            judge.merge(j);
-            if let Some(msg) = err {
-                failed = Some(msg);
-                return false;
-            }
+    let write = |(j, err): (Judge, Option<String>)| {
+        judge.merge(j);
+        if let Some(msg) = err {
+            failed = Some(msg);
+            return false;
         }
         true
     };
@@ -167,9 +158,6 @@ pub(crate) fn run(
         ExitCode::from(1)
     }
 }
-
-/// Points per piece of a chunk judged by one judge of its own (then merged in order).
-const PIECE: usize = 64;
 
 /// What judging one row of VALS needs besides the judge.
 struct RowContext<'a> {

@@ -292,48 +292,84 @@ pub(crate) fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, E
         .map_err(|e| usage_error(&format!("--threads: cannot start the threads: {e}")))
 }
 
-/// Points per chunk of the batch pipeline ([`pipeline`]): memory is `O(CHUNK)` rows (two
-/// chunks in flight), never `O(file)`.
-pub(crate) const CHUNK: usize = 2048;
+/// Rows per chunk of the batch pipeline ([`pipeline`]): the unit of work of one thread.
+/// At most [`IN_FLIGHT_PER_THREAD`] chunks per thread are alive, so memory is
+/// `O(CHUNK · threads)` rows, never `O(file)`.
+pub(crate) const CHUNK: usize = 512;
 
-/// The bounded pipeline of the batch commands, on `pool`: `read` fills a chunk of at most
-/// [`CHUNK`] items (returning whether more may follow), `work` turns a whole chunk into its
-/// result (in parallel, inside), and `write` consumes the results in input order (returning
-/// `false` to stop). While chunk `i` is worked on, the result of chunk `i − 1` is written
-/// and chunk `i + 1` is read, so at most three chunks are alive. With one thread this is
-/// exactly the sequential loop: read, work, write, in input order.
+/// Chunks per thread that may be read ahead of the one being written.
+pub(crate) const IN_FLIGHT_PER_THREAD: usize = 4;
+
+/// The bounded pipeline of the batch commands: `read` fills a chunk of at most [`CHUNK`]
+/// items (returning whether more may follow), `work` turns one chunk into its result, and
+/// `write` consumes the results in input order (returning `false` to stop: an error or a
+/// closed output). Reading and writing run on the calling thread; each chunk is worked on
+/// by one thread of `pool`, several chunks at once, with no barrier between chunks, and
+/// the results are put back in input order before `write`. On a pool of one thread it is
+/// the sequential loop: read a chunk, work, write, next chunk.
 pub(crate) fn pipeline<I: Send, O: Send>(
     pool: &rayon::ThreadPool,
-    read: impl FnMut(&mut Vec<I>) -> bool + Send,
+    read: impl FnMut(&mut Vec<I>) -> bool,
     work: impl Fn(Vec<I>) -> O + Sync,
-    write: impl FnMut(O) -> bool + Send,
+    write: impl FnMut(O) -> bool,
 ) {
     let (mut read, mut write) = (read, write);
-    pool.install(|| {
-        let mut cur = Vec::with_capacity(CHUNK);
-        let mut more = read(&mut cur);
-        let mut pending: Option<O> = None;
-        while !cur.is_empty() || pending.is_some() {
-            let mut next = Vec::new();
-            let input = std::mem::take(&mut cur);
-            let previous = pending.take();
-            let (done, (stop, more_after)) = rayon::join(
-                || (!input.is_empty()).then(|| work(input)),
-                || {
-                    let stop = previous.is_some_and(|o| !write(o));
-                    let m = more && !stop && {
-                        next.reserve(CHUNK);
-                        read(&mut next)
-                    };
-                    (stop, m)
-                },
-            );
-            if stop {
+    let threads = pool.current_num_threads();
+    if threads <= 1 {
+        loop {
+            let mut chunk = Vec::with_capacity(CHUNK);
+            let more = read(&mut chunk);
+            if !chunk.is_empty() && !write(work(chunk)) {
                 return;
             }
-            pending = done;
-            cur = next;
-            more = more_after;
+            if !more {
+                return;
+            }
+        }
+    }
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    let max_in_flight = threads * IN_FLIGHT_PER_THREAD;
+    let (tx, rx) = std::sync::mpsc::channel::<(u64, O)>();
+    let (work, stop) = (&work, &stop);
+    pool.in_place_scope(|scope| {
+        let mut ready: std::collections::BTreeMap<u64, O> = std::collections::BTreeMap::new();
+        let (mut sent, mut next_out) = (0u64, 0u64);
+        let mut more = true;
+        loop {
+            // read ahead while there is room
+            while more && sent - next_out < max_in_flight as u64 {
+                let mut chunk = Vec::with_capacity(CHUNK);
+                more = read(&mut chunk);
+                if chunk.is_empty() {
+                    continue;
+                }
+                let (tx, seq) = (tx.clone(), sent);
+                scope.spawn(move |_| {
+                    if !stop.load(std::sync::atomic::Ordering::Relaxed) {
+                        let _ = tx.send((seq, work(chunk)));
+                    }
+                });
+                sent += 1;
+            }
+            if next_out == sent {
+                return;
+            }
+            // the next result in input order
+            while !ready.contains_key(&next_out) {
+                match rx.recv() {
+                    Ok((seq, o)) => {
+                        ready.insert(seq, o);
+                    }
+                    Err(_) => return,
+                }
+            }
+            while let Some(o) = ready.remove(&next_out) {
+                next_out += 1;
+                if !write(o) {
+                    stop.store(true, std::sync::atomic::Ordering::Relaxed);
+                    return;
+                }
+            }
         }
     });
 }

@@ -8,7 +8,6 @@ use polardual::io::print::Print;
 use polardual::io::report::{self, CoordsFormat};
 use polardual::io::{InputOrder, Parsed, Point, PointReader, PointsError};
 use polardual::Rational;
-use rayon::prelude::*;
 use std::io::{BufWriter, IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -145,6 +144,9 @@ pub(crate) fn coords_run<T: Print>(
         sink.put(sep) && sink.put(&body)
     };
     let footer = report::coords_footer(f);
+    if single.is_some() && a.shard.is_some() {
+        return usage_error("--shard slices a point file: it needs --points PTS, not --at X");
+    }
     if let Some(x) = single {
         let c = match evaluate(&x) {
             Ok(c) => c,
@@ -201,10 +203,10 @@ pub(crate) fn coords_run<T: Print>(
         bar.set_message(format!("{index} points"));
         index < hi
     };
-    // work: each point evaluated and printed, in parallel, kept in input order
+    // work: a chunk's points evaluated and printed (chunks run in parallel)
     let work = |chunk: Vec<Result<(u64, Point<Rational>), PointsError>>| -> Vec<Printed> {
         chunk
-            .into_par_iter()
+            .into_iter()
             .map(|item| match item {
                 Err(e) => Printed::Stop {
                     line: e.line,
