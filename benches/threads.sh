@@ -4,12 +4,14 @@
 # Whole-process wall time of `coords --points` (exact and --f64) and `check` on POINTS
 # points (default 1 000 000) inside a pentagon with small integer vertices, with
 # --threads 1 and --threads 2 in the same run, each REPEATS times (default 3; the minimum
-# is kept). Prints the ratio t(1 thread) / t(2 threads) for each command and checks that
-# both outputs are byte-identical. With BASELINE=path/to/an/older/polardual (one without
+# is kept). Prints the wall ratio t(1 thread) / t(2 threads) for each command, the CPU time
+# (user + system) of each, and checks that both outputs are byte-identical. With BASELINE=path/to/an/older/polardual (one without
 # --threads) its sequential time is measured too, for the cost of the pipeline itself.
 #
 # The machine may be shared: run it with nothing else of yours running, under `nice`, and
-# repeat. Build first: cargo build --release.
+# repeat. With the kernel's autogroup scheduling (/proc/sys/kernel/sched_autogroup_enabled)
+# a session gets one share of the CPU however many threads it runs, so on a loaded machine
+# the wall ratio stays near 1; the CPU columns still show the parallel overhead. Build first: cargo build --release.
 set -euo pipefail
 POINTS=${1:-1000000}
 REPEATS=${2:-3}
@@ -28,37 +30,41 @@ awk -v n="$POINTS" 'BEGIN { s = 12345; for (i = 0; i < n; i++) {
 
 echo "machine: $(nproc) cores, $(uname -sr); $(date -u '+%Y-%m-%d %H:%M UTC'); $POINTS points, best of $REPEATS"
 
-# best wall time of REPEATS runs of "$@" (stdout to $dir/out), in seconds
+# best wall time of REPEATS runs of "$@" (stdout to $dir/out), in seconds; the CPU time
+# (user + system) of that run goes to $dir/cpu
 best() {
-  local b="" t
+  local b="" c="" t
   for _ in $(seq "$REPEATS"); do
-    local s e
-    s=$(date +%s.%N)
-    "$@" > "$dir/out" || [ $? -eq 1 ]
-    e=$(date +%s.%N)
-    t=$(echo "$e - $s" | bc -l)
-    if [ -z "$b" ] || [ "$(echo "$t < $b" | bc -l)" = 1 ]; then b=$t; fi
+    /usr/bin/time -f '%e %U %S' -o "$dir/time" "$@" > "$dir/out" || [ $? -eq 1 ]
+    read -r t u s < "$dir/time"
+    if [ -z "$b" ] || [ "$(echo "$t < $b" | bc -l)" = 1 ]; then b=$t; c=$(echo "$u + $s" | bc -l); fi
   done
+  echo "$c" > "$dir/cpu"
   echo "$b"
 }
 
 run_case() {
   local name=$1
   shift
-  local t1 t2 base="-"
+  local t1 t2 c1 c2 base="-"
   t1=$(best "$BIN" "$@" --threads 1)
+  c1=$(cat "$dir/cpu")
   cp "$dir/out" "$dir/out1"
   t2=$(best "$BIN" "$@" --threads 2)
+  c2=$(cat "$dir/cpu")
   cmp -s "$dir/out1" "$dir/out" || { echo "$name: outputs differ between 1 and 2 threads" >&2; exit 1; }
   if [ -n "$BASELINE" ]; then
     base=$(best "$BASELINE" "$@")
     cmp -s "$dir/out1" "$dir/out" || { echo "$name: output differs from the baseline" >&2; exit 1; }
     base=$(printf '%.2f' "$base")
   fi
-  printf '%-14s baseline %6s s   1 thread %6.2f s   2 threads %6.2f s   ratio 1/2 = %.2fx\n' \
-    "$name" "$base" "$t1" "$t2" "$(echo "$t1 / $t2" | bc -l)"
+  # wall ratio t1/t2; CPU ratio c2/c1 (the parallel overhead); 2·c1/c2 is the speed-up two
+  # idle cores would give at that overhead
+  printf '%-13s baseline %6s s | 1 thread %6.2f s (cpu %6.2f) | 2 threads %6.2f s (cpu %6.2f) | wall 1/2 = %.2fx, cpu 2/1 = %.2f, 2·cpu1/cpu2 = %.2fx\n' \
+    "$name" "$base" "$t1" "$c1" "$t2" "$c2" "$(echo "$t1 / $t2" | bc -l)" "$(echo "$c2 / $c1" | bc -l)" "$(echo "2 * $c1 / $c2" | bc -l)"
 }
 
 run_case "coords exact" coords "$dir/p.ext" --points "$dir/pts.txt"
 run_case "coords --f64" coords "$dir/p.ext" --points "$dir/pts.txt" --f64
 run_case "check" check "$dir/p.ext" --points "$dir/pts.txt" --values "$dir/vals.txt" --json
+run_case "verify" verify --json
