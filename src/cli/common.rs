@@ -303,16 +303,23 @@ pub(crate) const IN_FLIGHT_PER_THREAD: usize = 4;
 /// The bounded pipeline of the batch commands: `read` fills a chunk of at most [`CHUNK`]
 /// items (returning whether more may follow), `work` turns one chunk into its result, and
 /// `write` consumes the results in input order (returning `false` to stop: an error or a
-/// closed output). Reading and writing run on the calling thread; each chunk is worked on
-/// by one thread of `pool`, several chunks at once, with no barrier between chunks, and
-/// the results are put back in input order before `write`. On a pool of one thread it is
-/// the sequential loop: read a chunk, work, write, next chunk.
+/// closed output).
+///
+/// Each of the pool's threads loops: take the next chunk from `read` (one thread at a
+/// time), work on it, then put its result in a reorder buffer and `write` every result
+/// that is next in input order (one thread at a time). No thread waits for the others
+/// at a chunk border, and no extra thread competes for the cores; a thread may read ahead
+/// by at most [`IN_FLIGHT_PER_THREAD`] chunks per thread of the last one written, so
+/// memory stays bounded. On a pool of one thread it is the sequential loop: read a chunk,
+/// work, write, next chunk. A panic in `work` stops the others and is raised again.
 pub(crate) fn pipeline<I: Send, O: Send>(
     pool: &rayon::ThreadPool,
-    read: impl FnMut(&mut Vec<I>) -> bool,
+    read: impl FnMut(&mut Vec<I>) -> bool + Send,
     work: impl Fn(Vec<I>) -> O + Sync,
-    write: impl FnMut(O) -> bool,
+    write: impl FnMut(O) -> bool + Send,
 ) {
+    use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+    use std::sync::{Condvar, Mutex, PoisonError};
     let (mut read, mut write) = (read, write);
     let threads = pool.current_num_threads();
     if threads <= 1 {
@@ -327,49 +334,89 @@ pub(crate) fn pipeline<I: Send, O: Send>(
             }
         }
     }
-    let stop = std::sync::atomic::AtomicBool::new(false);
-    let max_in_flight = threads * IN_FLIGHT_PER_THREAD;
-    let (tx, rx) = std::sync::mpsc::channel::<(u64, O)>();
-    let (work, stop) = (&work, &stop);
-    pool.in_place_scope(|scope| {
-        let mut ready: std::collections::BTreeMap<u64, O> = std::collections::BTreeMap::new();
-        let (mut sent, mut next_out) = (0u64, 0u64);
-        let mut more = true;
-        loop {
-            // read ahead while there is room
-            while more && sent - next_out < max_in_flight as u64 {
-                let mut chunk = Vec::with_capacity(CHUNK);
-                more = read(&mut chunk);
-                if chunk.is_empty() {
-                    continue;
-                }
-                let (tx, seq) = (tx.clone(), sent);
-                scope.spawn(move |_| {
-                    if !stop.load(std::sync::atomic::Ordering::Relaxed) {
-                        let _ = tx.send((seq, work(chunk)));
-                    }
-                });
-                sent += 1;
+    /// The reading side: the reader, the next chunk's number, whether more may follow.
+    struct Source<R> {
+        read: R,
+        seq: u64,
+        more: bool,
+    }
+    /// The writing side: the writer, the next chunk to write, results waiting for it.
+    struct Sink<W, O> {
+        write: W,
+        next: u64,
+        ready: std::collections::BTreeMap<u64, O>,
+    }
+    let source = Mutex::new(Source {
+        read: &mut read,
+        seq: 0,
+        more: true,
+    });
+    let sink = Mutex::new(Sink {
+        write: &mut write,
+        next: 0,
+        ready: std::collections::BTreeMap::new(),
+    });
+    let written = AtomicU64::new(0);
+    let room = Condvar::new();
+    let stop = AtomicBool::new(false);
+    let ahead = (threads * IN_FLIGHT_PER_THREAD) as u64;
+    let worker = || loop {
+        if stop.load(Ordering::Relaxed) {
+            return;
+        }
+        let (seq, chunk) = {
+            let mut src = source.lock().unwrap_or_else(PoisonError::into_inner);
+            while src.more
+                && src.seq - written.load(Ordering::Acquire) >= ahead
+                && !stop.load(Ordering::Relaxed)
+            {
+                // the timeout makes a missed wake-up cost at most a millisecond
+                src = room
+                    .wait_timeout(src, std::time::Duration::from_millis(1))
+                    .unwrap_or_else(PoisonError::into_inner)
+                    .0;
             }
-            if next_out == sent {
+            if !src.more || stop.load(Ordering::Relaxed) {
                 return;
             }
-            // the next result in input order
-            while !ready.contains_key(&next_out) {
-                match rx.recv() {
-                    Ok((seq, o)) => {
-                        ready.insert(seq, o);
-                    }
-                    Err(_) => return,
-                }
+            let mut chunk = Vec::with_capacity(CHUNK);
+            src.more = (src.read)(&mut chunk);
+            if chunk.is_empty() {
+                continue;
             }
-            while let Some(o) = ready.remove(&next_out) {
-                next_out += 1;
-                if !write(o) {
-                    stop.store(true, std::sync::atomic::Ordering::Relaxed);
-                    return;
-                }
+            src.seq += 1;
+            (src.seq - 1, chunk)
+        };
+        let done = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(chunk)));
+        let o = match done {
+            Ok(o) => o,
+            Err(panic) => {
+                stop.store(true, Ordering::Relaxed);
+                room.notify_all();
+                std::panic::resume_unwind(panic);
             }
+        };
+        let mut out = sink.lock().unwrap_or_else(PoisonError::into_inner);
+        out.ready.insert(seq, o);
+        // after a stop (an error, a closed output) nothing more is written
+        while !stop.load(Ordering::Relaxed) {
+            let next = out.next;
+            let Some(o) = out.ready.remove(&next) else {
+                break;
+            };
+            out.next += 1;
+            written.store(out.next, Ordering::Release);
+            if !(out.write)(o) {
+                stop.store(true, Ordering::Relaxed);
+                break;
+            }
+        }
+        drop(out);
+        room.notify_all();
+    };
+    pool.scope(|scope| {
+        for _ in 0..threads {
+            scope.spawn(|_| worker());
         }
     });
 }
