@@ -292,48 +292,131 @@ pub(crate) fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, E
         .map_err(|e| usage_error(&format!("--threads: cannot start the threads: {e}")))
 }
 
-/// Points per chunk of the batch pipeline ([`pipeline`]): memory is `O(CHUNK)` rows (two
-/// chunks in flight), never `O(file)`.
-pub(crate) const CHUNK: usize = 2048;
+/// Rows per chunk of the batch pipeline ([`pipeline`]): the unit of work of one thread.
+/// At most [`IN_FLIGHT_PER_THREAD`] chunks per thread are alive, so memory is
+/// `O(CHUNK · threads)` rows, never `O(file)`.
+pub(crate) const CHUNK: usize = 512;
 
-/// The bounded pipeline of the batch commands, on `pool`: `read` fills a chunk of at most
-/// [`CHUNK`] items (returning whether more may follow), `work` turns a whole chunk into its
-/// result (in parallel, inside), and `write` consumes the results in input order (returning
-/// `false` to stop). While chunk `i` is worked on, the result of chunk `i − 1` is written
-/// and chunk `i + 1` is read, so at most three chunks are alive. With one thread this is
-/// exactly the sequential loop: read, work, write, in input order.
+/// Chunks per thread that may be read ahead of the one being written.
+pub(crate) const IN_FLIGHT_PER_THREAD: usize = 4;
+
+/// The bounded pipeline of the batch commands: `read` fills a chunk of at most [`CHUNK`]
+/// items (returning whether more may follow), `work` turns one chunk into its result, and
+/// `write` consumes the results in input order (returning `false` to stop: an error or a
+/// closed output).
+///
+/// Each of the pool's threads loops: take the next chunk from `read` (one thread at a
+/// time), work on it, then put its result in a reorder buffer and `write` every result
+/// that is next in input order (one thread at a time). No thread waits for the others
+/// at a chunk border, and no extra thread competes for the cores; a thread may read ahead
+/// by at most [`IN_FLIGHT_PER_THREAD`] chunks per thread of the last one written, so
+/// memory stays bounded. On a pool of one thread it is the sequential loop: read a chunk,
+/// work, write, next chunk. A panic in `work` stops the others and is raised again.
 pub(crate) fn pipeline<I: Send, O: Send>(
     pool: &rayon::ThreadPool,
     read: impl FnMut(&mut Vec<I>) -> bool + Send,
     work: impl Fn(Vec<I>) -> O + Sync,
     write: impl FnMut(O) -> bool + Send,
 ) {
+    use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+    use std::sync::{Condvar, Mutex, PoisonError};
     let (mut read, mut write) = (read, write);
-    pool.install(|| {
-        let mut cur = Vec::with_capacity(CHUNK);
-        let mut more = read(&mut cur);
-        let mut pending: Option<O> = None;
-        while !cur.is_empty() || pending.is_some() {
-            let mut next = Vec::new();
-            let input = std::mem::take(&mut cur);
-            let previous = pending.take();
-            let (done, (stop, more_after)) = rayon::join(
-                || (!input.is_empty()).then(|| work(input)),
-                || {
-                    let stop = previous.is_some_and(|o| !write(o));
-                    let m = more && !stop && {
-                        next.reserve(CHUNK);
-                        read(&mut next)
-                    };
-                    (stop, m)
-                },
-            );
-            if stop {
+    let threads = pool.current_num_threads();
+    if threads <= 1 {
+        loop {
+            let mut chunk = Vec::with_capacity(CHUNK);
+            let more = read(&mut chunk);
+            if !chunk.is_empty() && !write(work(chunk)) {
                 return;
             }
-            pending = done;
-            cur = next;
-            more = more_after;
+            if !more {
+                return;
+            }
+        }
+    }
+    /// The reading side: the reader, the next chunk's number, whether more may follow.
+    struct Source<R> {
+        read: R,
+        seq: u64,
+        more: bool,
+    }
+    /// The writing side: the writer, the next chunk to write, results waiting for it.
+    struct Sink<W, O> {
+        write: W,
+        next: u64,
+        ready: std::collections::BTreeMap<u64, O>,
+    }
+    let source = Mutex::new(Source {
+        read: &mut read,
+        seq: 0,
+        more: true,
+    });
+    let sink = Mutex::new(Sink {
+        write: &mut write,
+        next: 0,
+        ready: std::collections::BTreeMap::new(),
+    });
+    let written = AtomicU64::new(0);
+    let room = Condvar::new();
+    let stop = AtomicBool::new(false);
+    let ahead = (threads * IN_FLIGHT_PER_THREAD) as u64;
+    let worker = || loop {
+        if stop.load(Ordering::Relaxed) {
+            return;
+        }
+        let (seq, chunk) = {
+            let mut src = source.lock().unwrap_or_else(PoisonError::into_inner);
+            while src.more
+                && src.seq - written.load(Ordering::Acquire) >= ahead
+                && !stop.load(Ordering::Relaxed)
+            {
+                // the timeout makes a missed wake-up cost at most a millisecond
+                src = room
+                    .wait_timeout(src, std::time::Duration::from_millis(1))
+                    .unwrap_or_else(PoisonError::into_inner)
+                    .0;
+            }
+            if !src.more || stop.load(Ordering::Relaxed) {
+                return;
+            }
+            let mut chunk = Vec::with_capacity(CHUNK);
+            src.more = (src.read)(&mut chunk);
+            if chunk.is_empty() {
+                continue;
+            }
+            src.seq += 1;
+            (src.seq - 1, chunk)
+        };
+        let done = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(chunk)));
+        let o = match done {
+            Ok(o) => o,
+            Err(panic) => {
+                stop.store(true, Ordering::Relaxed);
+                room.notify_all();
+                std::panic::resume_unwind(panic);
+            }
+        };
+        let mut out = sink.lock().unwrap_or_else(PoisonError::into_inner);
+        out.ready.insert(seq, o);
+        // after a stop (an error, a closed output) nothing more is written
+        while !stop.load(Ordering::Relaxed) {
+            let next = out.next;
+            let Some(o) = out.ready.remove(&next) else {
+                break;
+            };
+            out.next += 1;
+            written.store(out.next, Ordering::Release);
+            if !(out.write)(o) {
+                stop.store(true, Ordering::Relaxed);
+                break;
+            }
+        }
+        drop(out);
+        room.notify_all();
+    };
+    pool.scope(|scope| {
+        for _ in 0..threads {
+            scope.spawn(|_| worker());
         }
     });
 }
