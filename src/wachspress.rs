@@ -35,6 +35,10 @@ use crate::polytope::{EdgeEnd, Generator, Polytope};
 use crate::scalar::{ExactInt, ExactScalar, Scalar, WideF64};
 use std::cmp::Ordering;
 
+#[path = "wachspress_int.rs"]
+mod int;
+pub use int::ExactRoute;
+
 /// A simplex budget for [`Polytope::try_wachspress`] on user input (the CLI's default for
 /// `coords --max-simplices`): about 5 s and 80 MB of exact work.
 pub const MAX_WACHSPRESS_SIMPLICES: usize = 250_000;
@@ -71,6 +75,8 @@ pub struct Wachspress<Q: ExactScalar> {
     /// [`Wachspress::coordinates_f64`]; `None` if a rounded normal entry or coefficient is
     /// not a normal `f64` (then every point takes the `WideF64` route).
     fast: Option<Fast>,
+    /// The integer data of the exact route ([`Wachspress::coordinates`]).
+    int: int::IntEval<Q>,
 }
 
 /// Which route [`Wachspress::coordinates_f64`] took at a point (for tests and benchmarks).
@@ -326,11 +332,13 @@ impl<Q: ExactScalar> Polytope<Q> {
         let exact = closed_form(self);
         let float = exact.convert();
         let fast = Fast::new(&float);
+        let int = int::IntEval::new(&exact);
         Ok(Wachspress {
             p: self.clone(),
             exact,
             float,
             fast,
+            int,
         })
     }
 
@@ -421,9 +429,47 @@ impl<Q: ExactScalar> Wachspress<Q> {
     }
 
     /// Exact weights, coordinates and (optionally) gradients at `x`.
+    ///
+    /// Off every facet hyperplane (interior, and exterior with [`Options::extend`]) the
+    /// closed form is evaluated in integers (MATH.md, "Fast exact evaluation"): `x = X/q`,
+    /// integer slacks `q b_f − a_f·X` of the integer facet rows, every weight, coordinate
+    /// and gradient a ratio of integers accumulated without reduction (in `i128` with
+    /// checked operations while they fit, else in the backend's big integers), reduced
+    /// once. At a vertex, on the boundary, and for the errors, the generic rational route
+    /// decides, as [`Wachspress::coordinates_generic`]. Both give the same numbers.
     pub fn coordinates(&self, x: &[Q], opts: &Options) -> Result<Coordinates<Q>, CoordError> {
+        self.coordinates_route(x, opts).map(|(c, _)| c)
+    }
+
+    /// [`Wachspress::coordinates`] and the route it took (for tests and benchmarks).
+    #[doc(hidden)]
+    pub fn coordinates_route(
+        &self,
+        x: &[Q],
+        opts: &Options,
+    ) -> Result<(Coordinates<Q>, ExactRoute), CoordError> {
+        if x.len() == self.p.dim() {
+            match self.coordinates_int(x, opts) {
+                int::Found::Done(c, route) => return Ok((c, route)),
+                int::Found::Pole => return Err(CoordError::Pole),
+                int::Found::Generic => {}
+            }
+        }
+        self.coordinates_generic(x, opts)
+            .map(|c| (c, ExactRoute::Generic))
+    }
+
+    /// [`Wachspress::coordinates`] by the generic rational route alone: the closed form
+    /// evaluated in the exact rational type, every operation reduced (the independent
+    /// reference of the integer route, for tests and benchmarks).
+    #[doc(hidden)]
+    pub fn coordinates_generic(
+        &self,
+        x: &[Q],
+        opts: &Options,
+    ) -> Result<Coordinates<Q>, CoordError> {
         match self.evaluate(x, opts, &Q::clone, &|p, y, o| {
-            p.wachspress().coordinates(y, o)
+            p.wachspress().coordinates_generic(y, o)
         })? {
             Located::Open(location, ell) => Ok(interior(
                 location,

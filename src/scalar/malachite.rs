@@ -98,6 +98,15 @@ impl ExactScalar for Rational {
     fn is_integer(&self) -> bool {
         *self.denominator_ref() == 1u32
     }
+    fn to_i128_ratio(&self) -> Option<(i128, i128)> {
+        let n = i128::try_from(u128::try_from(self.numerator_ref()).ok()?).ok()?;
+        let d = i128::try_from(u128::try_from(self.denominator_ref()).ok()?).ok()?;
+        Some((if *self < 0u32 { -n } else { n }, d))
+    }
+    fn from_i128_ratio(n: i128, d: i128) -> Self {
+        assert!(d != 0, "from_i128_ratio: zero denominator");
+        Rational::from_signeds(n, d)
+    }
 }
 
 impl ExactInt for Integer {
@@ -150,5 +159,11 @@ impl ExactInt for Integer {
     }
     fn to_f64(&self) -> f64 {
         f64::rounding_from(self, RoundingMode::Nearest).0
+    }
+    fn to_i128(&self) -> Option<i128> {
+        i128::try_from(self).ok()
+    }
+    fn from_i128(n: i128) -> Self {
+        Integer::from(n)
     }
 }

@@ -168,6 +168,18 @@ pub trait ExactScalar: Scalar + Eq + Ord + Hash {
     fn is_integer(&self) -> bool {
         self.denom() == Self::Int::one()
     }
+    /// Numerator and denominator in lowest terms as `i128`s (the denominator positive),
+    /// `None` if either does not fit.
+    fn to_i128_ratio(&self) -> Option<(i128, i128)> {
+        Some((self.numer().to_i128()?, self.denom().to_i128()?))
+    }
+    /// The rational `n/d` in lowest terms from machine integers.
+    ///
+    /// # Panics
+    /// If `d` is zero.
+    fn from_i128_ratio(n: i128, d: i128) -> Self {
+        Self::from_ints(&Self::Int::from_i128(n), &Self::Int::from_i128(d))
+    }
 }
 
 /// A signed arbitrary-precision integer, as used by the exact polytope engine.
@@ -217,6 +229,20 @@ pub trait ExactInt: Clone + Eq + Ord + Hash + Debug + Display + Send + Sync + 's
     fn bit_length(&self) -> u64;
     /// The nearest double (may be infinite for huge values).
     fn to_f64(&self) -> f64;
+    /// The value as an `i128`, `None` if it does not fit (the machine-word route of the
+    /// fast exact Wachspress evaluation). The default goes through the decimal string;
+    /// backends override it.
+    fn to_i128(&self) -> Option<i128> {
+        if self.bit_length() > 127 {
+            return None;
+        }
+        self.to_string().parse().ok()
+    }
+    /// An `i128` as a big integer. The default goes through the decimal string; backends
+    /// override it.
+    fn from_i128(n: i128) -> Self {
+        Self::parse_decimal(&n.to_string()).expect("the decimal string of an i128")
+    }
 }
 
 /// The double nearest to `±(m + δ)·2^e`, where `δ = 0` if `sticky` is false and

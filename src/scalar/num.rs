@@ -240,4 +240,10 @@ impl ExactInt for BigInt {
     fn to_f64(&self) -> f64 {
         biguint_to_f64(BigInt::sign(self) == Sign::Minus, self.magnitude())
     }
+    fn to_i128(&self) -> Option<i128> {
+        ToPrimitive::to_i128(self)
+    }
+    fn from_i128(n: i128) -> Self {
+        BigInt::from(n)
+    }
 }

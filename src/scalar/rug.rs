@@ -207,4 +207,10 @@ impl ExactInt for Integer {
         let sticky = self.find_one(0).is_some_and(|t| t < sh);
         nearest_f64(negative, m, i64::from(sh), sticky)
     }
+    fn to_i128(&self) -> Option<i128> {
+        Integer::to_i128(self)
+    }
+    fn from_i128(n: i128) -> Self {
+        Integer::from(n)
+    }
 }

@@ -1,0 +1,581 @@
+//! Integer evaluation of Warren's closed form (MATH.md, "Fast exact evaluation"): the exact
+//! route of [`Wachspress::coordinates`](super::Wachspress::coordinates) off every facet
+//! hyperplane.
+//!
+//! Per polytope, each facet `a_f·y ≤ b_f` is scaled by the least `D_f > 0` that makes it an
+//! integer row `(A_f, B_f) = D_f (a_f, b_f)`, and every closed-form coefficient `c_S` (a
+//! simplex `S` of a vertex or a ray) becomes an integer `K_S = c_S Π_{f∈S} D_f · den` over
+//! one common denominator `den` (one for all vertices, one per ray).
+//!
+//! Per point, `x = X/q` with integer `X` and the least common `q > 0`; the integer slacks
+//! `L_f = q B_f − A_f·X` satisfy `ℓ_f = L_f / (q D_f)`, so with `F_g` the facets of a vertex
+//! or ray `g`, `D_g = Π_{f∈F_g} L_f`, `N_g = Σ_S K_S Π_{f∈F_g∖S} L_f` and
+//! `C_g = Π_{f∉F_g} L_f`, `M_i = N_i C_i` (`Δ = Π_f L_f = D_g C_g`):
+//!
+//! - `w_i = q^d N_i / (den D_i)`, `b_i = M_i / Σ_k M_k`;
+//! - `μ_j = q^(d−1) N_j / (den_j D_j)`, `c_j = μ_j / W = den N_j C_j / (q den_j Σ_k M_k)`;
+//! - `∇b_i = q (H_i Σ_k M_k − M_i Σ_k H_k) / (Δ (Σ_k M_k)²)`, with
+//!   `H_i = C_i² Σ_{f∈F_i} (Σ_{S∋f} K_S Π_{F_i∖S} L) (D_i / L_f) A_f`
+//!   (from `∇w_i = Σ_S (c_S / Π_S ℓ) Σ_{f∈S} a_f / ℓ_f`, `a_f / ℓ_f = q A_f / L_f`, and
+//!   `∇b_i = (∇w_i − b_i ∇W) / W`).
+//!
+//! Every value is a ratio of two integers accumulated without any reduction; each returned
+//! number is reduced once (one gcd, by the backend's constructor). The integers are first
+//! tried in `i128` with checked operations (the common case on small data); the first
+//! overflow sends the point to the backend's big integers, which cannot overflow.
+//! Denominators: per vertex the product of its own slacks, and the product of all slacks
+//! only where the result needs it (`Σ w` has it: it is the canonical function
+//! `adjoint / Π ℓ_f`).
+
+use super::{Terms, Wachspress};
+use crate::coordinates::{Coordinates, Location, Options};
+use crate::scalar::{ExactInt, ExactScalar};
+use std::cmp::Ordering;
+
+/// Which route [`Wachspress::coordinates`](super::Wachspress::coordinates) took at a
+/// point (for tests and benchmarks).
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExactRoute {
+    /// The integer closed form in `i128` (no overflow).
+    I128,
+    /// The integer closed form in the backend's big integers (an `i128` overflowed, or
+    /// the data do not fit in `i128`).
+    Big,
+    /// The generic rational route: at a vertex, on the boundary, on a facet hyperplane, or
+    /// outside without [`Options::extend`] (where it reports the error).
+    Generic,
+}
+
+/// Integer arithmetic that may refuse (overflow): `i128` with checked operations, or a
+/// backend's big integers (never refused).
+trait Word<Q: ExactScalar>: Clone + Sized {
+    /// `true` for machine words (products are cheap, divisions dear).
+    const MACHINE: bool;
+    fn zero() -> Self;
+    fn one() -> Self;
+    fn add(&self, o: &Self) -> Option<Self>;
+    fn sub(&self, o: &Self) -> Option<Self>;
+    fn mul(&self, o: &Self) -> Option<Self>;
+    /// `self / o`, `o` a non-zero divisor of `self`.
+    fn div_exact(&self, o: &Self) -> Option<Self>;
+    fn gcd(&self, o: &Self) -> Self;
+    fn sign(&self) -> Ordering;
+    /// The rational `n / d` (`d ≠ 0`) in lowest terms.
+    fn ratio(n: &Self, d: &Self) -> Q;
+    /// Numerator and denominator of `x` in lowest terms.
+    fn parts(x: &Q) -> Option<(Self, Self)>;
+}
+
+impl<Q: ExactScalar> Word<Q> for i128 {
+    const MACHINE: bool = true;
+    fn zero() -> Self {
+        0
+    }
+    fn one() -> Self {
+        1
+    }
+    fn add(&self, o: &Self) -> Option<Self> {
+        self.checked_add(*o)
+    }
+    fn sub(&self, o: &Self) -> Option<Self> {
+        self.checked_sub(*o)
+    }
+    fn mul(&self, o: &Self) -> Option<Self> {
+        self.checked_mul(*o)
+    }
+    fn div_exact(&self, o: &Self) -> Option<Self> {
+        self.checked_div(*o)
+    }
+    fn gcd(&self, o: &Self) -> Self {
+        // binary gcd on the magnitudes; the callers' values are never i128::MIN in
+        // magnitude (they are at most 2^127 − 1 in absolute value, or the operation that
+        // made them overflowed)
+        let (mut a, mut b) = (self.unsigned_abs(), o.unsigned_abs());
+        if a == 0 || b == 0 {
+            return (a | b) as i128;
+        }
+        let shift = (a | b).trailing_zeros();
+        a >>= a.trailing_zeros();
+        loop {
+            b >>= b.trailing_zeros();
+            if a > b {
+                std::mem::swap(&mut a, &mut b);
+            }
+            b -= a;
+            if b == 0 {
+                break;
+            }
+        }
+        (a << shift) as i128
+    }
+    fn sign(&self) -> Ordering {
+        self.cmp(&0)
+    }
+    fn ratio(n: &Self, d: &Self) -> Q {
+        Q::from_i128_ratio(*n, *d)
+    }
+    fn parts(x: &Q) -> Option<(Self, Self)> {
+        x.to_i128_ratio()
+    }
+}
+
+/// A backend's big integer as a [`Word`].
+struct Big<Q: ExactScalar>(Q::Int);
+
+impl<Q: ExactScalar> Clone for Big<Q> {
+    fn clone(&self) -> Self {
+        Big(self.0.clone())
+    }
+}
+
+impl<Q: ExactScalar> Word<Q> for Big<Q> {
+    const MACHINE: bool = false;
+    fn zero() -> Self {
+        Big(Q::Int::zero())
+    }
+    fn one() -> Self {
+        Big(Q::Int::one())
+    }
+    fn add(&self, o: &Self) -> Option<Self> {
+        Some(Big(self.0.add(&o.0)))
+    }
+    fn sub(&self, o: &Self) -> Option<Self> {
+        Some(Big(self.0.sub(&o.0)))
+    }
+    fn mul(&self, o: &Self) -> Option<Self> {
+        Some(Big(self.0.mul(&o.0)))
+    }
+    fn div_exact(&self, o: &Self) -> Option<Self> {
+        Some(Big(self.0.div_exact(&o.0)))
+    }
+    fn gcd(&self, o: &Self) -> Self {
+        Big(self.0.gcd(&o.0))
+    }
+    fn sign(&self) -> Ordering {
+        self.0.sign()
+    }
+    fn ratio(n: &Self, d: &Self) -> Q {
+        Q::from_ints(&n.0, &d.0)
+    }
+    fn parts(x: &Q) -> Option<(Self, Self)> {
+        Some((Big(x.numer()), Big(x.denom())))
+    }
+}
+
+/// One simplex of a vertex or a ray: `K_S` and the facets of the group not in `S`.
+#[derive(Clone, Debug)]
+struct Simplex<W> {
+    coef: W,
+    /// `S` itself (for gradients).
+    facets: Vec<usize>,
+    /// `F_g ∖ S`.
+    outside: Vec<usize>,
+}
+
+/// The simplices of one vertex or ray over the facets `F_g` they use.
+#[derive(Clone, Debug)]
+struct Group<W> {
+    /// `F_g`, ascending.
+    facets: Vec<usize>,
+    /// The facets of `P` not in `F_g`.
+    others: Vec<usize>,
+    simplices: Vec<Simplex<W>>,
+    /// The common denominator of the group's `K_S` (`den`, or `den_j` for a ray).
+    den: W,
+}
+
+/// The integer closed form in one integer type.
+#[derive(Clone, Debug)]
+struct IntTerms<W> {
+    dim: usize,
+    a: Vec<Vec<W>>,
+    b: Vec<W>,
+    vertices: Vec<Group<W>>,
+    rays: Vec<Group<W>>,
+}
+
+impl<W> IntTerms<W> {
+    fn try_map<V>(&self, f: &impl Fn(&W) -> Option<V>) -> Option<IntTerms<V>> {
+        let groups = |gs: &[Group<W>]| -> Option<Vec<Group<V>>> {
+            gs.iter()
+                .map(|g| {
+                    Some(Group {
+                        facets: g.facets.clone(),
+                        others: g.others.clone(),
+                        simplices: g
+                            .simplices
+                            .iter()
+                            .map(|s| {
+                                Some(Simplex {
+                                    coef: f(&s.coef)?,
+                                    facets: s.facets.clone(),
+                                    outside: s.outside.clone(),
+                                })
+                            })
+                            .collect::<Option<_>>()?,
+                        den: f(&g.den)?,
+                    })
+                })
+                .collect()
+        };
+        Some(IntTerms {
+            dim: self.dim,
+            a: self
+                .a
+                .iter()
+                .map(|r| r.iter().map(f).collect::<Option<_>>())
+                .collect::<Option<_>>()?,
+            b: self.b.iter().map(f).collect::<Option<_>>()?,
+            vertices: groups(&self.vertices)?,
+            rays: groups(&self.rays)?,
+        })
+    }
+}
+
+/// The integer data of the exact route, in big integers and (when everything fits) `i128`.
+#[derive(Clone, Debug)]
+pub(super) struct IntEval<Q: ExactScalar> {
+    big: IntTerms<Big<Q>>,
+    word: Option<IntTerms<i128>>,
+}
+
+impl<Q: ExactScalar> std::fmt::Debug for Big<Q> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+fn lcm<I: ExactInt>(a: &I, b: &I) -> I {
+    a.mul(&b.div_exact(&a.gcd(b)))
+}
+
+/// The integer groups of one list of closed-form term lists, over the common denominator
+/// `den` of all their `c_S Π_{f∈S} D_f` if `shared`, else one per group.
+fn groups<Q: ExactScalar>(
+    terms: &[Vec<super::Term<Q>>],
+    scale: &[Q::Int],
+    nfacets: usize,
+    shared: bool,
+) -> Vec<Group<Big<Q>>> {
+    let scaled: Vec<Vec<Q>> = terms
+        .iter()
+        .map(|ts| {
+            ts.iter()
+                .map(|t| {
+                    t.facets
+                        .iter()
+                        .fold(t.coef.clone(), |c, &f| c.mul(&Q::from_int(&scale[f])))
+                })
+                .collect()
+        })
+        .collect();
+    let den_of = |cs: &[Q]| cs.iter().fold(Q::Int::one(), |l, c| lcm(&l, &c.denom()));
+    let common = shared.then(|| {
+        scaled
+            .iter()
+            .fold(Q::Int::one(), |l, cs| lcm(&l, &den_of(cs)))
+    });
+    terms
+        .iter()
+        .zip(&scaled)
+        .map(|(ts, cs)| {
+            let den = common.clone().unwrap_or_else(|| den_of(cs));
+            let mut facets: Vec<usize> = ts.iter().flat_map(|t| t.facets.clone()).collect();
+            facets.sort_unstable();
+            facets.dedup();
+            let others = (0..nfacets)
+                .filter(|f| facets.binary_search(f).is_err())
+                .collect();
+            let simplices = ts
+                .iter()
+                .zip(cs)
+                .map(|(t, c)| Simplex {
+                    coef: Big(c.mul(&Q::from_int(&den)).numer()),
+                    facets: t.facets.clone(),
+                    outside: facets
+                        .iter()
+                        .copied()
+                        .filter(|f| !t.facets.contains(f))
+                        .collect(),
+                })
+                .collect();
+            Group {
+                facets,
+                others,
+                simplices,
+                den: Big(den),
+            }
+        })
+        .collect()
+}
+
+impl<Q: ExactScalar> IntEval<Q> {
+    /// The integer data of the closed form `t`.
+    pub(super) fn new(t: &Terms<Q>) -> IntEval<Q> {
+        let m = t.a.len();
+        // D_f: the least positive integer making (a_f, b_f) integral
+        let scale: Vec<Q::Int> =
+            t.a.iter()
+                .zip(&t.b)
+                .map(|(a, b)| {
+                    a.iter()
+                        .chain(std::iter::once(b))
+                        .fold(Q::Int::one(), |l, x| lcm(&l, &x.denom()))
+                })
+                .collect();
+        let int = |x: &Q, s: &Q::Int| Big(x.mul(&Q::from_int(s)).numer());
+        let big = IntTerms {
+            dim: t.dim,
+            a: t.a
+                .iter()
+                .zip(&scale)
+                .map(|(a, s)| a.iter().map(|x| int(x, s)).collect())
+                .collect(),
+            b: t.b.iter().zip(&scale).map(|(b, s)| int(b, s)).collect(),
+            vertices: groups(&t.vertex_terms, &scale, m, true),
+            rays: groups(&t.ray_terms, &scale, m, false),
+        };
+        let word = big.try_map(&|x: &Big<Q>| x.0.to_i128());
+        IntEval { big, word }
+    }
+}
+
+/// What the integer route found at a point.
+pub(super) enum Found<Q> {
+    /// The coordinates and the route.
+    Done(Coordinates<Q>, ExactRoute),
+    /// Outside with [`Options::extend`], off every facet hyperplane, and `Σ w = 0`.
+    Pole,
+    /// Not for this route (a slack is 0, or negative without [`Options::extend`]): the
+    /// generic route decides.
+    Generic,
+}
+
+impl<Q: ExactScalar> Wachspress<Q> {
+    /// The integer route at `x` (of the right dimension).
+    pub(super) fn coordinates_int(&self, x: &[Q], opts: &Options) -> Found<Q> {
+        if let Some(w) = &self.int.word {
+            if let Some(f) = eval(w, x, opts) {
+                return f.with(ExactRoute::I128);
+            }
+        }
+        eval(&self.int.big, x, opts)
+            .expect("big integers never overflow")
+            .with(ExactRoute::Big)
+    }
+}
+
+impl<Q> Found<Q> {
+    fn with(self, route: ExactRoute) -> Found<Q> {
+        match self {
+            Found::Done(c, _) => Found::Done(c, route),
+            f => f,
+        }
+    }
+}
+
+/// `Π_{f ∈ fs} ℓ_f`.
+fn product<Q: ExactScalar, W: Word<Q>>(ell: &[W], fs: &[usize]) -> Option<W> {
+    let mut p = W::one();
+    for &f in fs {
+        p = p.mul(&ell[f])?;
+    }
+    Some(p)
+}
+
+fn power<Q: ExactScalar, W: Word<Q>>(q: &W, k: usize) -> Option<W> {
+    let mut p = W::one();
+    for _ in 0..k {
+        p = p.mul(q)?;
+    }
+    Some(p)
+}
+
+/// One vertex or ray at a point: `D_g`, `N_g`, `C_g` and the terms `K_S Π_{F_g∖S} L`.
+struct Parts<W> {
+    den: W,
+    num: W,
+    rest: W,
+    terms: Vec<W>,
+}
+
+fn parts<Q: ExactScalar, W: Word<Q>>(
+    g: &Group<W>,
+    ell: &[W],
+    delta: &Option<W>,
+) -> Option<Parts<W>> {
+    let den = product(ell, &g.facets)?;
+    let mut num = W::zero();
+    let mut terms = Vec::with_capacity(g.simplices.len());
+    for s in &g.simplices {
+        let t = s.coef.mul(&product(ell, &s.outside)?)?;
+        num = num.add(&t)?;
+        terms.push(t);
+    }
+    let rest = match delta {
+        Some(delta) if g.others.len() > 2 => delta.div_exact(&den)?,
+        _ => product(ell, &g.others)?,
+    };
+    Some(Parts {
+        den,
+        num,
+        rest,
+        terms,
+    })
+}
+
+/// The integer closed form at `x`; `None` on overflow (machine words only).
+fn eval<Q: ExactScalar, W: Word<Q>>(t: &IntTerms<W>, x: &[Q], opts: &Options) -> Option<Found<Q>> {
+    let d = t.dim;
+    // x = X / q
+    let mut num = Vec::with_capacity(d);
+    let mut q = W::one();
+    for xi in x {
+        let (n, dn) = W::parts(xi)?;
+        let g = q.gcd(&dn);
+        q = q.mul(&dn.div_exact(&g)?)?;
+        num.push((n, dn));
+    }
+    let big_x: Vec<W> = num
+        .iter()
+        .map(|(n, dn)| n.mul(&q.div_exact(dn)?))
+        .collect::<Option<_>>()?;
+    // L_f = q B_f − A_f·X
+    let mut ell = Vec::with_capacity(t.a.len());
+    let mut negative = false;
+    for (a, b) in t.a.iter().zip(&t.b) {
+        let mut s = q.mul(b)?;
+        for (ai, xi) in a.iter().zip(&big_x) {
+            s = s.sub(&ai.mul(xi)?)?;
+        }
+        match s.sign() {
+            Ordering::Equal => return Some(Found::Generic),
+            Ordering::Less => negative = true,
+            Ordering::Greater => {}
+        }
+        ell.push(s);
+    }
+    if negative && !opts.extend {
+        return Some(Found::Generic);
+    }
+    // Δ, for the big route's divisions and the gradients
+    let need_delta = opts.gradient || !W::MACHINE;
+    let delta = if need_delta {
+        let mut p = W::one();
+        for l in &ell {
+            p = p.mul(l)?;
+        }
+        Some(p)
+    } else {
+        None
+    };
+    let division = if W::MACHINE { None } else { delta.clone() };
+    let vs: Vec<Parts<W>> = t
+        .vertices
+        .iter()
+        .map(|g| parts(g, &ell, &division))
+        .collect::<Option<_>>()?;
+    let mut big_m = Vec::with_capacity(vs.len());
+    let mut total = W::zero();
+    for v in &vs {
+        let m = v.num.mul(&v.rest)?;
+        total = total.add(&m)?;
+        big_m.push(m);
+    }
+    if total.sign() == Ordering::Equal {
+        // only outside: inside every term is positive
+        return Some(Found::Pole);
+    }
+    let qd = power(&q, d)?;
+    let vden = t.vertices.first().map_or_else(W::one, |g| g.den.clone());
+    let weights = vs
+        .iter()
+        .map(|v| Some(W::ratio(&qd.mul(&v.num)?, &vden.mul(&v.den)?)))
+        .collect::<Option<Vec<Q>>>()?;
+    let coordinates = big_m.iter().map(|m| W::ratio(m, &total)).collect();
+    let mut ray_weights = Vec::with_capacity(t.rays.len());
+    let mut ray_coordinates = Vec::with_capacity(t.rays.len());
+    if !t.rays.is_empty() {
+        let qd1 = power(&q, d - 1)?;
+        let qt = q.mul(&total)?;
+        for g in &t.rays {
+            let r = parts(g, &ell, &division)?;
+            ray_weights.push(W::ratio(&qd1.mul(&r.num)?, &g.den.mul(&r.den)?));
+            ray_coordinates.push(W::ratio(&vden.mul(&r.num)?.mul(&r.rest)?, &g.den.mul(&qt)?));
+        }
+    }
+    let gradients = if opts.gradient {
+        let delta = delta.as_ref().expect("computed for gradients");
+        let mut h = Vec::with_capacity(vs.len());
+        let mut sum_h = vec![W::zero(); d];
+        for (g, v) in t.vertices.iter().zip(&vs) {
+            let k = g.facets.len();
+            // E_f = D_g / L_f by prefix and suffix products over F_g
+            let mut prefix = Vec::with_capacity(k + 1);
+            prefix.push(W::one());
+            for &f in &g.facets {
+                let p = prefix.last().expect("non-empty").mul(&ell[f])?;
+                prefix.push(p);
+            }
+            let mut coef = vec![W::zero(); k];
+            for (s, term) in g.simplices.iter().zip(&v.terms) {
+                for f in &s.facets {
+                    let pos = g.facets.binary_search(f).expect("S ⊂ F_g");
+                    coef[pos] = coef[pos].add(term)?;
+                }
+            }
+            let mut hi = vec![W::zero(); d];
+            let mut suffix = W::one();
+            for pos in (0..k).rev() {
+                let f = g.facets[pos];
+                if coef[pos].sign() != Ordering::Equal {
+                    let e = prefix[pos].mul(&suffix)?.mul(&coef[pos])?;
+                    for (hk, ak) in hi.iter_mut().zip(&t.a[f]) {
+                        *hk = hk.add(&e.mul(ak)?)?;
+                    }
+                }
+                suffix = suffix.mul(&ell[f])?;
+            }
+            let c2 = v.rest.mul(&v.rest)?;
+            for (hk, sk) in hi.iter_mut().zip(sum_h.iter_mut()) {
+                *hk = hk.mul(&c2)?;
+                *sk = sk.add(hk)?;
+            }
+            h.push(hi);
+        }
+        let den = delta.mul(&total)?.mul(&total)?;
+        let grads = h
+            .iter()
+            .zip(&big_m)
+            .map(|(hi, m)| {
+                hi.iter()
+                    .zip(&sum_h)
+                    .map(|(hk, sk)| {
+                        let n = q.mul(&hk.mul(&total)?.sub(&m.mul(sk)?)?)?;
+                        Some(W::ratio(&n, &den))
+                    })
+                    .collect::<Option<Vec<Q>>>()
+            })
+            .collect::<Option<Vec<_>>>()?;
+        Some(grads)
+    } else {
+        None
+    };
+    Some(Found::Done(
+        Coordinates {
+            location: if negative {
+                Location::Exterior
+            } else {
+                Location::Interior
+            },
+            weights,
+            ray_weights,
+            coordinates,
+            ray_coordinates,
+            gradients,
+            face: (0..t.vertices.len()).collect(),
+        },
+        ExactRoute::Generic,
+    ))
+}

@@ -1,0 +1,343 @@
+//! The integer route of exact Wachspress evaluation (MATH.md, "Fast exact evaluation")
+//! against the generic rational route (`Wachspress::coordinates_generic`, the closed form
+//! evaluated in the exact rational type with every operation reduced), with `==` on every
+//! weight, coordinate, ray weight, ray coordinate and gradient, and on every error:
+//!
+//! - on every case of the built-in corpus, at its sample points (interior, boundary,
+//!   vertices), at exterior points, and at the same points with the polytope and the point
+//!   scaled by `2^100` (which overflows `i128`, so the big-integer fallback runs);
+//! - on random bounded and unbounded polyhedra of the proptest strategies
+//!   (`polardual::strategies`, feature `proptest`, or the same file included by path), at
+//!   interior and exterior points, unscaled and scaled by `2^100`;
+//! - and which route is taken: `i128` on small data, big integers past `i128`, the
+//!   generic route at vertices and on the boundary.
+//!
+//! The expected values are the generic route's (an independent evaluation of the same
+//! closed form: it shares only the per-polytope terms, which `tests/wachspress.rs` and
+//! `tests/wachspress_props.rs` check against published values and the dual-pyramid route).
+//!
+//! Case counts: the default of each property is in its `proptest_config`; the environment
+//! variable `PROPTEST_CASES` overrides all of them.
+
+use polardual::check::sample_points;
+use polardual::corpus::{corpus, CaseInput};
+#[cfg(not(feature = "proptest"))]
+use polardual::linalg;
+#[cfg(feature = "proptest")]
+use polardual::strategies;
+use polardual::wachspress::{ExactRoute, Location, Options};
+use polardual::{Generator, Inequality, Polytope, Rational, Scalar};
+use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
+
+#[cfg(not(feature = "proptest"))]
+#[allow(dead_code)]
+#[path = "../src/strategies.rs"]
+mod strategies;
+
+fn config(cases: u32) -> ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(cases);
+    ProptestConfig {
+        cases,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(
+            "proptest-regressions/wachspress_int.txt",
+        ))),
+        ..ProptestConfig::default()
+    }
+}
+
+fn r(p: i64, q: i64) -> Rational {
+    Rational::from_ratio(p, q)
+}
+
+/// `2^k` exactly.
+fn pow2(k: u32) -> Rational {
+    (0..k).fold(Rational::one(), |s, _| s.mul(&r(2, 1)))
+}
+
+const OPTIONS: [Options; 4] = [
+    Options {
+        gradient: false,
+        extend: false,
+    },
+    Options {
+        gradient: true,
+        extend: false,
+    },
+    Options {
+        gradient: false,
+        extend: true,
+    },
+    Options {
+        gradient: true,
+        extend: true,
+    },
+];
+
+/// Both routes at `x` under every option set: identical results (values and errors); the
+/// routes taken.
+fn routes_agree(p: &Polytope<Rational>, x: &[Rational]) -> Vec<Option<ExactRoute>> {
+    let w = p.wachspress();
+    OPTIONS
+        .iter()
+        .map(|o| {
+            let fast = w.coordinates_route(x, o);
+            let generic = w.coordinates_generic(x, o);
+            let route = fast.as_ref().ok().map(|(_, r)| *r);
+            assert_eq!(
+                fast.map(|(c, _)| c),
+                generic,
+                "integer and generic routes differ at {x:?} with {o:?}"
+            );
+            route
+        })
+        .collect()
+}
+
+/// A point outside: `c + 3 (v_0 − c)` plus a small rational offset.
+fn outside(p: &Polytope<Rational>, c: &[Rational]) -> Vec<Rational> {
+    c.iter()
+        .zip(&p.vertices()[0])
+        .enumerate()
+        .map(|(k, (ck, vk))| ck.add(&r(3, 1).mul(&vk.sub(ck))).add(&r(k as i64 + 1, 11)))
+        .collect()
+}
+
+/// The polyhedron with its generators scaled by `s` (a positive rational).
+fn scaled(p: &Polytope<Rational>, s: &Rational) -> Polytope<Rational> {
+    let mut rows: Vec<Generator<Rational>> = p
+        .vertices()
+        .iter()
+        .map(|v| Generator::Point(v.iter().map(|x| x.mul(s)).collect()))
+        .collect();
+    rows.extend(p.rays().iter().map(|v| Generator::Ray(v.clone())));
+    Polytope::from_generators(&rows).expect("a scaled polyhedron")
+}
+
+fn polytope(input: &CaseInput<Rational>) -> Polytope<Rational> {
+    match input {
+        CaseInput::Generators(rows) => Polytope::from_generators(rows).unwrap(),
+        CaseInput::Inequalities(rows) => Polytope::from_inequalities(rows).unwrap(),
+    }
+}
+
+fn check_polytope(p: &Polytope<Rational>) {
+    let pts = sample_points(p);
+    let centroid = pts[0].1.clone();
+    let mut xs: Vec<Vec<Rational>> = pts.into_iter().map(|(_, x)| x).collect();
+    xs.push(outside(p, &centroid));
+    for x in &xs {
+        routes_agree(p, x);
+    }
+    let s = pow2(100);
+    let big = scaled(p, &s);
+    for x in &xs[..2] {
+        let y: Vec<Rational> = x.iter().map(|v| v.mul(&s)).collect();
+        routes_agree(&big, &y);
+    }
+}
+
+#[test]
+fn corpus_integer_route_equals_generic_route() {
+    for case in corpus() {
+        // the larger cases (cyclic polytopes, the 6D ones) make the generic gradients slow
+        // in a debug build; every case runs in release
+        let p = polytope(&case.input);
+        check_polytope(&p);
+    }
+}
+
+fn pentagon() -> Polytope<Rational> {
+    // the CGAL reference pentagon of tests/wachspress.rs
+    let v = [
+        (0, 1, 0, 1),
+        (1, 1, 0, 1),
+        (5, 4, 3, 4),
+        (1, 2, 3, 2),
+        (-1, 4, 3, 4),
+    ];
+    let rows: Vec<Vec<Rational>> = v
+        .iter()
+        .map(|&(a, b, c, d)| vec![r(a, b), r(c, d)])
+        .collect();
+    Polytope::from_vertices(&rows).unwrap()
+}
+
+#[test]
+fn routes_taken() {
+    let p = pentagon();
+    let w = p.wachspress();
+    let x = [r(1, 2), r(1, 2)];
+    // small data: every option set stays in i128
+    for o in &OPTIONS {
+        let (c, route) = w.coordinates_route(&x, o).unwrap();
+        assert_eq!(route, ExactRoute::I128, "{o:?}");
+        // CGAL's published values (tests/wachspress.rs, cgal_pentagon)
+        assert_eq!(
+            c.coordinates,
+            vec![r(1, 4), r(1, 4), r(1, 6), r(1, 6), r(1, 6)]
+        );
+    }
+    // outside, with extend: i128 too
+    let y = [r(3, 1), r(-1, 3)];
+    let ext = Options {
+        gradient: true,
+        extend: true,
+    };
+    let (c, route) = w.coordinates_route(&y, &ext).unwrap();
+    assert_eq!(route, ExactRoute::I128);
+    assert_eq!(c.location, Location::Exterior);
+    // a vertex and an edge point: the generic route
+    for z in [vec![r(1, 1), r(0, 1)], vec![r(1, 2), r(0, 1)]] {
+        let (_, route) = w.coordinates_route(&z, &Options::default()).unwrap();
+        assert_eq!(route, ExactRoute::Generic);
+    }
+    // a point with 2^100-scale coordinates (outside, with extend): past i128, big integers
+    let far = [pow2(100), r(1, 3)];
+    let (_, route) = w.coordinates_route(&far, &ext).unwrap();
+    assert_eq!(route, ExactRoute::Big);
+    assert_eq!(routes_agree(&p, &far)[3], Some(ExactRoute::Big));
+    // the pentagon and its point scaled by 2^100: the facet data overflow i128
+    let s = pow2(100);
+    let big = scaled(&p, &s);
+    let xb: Vec<Rational> = x.iter().map(|v| v.mul(&s)).collect();
+    let (c, route) = big
+        .wachspress()
+        .coordinates_route(&xb, &Options::default())
+        .unwrap();
+    assert_eq!(route, ExactRoute::Big);
+    // Wachspress coordinates are invariant under scaling P and x together (MATH.md)
+    assert_eq!(
+        c.coordinates,
+        vec![r(1, 4), r(1, 4), r(1, 6), r(1, 6), r(1, 6)]
+    );
+    // a point whose denominator alone needs more than 127 bits
+    let tiny = [r(1, 2).add(&r(1, 1).div(&pow2(130))), r(1, 2)];
+    let (_, route) = w.coordinates_route(&tiny, &Options::default()).unwrap();
+    assert_eq!(route, ExactRoute::Big);
+    routes_agree(&p, &tiny);
+}
+
+#[test]
+fn errors_agree() {
+    let p = pentagon();
+    // outside without extend; on a facet hyperplane outside; wrong dimension
+    for x in [
+        vec![r(3, 1), r(-1, 3)],
+        vec![r(2, 1), r(0, 1)],
+        vec![r(1, 2)],
+        vec![r(1, 2), r(1, 2), r(0, 1)],
+    ] {
+        let w = p.wachspress();
+        for o in &OPTIONS {
+            let fast = w.coordinates(&x, o);
+            assert_eq!(fast, w.coordinates_generic(&x, o));
+            assert!(fast.is_err() || o.extend, "{x:?} {o:?}");
+        }
+    }
+}
+
+#[test]
+fn pole_agrees() {
+    // the trapezoid (0,0), (4,0), (3,1), (1,1), edges on y = 0, x + y = 4, y = 1, y = x: the
+    // sum of the weights is adjoint/Π ℓ (MATH.md), and the adjoint of a quadrilateral is
+    // the line through the meeting points of its opposite edge lines, here (2, 2) (of
+    // x + y = 4 and y = x) and the point at infinity in direction (1, 0) (of the parallel
+    // y = 0 and y = 1): the line y = 2. So (7, 2), on no edge line, is a pole.
+    let rows: Vec<Vec<Rational>> = [(0, 0), (4, 0), (3, 1), (1, 1)]
+        .iter()
+        .map(|&(a, b)| vec![r(a, 1), r(b, 1)])
+        .collect();
+    let p = Polytope::from_vertices(&rows).unwrap();
+    let w = p.wachspress();
+    let x = [r(7, 1), r(2, 1)];
+    let ext = Options {
+        gradient: false,
+        extend: true,
+    };
+    assert_eq!(
+        w.coordinates(&x, &ext),
+        Err(polardual::wachspress::CoordError::Pole)
+    );
+    assert_eq!(w.coordinates(&x, &ext), w.coordinates_generic(&x, &ext));
+}
+
+#[test]
+fn h_representation_with_rational_rows() {
+    // a triangle given by rows with rational right-hand sides and non-primitive normals:
+    // the integer route scales each facet row to integers itself
+    let rows = vec![
+        Inequality {
+            a: vec![r(-2, 1), r(0, 1)],
+            b: r(1, 3),
+        },
+        Inequality {
+            a: vec![r(0, 1), r(-1, 1)],
+            b: r(1, 5),
+        },
+        Inequality {
+            a: vec![r(3, 1), r(3, 1)],
+            b: r(7, 2),
+        },
+    ];
+    let p = Polytope::from_inequalities(&rows).unwrap();
+    let routes = routes_agree(&p, &[r(1, 7), r(1, 9)]);
+    assert_eq!(routes[0], Some(ExactRoute::I128));
+    routes_agree(&p, &[r(5, 1), r(-2, 3)]);
+}
+
+fn centroid(pts: &[Vec<Rational>]) -> Vec<Rational> {
+    let n = r(pts.len() as i64, 1);
+    (0..pts[0].len())
+        .map(|k| {
+            pts.iter()
+                .fold(Rational::zero(), |s, p| s.add(&p[k]))
+                .div(&n)
+        })
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(config(48))]
+
+    /// Random bounded polytopes in 2–5D: the routes agree at the centroid, at an exterior
+    /// point, and at both scaled by `2^100` with the polytope.
+    #[test]
+    fn random_polytopes(
+        (pts, x) in (2usize..=5).prop_flat_map(strategies::polytope_with_interior_point),
+    ) {
+        let p = Polytope::from_vertices(&pts).unwrap();
+        let routes = routes_agree(&p, &x);
+        prop_assert!(routes.iter().all(|r| *r != Some(ExactRoute::Generic)));
+        let y = outside(&p, &x);
+        routes_agree(&p, &y);
+        let s = pow2(100);
+        let big = scaled(&p, &s);
+        let xs: Vec<Rational> = x.iter().map(|v| v.mul(&s)).collect();
+        let routes = routes_agree(&big, &xs);
+        prop_assert_eq!(routes[0], Some(ExactRoute::Big));
+        let ys: Vec<Rational> = y.iter().map(|v| v.mul(&s)).collect();
+        routes_agree(&big, &ys);
+    }
+
+    /// Random unbounded pointed polyhedra in 2–4D (rays: ray weights and coordinates): the
+    /// routes agree at the centroid of the generators, at an exterior point, and scaled.
+    #[test]
+    fn random_unbounded(rows in (2usize..=4).prop_flat_map(strategies::unbounded_generators)) {
+        let p = Polytope::from_generators(&rows).unwrap();
+        let mut pts: Vec<Vec<Rational>> = p.vertices().to_vec();
+        for ray in p.rays() {
+            pts.push(p.vertices()[0].iter().zip(ray).map(|(a, b)| a.add(b)).collect());
+        }
+        let x = centroid(&pts);
+        routes_agree(&p, &x);
+        routes_agree(&p, &outside(&p, &x));
+        let s = pow2(100);
+        let big = scaled(&p, &s);
+        let xs: Vec<Rational> = x.iter().map(|v| v.mul(&s)).collect();
+        routes_agree(&big, &xs);
+    }
+}
