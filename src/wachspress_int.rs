@@ -82,7 +82,12 @@ impl<Q: ExactScalar> Word<Q> for i128 {
         self.checked_sub(*o)
     }
     fn mul(&self, o: &Self) -> Option<Self> {
-        self.checked_mul(*o)
+        // the product of two values of 64 bits never overflows, and is much cheaper than
+        // the general checked product
+        match (i64::try_from(*self), i64::try_from(*o)) {
+            (Ok(a), Ok(b)) => Some(i128::from(a) * i128::from(b)),
+            _ => self.checked_mul(*o),
+        }
     }
     fn div_exact(&self, o: &Self) -> Option<Self> {
         self.checked_div(*o)
@@ -403,19 +408,30 @@ struct Parts<W> {
 fn parts<Q: ExactScalar, W: Word<Q>>(
     g: &Group<W>,
     ell: &[W],
-    delta: &Option<W>,
+    with_rest: bool,
+    divide: Option<&W>,
+    keep_terms: bool,
 ) -> Option<Parts<W>> {
     let den = product(ell, &g.facets)?;
     let mut num = W::zero();
-    let mut terms = Vec::with_capacity(g.simplices.len());
+    let mut terms = Vec::with_capacity(if keep_terms { g.simplices.len() } else { 0 });
     for s in &g.simplices {
-        let t = s.coef.mul(&product(ell, &s.outside)?)?;
+        let t = if s.outside.is_empty() {
+            s.coef.clone()
+        } else {
+            s.coef.mul(&product(ell, &s.outside)?)?
+        };
         num = num.add(&t)?;
-        terms.push(t);
+        if keep_terms {
+            terms.push(t);
+        }
     }
-    let rest = match delta {
-        Some(delta) if g.others.len() > 2 => delta.div_exact(&den)?,
-        _ => product(ell, &g.others)?,
+    // C_g, for vertices only: Δ / D_g by one exact division when `divide` (big integers),
+    // else a product
+    let rest = match (with_rest, divide) {
+        (false, _) => W::zero(),
+        (true, Some(delta)) if g.others.len() > 2 => delta.div_exact(&den)?,
+        (true, _) => product(ell, &g.others)?,
     };
     Some(Parts {
         den,
@@ -423,6 +439,44 @@ fn parts<Q: ExactScalar, W: Word<Q>>(
         rest,
         terms,
     })
+}
+
+/// `G_i = Σ_{f∈F_i} (Σ_{S∋f} K_S Π_{F_i∖S} L) (D_i / L_f) A_f` for one vertex, with `D_i / L_f`
+/// by prefix and suffix products over `F_i`.
+fn gradient_numerator<Q: ExactScalar, W: Word<Q>>(
+    g: &Group<W>,
+    v: &Parts<W>,
+    ell: &[W],
+    a: &[Vec<W>],
+    d: usize,
+) -> Option<Vec<W>> {
+    let k = g.facets.len();
+    let mut prefix = Vec::with_capacity(k + 1);
+    prefix.push(W::one());
+    for &f in &g.facets {
+        let p = prefix.last().expect("non-empty").mul(&ell[f])?;
+        prefix.push(p);
+    }
+    let mut coef = vec![W::zero(); k];
+    for (s, term) in g.simplices.iter().zip(&v.terms) {
+        for f in &s.facets {
+            let pos = g.facets.binary_search(f).expect("S ⊂ F_g");
+            coef[pos] = coef[pos].add(term)?;
+        }
+    }
+    let mut gi = vec![W::zero(); d];
+    let mut suffix = W::one();
+    for pos in (0..k).rev() {
+        let f = g.facets[pos];
+        if coef[pos].sign() != Ordering::Equal {
+            let e = prefix[pos].mul(&suffix)?.mul(&coef[pos])?;
+            for (gk, ak) in gi.iter_mut().zip(&a[f]) {
+                *gk = gk.add(&e.mul(ak)?)?;
+            }
+        }
+        suffix = suffix.mul(&ell[f])?;
+    }
+    Some(gi)
 }
 
 /// The integer closed form at `x`; `None` on overflow (machine words only).
@@ -459,29 +513,20 @@ fn eval<Q: ExactScalar, W: Word<Q>>(t: &IntTerms<W>, x: &[Q], opts: &Options) ->
     if negative && !opts.extend {
         return Some(Found::Generic);
     }
-    // Δ, for the big route's divisions and the gradients
-    let need_delta = opts.gradient || !W::MACHINE;
-    let delta = if need_delta {
-        let mut p = W::one();
-        for l in &ell {
-            p = p.mul(l)?;
-        }
-        Some(p)
-    } else {
-        None
-    };
-    let division = if W::MACHINE { None } else { delta.clone() };
+    // Δ = Π_f L_f (the denominator of Σ w, with Σ M)
+    let mut delta = W::one();
+    for l in &ell {
+        delta = delta.mul(l)?;
+    }
+    let divide = (!W::MACHINE).then_some(&delta);
     let vs: Vec<Parts<W>> = t
         .vertices
         .iter()
-        .map(|g| parts(g, &ell, &division))
+        .map(|g| parts(g, &ell, true, divide, opts.gradient))
         .collect::<Option<_>>()?;
-    let mut big_m = Vec::with_capacity(vs.len());
     let mut total = W::zero();
     for v in &vs {
-        let m = v.num.mul(&v.rest)?;
-        total = total.add(&m)?;
-        big_m.push(m);
+        total = total.add(&v.num.mul(&v.rest)?)?;
     }
     if total.sign() == Ordering::Equal {
         // only outside: inside every term is positive
@@ -489,75 +534,60 @@ fn eval<Q: ExactScalar, W: Word<Q>>(t: &IntTerms<W>, x: &[Q], opts: &Options) ->
     }
     let qd = power(&q, d)?;
     let vden = t.vertices.first().map_or_else(W::one, |g| g.den.clone());
+    // each weight reduced once; 1/W = den Δ / (q^d Σ M) reduced once, and every coordinate
+    // the product of two reduced fractions (which cancels crosswise, so the big integers
+    // of Δ and Σ M meet only the small ones of one vertex)
     let weights = vs
         .iter()
         .map(|v| Some(W::ratio(&qd.mul(&v.num)?, &vden.mul(&v.den)?)))
         .collect::<Option<Vec<Q>>>()?;
-    let coordinates = big_m.iter().map(|m| W::ratio(m, &total)).collect();
+    let w_inv = W::ratio(&vden.mul(&delta)?, &qd.mul(&total)?);
+    let coordinates: Vec<Q> = weights.iter().map(|w| w.mul(&w_inv)).collect();
     let mut ray_weights = Vec::with_capacity(t.rays.len());
-    let mut ray_coordinates = Vec::with_capacity(t.rays.len());
     if !t.rays.is_empty() {
         let qd1 = power(&q, d - 1)?;
-        let qt = q.mul(&total)?;
         for g in &t.rays {
-            let r = parts(g, &ell, &division)?;
+            let r = parts(g, &ell, false, None, false)?;
             ray_weights.push(W::ratio(&qd1.mul(&r.num)?, &g.den.mul(&r.den)?));
-            ray_coordinates.push(W::ratio(&vden.mul(&r.num)?.mul(&r.rest)?, &g.den.mul(&qt)?));
         }
     }
+    let ray_coordinates = ray_weights.iter().map(|m| m.mul(&w_inv)).collect();
     let gradients = if opts.gradient {
-        let delta = delta.as_ref().expect("computed for gradients");
-        let mut h = Vec::with_capacity(vs.len());
+        // ∇b_i = b_i (∇w_i / w_i − ∇W / W), with ∇w_i / w_i = q G_i / (N_i D_i) per vertex and
+        // ∇W / W = q Σ H / (Δ Σ M) reduced once per component (H_i = G_i C_i²)
+        let mut gs = Vec::with_capacity(vs.len());
         let mut sum_h = vec![W::zero(); d];
         for (g, v) in t.vertices.iter().zip(&vs) {
-            let k = g.facets.len();
-            // E_f = D_g / L_f by prefix and suffix products over F_g
-            let mut prefix = Vec::with_capacity(k + 1);
-            prefix.push(W::one());
-            for &f in &g.facets {
-                let p = prefix.last().expect("non-empty").mul(&ell[f])?;
-                prefix.push(p);
-            }
-            let mut coef = vec![W::zero(); k];
-            for (s, term) in g.simplices.iter().zip(&v.terms) {
-                for f in &s.facets {
-                    let pos = g.facets.binary_search(f).expect("S ⊂ F_g");
-                    coef[pos] = coef[pos].add(term)?;
-                }
-            }
-            let mut hi = vec![W::zero(); d];
-            let mut suffix = W::one();
-            for pos in (0..k).rev() {
-                let f = g.facets[pos];
-                if coef[pos].sign() != Ordering::Equal {
-                    let e = prefix[pos].mul(&suffix)?.mul(&coef[pos])?;
-                    for (hk, ak) in hi.iter_mut().zip(&t.a[f]) {
-                        *hk = hk.add(&e.mul(ak)?)?;
-                    }
-                }
-                suffix = suffix.mul(&ell[f])?;
-            }
+            let gi = gradient_numerator(g, v, &ell, &t.a, d)?;
             let c2 = v.rest.mul(&v.rest)?;
-            for (hk, sk) in hi.iter_mut().zip(sum_h.iter_mut()) {
-                *hk = hk.mul(&c2)?;
-                *sk = sk.add(hk)?;
+            for (sk, gk) in sum_h.iter_mut().zip(&gi) {
+                *sk = sk.add(&gk.mul(&c2)?)?;
             }
-            h.push(hi);
+            gs.push(gi);
         }
-        let den = delta.mul(&total)?.mul(&total)?;
-        let grads = h
+        let dm = delta.mul(&total)?;
+        let sigma = sum_h
             .iter()
-            .zip(&big_m)
-            .map(|(hi, m)| {
-                hi.iter()
-                    .zip(&sum_h)
-                    .map(|(hk, sk)| {
-                        let n = q.mul(&hk.mul(&total)?.sub(&m.mul(sk)?)?)?;
-                        Some(W::ratio(&n, &den))
-                    })
-                    .collect::<Option<Vec<Q>>>()
-            })
-            .collect::<Option<Vec<_>>>()?;
+            .map(|sk| Some(W::ratio(&q.mul(sk)?, &dm)))
+            .collect::<Option<Vec<Q>>>()?;
+        let qd1 = qd.mul(&q)?;
+        let mut grads = Vec::with_capacity(vs.len());
+        for ((gi, v), b) in gs.iter().zip(&vs).zip(&coordinates) {
+            let row = if v.num.sign() == Ordering::Equal {
+                // w_i = 0 (outside only): ∇b_i = ∇w_i / W, ∇w_i = q^(d+1) G_i / (den D_i²)
+                let dd = vden.mul(&v.den)?.mul(&v.den)?;
+                gi.iter()
+                    .map(|gk| Some(W::ratio(&qd1.mul(gk)?, &dd).mul(&w_inv)))
+                    .collect::<Option<Vec<Q>>>()?
+            } else {
+                let nd = v.num.mul(&v.den)?;
+                gi.iter()
+                    .zip(&sigma)
+                    .map(|(gk, sk)| Some(b.mul(&W::ratio(&q.mul(gk)?, &nd).sub(sk))))
+                    .collect::<Option<Vec<Q>>>()?
+            };
+            grads.push(row);
+        }
         Some(grads)
     } else {
         None
