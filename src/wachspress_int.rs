@@ -12,20 +12,23 @@
 //! or ray `g`, `D_g = Π_{f∈F_g} L_f`, `N_g = Σ_S K_S Π_{f∈F_g∖S} L_f` and
 //! `C_g = Π_{f∉F_g} L_f`, `M_i = N_i C_i` (`Δ = Π_f L_f = D_g C_g`):
 //!
-//! - `w_i = q^d N_i / (den D_i)`, `b_i = M_i / Σ_k M_k`;
-//! - `μ_j = q^(d−1) N_j / (den_j D_j)`, `c_j = μ_j / W = den N_j C_j / (q den_j Σ_k M_k)`;
-//! - `∇b_i = q (H_i Σ_k M_k − M_i Σ_k H_k) / (Δ (Σ_k M_k)²)`, with
-//!   `H_i = C_i² Σ_{f∈F_i} (Σ_{S∋f} K_S Π_{F_i∖S} L) (D_i / L_f) A_f`
-//!   (from `∇w_i = Σ_S (c_S / Π_S ℓ) Σ_{f∈S} a_f / ℓ_f`, `a_f / ℓ_f = q A_f / L_f`, and
-//!   `∇b_i = (∇w_i − b_i ∇W) / W`).
+//! - `w_i = q^d N_i / (den D_i)` and `μ_j = q^(d−1) N_j / (den_j D_j)`, each reduced once
+//!   (small: the slacks of one vertex or ray);
+//! - `1/W = den Δ / (q^d Σ_k M_k)`, reduced once per point (the one big reduction: `Σ w` is
+//!   the canonical function `adjoint / Π ℓ_f`, whose denominator is all of `Δ`);
+//! - `b_i = w_i · (1/W)`, `c_j = μ_j · (1/W)`: products of two reduced fractions, which
+//!   cancel crosswise (each gcd pairs a big integer with a small one of one vertex);
+//! - `∇b_i = b_i (∇w_i / w_i − ∇W / W)` with `∇w_i / w_i = q G_i / (N_i D_i)` per vertex,
+//!   `G_i = Σ_{f∈F_i} (Σ_{S∋f} K_S Π_{F_i∖S} L) (D_i / L_f) A_f`, and
+//!   `∇W / W = q Σ_k H_k / (Δ Σ_k M_k)`, `H_k = G_k C_k²`, reduced once per component and
+//!   point (from `∇w_i = Σ_S (c_S / Π_S ℓ) Σ_{f∈S} a_f / ℓ_f` and `a_f / ℓ_f = q A_f / L_f`);
+//!   where `w_i = 0` (outside only), `∇b_i = ∇w_i / W`.
 //!
-//! Every value is a ratio of two integers accumulated without any reduction; each returned
-//! number is reduced once (one gcd, by the backend's constructor). The integers are first
-//! tried in `i128` with checked operations (the common case on small data); the first
-//! overflow sends the point to the backend's big integers, which cannot overflow.
-//! Denominators: per vertex the product of its own slacks, and the product of all slacks
-//! only where the result needs it (`Σ w` has it: it is the canonical function
-//! `adjoint / Π ℓ_f`).
+//! The integers are accumulated without any reduction, first in `i128` with checked
+//! operations (the common case on small data); the first overflow sends the point to the
+//! backend's big integers, which cannot overflow. Denominators are per vertex the product of
+//! its own slacks; the product of all slacks appears only in `1/W` and `∇W / W`, which have
+//! it.
 
 use super::{Terms, Wachspress};
 use crate::coordinates::{Coordinates, Location, Options};

@@ -341,3 +341,41 @@ proptest! {
         routes_agree(&big, &xs);
     }
 }
+
+#[test]
+fn zero_weight_outside() {
+    // the octahedron: the vertex v = (1, 0, 0) has four facets (1, ±1, ±1)·y ≤ 1, its
+    // vertex figure a square split into two triangles along a diagonal, so (the two
+    // simplices have equal |det|) w_v ∝ (ℓ_f + ℓ_g) / (ℓ_1 ℓ_2 ℓ_3 ℓ_4) with f, g the two
+    // opposite facets (1, 1, 1), (1, −1, −1) or (1, 1, −1), (1, −1, 1) off the diagonal:
+    // in both cases ℓ_f + ℓ_g = 2 − 2 y_1, which vanishes on the plane y_1 = 1. So at the
+    // exterior point (1, 1/3, 1/5), on no facet hyperplane, w_v = 0 exactly, and the
+    // gradient of b_v is ∇w_v / W (the branch of the integer route for w_i = 0)
+    let mut rows = Vec::new();
+    for k in 0..3 {
+        for s in [1, -1] {
+            let mut v = vec![r(0, 1); 3];
+            v[k] = r(s, 1);
+            rows.push(v);
+        }
+    }
+    let p = Polytope::from_vertices(&rows).unwrap();
+    let v = p
+        .vertices()
+        .iter()
+        .position(|v| *v == [r(1, 1), r(0, 1), r(0, 1)])
+        .unwrap();
+    let x = [r(1, 1), r(1, 3), r(1, 5)];
+    let o = Options {
+        gradient: true,
+        extend: true,
+    };
+    let (c, route) = p.wachspress().coordinates_route(&x, &o).unwrap();
+    assert_eq!(route, ExactRoute::I128);
+    assert_eq!(c.location, Location::Exterior);
+    assert_eq!(c.weights[v], Rational::zero());
+    assert!(c.gradients.as_ref().unwrap()[v]
+        .iter()
+        .any(|g| *g != Rational::zero()));
+    routes_agree(&p, &x);
+}
