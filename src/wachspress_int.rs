@@ -1,0 +1,614 @@
+//! Integer evaluation of Warren's closed form (MATH.md, "Fast exact evaluation"): the exact
+//! route of [`Wachspress::coordinates`](super::Wachspress::coordinates) off every facet
+//! hyperplane.
+//!
+//! Per polytope, each facet `a_f·y ≤ b_f` is scaled by the least `D_f > 0` that makes it an
+//! integer row `(A_f, B_f) = D_f (a_f, b_f)`, and every closed-form coefficient `c_S` (a
+//! simplex `S` of a vertex or a ray) becomes an integer `K_S = c_S Π_{f∈S} D_f · den` over
+//! one common denominator `den` (one for all vertices, one per ray).
+//!
+//! Per point, `x = X/q` with integer `X` and the least common `q > 0`; the integer slacks
+//! `L_f = q B_f − A_f·X` satisfy `ℓ_f = L_f / (q D_f)`, so with `F_g` the facets of a vertex
+//! or ray `g`, `D_g = Π_{f∈F_g} L_f`, `N_g = Σ_S K_S Π_{f∈F_g∖S} L_f` and
+//! `C_g = Π_{f∉F_g} L_f`, `M_i = N_i C_i` (`Δ = Π_f L_f = D_g C_g`):
+//!
+//! - `w_i = q^d N_i / (den D_i)` and `μ_j = q^(d−1) N_j / (den_j D_j)`, each reduced once
+//!   (small: the slacks of one vertex or ray);
+//! - `1/W = den Δ / (q^d Σ_k M_k)`, reduced once per point (the one big reduction: `Σ w` is
+//!   the canonical function `adjoint / Π ℓ_f`, whose denominator is all of `Δ`);
+//! - `b_i = w_i · (1/W)`, `c_j = μ_j · (1/W)`: products of two reduced fractions, which
+//!   cancel crosswise (each gcd pairs a big integer with a small one of one vertex);
+//! - `∇b_i = b_i (∇w_i / w_i − ∇W / W)` with `∇w_i / w_i = q G_i / (N_i D_i)` per vertex,
+//!   `G_i = Σ_{f∈F_i} (Σ_{S∋f} K_S Π_{F_i∖S} L) (D_i / L_f) A_f`, and
+//!   `∇W / W = q Σ_k H_k / (Δ Σ_k M_k)`, `H_k = G_k C_k²`, reduced once per component and
+//!   point (from `∇w_i = Σ_S (c_S / Π_S ℓ) Σ_{f∈S} a_f / ℓ_f` and `a_f / ℓ_f = q A_f / L_f`);
+//!   where `w_i = 0` (outside only), `∇b_i = ∇w_i / W`.
+//!
+//! The integers are accumulated without any reduction, first in `i128` with checked
+//! operations (the common case on small data); the first overflow sends the point to the
+//! backend's big integers, which cannot overflow. Denominators are per vertex the product of
+//! its own slacks; the product of all slacks appears only in `1/W` and `∇W / W`, which have
+//! it.
+
+use super::{Terms, Wachspress};
+use crate::coordinates::{Coordinates, Location, Options};
+use crate::scalar::{ExactInt, ExactScalar};
+use std::cmp::Ordering;
+
+/// Which route [`Wachspress::coordinates`](super::Wachspress::coordinates) took at a
+/// point (for tests and benchmarks).
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExactRoute {
+    /// The integer closed form in `i128` (no overflow).
+    I128,
+    /// The integer closed form in the backend's big integers (an `i128` overflowed, or
+    /// the data do not fit in `i128`).
+    Big,
+    /// The generic rational route: at a vertex, on the boundary, on a facet hyperplane, or
+    /// outside without [`Options::extend`] (where it reports the error).
+    Generic,
+}
+
+/// Integer arithmetic that may refuse (overflow): `i128` with checked operations, or a
+/// backend's big integers (never refused).
+trait Word<Q: ExactScalar>: Clone + Sized {
+    /// `true` for machine words (products are cheap, divisions dear).
+    const MACHINE: bool;
+    fn zero() -> Self;
+    fn one() -> Self;
+    fn add(&self, o: &Self) -> Option<Self>;
+    fn sub(&self, o: &Self) -> Option<Self>;
+    fn mul(&self, o: &Self) -> Option<Self>;
+    /// `self / o`, `o` a non-zero divisor of `self`.
+    fn div_exact(&self, o: &Self) -> Option<Self>;
+    fn gcd(&self, o: &Self) -> Self;
+    fn sign(&self) -> Ordering;
+    /// The rational `n / d` (`d ≠ 0`) in lowest terms.
+    fn ratio(n: &Self, d: &Self) -> Q;
+    /// Numerator and denominator of `x` in lowest terms.
+    fn parts(x: &Q) -> Option<(Self, Self)>;
+}
+
+impl<Q: ExactScalar> Word<Q> for i128 {
+    const MACHINE: bool = true;
+    fn zero() -> Self {
+        0
+    }
+    fn one() -> Self {
+        1
+    }
+    fn add(&self, o: &Self) -> Option<Self> {
+        self.checked_add(*o)
+    }
+    fn sub(&self, o: &Self) -> Option<Self> {
+        self.checked_sub(*o)
+    }
+    fn mul(&self, o: &Self) -> Option<Self> {
+        // the product of two values of 64 bits never overflows, and is much cheaper than
+        // the general checked product
+        match (i64::try_from(*self), i64::try_from(*o)) {
+            (Ok(a), Ok(b)) => Some(i128::from(a) * i128::from(b)),
+            _ => self.checked_mul(*o),
+        }
+    }
+    fn div_exact(&self, o: &Self) -> Option<Self> {
+        self.checked_div(*o)
+    }
+    fn gcd(&self, o: &Self) -> Self {
+        // binary gcd on the magnitudes; the callers' values are never i128::MIN in
+        // magnitude (they are at most 2^127 − 1 in absolute value, or the operation that
+        // made them overflowed)
+        let (mut a, mut b) = (self.unsigned_abs(), o.unsigned_abs());
+        if a == 0 || b == 0 {
+            return (a | b) as i128;
+        }
+        let shift = (a | b).trailing_zeros();
+        a >>= a.trailing_zeros();
+        loop {
+            b >>= b.trailing_zeros();
+            if a > b {
+                std::mem::swap(&mut a, &mut b);
+            }
+            b -= a;
+            if b == 0 {
+                break;
+            }
+        }
+        (a << shift) as i128
+    }
+    fn sign(&self) -> Ordering {
+        self.cmp(&0)
+    }
+    fn ratio(n: &Self, d: &Self) -> Q {
+        Q::from_i128_ratio(*n, *d)
+    }
+    fn parts(x: &Q) -> Option<(Self, Self)> {
+        x.to_i128_ratio()
+    }
+}
+
+/// A backend's big integer as a [`Word`].
+struct Big<Q: ExactScalar>(Q::Int);
+
+impl<Q: ExactScalar> Clone for Big<Q> {
+    fn clone(&self) -> Self {
+        Big(self.0.clone())
+    }
+}
+
+impl<Q: ExactScalar> Word<Q> for Big<Q> {
+    const MACHINE: bool = false;
+    fn zero() -> Self {
+        Big(Q::Int::zero())
+    }
+    fn one() -> Self {
+        Big(Q::Int::one())
+    }
+    fn add(&self, o: &Self) -> Option<Self> {
+        Some(Big(self.0.add(&o.0)))
+    }
+    fn sub(&self, o: &Self) -> Option<Self> {
+        Some(Big(self.0.sub(&o.0)))
+    }
+    fn mul(&self, o: &Self) -> Option<Self> {
+        Some(Big(self.0.mul(&o.0)))
+    }
+    fn div_exact(&self, o: &Self) -> Option<Self> {
+        Some(Big(self.0.div_exact(&o.0)))
+    }
+    fn gcd(&self, o: &Self) -> Self {
+        Big(self.0.gcd(&o.0))
+    }
+    fn sign(&self) -> Ordering {
+        self.0.sign()
+    }
+    fn ratio(n: &Self, d: &Self) -> Q {
+        Q::from_ints(&n.0, &d.0)
+    }
+    fn parts(x: &Q) -> Option<(Self, Self)> {
+        Some((Big(x.numer()), Big(x.denom())))
+    }
+}
+
+/// One simplex of a vertex or a ray: `K_S` and the facets of the group not in `S`.
+#[derive(Clone, Debug)]
+struct Simplex<W> {
+    coef: W,
+    /// `S` itself (for gradients).
+    facets: Vec<usize>,
+    /// `F_g ∖ S`.
+    outside: Vec<usize>,
+}
+
+/// The simplices of one vertex or ray over the facets `F_g` they use.
+#[derive(Clone, Debug)]
+struct Group<W> {
+    /// `F_g`, ascending.
+    facets: Vec<usize>,
+    /// The facets of `P` not in `F_g`.
+    others: Vec<usize>,
+    simplices: Vec<Simplex<W>>,
+    /// The common denominator of the group's `K_S` (`den`, or `den_j` for a ray).
+    den: W,
+}
+
+/// The integer closed form in one integer type.
+#[derive(Clone, Debug)]
+struct IntTerms<W> {
+    dim: usize,
+    a: Vec<Vec<W>>,
+    b: Vec<W>,
+    vertices: Vec<Group<W>>,
+    rays: Vec<Group<W>>,
+}
+
+impl<W> IntTerms<W> {
+    fn try_map<V>(&self, f: &impl Fn(&W) -> Option<V>) -> Option<IntTerms<V>> {
+        let groups = |gs: &[Group<W>]| -> Option<Vec<Group<V>>> {
+            gs.iter()
+                .map(|g| {
+                    Some(Group {
+                        facets: g.facets.clone(),
+                        others: g.others.clone(),
+                        simplices: g
+                            .simplices
+                            .iter()
+                            .map(|s| {
+                                Some(Simplex {
+                                    coef: f(&s.coef)?,
+                                    facets: s.facets.clone(),
+                                    outside: s.outside.clone(),
+                                })
+                            })
+                            .collect::<Option<_>>()?,
+                        den: f(&g.den)?,
+                    })
+                })
+                .collect()
+        };
+        Some(IntTerms {
+            dim: self.dim,
+            a: self
+                .a
+                .iter()
+                .map(|r| r.iter().map(f).collect::<Option<_>>())
+                .collect::<Option<_>>()?,
+            b: self.b.iter().map(f).collect::<Option<_>>()?,
+            vertices: groups(&self.vertices)?,
+            rays: groups(&self.rays)?,
+        })
+    }
+}
+
+/// The integer data of the exact route, in big integers and (when everything fits) `i128`.
+#[derive(Clone, Debug)]
+pub(super) struct IntEval<Q: ExactScalar> {
+    big: IntTerms<Big<Q>>,
+    word: Option<IntTerms<i128>>,
+}
+
+impl<Q: ExactScalar> std::fmt::Debug for Big<Q> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+fn lcm<I: ExactInt>(a: &I, b: &I) -> I {
+    a.mul(&b.div_exact(&a.gcd(b)))
+}
+
+/// The integer groups of one list of closed-form term lists, over the common denominator
+/// `den` of all their `c_S Π_{f∈S} D_f` if `shared`, else one per group.
+fn groups<Q: ExactScalar>(
+    terms: &[Vec<super::Term<Q>>],
+    scale: &[Q::Int],
+    nfacets: usize,
+    shared: bool,
+) -> Vec<Group<Big<Q>>> {
+    let scaled: Vec<Vec<Q>> = terms
+        .iter()
+        .map(|ts| {
+            ts.iter()
+                .map(|t| {
+                    t.facets
+                        .iter()
+                        .fold(t.coef.clone(), |c, &f| c.mul(&Q::from_int(&scale[f])))
+                })
+                .collect()
+        })
+        .collect();
+    let den_of = |cs: &[Q]| cs.iter().fold(Q::Int::one(), |l, c| lcm(&l, &c.denom()));
+    let common = shared.then(|| {
+        scaled
+            .iter()
+            .fold(Q::Int::one(), |l, cs| lcm(&l, &den_of(cs)))
+    });
+    terms
+        .iter()
+        .zip(&scaled)
+        .map(|(ts, cs)| {
+            let den = common.clone().unwrap_or_else(|| den_of(cs));
+            let mut facets: Vec<usize> = ts.iter().flat_map(|t| t.facets.clone()).collect();
+            facets.sort_unstable();
+            facets.dedup();
+            let others = (0..nfacets)
+                .filter(|f| facets.binary_search(f).is_err())
+                .collect();
+            let simplices = ts
+                .iter()
+                .zip(cs)
+                .map(|(t, c)| Simplex {
+                    coef: Big(c.mul(&Q::from_int(&den)).numer()),
+                    facets: t.facets.clone(),
+                    outside: facets
+                        .iter()
+                        .copied()
+                        .filter(|f| !t.facets.contains(f))
+                        .collect(),
+                })
+                .collect();
+            Group {
+                facets,
+                others,
+                simplices,
+                den: Big(den),
+            }
+        })
+        .collect()
+}
+
+impl<Q: ExactScalar> IntEval<Q> {
+    /// The integer data of the closed form `t`.
+    pub(super) fn new(t: &Terms<Q>) -> IntEval<Q> {
+        let m = t.a.len();
+        // D_f: the least positive integer making (a_f, b_f) integral
+        let scale: Vec<Q::Int> =
+            t.a.iter()
+                .zip(&t.b)
+                .map(|(a, b)| {
+                    a.iter()
+                        .chain(std::iter::once(b))
+                        .fold(Q::Int::one(), |l, x| lcm(&l, &x.denom()))
+                })
+                .collect();
+        let int = |x: &Q, s: &Q::Int| Big(x.mul(&Q::from_int(s)).numer());
+        let big = IntTerms {
+            dim: t.dim,
+            a: t.a
+                .iter()
+                .zip(&scale)
+                .map(|(a, s)| a.iter().map(|x| int(x, s)).collect())
+                .collect(),
+            b: t.b.iter().zip(&scale).map(|(b, s)| int(b, s)).collect(),
+            vertices: groups(&t.vertex_terms, &scale, m, true),
+            rays: groups(&t.ray_terms, &scale, m, false),
+        };
+        let word = big.try_map(&|x: &Big<Q>| x.0.to_i128());
+        IntEval { big, word }
+    }
+}
+
+/// What the integer route found at a point.
+pub(super) enum Found<Q> {
+    /// The coordinates and the route.
+    Done(Coordinates<Q>, ExactRoute),
+    /// Outside with [`Options::extend`], off every facet hyperplane, and `Σ w = 0`.
+    Pole,
+    /// Not for this route (a slack is 0, or negative without [`Options::extend`]): the
+    /// generic route decides.
+    Generic,
+}
+
+impl<Q: ExactScalar> Wachspress<Q> {
+    /// The integer route at `x` (of the right dimension).
+    pub(super) fn coordinates_int(&self, x: &[Q], opts: &Options) -> Found<Q> {
+        if let Some(w) = &self.int.word {
+            if let Some(f) = eval(w, x, opts) {
+                return f.with(ExactRoute::I128);
+            }
+        }
+        eval(&self.int.big, x, opts)
+            .expect("big integers never overflow")
+            .with(ExactRoute::Big)
+    }
+}
+
+impl<Q> Found<Q> {
+    fn with(self, route: ExactRoute) -> Found<Q> {
+        match self {
+            Found::Done(c, _) => Found::Done(c, route),
+            f => f,
+        }
+    }
+}
+
+/// `Π_{f ∈ fs} ℓ_f`.
+fn product<Q: ExactScalar, W: Word<Q>>(ell: &[W], fs: &[usize]) -> Option<W> {
+    let mut p = W::one();
+    for &f in fs {
+        p = p.mul(&ell[f])?;
+    }
+    Some(p)
+}
+
+fn power<Q: ExactScalar, W: Word<Q>>(q: &W, k: usize) -> Option<W> {
+    let mut p = W::one();
+    for _ in 0..k {
+        p = p.mul(q)?;
+    }
+    Some(p)
+}
+
+/// One vertex or ray at a point: `D_g`, `N_g`, `C_g` and the terms `K_S Π_{F_g∖S} L`.
+struct Parts<W> {
+    den: W,
+    num: W,
+    rest: W,
+    terms: Vec<W>,
+}
+
+fn parts<Q: ExactScalar, W: Word<Q>>(
+    g: &Group<W>,
+    ell: &[W],
+    with_rest: bool,
+    divide: Option<&W>,
+    keep_terms: bool,
+) -> Option<Parts<W>> {
+    let den = product(ell, &g.facets)?;
+    let mut num = W::zero();
+    let mut terms = Vec::with_capacity(if keep_terms { g.simplices.len() } else { 0 });
+    for s in &g.simplices {
+        let t = if s.outside.is_empty() {
+            s.coef.clone()
+        } else {
+            s.coef.mul(&product(ell, &s.outside)?)?
+        };
+        num = num.add(&t)?;
+        if keep_terms {
+            terms.push(t);
+        }
+    }
+    // C_g, for vertices only: Δ / D_g by one exact division when `divide` (big integers),
+    // else a product
+    let rest = match (with_rest, divide) {
+        (false, _) => W::zero(),
+        (true, Some(delta)) if g.others.len() > 2 => delta.div_exact(&den)?,
+        (true, _) => product(ell, &g.others)?,
+    };
+    Some(Parts {
+        den,
+        num,
+        rest,
+        terms,
+    })
+}
+
+/// `G_i = Σ_{f∈F_i} (Σ_{S∋f} K_S Π_{F_i∖S} L) (D_i / L_f) A_f` for one vertex, with `D_i / L_f`
+/// by prefix and suffix products over `F_i`.
+fn gradient_numerator<Q: ExactScalar, W: Word<Q>>(
+    g: &Group<W>,
+    v: &Parts<W>,
+    ell: &[W],
+    a: &[Vec<W>],
+    d: usize,
+) -> Option<Vec<W>> {
+    let k = g.facets.len();
+    let mut prefix = Vec::with_capacity(k + 1);
+    prefix.push(W::one());
+    for &f in &g.facets {
+        let p = prefix.last().expect("non-empty").mul(&ell[f])?;
+        prefix.push(p);
+    }
+    let mut coef = vec![W::zero(); k];
+    for (s, term) in g.simplices.iter().zip(&v.terms) {
+        for f in &s.facets {
+            let pos = g.facets.binary_search(f).expect("S ⊂ F_g");
+            coef[pos] = coef[pos].add(term)?;
+        }
+    }
+    let mut gi = vec![W::zero(); d];
+    let mut suffix = W::one();
+    for pos in (0..k).rev() {
+        let f = g.facets[pos];
+        if coef[pos].sign() != Ordering::Equal {
+            let e = prefix[pos].mul(&suffix)?.mul(&coef[pos])?;
+            for (gk, ak) in gi.iter_mut().zip(&a[f]) {
+                *gk = gk.add(&e.mul(ak)?)?;
+            }
+        }
+        suffix = suffix.mul(&ell[f])?;
+    }
+    Some(gi)
+}
+
+/// The integer closed form at `x`; `None` on overflow (machine words only).
+fn eval<Q: ExactScalar, W: Word<Q>>(t: &IntTerms<W>, x: &[Q], opts: &Options) -> Option<Found<Q>> {
+    let d = t.dim;
+    // x = X / q
+    let mut num = Vec::with_capacity(d);
+    let mut q = W::one();
+    for xi in x {
+        let (n, dn) = W::parts(xi)?;
+        let g = q.gcd(&dn);
+        q = q.mul(&dn.div_exact(&g)?)?;
+        num.push((n, dn));
+    }
+    let big_x: Vec<W> = num
+        .iter()
+        .map(|(n, dn)| n.mul(&q.div_exact(dn)?))
+        .collect::<Option<_>>()?;
+    // L_f = q B_f − A_f·X
+    let mut ell = Vec::with_capacity(t.a.len());
+    let mut negative = false;
+    for (a, b) in t.a.iter().zip(&t.b) {
+        let mut s = q.mul(b)?;
+        for (ai, xi) in a.iter().zip(&big_x) {
+            s = s.sub(&ai.mul(xi)?)?;
+        }
+        match s.sign() {
+            Ordering::Equal => return Some(Found::Generic),
+            Ordering::Less => negative = true,
+            Ordering::Greater => {}
+        }
+        ell.push(s);
+    }
+    if negative && !opts.extend {
+        return Some(Found::Generic);
+    }
+    // Δ = Π_f L_f (the denominator of Σ w, with Σ M)
+    let mut delta = W::one();
+    for l in &ell {
+        delta = delta.mul(l)?;
+    }
+    let divide = (!W::MACHINE).then_some(&delta);
+    let vs: Vec<Parts<W>> = t
+        .vertices
+        .iter()
+        .map(|g| parts(g, &ell, true, divide, opts.gradient))
+        .collect::<Option<_>>()?;
+    let mut total = W::zero();
+    for v in &vs {
+        total = total.add(&v.num.mul(&v.rest)?)?;
+    }
+    if total.sign() == Ordering::Equal {
+        // only outside: inside every term is positive
+        return Some(Found::Pole);
+    }
+    let qd = power(&q, d)?;
+    let vden = t.vertices.first().map_or_else(W::one, |g| g.den.clone());
+    // each weight reduced once; 1/W = den Δ / (q^d Σ M) reduced once, and every coordinate
+    // the product of two reduced fractions (which cancels crosswise, so the big integers
+    // of Δ and Σ M meet only the small ones of one vertex)
+    let weights = vs
+        .iter()
+        .map(|v| Some(W::ratio(&qd.mul(&v.num)?, &vden.mul(&v.den)?)))
+        .collect::<Option<Vec<Q>>>()?;
+    let w_inv = W::ratio(&vden.mul(&delta)?, &qd.mul(&total)?);
+    let coordinates: Vec<Q> = weights.iter().map(|w| w.mul(&w_inv)).collect();
+    let mut ray_weights = Vec::with_capacity(t.rays.len());
+    if !t.rays.is_empty() {
+        let qd1 = power(&q, d - 1)?;
+        for g in &t.rays {
+            let r = parts(g, &ell, false, None, false)?;
+            ray_weights.push(W::ratio(&qd1.mul(&r.num)?, &g.den.mul(&r.den)?));
+        }
+    }
+    let ray_coordinates = ray_weights.iter().map(|m| m.mul(&w_inv)).collect();
+    let gradients = if opts.gradient {
+        // ∇b_i = b_i (∇w_i / w_i − ∇W / W), with ∇w_i / w_i = q G_i / (N_i D_i) per vertex and
+        // ∇W / W = q Σ H / (Δ Σ M) reduced once per component (H_i = G_i C_i²)
+        let mut gs = Vec::with_capacity(vs.len());
+        let mut sum_h = vec![W::zero(); d];
+        for (g, v) in t.vertices.iter().zip(&vs) {
+            let gi = gradient_numerator(g, v, &ell, &t.a, d)?;
+            let c2 = v.rest.mul(&v.rest)?;
+            for (sk, gk) in sum_h.iter_mut().zip(&gi) {
+                *sk = sk.add(&gk.mul(&c2)?)?;
+            }
+            gs.push(gi);
+        }
+        let dm = delta.mul(&total)?;
+        let sigma = sum_h
+            .iter()
+            .map(|sk| Some(W::ratio(&q.mul(sk)?, &dm)))
+            .collect::<Option<Vec<Q>>>()?;
+        let qd1 = qd.mul(&q)?;
+        let mut grads = Vec::with_capacity(vs.len());
+        for ((gi, v), b) in gs.iter().zip(&vs).zip(&coordinates) {
+            let row = if v.num.sign() == Ordering::Equal {
+                // w_i = 0 (outside only): ∇b_i = ∇w_i / W, ∇w_i = q^(d+1) G_i / (den D_i²)
+                let dd = vden.mul(&v.den)?.mul(&v.den)?;
+                gi.iter()
+                    .map(|gk| Some(W::ratio(&qd1.mul(gk)?, &dd).mul(&w_inv)))
+                    .collect::<Option<Vec<Q>>>()?
+            } else {
+                let nd = v.num.mul(&v.den)?;
+                gi.iter()
+                    .zip(&sigma)
+                    .map(|(gk, sk)| Some(b.mul(&W::ratio(&q.mul(gk)?, &nd).sub(sk))))
+                    .collect::<Option<Vec<Q>>>()?
+            };
+            grads.push(row);
+        }
+        Some(grads)
+    } else {
+        None
+    };
+    Some(Found::Done(
+        Coordinates {
+            location: if negative {
+                Location::Exterior
+            } else {
+                Location::Interior
+            },
+            weights,
+            ray_weights,
+            coordinates,
+            ray_coordinates,
+            gradients,
+            face: (0..t.vertices.len()).collect(),
+        },
+        ExactRoute::Generic,
+    ))
+}
