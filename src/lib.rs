@@ -21,6 +21,7 @@ pub mod dual;
 pub mod fuzz;
 pub mod io;
 pub mod linalg;
+pub mod locate;
 pub mod oracle;
 pub mod polytope;
 pub mod progress;

@@ -30,6 +30,7 @@
 
 pub use crate::coordinates::{CoordError, Coordinates, Location, Options};
 use crate::linalg::{det_int, independent_columns};
+use crate::locate::{Filter, Filtered};
 use crate::polytope::triangulation::{pulling_triangulation, Pull, PullingCounter};
 use crate::polytope::{EdgeEnd, Generator, Polytope};
 use crate::scalar::{ExactInt, ExactScalar, Scalar, WideF64};
@@ -71,6 +72,19 @@ pub struct Wachspress<Q: ExactScalar> {
     /// [`Wachspress::coordinates_f64`]; `None` if a rounded normal entry or coefficient is
     /// not a normal `f64` (then every point takes the `WideF64` route).
     fast: Option<Fast>,
+    /// The certified float filter for the location and the rounded slacks of the `f64`
+    /// path ([`crate::locate`]); `None` if a facet entry is not exactly an `f64`.
+    filter: Option<Filter>,
+}
+
+/// How [`Wachspress::coordinates_f64_located`] decided the location and the slacks.
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Locate {
+    /// The certified float filter ([`crate::locate`]).
+    Filter,
+    /// Exact rationals.
+    Exact,
 }
 
 /// Which route [`Wachspress::coordinates_f64`] took at a point (for tests and benchmarks).
@@ -326,11 +340,13 @@ impl<Q: ExactScalar> Polytope<Q> {
         let exact = closed_form(self);
         let float = exact.convert();
         let fast = Fast::new(&float);
+        let filter = Filter::new(self.dim(), self.facets().iter().map(|f| (&f.a[..], &f.b)));
         Ok(Wachspress {
             p: self.clone(),
             exact,
             float,
             fast,
+            filter,
         })
     }
 
@@ -501,6 +517,51 @@ impl<Q: ExactScalar> Wachspress<Q> {
     /// path is never taken (the `WideF64` route alone, for tests and benchmarks).
     #[doc(hidden)]
     pub fn coordinates_f64_route(
+        &self,
+        x: &[Q],
+        opts: &Options,
+        fast: bool,
+    ) -> Result<(Coordinates<f64>, F64Route), CoordError> {
+        self.coordinates_f64_located(x, opts, fast, true)
+            .map(|(c, route, _)| (c, route))
+    }
+
+    /// [`Wachspress::coordinates_f64_route`] and whether the location and the slacks came
+    /// from the certified float filter ([`crate::locate`]: the same location and the same
+    /// correctly rounded slacks as the exact route, so bit for bit the same result) or
+    /// from exact rationals; with `filter == false` the filter is never tried.
+    #[doc(hidden)]
+    pub fn coordinates_f64_located(
+        &self,
+        x: &[Q],
+        opts: &Options,
+        fast: bool,
+        filter: bool,
+    ) -> Result<(Coordinates<f64>, F64Route, Locate), CoordError> {
+        let face = || (0..self.p.vertices().len()).collect();
+        if let Some(flt) = self.filter.as_ref().filter(|_| filter) {
+            if let Filtered::Interior(ell) = flt.locate(x) {
+                let location = Location::Interior;
+                if let Some(f) = self.fast.as_ref().filter(|_| fast) {
+                    if let Some(c) = f.interior_rounded(location, ell.clone(), opts, face()) {
+                        return Ok((narrow(c)?, F64Route::Fast, Locate::Filter));
+                    }
+                }
+                // (the filter's slacks are finite, so every one converts)
+                let wide: Option<Vec<WideF64>> =
+                    ell.iter().map(|&l| WideF64::from_f64(l)).collect();
+                if let Some(ell) = wide {
+                    let c = interior(location, &ell, &self.float, opts, face());
+                    return Ok((narrow(c)?, F64Route::Wide, Locate::Filter));
+                }
+            }
+        }
+        let (c, route) = self.coordinates_f64_exact_slacks(x, opts, fast)?;
+        Ok((c, route, Locate::Exact))
+    }
+
+    /// The `f64` path with the location and the slacks decided exactly.
+    fn coordinates_f64_exact_slacks(
         &self,
         x: &[Q],
         opts: &Options,
@@ -920,18 +981,33 @@ impl Fast {
     ) -> Option<Coordinates<f64>> {
         // the slacks rounded once, as the `WideF64` route rounds them (`to_f64` is exact
         // when the exponent is in the normal range, which `Span::exponents` checks)
-        let (mut lo, mut hi) = (i64::MAX, i64::MIN);
         let ell: Vec<f64> = ell
             .iter()
-            .map(|q| {
-                let w = WideF64::from_exact(q);
-                if !w.is_zero() {
-                    lo = lo.min(w.exponent());
-                    hi = hi.max(w.exponent());
-                }
-                w.to_f64()
-            })
+            .map(|q| WideF64::from_exact(q).to_f64())
             .collect();
+        self.interior_rounded(location, ell, opts, face)
+    }
+
+    /// [`Fast::interior`] from non-zero slacks already rounded to `f64` (as the `WideF64`
+    /// route rounds them; a slack that is not a normal `f64` refuses the fast path).
+    fn interior_rounded(
+        &self,
+        location: Location,
+        ell: Vec<f64>,
+        opts: &Options,
+        face: Vec<usize>,
+    ) -> Option<Coordinates<f64>> {
+        let (mut lo, mut hi) = (i64::MAX, i64::MIN);
+        for &l in &ell {
+            // every slack is non-zero here: one that rounded to a subnormal number, to 0
+            // or to ±∞ has an exponent out of the normal range, refused as before
+            if !l.is_normal() {
+                return None;
+            }
+            let e = WideF64::from_f64(l)?.exponent();
+            lo = lo.min(e);
+            hi = hi.max(e);
+        }
         let span = Span::exponents(lo, hi)?;
         if !self.in_range(span, opts.gradient) {
             return None;
