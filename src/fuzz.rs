@@ -1455,3 +1455,112 @@ pub fn cone(data: &[u8]) {
         assert_eq!(cf, a, "the closed form on {rays:?} at {v:?}");
     }
 }
+
+/// The certified float filter of the `f64` path ([`crate::locate`]) against exact
+/// rationals. The polytope and point come from [`decode_polytope`] and [`decode_point`];
+/// the next byte then moves the point to a nearby double (`% 4`: 0 unchanged, 1 and 2 the
+/// next double up / down in every coordinate, so within one ulp of a facet, vertex or
+/// boundary point, 3 the nearest double) and, if its high bit is set, scales the polytope
+/// and the point by `2^500` or `2^-500` (the bit below picks which). Asserts:
+/// - a filter-decided interior has every exact slack positive, and each slack it returns
+///   is bit for bit the exact slack rounded to nearest (as the exact route rounds it);
+/// - a filter-decided exterior has every exact slack non-zero and one negative;
+/// - `coordinates_f64` with and without the filter: the same result bit for bit (weights,
+///   coordinates, ray values, gradients, location, face) or the same error, with and
+///   without gradients and the exterior extension.
+pub fn filter(data: &[u8]) {
+    use crate::locate::{Filter, Filtered};
+    use crate::scalar::WideF64;
+    use crate::wachspress::Options;
+    let Some((p, rest)) = decode_polytope(data) else {
+        return;
+    };
+    let (_, mut x) = decode_point(&p, rest);
+    let mode = rest.get(1 + p.vertices().len()).copied().unwrap_or(0);
+    let to_f64 = |q: &Rational| Rational::from_f64(q.to_f64()).expect("finite");
+    x = x
+        .iter()
+        .map(|q| match mode % 4 {
+            1 => Rational::from_f64(q.to_f64().next_up()).expect("finite"),
+            2 => Rational::from_f64(q.to_f64().next_down()).expect("finite"),
+            3 => to_f64(q),
+            _ => q.clone(),
+        })
+        .collect();
+    let p = if mode & 0x80 != 0 {
+        let k = if mode & 0x40 != 0 { 500 } else { -500 };
+        let s = Rational::from_f64(2f64.powi(k)).expect("a power of two");
+        let rows: Vec<Vec<Rational>> = p
+            .vertices()
+            .iter()
+            .map(|v| v.iter().map(|c| c.mul(&s)).collect())
+            .collect();
+        x = x.iter().map(|c| c.mul(&s)).collect();
+        Polytope::from_vertices(&rows).expect("a scaled polytope")
+    } else {
+        p
+    };
+    let case = format!("{:?} at {x:?}", p.vertices());
+    let flt = Filter::new(p.dim(), p.facets().iter().map(|f| (&f.a[..], &f.b)))
+        .unwrap_or_else(|| panic!("integer facets of a small polytope: {case}"));
+    let exact: Vec<Rational> = p
+        .facets()
+        .iter()
+        .map(|f| {
+            f.a.iter()
+                .zip(&x)
+                .fold(f.b.clone(), |s, (a, xi)| s.sub(&a.mul(xi)))
+        })
+        .collect();
+    match flt.locate(&x) {
+        Filtered::Interior(ell) => {
+            assert_eq!(ell.len(), exact.len());
+            for (l, e) in ell.iter().zip(&exact) {
+                assert!(e.sign() == std::cmp::Ordering::Greater, "{case}: slack {e}");
+                let rounded = WideF64::from_exact(e).to_f64();
+                assert_eq!(l.to_bits(), rounded.to_bits(), "{case}: slack {e}");
+            }
+        }
+        Filtered::Exterior => {
+            assert!(exact.iter().all(|e| !e.is_zero()), "{case}");
+            assert!(
+                exact.iter().any(|e| e.sign() == std::cmp::Ordering::Less),
+                "{case}"
+            );
+        }
+        Filtered::Undecided => {}
+    }
+    let w = p.wachspress();
+    for opts in [
+        Options::default(),
+        Options {
+            gradient: true,
+            extend: true,
+        },
+    ] {
+        let with = w.coordinates_f64_located(&x, &opts, true, true);
+        let without = w.coordinates_f64_located(&x, &opts, true, false);
+        match (with, without) {
+            (Ok((a, ra, _)), Ok((b, rb, _))) => {
+                let bits = |c: &crate::wachspress::Coordinates<f64>| -> Vec<u64> {
+                    c.coordinates
+                        .iter()
+                        .chain(&c.weights)
+                        .chain(&c.ray_weights)
+                        .chain(&c.ray_coordinates)
+                        .chain(c.gradients.iter().flatten().flatten())
+                        .map(|v| v.to_bits())
+                        .collect()
+                };
+                assert_eq!(bits(&a), bits(&b), "{case}");
+                assert_eq!(
+                    (a.location, &a.face, ra),
+                    (b.location, &b.face, rb),
+                    "{case}"
+                );
+            }
+            (Err(a), Err(b)) => assert_eq!(a, b, "{case}"),
+            (a, b) => panic!("{case}: with the filter {a:?}, without {b:?}"),
+        }
+    }
+}

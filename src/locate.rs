@@ -92,7 +92,7 @@ pub struct Split {
 /// bits or `n` is out of range.
 fn split_int<Q: ExactScalar>(n: &Q::Int) -> Option<(f64, f64)> {
     let nh = n.to_f64();
-    if !(nh.abs() <= HUGE) {
+    if nh.is_nan() || nh.abs() > HUGE {
         return None;
     }
     if n.bit_length() <= 53 {
@@ -135,7 +135,7 @@ pub fn split<Q: ExactScalar>(x: &Q) -> Option<Split> {
     let (nh, nl) = split_int::<Q>(&n)?;
     let (qh, ql) = split_int::<Q>(&x.denom())?;
     let hi = nh / qh;
-    if !(hi.abs() >= SMALL_X && hi.abs() <= HUGE) {
+    if !(SMALL_X..=HUGE).contains(&hi.abs()) {
         return None;
     }
     if nl == 0.0 && ql == 0.0 {
