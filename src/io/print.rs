@@ -38,11 +38,14 @@ impl Print for f64 {
     /// exponent form outside `[1e-5, 1e16)` so that `1e-91` is not 91 zeros long.
     fn text(&self) -> String {
         let a = self.abs();
-        if *self == 0.0 || (1e-5..1e16).contains(&a) || !a.is_finite() {
-            format!("{self}")
-        } else {
-            format!("{self:e}")
+        if !a.is_finite() {
+            return format!("{self}");
         }
+        if may_tie(*self) {
+            return text_by_format(*self);
+        }
+        let plain = *self == 0.0 || (1e-5..1e16).contains(&a);
+        shortest_text(*self, plain)
     }
     /// The nearest `f64`.
     fn of(q: &Rational) -> Self {
@@ -68,4 +71,98 @@ pub fn json_mat<T: Print>(m: &[Vec<T>]) -> Value {
 /// The text forms of the numbers of `v`, joined by `sep`.
 pub fn text_vec<T: Print>(v: &[T], sep: &str) -> String {
     v.iter().map(Print::text).collect::<Vec<_>>().join(sep)
+}
+
+/// `true` unless `x` is provably not a tie between two shortest round-trip decimals (then
+/// every shortest, closest printer gives the same digits). Why: a shortest round-trip
+/// decimal of a double has at most 17 significant digits, and two `n`-digit neighbours
+/// `d·10^q`, `(d + 1)·10^q` both read back to `x` only if `10^q ≤ ulp(x) ≤ 2^-52 |x|`, so
+/// `n ≥ 17`: a tie is `x = (d + 1/2)·10^q` with exactly 18 significant digits. A normal
+/// `x = m·2^-k` with `m` odd and `k > 0` has exactly as many as `m·5^k`, which is at least
+/// `2^(bits(m) − 1 + 2.32 k)`, above `10^18 ≈ 2^59.8` when the test below says so (so 19 or
+/// more digits: no tie). Integers (`k ≤ 0`) and subnormal numbers take the general route.
+fn may_tie(x: f64) -> bool {
+    if !x.is_normal() {
+        return true;
+    }
+    let bits = x.abs().to_bits();
+    let mant = (bits & ((1 << 52) - 1)) | (1 << 52);
+    let e = ((bits >> 52) & 0x7ff) as i64 - 1075; // x = mant · 2^e
+    let tz = i64::from(mant.trailing_zeros());
+    let k = -(e + tz);
+    let m_bits = 53 - tz;
+    k <= 0 || 100 * (m_bits - 1) + 232 * k < 5980
+}
+
+/// The text of a finite `f64` that is not a tie ([`may_tie`]) exactly as Rust's `{}`
+/// (`plain`) or `{:e}` formatting prints it, from the shortest round-trip digits of `ryu`
+/// (both print the shortest decimal that reads back to the same `f64`, the closest one;
+/// `tests/io_print.rs` compares the two on random bit patterns) laid out without the
+/// general formatting machinery (the hot path of `coords --f64` text).
+fn shortest_text(x: f64, plain: bool) -> String {
+    let mut buf = ryu::Buffer::new();
+    let r = buf.format_finite(x);
+    let (neg, r) = match r.strip_prefix('-') {
+        Some(t) => (true, t),
+        None => (false, r),
+    };
+    // ryu prints `m[.f][e±k]`; read its digits and the decimal exponent `e` of the first
+    // significant digit (value = 0.d1d2… · 10^e)
+    let (mant, exp10) = match r.split_once('e') {
+        Some((m, e)) => (m, e.parse::<i32>().unwrap_or(0)),
+        None => (r, 0),
+    };
+    let (int, frac) = mant.split_once('.').unwrap_or((mant, ""));
+    let mut digits = String::with_capacity(int.len() + frac.len());
+    digits.push_str(int);
+    digits.push_str(frac);
+    let lead = digits.len() - digits.trim_start_matches('0').len();
+    let point = int.len() as i32 - lead as i32 + exp10; // digits before the decimal point
+    let digits = digits.trim_matches('0');
+    let mut out = String::with_capacity(digits.len() + 8);
+    if neg {
+        out.push('-');
+    }
+    if digits.is_empty() {
+        out.push('0');
+        if !plain {
+            out.push_str("e0");
+        }
+        return out;
+    }
+    if plain {
+        if point <= 0 {
+            out.push_str("0.");
+            out.extend(std::iter::repeat_n('0', (-point) as usize));
+            out.push_str(digits);
+        } else if point as usize >= digits.len() {
+            out.push_str(digits);
+            out.extend(std::iter::repeat_n('0', point as usize - digits.len()));
+        } else {
+            out.push_str(&digits[..point as usize]);
+            out.push('.');
+            out.push_str(&digits[point as usize..]);
+        }
+    } else {
+        out.push_str(&digits[..1]);
+        if digits.len() > 1 {
+            out.push('.');
+            out.push_str(&digits[1..]);
+        }
+        out.push('e');
+        out.push_str(&(point - 1).to_string());
+    }
+    out
+}
+
+/// [`Print::text`] of an `f64` computed by Rust's own formatting (`{}` / `{:e}`), the
+/// independent route the fast printer is tested against.
+#[doc(hidden)]
+pub fn text_by_format(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 || (1e-5..1e16).contains(&a) || !a.is_finite() {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
 }
