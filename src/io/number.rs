@@ -243,6 +243,9 @@ pub fn parse_number_with<Q: ExactScalar>(s: &str, limits: &NumberLimits) -> Resu
     }
     // value = ±(int_part frac_part) · 10^(exp − len(frac_part))
     let scale = exp - frac_part.len() as i128;
+    if let Some(q) = small_decimal(int_part, frac_part, scale, negative) {
+        return Ok(q);
+    }
     let mut numer = String::with_capacity(1 + digits + scale.max(0) as usize);
     numer.push_str(sign);
     let all = format!("{int_part}{frac_part}");
@@ -267,4 +270,26 @@ pub fn exact_string<Q: ExactScalar>(q: &Q) -> String {
     } else {
         format!("{n}/{d}")
     }
+}
+
+/// The fast path of [`parse_number_with`] for a decimal whose digits and scale fit machine
+/// words (the common case of point files: at most 18 digits, `|scale| ≤ 18`): the value
+/// `±m · 10^scale` built from `i64` numerator and denominator instead of decimal strings of
+/// big integers. The same exact rational (`from_ratio` reduces to lowest terms); `None`
+/// when it does not fit (then the general route reads it).
+fn small_decimal<Q: ExactScalar>(int: &str, frac: &str, scale: i128, negative: bool) -> Option<Q> {
+    if int.len() + frac.len() > 18 || !(-18..=18).contains(&scale) {
+        return None;
+    }
+    let mut m: i64 = 0;
+    for b in int.bytes().chain(frac.bytes()) {
+        // at most 18 digits: below 10^18 < 2^63, no overflow
+        m = m * 10 + i64::from(b - b'0');
+    }
+    let m = if negative { -m } else { m };
+    if scale >= 0 {
+        let p = 10i64.checked_pow(scale as u32)?;
+        return Some(Q::from_i64(m.checked_mul(p)?));
+    }
+    Some(Q::from_ratio(m, 10i64.pow((-scale) as u32)))
 }
