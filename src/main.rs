@@ -48,6 +48,10 @@ fn main() -> ExitCode {
         signal_hook::consts::SIGXFSZ,
         std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)),
     );
+    let algorithm = match &cli.command {
+        Command::Hull { algorithm, .. } => algorithm.to_lib(),
+        _ => polardual::polytope::HullAlgorithm::Auto,
+    };
     let _ = LIMITS.set(Limits {
         read: io::ReadLimits {
             max_file_bytes: cli.max_input_bytes,
@@ -56,6 +60,7 @@ fn main() -> ExitCode {
         hull: polardual::polytope::Limits {
             max_dd_work: cli.max_dd_work,
             max_dd_rays: cli.max_dd_rays,
+            algorithm,
             ..polardual::polytope::Limits::default()
         },
     });
@@ -68,7 +73,7 @@ fn main() -> ExitCode {
             }
             cli::verify::verify(json)
         }
-        Command::Hull { file, out } => cli::hull::hull(&file, out),
+        Command::Hull { file, out, .. } => cli::hull::hull(&file, out),
         Command::Dual {
             file,
             at,

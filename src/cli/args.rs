@@ -37,6 +37,29 @@ pub(crate) enum HullOut {
     Json,
 }
 
+/// The V→H routes of `hull --algorithm`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum HullAlgo {
+    /// Chosen by dimension and input (see `polytope::HullAlgorithm::Auto`).
+    Auto,
+    /// Randomized incremental (beneath–beyond) for bounded input.
+    Incremental,
+    /// Double description.
+    Dd,
+}
+
+impl HullAlgo {
+    /// The library's choice.
+    pub(crate) fn to_lib(self) -> polardual::polytope::HullAlgorithm {
+        use polardual::polytope::HullAlgorithm as A;
+        match self {
+            HullAlgo::Auto => A::Auto,
+            HullAlgo::Incremental => A::Incremental,
+            HullAlgo::Dd => A::Dd,
+        }
+    }
+}
+
 /// Output formats of `dual`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub(crate) enum DualOut {
@@ -65,6 +88,9 @@ pub(crate) enum Command {
         /// Output format (default: ine for V input, ext for H input).
         #[arg(long, value_enum)]
         out: Option<HullOut>,
+        /// The route from generators to facets (the output is the same for all).
+        #[arg(long, value_enum, default_value_t = HullAlgo::Auto)]
+        algorithm: HullAlgo,
     },
     /// The polar dual of P - x.
     Dual {

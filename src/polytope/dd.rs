@@ -16,7 +16,8 @@
 
 use super::bitset::BitSet;
 use super::hull2d;
-use super::{Generator, Inequality, Limits, Polytope, PolytopeError, RowRole};
+use super::incremental;
+use super::{Generator, HullAlgorithm, Inequality, Limits, Polytope, PolytopeError, RowRole};
 use crate::linalg::{cofactor_vector_int, null_space_int, rank_int, rank_int_of};
 use crate::progress::Progress;
 use crate::scalar::{make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
@@ -33,8 +34,19 @@ pub(crate) enum Engine {
     /// The monotone chain for bounded polygons, the double description otherwise.
     Auto,
     /// Always the double description (the reference the fast paths are tested against).
-    #[cfg_attr(not(test), allow(dead_code))]
     Dd,
+    /// The incremental hull for bounded input in dimension 2 and more.
+    Incremental,
+}
+
+impl Engine {
+    pub(crate) fn of(a: HullAlgorithm) -> Self {
+        match a {
+            HullAlgorithm::Auto => Engine::Auto,
+            HullAlgorithm::Incremental => Engine::Incremental,
+            HullAlgorithm::Dd => Engine::Dd,
+        }
+    }
 }
 
 /// A polytope and its homogeneous facet rows `(b, −a)` in facet order.
@@ -422,24 +434,31 @@ fn build<Q: ExactScalar>(
             .then_with(|| h.coords[i].cmp(&h.coords[j]))
     });
     // the facet rows (b, −a) with the generators tight on each, ascending
-    let mut facet_data: Vec<(Vec<Q::Int>, Vec<usize>)> =
-        if engine == Engine::Auto && d == 2 && !h.is_ray.iter().any(|&r| r) {
-            // a polygon: O(n log n) by the monotone chain (the rank test above excluded
-            // collinear input, so the chain closes)
-            hull2d::polygon_facets(&h.gens, &order).ok_or(PolytopeError::NotFullDimensional {
-                dim: d,
-                affine_dim: 1,
-            })?
-        } else {
-            let (dual, dual_zeros) =
-                extreme_rays_with_incidence(&h.gens, &order, limits, progress)?;
-            // drop the face at infinity (1, 0, …, 0)
-            dual.into_iter()
-                .zip(dual_zeros)
-                .filter(|(f, _)| f[1..].iter().any(|x| !x.is_zero()))
-                .map(|(f, z)| (f, z.iter().collect()))
-                .collect()
+    let bounded = !h.is_ray.iter().any(|&r| r);
+    let incremental = bounded
+        && match engine {
+            Engine::Auto => false,
+            Engine::Incremental => d >= 2,
+            Engine::Dd => false,
         };
+    let mut facet_data: Vec<(Vec<Q::Int>, Vec<usize>)> = if incremental {
+        incremental::facets(&h.gens, &order, limits, progress)?
+    } else if engine == Engine::Auto && d == 2 && bounded {
+        // a polygon: O(n log n) by the monotone chain (the rank test above excluded
+        // collinear input, so the chain closes)
+        hull2d::polygon_facets(&h.gens, &order).ok_or(PolytopeError::NotFullDimensional {
+            dim: d,
+            affine_dim: 1,
+        })?
+    } else {
+        let (dual, dual_zeros) = extreme_rays_with_incidence(&h.gens, &order, limits, progress)?;
+        // drop the face at infinity (1, 0, …, 0)
+        dual.into_iter()
+            .zip(dual_zeros)
+            .filter(|(f, _)| f[1..].iter().any(|x| !x.is_zero()))
+            .map(|(f, z)| (f, z.iter().collect()))
+            .collect()
+    };
     // sort the facets lexicographically: (b, a), i.e. b ascending, then −a descending
     facet_data.sort_by(|(x, _), (y, _)| x[0].cmp(&y[0]).then_with(|| y[1..].cmp(&x[1..])));
     let (facets, facet_gens): (Vec<Vec<Q::Int>>, Vec<Vec<usize>>) = facet_data.into_iter().unzip();
@@ -712,7 +731,7 @@ pub(crate) fn from_inequalities<Q: ExactScalar>(
         h.gens.push(r);
         h.is_ray.push(true);
     }
-    let (mut p, facet_rows) = build(h, limits, progress, Engine::Auto)?;
+    let (mut p, facet_rows) = build(h, limits, progress, Engine::of(limits.algorithm))?;
     // every facet is defined by some input row; facets follow the first such row
     let index: HashMap<&Vec<Q::Int>, usize> =
         facet_rows.iter().enumerate().map(|(k, f)| (f, k)).collect();

@@ -15,6 +15,7 @@ mod bitset;
 pub mod dd;
 mod faces;
 mod hull2d;
+pub mod incremental;
 mod input;
 pub mod triangulation;
 
@@ -158,8 +159,29 @@ pub struct Limits {
     /// cost of one product of the largest entries involved (schoolbook below 64 limbs,
     /// quasi-linear above, plus a constant), `words` the size of an incidence set. The
     /// charges are deterministic (never time-based) and accumulate over the run; on the
-    /// reference machine one unit is about 1–2 ns.
+    /// reference machine one unit is about 1–2 ns. The incremental hull
+    /// ([`HullAlgorithm::Incremental`]) charges the same budget: `D · M` per predicate and
+    /// `D⁴ · M` per new simplex, each before the work.
     pub max_dd_work: u64,
+    /// Which route finds the facets of a V-representation.
+    pub algorithm: HullAlgorithm,
+}
+
+/// The route from generators to facets ([`Limits::algorithm`]). Every route gives the
+/// same [`Polytope`]: the same vertices, rays, facets (in the same order), incidences,
+/// edges and row roles.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum HullAlgorithm {
+    /// Chosen by measurement: the monotone chain for bounded polygons, the incremental
+    /// hull for bounded polytopes in dimension 3 and more, the double description for
+    /// input with rays and in dimension 1.
+    #[default]
+    Auto,
+    /// The randomized incremental hull ([`incremental`]) for bounded input in dimension 2
+    /// and more; input with rays, and dimension 1, use the double description.
+    Incremental,
+    /// Always the double description ([`dd`]).
+    Dd,
 }
 
 /// The default of [`Limits::max_dd_work`]: `2^33` ≈ 8.6·10⁹ units, about 10–20 s of
@@ -175,6 +197,7 @@ impl Default for Limits {
             max_dim: 32,
             max_dd_rays: 2_000_000,
             max_dd_work: DEFAULT_MAX_DD_WORK,
+            algorithm: HullAlgorithm::Auto,
         }
     }
 }
@@ -404,7 +427,7 @@ impl<Q: ExactScalar> Polytope<Q> {
         limits: &Limits,
         progress: &Progress,
     ) -> Result<Self, PolytopeError> {
-        dd::from_generators(rows, limits, progress, dd::Engine::Auto)
+        dd::from_generators(rows, limits, progress, dd::Engine::of(limits.algorithm))
     }
 
     /// The polyhedron `{y : a·y ≤ b for every row}`, exactly. Uses the default [`Limits`]

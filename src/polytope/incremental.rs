@@ -1,0 +1,651 @@
+//! The exact convex hull of points in any dimension `d ≥ 2` by randomized incremental
+//! construction (beneath–beyond with a conflict graph).
+//!
+//! Everything happens in the homogeneous space `R^D`, `D = d + 1`: every point is the
+//! primitive integer row `g = (t, t·x)`, `t > 0`, that [`super::dd`] builds, and every facet
+//! hyperplane a primitive integer row `h` with `h·g ≥ 0` on the hull (`h = (b, −a)` is the
+//! facet `a·y ≤ b`). The only predicate is the sign of `h·g`.
+//!
+//! **The boundary as a triangulation.** The hull's boundary is kept as a simplicial
+//! complex: `d` generators per simplex and, across each ridge, its neighbour. Inserting a
+//! point `p` removes the simplices `p` sees *strictly* (`h·p < 0`) and joins `p` to each
+//! ridge of the horizon (between a removed and a kept simplex). A simplex whose hyperplane
+//! contains `p` (`h·p = 0`) is kept, so points on the hyperplane of a facet extend that
+//! facet by new simplices in the same hyperplane: the complex stays a triangulation of the
+//! boundary (the placing triangulation), every simplex non-degenerate (`p` is strictly
+//! beyond the removed simplex through the ridge), and no perturbation is needed. At the
+//! end the simplices with the same primitive hyperplane are merged into one facet.
+//!
+//! **Conflicts.** Each point not yet inserted keeps one simplex it sees strictly; each
+//! simplex the list of those points. When simplices are removed, their points are
+//! re-tested against the new simplices only: a point outside the new hull sees one of them
+//! (the new part of the boundary separates it from the removed simplex it saw). A point that
+//! sees no new simplex is inside; if it lies on the hyperplane of one it is kept as a
+//! *coplanar* point of that simplex (it lies on that facet of the current hull), and
+//! re-tested the same way when the simplex goes. Points are inserted in a fixed
+//! pseudo-random order, so the expected work in 3D is `O(n log n)` predicates.
+//!
+//! **Incidences.** A generator is on a final facet iff it is a vertex of one of its
+//! simplices (a triangulation vertex on a facet lies in its star, which meets the facet's
+//! relative interior), or, for a coplanar point, iff the facet is reachable from the facet
+//! it was kept on through adjacent facets that contain it (the facets through a face are
+//! connected by ridges through it). No pass over all pairs of points and facets.
+//!
+//! **Predicates.** Rows are kept as `i128` when they fit (the cofactors and dot products
+//! are evaluated with overflow checks), otherwise as [`ExactInt`]; a dot product that
+//! cannot be done in `i128` is first decided by a floating-point filter with a static
+//! error bound and evaluated exactly only when the filter cannot decide.
+
+use super::{Limits, PolytopeError};
+use crate::linalg::{cofactor_vector_int, rank_int_of};
+use crate::progress::Progress;
+use crate::scalar::{make_primitive, ExactInt};
+use std::cell::OnceCell;
+use std::cmp::Ordering;
+
+/// The stage name of the incremental hull's progress reports (`done` of `total` points
+/// inserted).
+pub const INCREMENTAL_STAGE: &str = "incremental hull";
+
+/// No simplex (a point that is inserted, inside, or coplanar).
+const NONE: u32 = u32::MAX;
+
+/// A primitive integer row, as `i128` when it fits, with its nearest doubles.
+struct Row<I> {
+    small: Option<Vec<i128>>,
+    big: OnceCell<Vec<I>>,
+    approx: Vec<f64>,
+    /// The number of 64-bit limbs of the largest entry (for the work budget).
+    limbs: u64,
+}
+
+fn i128_to_int<I: ExactInt>(v: i128) -> I {
+    // v = hi·2^62 + lo with 0 ≤ lo < 2^62 and |hi| < 2^66 split once more
+    let two31 = I::from_i64(1 << 31);
+    let two62 = two31.mul(&two31);
+    let lo = (v & ((1 << 62) - 1)) as i64;
+    let hi = v >> 62;
+    let hi_lo = (hi & ((1 << 62) - 1)) as i64;
+    let hi_hi = (hi >> 62) as i64;
+    let mut r = I::from_i64(hi_hi).mul(&two62);
+    r = r.add(&I::from_i64(hi_lo));
+    r = r.mul(&two62);
+    r.add(&I::from_i64(lo))
+}
+
+fn int_to_i128<I: ExactInt>(x: &I) -> Option<i128> {
+    if x.bit_length() <= 53 {
+        return Some(x.to_f64() as i128);
+    }
+    if x.bit_length() > 126 {
+        return None;
+    }
+    x.to_string().parse().ok()
+}
+
+impl<I: ExactInt> Row<I> {
+    fn from_big(v: Vec<I>) -> Self {
+        let small: Option<Vec<i128>> = v.iter().map(int_to_i128).collect();
+        let approx = v.iter().map(ExactInt::to_f64).collect();
+        let limbs = v.iter().map(ExactInt::bit_length).max().unwrap_or(0) / 64 + 1;
+        let big = OnceCell::new();
+        let _ = big.set(v);
+        Row {
+            small,
+            big,
+            approx,
+            limbs,
+        }
+    }
+    fn from_small(v: Vec<i128>) -> Self {
+        let approx = v.iter().map(|&x| x as f64).collect();
+        let bits = v
+            .iter()
+            .map(|x| 128 - x.unsigned_abs().leading_zeros())
+            .max()
+            .unwrap_or(0);
+        Row {
+            small: Some(v),
+            big: OnceCell::new(),
+            approx,
+            limbs: u64::from(bits) / 64 + 1,
+        }
+    }
+    fn big(&self) -> &[I] {
+        self.big.get_or_init(|| {
+            self.small
+                .as_ref()
+                .map(|s| s.iter().map(|&x| i128_to_int(x)).collect())
+                .unwrap_or_default()
+        })
+    }
+}
+
+/// The sign of `h·g`: exactly, in `i128` with overflow checks when both fit, else by a
+/// floating-point filter, else by big integers.
+fn sign<I: ExactInt>(h: &Row<I>, g: &Row<I>) -> Ordering {
+    if let (Some(a), Some(b)) = (&h.small, &g.small) {
+        let mut s: i128 = 0;
+        let mut ok = true;
+        for (x, y) in a.iter().zip(b) {
+            match x.checked_mul(*y).and_then(|p| s.checked_add(p)) {
+                Some(t) => s = t,
+                None => {
+                    ok = false;
+                    break;
+                }
+            }
+        }
+        if ok {
+            return s.cmp(&0);
+        }
+    }
+    // |fl(Σ h̃ g̃) − Σ h g| ≤ (D + 2.1)·2^-53·Σ|h̃ g̃| for rows rounded to nearest; the bound
+    // taken is twice that, on the computed sum of magnitudes
+    let (mut s, mut m) = (0.0f64, 0.0f64);
+    for (x, y) in h.approx.iter().zip(&g.approx) {
+        let p = x * y;
+        s += p;
+        m += p.abs();
+    }
+    if s.is_finite() && m.is_finite() {
+        if m == 0.0 {
+            // every product is 0, so one factor of each is (a nonzero integer is never
+            // rounded to 0)
+            return Ordering::Equal;
+        }
+        let err = m * (h.approx.len() as f64 + 4.0) * f64::EPSILON;
+        if s > err {
+            return Ordering::Greater;
+        }
+        if s < -err {
+            return Ordering::Less;
+        }
+    }
+    let mut s = I::zero();
+    for (x, y) in h.big().iter().zip(g.big()) {
+        s.add_mul_assign(x, y);
+    }
+    s.sign()
+}
+
+/// The determinant of a square `i128` matrix by fraction-free elimination with overflow
+/// checks (`None` on overflow).
+fn det_i128(a: &mut [Vec<i128>]) -> Option<i128> {
+    let n = a.len();
+    let mut negate = false;
+    let mut prev: i128 = 1;
+    for k in 0..n {
+        if a[k][k] == 0 {
+            let Some(p) = (k + 1..n).find(|&i| a[i][k] != 0) else {
+                return Some(0);
+            };
+            a.swap(k, p);
+            negate = !negate;
+        }
+        for i in k + 1..n {
+            for j in k + 1..n {
+                let t = a[k][k]
+                    .checked_mul(a[i][j])?
+                    .checked_sub(a[i][k].checked_mul(a[k][j])?)?;
+                a[i][j] = t / prev;
+            }
+        }
+        prev = a[k][k];
+    }
+    let d = a[n - 1][n - 1];
+    Some(if negate { d.checked_neg()? } else { d })
+}
+
+/// The primitive cofactor vector of `D − 1` rows of length `D` in `i128` (`None` on
+/// overflow).
+fn cofactor_i128(rows: &[&[i128]]) -> Option<Vec<i128>> {
+    let n = rows.len() + 1;
+    let mut out = Vec::with_capacity(n);
+    let mut minor: Vec<Vec<i128>> = vec![Vec::with_capacity(n - 1); n - 1];
+    for k in 0..n {
+        for (m, r) in minor.iter_mut().zip(rows) {
+            m.clear();
+            m.extend(
+                r.iter()
+                    .enumerate()
+                    .filter(|&(j, _)| j != k)
+                    .map(|(_, x)| *x),
+            );
+        }
+        let d = det_i128(&mut minor)?;
+        out.push(if (n - 1 + k) % 2 == 1 {
+            d.checked_neg()?
+        } else {
+            d
+        });
+    }
+    let mut g: u128 = 0;
+    for x in &out {
+        let (mut a, mut b) = (g, x.unsigned_abs());
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        g = a;
+    }
+    if g > 1 {
+        let g = g as i128;
+        for x in &mut out {
+            *x /= g;
+        }
+    }
+    Some(out)
+}
+
+/// One simplex of the boundary.
+struct Simplex<I> {
+    /// Its `d` generators.
+    verts: Vec<u32>,
+    /// `nb[k]`: the simplex across the ridge opposite `verts[k]`.
+    nb: Vec<u32>,
+    /// Its hyperplane, `h·g ≥ 0` on the hull.
+    h: Row<I>,
+    /// Points not yet inserted that see it strictly.
+    outside: Vec<u32>,
+    /// Points inside the hull on its hyperplane.
+    coplanar: Vec<u32>,
+    alive: bool,
+    /// The last insertion that tested it, and whether that point sees it strictly.
+    mark: u32,
+    seen: bool,
+}
+
+/// The work budget of the incremental hull, charged before each step.
+struct Budget<'a> {
+    spent: u64,
+    limits: &'a Limits,
+}
+
+impl Budget<'_> {
+    fn charge(&mut self, cost: u64) -> Result<(), PolytopeError> {
+        self.spent = self.spent.saturating_add(cost);
+        if self.spent > self.limits.max_dd_work {
+            return Err(PolytopeError::BudgetExceeded {
+                what: "the estimated work of the incremental hull (Limits::max_dd_work)",
+                needed: self.spent,
+                limit: self.limits.max_dd_work,
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The estimated cost of one product of entries of `a` and `b` limbs (as in the double
+/// description: schoolbook plus 4 for the dispatch).
+fn mul_cost(a: u64, b: u64) -> u64 {
+    a.saturating_mul(b).saturating_add(4)
+}
+
+struct Hull<'a, I> {
+    d: usize,
+    gens: Vec<Row<I>>,
+    simplices: Vec<Simplex<I>>,
+    free: Vec<u32>,
+    /// The simplex each point not yet inserted sees, or [`NONE`].
+    conflict: Vec<u32>,
+    budget: Budget<'a>,
+    gen_limbs: u64,
+    /// The number of insertions so far (marks the simplices tested by the current one).
+    epoch: u32,
+}
+
+impl<I: ExactInt> Hull<'_, I> {
+    /// Charges and evaluates the sign of `h_s · g`.
+    fn side(&mut self, s: u32, g: u32) -> Result<Ordering, PolytopeError> {
+        let h = &self.simplices[s as usize].h;
+        let cost = (self.d as u64 + 1).saturating_mul(mul_cost(h.limbs, self.gen_limbs));
+        self.budget.charge(cost)?;
+        let h = &self.simplices[s as usize].h;
+        Ok(sign(h, &self.gens[g as usize]))
+    }
+
+    /// A new simplex on `verts`, oriented so that `h·inner > 0`.
+    fn make(&mut self, verts: Vec<u32>, inner: u32) -> Result<u32, PolytopeError> {
+        let dd = self.d as u64 + 1;
+        // D minors of size d by elimination: D·d³ products of entries of about d times
+        // the generators' size
+        let cost = dd
+            .saturating_mul(dd.pow(3))
+            .saturating_mul(mul_cost(dd * self.gen_limbs, self.gen_limbs));
+        self.budget.charge(cost)?;
+        let small: Option<Vec<&[i128]>> = verts
+            .iter()
+            .map(|&v| self.gens[v as usize].small.as_deref())
+            .collect();
+        let mut h = match small.and_then(|rows| cofactor_i128(&rows)) {
+            Some(s) => Row::from_small(s),
+            None => {
+                let rows: Vec<&[I]> = verts.iter().map(|&v| self.gens[v as usize].big()).collect();
+                let mut c = cofactor_vector_int(&rows);
+                make_primitive(&mut c);
+                Row::from_big(c)
+            }
+        };
+        match sign(&h, &self.gens[inner as usize]) {
+            Ordering::Greater => {}
+            Ordering::Less => {
+                h = match h.small {
+                    Some(s) => Row::from_small(s.into_iter().map(|x| -x).collect()),
+                    None => Row::from_big(h.big().iter().map(ExactInt::neg).collect()),
+                };
+            }
+            Ordering::Equal => unreachable!("a simplex of the hull spans a hyperplane"),
+        }
+        let n = verts.len();
+        let s = Simplex {
+            verts,
+            nb: vec![NONE; n],
+            h,
+            outside: Vec::new(),
+            coplanar: Vec::new(),
+            alive: true,
+            mark: 0,
+            seen: false,
+        };
+        Ok(match self.free.pop() {
+            Some(k) => {
+                self.simplices[k as usize] = s;
+                k
+            }
+            None => {
+                self.simplices.push(s);
+                (self.simplices.len() - 1) as u32
+            }
+        })
+    }
+
+    /// Files point `q` (not inserted) under the first of `cands` it sees strictly, else as
+    /// coplanar on the first whose hyperplane holds it, else drops it (inside).
+    fn file(&mut self, q: u32, cands: &[u32]) -> Result<(), PolytopeError> {
+        let mut on = NONE;
+        for &s in cands {
+            match self.side(s, q)? {
+                Ordering::Less => {
+                    self.simplices[s as usize].outside.push(q);
+                    self.conflict[q as usize] = s;
+                    return Ok(());
+                }
+                Ordering::Equal if on == NONE => on = s,
+                _ => {}
+            }
+        }
+        self.conflict[q as usize] = NONE;
+        if on != NONE {
+            self.simplices[on as usize].coplanar.push(q);
+        }
+        Ok(())
+    }
+
+    /// Inserts point `p`, which sees simplex `start` strictly.
+    fn insert(&mut self, p: u32, start: u32) -> Result<(), PolytopeError> {
+        // the simplices p sees strictly (connected), and the horizon ridges
+        self.epoch += 1;
+        let epoch = self.epoch;
+        let mut visible = vec![start];
+        self.simplices[start as usize].mark = epoch;
+        self.simplices[start as usize].seen = true;
+        let mut horizon: Vec<(u32, usize)> = Vec::new();
+        let mut k = 0;
+        while k < visible.len() {
+            let v = visible[k];
+            k += 1;
+            for j in 0..self.d {
+                let n = self.simplices[v as usize].nb[j];
+                let ns = &self.simplices[n as usize];
+                let seen = if ns.mark == epoch {
+                    ns.seen
+                } else {
+                    let b = self.side(n, p)? == Ordering::Less;
+                    let ns = &mut self.simplices[n as usize];
+                    ns.mark = epoch;
+                    ns.seen = b;
+                    if b {
+                        visible.push(n);
+                    }
+                    b
+                };
+                if !seen {
+                    horizon.push((v, j));
+                }
+            }
+        }
+        // one new simplex per horizon ridge: p in place of the vertex opposite the ridge
+        let mut made: Vec<u32> = Vec::with_capacity(horizon.len());
+        let mut keys: Vec<(Vec<u32>, u32, usize)> = Vec::new();
+        for &(v, j) in &horizon {
+            let (mut verts, inner, n) = {
+                let s = &self.simplices[v as usize];
+                (s.verts.clone(), s.verts[j], s.nb[j])
+            };
+            verts[j] = p;
+            let f = self.make(verts.clone(), inner)?;
+            made.push(f);
+            self.simplices[f as usize].nb[j] = n;
+            let ns = &mut self.simplices[n as usize];
+            if let Some(slot) = ns.nb.iter_mut().find(|x| **x == v) {
+                *slot = f;
+            }
+            // the ridges through p: keyed by the ridge's other d − 2 generators
+            for i in 0..self.d {
+                if i == j {
+                    continue;
+                }
+                let mut key: Vec<u32> = verts
+                    .iter()
+                    .enumerate()
+                    .filter(|&(t, _)| t != i && t != j)
+                    .map(|(_, &x)| x)
+                    .collect();
+                key.sort_unstable();
+                keys.push((key, f, i));
+            }
+        }
+        keys.sort_unstable();
+        for w in keys.chunks(2) {
+            debug_assert!(
+                w.len() == 2 && w[0].0 == w[1].0,
+                "the horizon is a closed manifold"
+            );
+            if let [(_, f1, i1), (_, f2, i2)] = w {
+                self.simplices[*f1 as usize].nb[*i1] = *f2;
+                self.simplices[*f2 as usize].nb[*i2] = *f1;
+            }
+        }
+        // retire the visible simplices and re-file their points
+        let mut outside = Vec::new();
+        let mut coplanar = Vec::new();
+        for &v in &visible {
+            let s = &mut self.simplices[v as usize];
+            s.alive = false;
+            outside.append(&mut s.outside);
+            coplanar.append(&mut s.coplanar);
+        }
+        for q in outside {
+            if q != p {
+                self.file(q, &made)?;
+            }
+        }
+        for q in coplanar {
+            self.file(q, &made)?;
+        }
+        self.conflict[p as usize] = NONE;
+        self.free.extend(visible);
+        Ok(())
+    }
+}
+
+/// The facets of `conv{g : g ∈ gens}` for homogeneous point rows `g = (t, t·x)`, `t > 0`,
+/// pairwise distinct, spanning `R^D` (`D = d + 1`, `d ≥ 2`; the caller checks the rank):
+/// each facet as its primitive row `h` (`h·g ≥ 0` for every row, `= 0` exactly on the
+/// facet) with the ascending indices of the rows on it, in no particular order.
+///
+/// `order` lists every row once (the caller's insertion order, shuffled here by a fixed
+/// seed). Reports each point to `progress` under [`INCREMENTAL_STAGE`] and fails with
+/// [`PolytopeError::BudgetExceeded`] before a predicate or a new simplex would pass
+/// [`Limits::max_dd_work`].
+pub(crate) fn facets<I: ExactInt>(
+    gens: &[Vec<I>],
+    order: &[usize],
+    limits: &Limits,
+    progress: &Progress,
+) -> Result<Vec<(Vec<I>, Vec<usize>)>, PolytopeError> {
+    let n = gens.len();
+    let dd = gens.first().map_or(0, Vec::len);
+    let d = dd - 1;
+    debug_assert!(d >= 2 && n <= u32::MAX as usize);
+    // a fixed pseudo-random insertion order (Fisher–Yates on a 64-bit LCG)
+    let mut order: Vec<usize> = order.to_vec();
+    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    for i in (1..order.len()).rev() {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let j = ((state >> 33) % (i as u64 + 1)) as usize;
+        order.swap(i, j);
+    }
+    let mut budget = Budget { spent: 0, limits };
+    // the initial simplex: a greedy basis in insertion order
+    let mut basis: Vec<usize> = Vec::with_capacity(dd);
+    let gen_limbs = gens
+        .iter()
+        .flat_map(|g| g.iter().map(ExactInt::bit_length))
+        .max()
+        .unwrap_or(0)
+        / 64
+        + 1;
+    for &i in &order {
+        if basis.len() == dd {
+            break;
+        }
+        budget.charge(
+            (dd as u64)
+                .pow(3)
+                .saturating_mul(mul_cost(dd as u64 * gen_limbs, gen_limbs)),
+        )?;
+        basis.push(i);
+        if rank_int_of(gens, basis.iter().copied()) < basis.len() {
+            basis.pop();
+        }
+    }
+    if basis.len() < dd {
+        return Err(PolytopeError::NotFullDimensional {
+            dim: d,
+            affine_dim: basis.len().saturating_sub(1),
+        });
+    }
+    let mut hull = Hull {
+        d,
+        gens: gens.iter().map(|g| Row::from_big(g.clone())).collect(),
+        simplices: Vec::new(),
+        free: Vec::new(),
+        conflict: vec![NONE; n],
+        budget,
+        gen_limbs,
+        epoch: 0,
+    };
+    for j in 0..dd {
+        let verts: Vec<u32> = (0..dd)
+            .filter(|&k| k != j)
+            .map(|k| basis[k] as u32)
+            .collect();
+        let f = hull.make(verts, basis[j] as u32)?;
+        debug_assert_eq!(f as usize, j);
+        // simplex j lacks basis[j]; across basis[k] it meets simplex k
+        let nb: Vec<u32> = (0..dd).filter(|&k| k != j).map(|k| k as u32).collect();
+        hull.simplices[f as usize].nb = nb;
+    }
+    let first: Vec<u32> = (0..dd as u32).collect();
+    for &q in &order {
+        if !basis.contains(&q) {
+            hull.file(q as u32, &first)?;
+        }
+    }
+    for (done, &q) in order.iter().enumerate() {
+        progress.report(INCREMENTAL_STAGE, done as u64, n as u64);
+        let s = hull.conflict[q];
+        if s != NONE {
+            hull.insert(q as u32, s)?;
+        }
+    }
+    progress.report(INCREMENTAL_STAGE, n as u64, n as u64);
+    collect(&mut hull)
+}
+
+/// Merges the simplices with the same hyperplane into facets and finds every generator
+/// on each.
+fn collect<I: ExactInt>(
+    hull: &mut Hull<'_, I>,
+) -> Result<Vec<(Vec<I>, Vec<usize>)>, PolytopeError> {
+    let alive: Vec<u32> = (0..hull.simplices.len() as u32)
+        .filter(|&s| hull.simplices[s as usize].alive)
+        .collect();
+    let mut facet_of = vec![NONE; hull.simplices.len()];
+    let mut rows: Vec<Vec<I>> = Vec::new();
+    let mut index: std::collections::HashMap<Vec<I>, u32> = std::collections::HashMap::new();
+    for &s in &alive {
+        let key = hull.simplices[s as usize].h.big().to_vec();
+        let next = rows.len() as u32;
+        let f = *index.entry(key).or_insert_with_key(|k| {
+            rows.push(k.clone());
+            next
+        });
+        facet_of[s as usize] = f;
+    }
+    let nf = rows.len();
+    let mut tight: Vec<Vec<usize>> = vec![Vec::new(); nf];
+    let mut adj: Vec<Vec<u32>> = vec![Vec::new(); nf];
+    let mut coplanar: Vec<(u32, u32)> = Vec::new();
+    for &s in &alive {
+        let f = facet_of[s as usize];
+        let sx = &hull.simplices[s as usize];
+        tight[f as usize].extend(sx.verts.iter().map(|&v| v as usize));
+        for &n in &sx.nb {
+            let g = facet_of[n as usize];
+            if g != f {
+                adj[f as usize].push(g);
+            }
+        }
+        coplanar.extend(sx.coplanar.iter().map(|&q| (q, f)));
+    }
+    for a in &mut adj {
+        a.sort_unstable();
+        a.dedup();
+    }
+    // a coplanar point is on its facet and on the facets around it that hold it
+    let facet_rows: Vec<Row<I>> = rows.iter().map(|r| Row::from_big(r.clone())).collect();
+    let mut stamp = vec![NONE; nf];
+    for (q, f) in coplanar {
+        let mut stack = vec![f];
+        stamp[f as usize] = q;
+        while let Some(g) = stack.pop() {
+            tight[g as usize].push(q as usize);
+            for &h in &adj[g as usize] {
+                if stamp[h as usize] == q {
+                    continue;
+                }
+                stamp[h as usize] = q;
+                hull.budget.charge(
+                    (hull.d as u64 + 1)
+                        .saturating_mul(mul_cost(facet_rows[h as usize].limbs, hull.gen_limbs)),
+                )?;
+                if sign(&facet_rows[h as usize], &hull.gens[q as usize]) == Ordering::Equal {
+                    stack.push(h);
+                }
+            }
+        }
+    }
+    Ok(rows
+        .into_iter()
+        .zip(tight)
+        .map(|(r, mut t)| {
+            t.sort_unstable();
+            t.dedup();
+            (r, t)
+        })
+        .collect())
+}
