@@ -81,5 +81,73 @@ fn face_lattice(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, hull, face_lattice);
+/// `n` distinct rational points of the cube `[−1, 1]^3` with denominator 10^6 (a fixed
+/// LCG; few are vertices).
+fn cube3(n: usize) -> Vec<Generator<Rational>> {
+    let mut seen = std::collections::HashSet::new();
+    let mut out = Vec::new();
+    let mut s: u64 = 12345;
+    while out.len() < n {
+        let mut v = [0i64; 3];
+        for x in &mut v {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            *x = ((s >> 20) % 2_000_001) as i64 - 1_000_000;
+        }
+        if seen.insert(v) {
+            out.push(Generator::Point(
+                v.iter()
+                    .map(|&x| Rational::from_ratio(x, 1_000_000))
+                    .collect(),
+            ));
+        }
+    }
+    out
+}
+
+/// The two V→H routes in the same run: the randomized incremental hull against the
+/// double description (the double description only where it takes below about a second
+/// per run).
+fn routes(c: &mut Criterion) {
+    use polardual::polytope::{HullAlgorithm, Limits};
+    use polardual::progress::Progress;
+    let build = |rows: &[Generator<Rational>], algorithm| {
+        let limits = Limits {
+            algorithm,
+            ..Limits::default()
+        };
+        Polytope::from_generators_with(rows, &limits, &Progress::none()).unwrap()
+    };
+    let mut g = c.benchmark_group("routes");
+    g.sample_size(10).measurement_time(Duration::from_secs(3));
+    let mut inputs: Vec<(String, Vec<Generator<Rational>>, bool)> = Vec::new();
+    for name in [
+        "cube6.ext",
+        "cross6.ext",
+        "cell24.ext",
+        "cyclic_12_4.ext",
+        "cyclic_30_6.ext",
+        "sphere4_100.ext",
+    ] {
+        inputs.push((name.to_string(), load(name), true));
+    }
+    for n in [1000, 10000, 100000] {
+        inputs.push((format!("sphere3_{n}"), sphere3(n), n <= 1000));
+        inputs.push((format!("cube3_{n}"), cube3(n), n <= 10000));
+    }
+    for (name, rows, with_dd) in &inputs {
+        g.bench_function(format!("{name}/incremental"), |b| {
+            b.iter(|| build(black_box(rows), HullAlgorithm::Incremental))
+        });
+        if *with_dd {
+            g.bench_function(format!("{name}/dd"), |b| {
+                b.iter(|| build(black_box(rows), HullAlgorithm::Dd))
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, hull, face_lattice, routes);
 criterion_main!(benches);

@@ -250,6 +250,9 @@ pub fn hull(data: &[u8]) {
     let Some(case) = decode_hull_case(data) else {
         return;
     };
+    // both V→H routes build the identical polytope or fail the same way
+    let agree = crate::check::check_hull_routes_agree(&case);
+    assert!(agree.holds, "{:?} on {case:?}", agree.detail);
     let built = match &case {
         CaseInput::Generators(g) => Polytope::from_generators(g),
         CaseInput::Inequalities(h) => Polytope::from_inequalities(h),
@@ -596,148 +599,160 @@ pub fn decode_small_points(data: &[u8]) -> Option<(usize, Vec<Vec<i64>>)> {
 /// # Panics
 /// On any disagreement.
 pub fn hull_brute(data: &[u8]) {
+    use crate::polytope::{HullAlgorithm, Limits};
     use std::collections::BTreeSet;
-    let Some((d, pts)) = decode_small_points(data) else {
-        return;
-    };
-    if pts.is_empty() {
-        return;
-    }
-    let rows: Vec<Generator<Rational>> = pts
-        .iter()
-        .map(|p| Generator::Point(p.iter().map(|&x| Rational::from_i64(x)).collect()))
-        .collect();
-    let built = Polytope::from_generators(&rows);
-    let distinct: BTreeSet<&Vec<i64>> = pts.iter().collect();
-    if distinct.len() < pts.len() {
-        assert!(
-            matches!(built, Err(PolytopeError::Duplicate { .. })),
-            "repeated points must be refused as duplicates: {built:?} on {pts:?}"
-        );
-        return;
-    }
-    let hom: Vec<Vec<i128>> = pts
-        .iter()
-        .map(|p| {
-            std::iter::once(1)
-                .chain(p.iter().map(|&x| x as i128))
+    // the same brute-force checks on both routes: the double description and the
+    // incremental hull
+    let run = |algorithm: HullAlgorithm| {
+        let limits = Limits {
+            algorithm,
+            ..Limits::default()
+        };
+        let Some((d, pts)) = decode_small_points(data) else {
+            return;
+        };
+        if pts.is_empty() {
+            return;
+        }
+        let rows: Vec<Generator<Rational>> = pts
+            .iter()
+            .map(|p| Generator::Point(p.iter().map(|&x| Rational::from_i64(x)).collect()))
+            .collect();
+        let built =
+            Polytope::from_generators_with(&rows, &limits, &crate::progress::Progress::none());
+        let distinct: BTreeSet<&Vec<i64>> = pts.iter().collect();
+        if distinct.len() < pts.len() {
+            assert!(
+                matches!(built, Err(PolytopeError::Duplicate { .. })),
+                "repeated points must be refused as duplicates: {built:?} on {pts:?}"
+            );
+            return;
+        }
+        let hom: Vec<Vec<i128>> = pts
+            .iter()
+            .map(|p| {
+                std::iter::once(1)
+                    .chain(p.iter().map(|&x| x as i128))
+                    .collect()
+            })
+            .collect();
+        let r = rank_i(&hom);
+        if r < d + 1 {
+            match built {
+                Err(PolytopeError::NotFullDimensional { dim, affine_dim }) => {
+                    assert_eq!((dim, affine_dim), (d, r - 1), "affine dimension of {pts:?}")
+                }
+                Err(PolytopeError::TooFewPoints { got, dim }) => {
+                    assert_eq!((got, dim), (pts.len(), d), "too few points {pts:?}");
+                    assert!(pts.len() < d + 1, "TooFewPoints with enough points {pts:?}");
+                }
+                other => panic!("a flat point set must be refused, got {other:?} on {pts:?}"),
+            }
+            return;
+        }
+        let p = match built {
+            Ok(p) => p,
+            Err(e) => panic!("full-dimensional {pts:?} refused: {e}"),
+        };
+        let facets = brute_facets(&hom);
+        let tight = |x: &[i128]| -> Vec<usize> {
+            (0..facets.len())
+                .filter(|&k| dot_i(&facets[k], x) == 0)
                 .collect()
-        })
-        .collect();
-    let r = rank_i(&hom);
-    if r < d + 1 {
-        match built {
-            Err(PolytopeError::NotFullDimensional { dim, affine_dim }) => {
-                assert_eq!((dim, affine_dim), (d, r - 1), "affine dimension of {pts:?}")
+        };
+        let rank_of = |fs: &[usize]| -> usize {
+            let m: Vec<Vec<i128>> = fs.iter().map(|&k| facets[k].clone()).collect();
+            rank_i(&m)
+        };
+        let is_vertex: Vec<bool> = hom.iter().map(|h| rank_of(&tight(h)) == d).collect();
+
+        // facets, as sets of primitive rows
+        let lib_facets: Vec<Vec<Rational>> = p.facets().iter().map(facet_row).collect();
+        let want: BTreeSet<Vec<Rational>> = facets.iter().map(|f| to_q(f)).collect();
+        let got: BTreeSet<Vec<Rational>> = lib_facets.iter().cloned().collect();
+        assert_eq!(got.len(), lib_facets.len(), "repeated facets on {pts:?}");
+        assert_eq!(got, want, "facets of {pts:?}");
+        let brute_of_facet: Vec<usize> = lib_facets
+            .iter()
+            .map(|f| {
+                facets
+                    .iter()
+                    .position(|g| to_q(g) == *f)
+                    .unwrap_or(usize::MAX)
+            })
+            .collect();
+
+        // vertices, and the input roles of the rows
+        let want_v: BTreeSet<Vec<Rational>> = (0..pts.len())
+            .filter(|&i| is_vertex[i])
+            .map(|i| rows[i].coords().to_vec())
+            .collect();
+        let got_v: BTreeSet<Vec<Rational>> = p.vertices().iter().cloned().collect();
+        assert_eq!(got_v.len(), p.vertices().len(), "repeated vertices {pts:?}");
+        assert_eq!(got_v, want_v, "vertices of {pts:?}");
+        let mut point_of_vertex = vec![usize::MAX; p.vertices().len()];
+        for (i, role) in p.input_roles().iter().enumerate() {
+            match *role {
+                crate::polytope::RowRole::Vertex(j) => {
+                    assert!(is_vertex[i], "row {i} is not a vertex of {pts:?}");
+                    assert_eq!(p.vertices()[j], rows[i].coords(), "row {i} of {pts:?}");
+                    point_of_vertex[j] = i;
+                }
+                crate::polytope::RowRole::RedundantGenerator => {
+                    assert!(!is_vertex[i], "vertex row {i} called redundant in {pts:?}")
+                }
+                ref other => panic!("role {other:?} of a point row in {pts:?}"),
             }
-            Err(PolytopeError::TooFewPoints { got, dim }) => {
-                assert_eq!((got, dim), (pts.len(), d), "too few points {pts:?}");
-                assert!(pts.len() < d + 1, "TooFewPoints with enough points {pts:?}");
-            }
-            other => panic!("a flat point set must be refused, got {other:?} on {pts:?}"),
         }
-        return;
-    }
-    let p = match built {
-        Ok(p) => p,
-        Err(e) => panic!("full-dimensional {pts:?} refused: {e}"),
-    };
-    let facets = brute_facets(&hom);
-    let tight = |x: &[i128]| -> Vec<usize> {
-        (0..facets.len())
-            .filter(|&k| dot_i(&facets[k], x) == 0)
-            .collect()
-    };
-    let rank_of = |fs: &[usize]| -> usize {
-        let m: Vec<Vec<i128>> = fs.iter().map(|&k| facets[k].clone()).collect();
-        rank_i(&m)
-    };
-    let is_vertex: Vec<bool> = hom.iter().map(|h| rank_of(&tight(h)) == d).collect();
 
-    // facets, as sets of primitive rows
-    let lib_facets: Vec<Vec<Rational>> = p.facets().iter().map(facet_row).collect();
-    let want: BTreeSet<Vec<Rational>> = facets.iter().map(|f| to_q(f)).collect();
-    let got: BTreeSet<Vec<Rational>> = lib_facets.iter().cloned().collect();
-    assert_eq!(got.len(), lib_facets.len(), "repeated facets on {pts:?}");
-    assert_eq!(got, want, "facets of {pts:?}");
-    let brute_of_facet: Vec<usize> = lib_facets
-        .iter()
-        .map(|f| {
-            facets
-                .iter()
-                .position(|g| to_q(g) == *f)
-                .unwrap_or(usize::MAX)
-        })
-        .collect();
-
-    // vertices, and the input roles of the rows
-    let want_v: BTreeSet<Vec<Rational>> = (0..pts.len())
-        .filter(|&i| is_vertex[i])
-        .map(|i| rows[i].coords().to_vec())
-        .collect();
-    let got_v: BTreeSet<Vec<Rational>> = p.vertices().iter().cloned().collect();
-    assert_eq!(got_v.len(), p.vertices().len(), "repeated vertices {pts:?}");
-    assert_eq!(got_v, want_v, "vertices of {pts:?}");
-    let mut point_of_vertex = vec![usize::MAX; p.vertices().len()];
-    for (i, role) in p.input_roles().iter().enumerate() {
-        match *role {
-            crate::polytope::RowRole::Vertex(j) => {
-                assert!(is_vertex[i], "row {i} is not a vertex of {pts:?}");
-                assert_eq!(p.vertices()[j], rows[i].coords(), "row {i} of {pts:?}");
-                point_of_vertex[j] = i;
-            }
-            crate::polytope::RowRole::RedundantGenerator => {
-                assert!(!is_vertex[i], "vertex row {i} called redundant in {pts:?}")
-            }
-            ref other => panic!("role {other:?} of a point row in {pts:?}"),
+        // incidences
+        for (j, fs) in p.vertex_facets().iter().enumerate() {
+            let want: BTreeSet<usize> = tight(&hom[point_of_vertex[j]]).into_iter().collect();
+            let got: BTreeSet<usize> = fs.iter().map(|&k| brute_of_facet[k]).collect();
+            assert_eq!(got, want, "facets at vertex {j} of {pts:?}");
         }
-    }
-
-    // incidences
-    for (j, fs) in p.vertex_facets().iter().enumerate() {
-        let want: BTreeSet<usize> = tight(&hom[point_of_vertex[j]]).into_iter().collect();
-        let got: BTreeSet<usize> = fs.iter().map(|&k| brute_of_facet[k]).collect();
-        assert_eq!(got, want, "facets at vertex {j} of {pts:?}");
-    }
-    for (k, vs) in p.facet_vertices().iter().enumerate() {
-        for &j in vs {
+        for (k, vs) in p.facet_vertices().iter().enumerate() {
+            for &j in vs {
+                assert_eq!(
+                    dot_i(&facets[brute_of_facet[k]], &hom[point_of_vertex[j]]),
+                    0,
+                    "vertex {j} on facet {k} of {pts:?}"
+                );
+            }
             assert_eq!(
-                dot_i(&facets[brute_of_facet[k]], &hom[point_of_vertex[j]]),
-                0,
-                "vertex {j} on facet {k} of {pts:?}"
+                vs.len(),
+                (0..pts.len())
+                    .filter(|&i| is_vertex[i] && dot_i(&facets[brute_of_facet[k]], &hom[i]) == 0)
+                    .count(),
+                "vertices of facet {k} of {pts:?}"
             );
         }
-        assert_eq!(
-            vs.len(),
-            (0..pts.len())
-                .filter(|&i| is_vertex[i] && dot_i(&facets[brute_of_facet[k]], &hom[i]) == 0)
-                .count(),
-            "vertices of facet {k} of {pts:?}"
-        );
-    }
 
-    // edges: the facets through both ends have rank d − 1
-    let nv = p.vertices().len();
-    let mut want_e = BTreeSet::new();
-    for a in 0..nv {
-        for b in a + 1..nv {
-            let fa = tight(&hom[point_of_vertex[a]]);
-            let fb: BTreeSet<usize> = tight(&hom[point_of_vertex[b]]).into_iter().collect();
-            let common: Vec<usize> = fa.into_iter().filter(|k| fb.contains(k)).collect();
-            if rank_of(&common) == d - 1 {
-                want_e.insert((a, b));
+        // edges: the facets through both ends have rank d − 1
+        let nv = p.vertices().len();
+        let mut want_e = BTreeSet::new();
+        for a in 0..nv {
+            for b in a + 1..nv {
+                let fa = tight(&hom[point_of_vertex[a]]);
+                let fb: BTreeSet<usize> = tight(&hom[point_of_vertex[b]]).into_iter().collect();
+                let common: Vec<usize> = fa.into_iter().filter(|k| fb.contains(k)).collect();
+                if rank_of(&common) == d - 1 {
+                    want_e.insert((a, b));
+                }
             }
         }
-    }
-    let got_e: BTreeSet<(usize, usize)> = p
-        .edges()
-        .iter()
-        .map(|&(a, b)| (a.min(b), a.max(b)))
-        .collect();
-    assert_eq!(got_e.len(), p.edges().len(), "repeated edges of {pts:?}");
-    assert_eq!(got_e, want_e, "edges of {pts:?}");
-    assert_eq!(p.f_vector()[0], nv, "f_vector of {pts:?}");
-    assert_eq!(p.f_vector()[d - 1], facets.len(), "f_vector of {pts:?}");
+        let got_e: BTreeSet<(usize, usize)> = p
+            .edges()
+            .iter()
+            .map(|&(a, b)| (a.min(b), a.max(b)))
+            .collect();
+        assert_eq!(got_e.len(), p.edges().len(), "repeated edges of {pts:?}");
+        assert_eq!(got_e, want_e, "edges of {pts:?}");
+        assert_eq!(p.f_vector()[0], nv, "f_vector of {pts:?}");
+        assert_eq!(p.f_vector()[d - 1], facets.len(), "f_vector of {pts:?}");
+    };
+    run(HullAlgorithm::Dd);
+    run(HullAlgorithm::Incremental);
 }
 
 /// What kind of point [`decode_point`] made.

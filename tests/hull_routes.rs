@@ -127,8 +127,7 @@ fn dedup(rows: Vec<Vec<i64>>) -> Vec<Vec<Rational>> {
 /// A random subset of the grid `{0..=m}^d` (coplanar and collinear points everywhere).
 fn grid(d: usize) -> impl Strategy<Value = Vec<Vec<Rational>>> {
     (1i64..=3).prop_flat_map(move |m| {
-        proptest::collection::vec(proptest::collection::vec(0..=m, d), d + 1..60)
-            .prop_map(dedup)
+        proptest::collection::vec(proptest::collection::vec(0..=m, d), d + 1..60).prop_map(dedup)
     })
 }
 

@@ -4,7 +4,8 @@
 use super::Check;
 use crate::corpus::CaseInput;
 use crate::linalg::{dot, rank};
-use crate::polytope::{Generator, Inequality, Polytope, RowRole};
+use crate::polytope::{Generator, HullAlgorithm, Inequality, Limits, Polytope, RowRole};
+use crate::progress::Progress;
 use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Scalar};
 use std::cmp::Ordering;
 use std::collections::BTreeSet;
@@ -37,6 +38,10 @@ pub const INPUT_SATISFIES_FACETS: &str = "input_satisfies_facets";
 pub const GENERATORS_SATISFY_INPUT: &str = "generators_satisfy_input";
 /// `input_roles_consistent`: the role of every input row is right.
 pub const INPUT_ROLES_CONSISTENT: &str = "input_roles_consistent";
+/// `hull_routes_agree`: the incremental hull and the double description build the
+/// identical polytope from the input (facets in the same order, every incidence, edges,
+/// row roles), or fail with the same error.
+pub const HULL_ROUTES_AGREE: &str = "hull_routes_agree";
 
 /// A plain copy of everything a [`Polytope`] reports, on which the hull checks run.
 ///
@@ -116,7 +121,58 @@ pub fn view_checks<Q: ExactScalar>(input: &CaseInput<Q>, h: &HullView<Q>) -> Vec
         CaseInput::Inequalities(rows) => out.push(check_generators_satisfy_input(rows, h)),
     }
     out.push(check_input_roles(input, h));
+    out.push(check_hull_routes_agree(input));
     out
+}
+
+/// [`HULL_ROUTES_AGREE`]: builds the input again with [`HullAlgorithm::Dd`] and with
+/// [`HullAlgorithm::Incremental`] and compares everything.
+pub fn check_hull_routes_agree<Q: ExactScalar>(input: &CaseInput<Q>) -> Check {
+    Check::from_result(HULL_ROUTES_AGREE, hull_routes_agree(input))
+}
+
+fn hull_routes_agree<Q: ExactScalar>(input: &CaseInput<Q>) -> Result<(), String> {
+    let with = |algorithm| {
+        let limits = Limits {
+            algorithm,
+            ..Limits::default()
+        };
+        let none = Progress::none();
+        match input {
+            CaseInput::Generators(rows) => Polytope::from_generators_with(rows, &limits, &none),
+            CaseInput::Inequalities(rows) => Polytope::from_inequalities_with(rows, &limits, &none),
+        }
+    };
+    match (with(HullAlgorithm::Dd), with(HullAlgorithm::Incremental)) {
+        (Ok(a), Ok(b)) => {
+            let (a, b) = (HullView::of(&a), HullView::of(&b));
+            let fields = [
+                ("vertices", a.vertices == b.vertices),
+                ("rays", a.rays == b.rays),
+                ("facets", a.facets == b.facets),
+                ("facet_vertices", a.facet_vertices == b.facet_vertices),
+                ("facet_rays", a.facet_rays == b.facet_rays),
+                ("vertex_facets", a.vertex_facets == b.vertex_facets),
+                ("ray_facets", a.ray_facets == b.ray_facets),
+                ("edges", a.edges == b.edges),
+                ("ray_edges", a.ray_edges == b.ray_edges),
+                ("input_roles", a.input_roles == b.input_roles),
+                ("f_vector", a.f_vector == b.f_vector),
+            ];
+            match fields.iter().find(|(_, same)| !same) {
+                None => Ok(()),
+                Some((name, _)) => Err(format!(
+                    "the double description and the incremental hull differ in {name}"
+                )),
+            }
+        }
+        (Err(a), Err(b)) if a == b => Ok(()),
+        (a, b) => Err(format!(
+            "the double description gives {}, the incremental hull {}",
+            a.map_or_else(|e| format!("the error `{e}`"), |_| "a polytope".into()),
+            b.map_or_else(|e| format!("the error `{e}`"), |_| "a polytope".into()),
+        )),
+    }
 }
 
 // ---------------------------------------------------------------------------------------

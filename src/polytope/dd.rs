@@ -49,6 +49,10 @@ impl Engine {
     }
 }
 
+/// [`HullAlgorithm::Auto`] takes the incremental hull in dimension `d ≥ 4` from
+/// `AUTO_INCREMENTAL_PER_DIM · d` generators on (and always in 3D).
+pub(crate) const AUTO_INCREMENTAL_PER_DIM: usize = 16;
+
 /// A polytope and its homogeneous facet rows `(b, −a)` in facet order.
 type Built<Q> = (Polytope<Q>, Vec<Vec<<Q as ExactScalar>::Int>>);
 
@@ -419,7 +423,23 @@ fn build<Q: ExactScalar>(
 ) -> Result<Built<Q>, PolytopeError> {
     let d = h.d;
     let ng = h.gens.len();
-    let rank = rank_int(&h.gens);
+    let bounded = !h.is_ray.iter().any(|&r| r);
+    let incremental = bounded
+        && match engine {
+            // measured (BENCHMARKS: benches/hull.rs, same run): in 3D the incremental hull
+            // wins from a few dozen points on; in 4–8D the double description wins on
+            // small degenerate inputs (the 6-cube: 64 points, 12 facets of 32 points) and
+            // the incremental hull on many points in general position
+            Engine::Auto => d == 3 || (d >= 4 && ng >= AUTO_INCREMENTAL_PER_DIM * d),
+            Engine::Incremental => d >= 2,
+            Engine::Dd => false,
+        };
+    // the incremental hull finds the rank itself (a greedy basis, the same error)
+    let rank = if incremental {
+        d + 1
+    } else {
+        rank_int(&h.gens)
+    };
     if rank < d + 1 {
         return Err(PolytopeError::NotFullDimensional {
             dim: d,
@@ -434,13 +454,6 @@ fn build<Q: ExactScalar>(
             .then_with(|| h.coords[i].cmp(&h.coords[j]))
     });
     // the facet rows (b, −a) with the generators tight on each, ascending
-    let bounded = !h.is_ray.iter().any(|&r| r);
-    let incremental = bounded
-        && match engine {
-            Engine::Auto => false,
-            Engine::Incremental => d >= 2,
-            Engine::Dd => false,
-        };
     let mut facet_data: Vec<(Vec<Q::Int>, Vec<usize>)> = if incremental {
         incremental::facets(&h.gens, &order, limits, progress)?
     } else if engine == Engine::Auto && d == 2 && bounded {
@@ -845,7 +858,11 @@ mod tests {
         let hook = |s: &str, d: u64, t: u64| seen.lock().unwrap().push((s.to_string(), d, t));
         let progress = Progress::new(&hook);
         let rows: Vec<Generator<Rational>> = cube().into_iter().map(Generator::Point).collect();
-        let p = Polytope::from_generators_with(&rows, &Limits::default(), &progress).unwrap();
+        let dd_limits = Limits {
+            algorithm: crate::polytope::HullAlgorithm::Dd,
+            ..Limits::default()
+        };
+        let p = Polytope::from_generators_with(&rows, &dd_limits, &progress).unwrap();
         assert_eq!(p.facets().len(), 6);
         // hand: one report before each of the 8 generators is inserted, then 8 of 8
         let dd = |n: u64| (0..=n).map(move |d| (DD_STAGE.to_string(), d, n));
@@ -854,7 +871,7 @@ mod tests {
         // hand: the cube's 6 inequalities plus t ≥ 0 are 7 rows (H→V), then the facets
         // are recomputed from the 8 vertices (V→H)
         let ineqs: Vec<Inequality<Rational>> = p.facets().to_vec();
-        Polytope::from_inequalities_with(&ineqs, &Limits::default(), &progress).unwrap();
+        Polytope::from_inequalities_with(&ineqs, &dd_limits, &progress).unwrap();
         assert_eq!(
             *seen.lock().unwrap(),
             dd(7).chain(dd(8)).collect::<Vec<_>>()

@@ -121,9 +121,40 @@ impl<I: ExactInt> Row<I> {
     }
 }
 
-/// The sign of `h·g`: exactly, in `i128` with overflow checks when both fit, else by a
-/// floating-point filter, else by big integers.
-fn sign<I: ExactInt>(h: &Row<I>, g: &Row<I>) -> Ordering {
+/// The sign of `h·g` from the nearest doubles of the rows, when a static error bound
+/// decides it (`None` otherwise).
+///
+/// `|fl(Σ h̃ g̃) − Σ h g| ≤ (D + 2.1)·2^-53·Σ|h̃ g̃|` for entries rounded to nearest (two
+/// roundings per product, `D − 1` additions); the bound taken is twice that, on the
+/// computed sum of magnitudes. Infinite or NaN sums are left undecided.
+fn filter(h: &[f64], g: &[f64]) -> Option<Ordering> {
+    let (mut s, mut m) = (0.0f64, 0.0f64);
+    for (x, y) in h.iter().zip(g) {
+        let p = x * y;
+        s += p;
+        m += p.abs();
+    }
+    if !(s.is_finite() && m.is_finite()) {
+        return None;
+    }
+    if m == 0.0 {
+        // every product is 0, so one factor of each is (a nonzero integer never rounds
+        // to 0)
+        return Some(Ordering::Equal);
+    }
+    let err = m * (h.len() as f64 + 4.0) * f64::EPSILON;
+    if s > err {
+        Some(Ordering::Greater)
+    } else if s < -err {
+        Some(Ordering::Less)
+    } else {
+        None
+    }
+}
+
+/// The sign of `h·g` exactly: in `i128` with overflow checks when both rows fit, else
+/// in big integers.
+fn sign_exact<I: ExactInt>(h: &Row<I>, g: &Row<I>) -> Ordering {
     if let (Some(a), Some(b)) = (&h.small, &g.small) {
         let mut s: i128 = 0;
         let mut ok = true;
@@ -140,33 +171,16 @@ fn sign<I: ExactInt>(h: &Row<I>, g: &Row<I>) -> Ordering {
             return s.cmp(&0);
         }
     }
-    // |fl(Σ h̃ g̃) − Σ h g| ≤ (D + 2.1)·2^-53·Σ|h̃ g̃| for rows rounded to nearest; the bound
-    // taken is twice that, on the computed sum of magnitudes
-    let (mut s, mut m) = (0.0f64, 0.0f64);
-    for (x, y) in h.approx.iter().zip(&g.approx) {
-        let p = x * y;
-        s += p;
-        m += p.abs();
-    }
-    if s.is_finite() && m.is_finite() {
-        if m == 0.0 {
-            // every product is 0, so one factor of each is (a nonzero integer is never
-            // rounded to 0)
-            return Ordering::Equal;
-        }
-        let err = m * (h.approx.len() as f64 + 4.0) * f64::EPSILON;
-        if s > err {
-            return Ordering::Greater;
-        }
-        if s < -err {
-            return Ordering::Less;
-        }
-    }
     let mut s = I::zero();
     for (x, y) in h.big().iter().zip(g.big()) {
         s.add_mul_assign(x, y);
     }
     s.sign()
+}
+
+/// The sign of `h·g`: by the floating-point [`filter`], else exactly.
+fn sign<I: ExactInt>(h: &Row<I>, g: &Row<I>) -> Ordering {
+    filter(&h.approx, &g.approx).unwrap_or_else(|| sign_exact(h, g))
 }
 
 /// The determinant of a square `i128` matrix by fraction-free elimination with overflow
@@ -200,6 +214,53 @@ fn det_i128(a: &mut [Vec<i128>]) -> Option<i128> {
 /// The primitive cofactor vector of `D − 1` rows of length `D` in `i128` (`None` on
 /// overflow).
 fn cofactor_i128(rows: &[&[i128]]) -> Option<Vec<i128>> {
+    let mut out = if rows.len() == 3 {
+        cofactor4(rows[0], rows[1], rows[2])?
+    } else {
+        cofactor_any(rows)?
+    };
+    let mut g: u128 = 0;
+    for x in &out {
+        let (mut a, mut b) = (g, x.unsigned_abs());
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        g = a;
+    }
+    if g > 1 {
+        let g = g as i128;
+        for x in &mut out {
+            *x /= g;
+        }
+    }
+    Some(out)
+}
+
+/// The cofactor vector of three rows of length 4 (the 3D case), with the sign
+/// convention of [`cofactor_any`].
+fn cofactor4(a: &[i128], b: &[i128], c: &[i128]) -> Option<Vec<i128>> {
+    // 2×2 minors of the rows a, b on columns (i, j)
+    let m2 = |i: usize, j: usize| -> Option<i128> {
+        a[i].checked_mul(b[j])?.checked_sub(a[j].checked_mul(b[i])?)
+    };
+    let (m01, m02, m03) = (m2(0, 1)?, m2(0, 2)?, m2(0, 3)?);
+    let (m12, m13, m23) = (m2(1, 2)?, m2(1, 3)?, m2(2, 3)?);
+    // the determinant of a, b, c on columns (i, j, k), expanded along c
+    let m3 = |i: usize, j: usize, k: usize, mjk: i128, mik: i128, mij: i128| -> Option<i128> {
+        c[i].checked_mul(mjk)?
+            .checked_sub(c[j].checked_mul(mik)?)?
+            .checked_add(c[k].checked_mul(mij)?)
+    };
+    let d0 = m3(1, 2, 3, m23, m13, m12)?;
+    let d1 = m3(0, 2, 3, m23, m03, m02)?;
+    let d2 = m3(0, 1, 3, m13, m03, m01)?;
+    let d3 = m3(0, 1, 2, m12, m02, m01)?;
+    // the cofactor of entry (3, k) has the sign (−1)^(3 + k)
+    Some(vec![d0.checked_neg()?, d1, d2.checked_neg()?, d3])
+}
+
+/// The cofactor vector of `D − 1` rows of length `D` by fraction-free determinants.
+fn cofactor_any(rows: &[&[i128]]) -> Option<Vec<i128>> {
     let n = rows.len() + 1;
     let mut out = Vec::with_capacity(n);
     let mut minor: Vec<Vec<i128>> = vec![Vec::with_capacity(n - 1); n - 1];
@@ -219,20 +280,6 @@ fn cofactor_i128(rows: &[&[i128]]) -> Option<Vec<i128>> {
         } else {
             d
         });
-    }
-    let mut g: u128 = 0;
-    for x in &out {
-        let (mut a, mut b) = (g, x.unsigned_abs());
-        while b != 0 {
-            (a, b) = (b, a % b);
-        }
-        g = a;
-    }
-    if g > 1 {
-        let g = g as i128;
-        for x in &mut out {
-            *x /= g;
-        }
     }
     Some(out)
 }
@@ -288,6 +335,8 @@ struct Hull<'a, I> {
     free: Vec<u32>,
     /// The simplex each point not yet inserted sees, or [`NONE`].
     conflict: Vec<u32>,
+    /// The nearest doubles of every generator, `D` per generator.
+    approx: Vec<f64>,
     budget: Budget<'a>,
     gen_limbs: u64,
     /// The number of insertions so far (marks the simplices tested by the current one).
@@ -301,7 +350,11 @@ impl<I: ExactInt> Hull<'_, I> {
         let cost = (self.d as u64 + 1).saturating_mul(mul_cost(h.limbs, self.gen_limbs));
         self.budget.charge(cost)?;
         let h = &self.simplices[s as usize].h;
-        Ok(sign(h, &self.gens[g as usize]))
+        let dd = self.d + 1;
+        let g = g as usize;
+        // the doubles of the points in one flat array: one cache line per point in 3D
+        Ok(filter(&h.approx, &self.approx[g * dd..(g + 1) * dd])
+            .unwrap_or_else(|| sign_exact(h, &self.gens[g])))
     }
 
     /// A new simplex on `verts`, oriented so that `h·inner > 0`.
@@ -416,42 +469,50 @@ impl<I: ExactInt> Hull<'_, I> {
         }
         // one new simplex per horizon ridge: p in place of the vertex opposite the ridge
         let mut made: Vec<u32> = Vec::with_capacity(horizon.len());
-        let mut keys: Vec<(Vec<u32>, u32, usize)> = Vec::new();
         for &(v, j) in &horizon {
             let (mut verts, inner, n) = {
                 let s = &self.simplices[v as usize];
                 (s.verts.clone(), s.verts[j], s.nb[j])
             };
             verts[j] = p;
-            let f = self.make(verts.clone(), inner)?;
+            let f = self.make(verts, inner)?;
             made.push(f);
             self.simplices[f as usize].nb[j] = n;
             let ns = &mut self.simplices[n as usize];
             if let Some(slot) = ns.nb.iter_mut().find(|x| **x == v) {
                 *slot = f;
             }
-            // the ridges through p: keyed by the ridge's other d − 2 generators
+        }
+        // the ridges through p, keyed by their other d − 2 generators (sorted, in one
+        // flat buffer): each is shared by exactly two new simplices
+        let w = self.d - 2;
+        let mut kbuf: Vec<u32> = Vec::with_capacity(made.len() * (self.d - 1) * w);
+        let mut keys: Vec<(usize, u32, usize)> = Vec::with_capacity(made.len() * (self.d - 1));
+        for (&f, &(_, j)) in made.iter().zip(&horizon) {
             for i in 0..self.d {
                 if i == j {
                     continue;
                 }
-                let mut key: Vec<u32> = verts
-                    .iter()
-                    .enumerate()
-                    .filter(|&(t, _)| t != i && t != j)
-                    .map(|(_, &x)| x)
-                    .collect();
-                key.sort_unstable();
-                keys.push((key, f, i));
+                let at = kbuf.len();
+                let verts = &self.simplices[f as usize].verts;
+                kbuf.extend(
+                    verts
+                        .iter()
+                        .enumerate()
+                        .filter(|&(t, _)| t != i && t != j)
+                        .map(|(_, &x)| x),
+                );
+                kbuf[at..].sort_unstable();
+                keys.push((at, f, i));
             }
         }
-        keys.sort_unstable();
-        for w in keys.chunks(2) {
+        keys.sort_unstable_by(|a, b| kbuf[a.0..a.0 + w].cmp(&kbuf[b.0..b.0 + w]));
+        for pair in keys.chunks(2) {
             debug_assert!(
-                w.len() == 2 && w[0].0 == w[1].0,
+                pair.len() == 2 && kbuf[pair[0].0..pair[0].0 + w] == kbuf[pair[1].0..pair[1].0 + w],
                 "the horizon is a closed manifold"
             );
-            if let [(_, f1, i1), (_, f2, i2)] = w {
+            if let [(_, f1, i1), (_, f2, i2)] = pair {
                 self.simplices[*f1 as usize].nb[*i1] = *f2;
                 self.simplices[*f2 as usize].nb[*i2] = *f1;
             }
@@ -540,6 +601,10 @@ pub(crate) fn facets<I: ExactInt>(
     }
     let mut hull = Hull {
         d,
+        approx: gens
+            .iter()
+            .flat_map(|g| g.iter().map(ExactInt::to_f64))
+            .collect(),
         gens: gens.iter().map(|g| Row::from_big(g.clone())).collect(),
         simplices: Vec::new(),
         free: Vec::new(),
@@ -585,17 +650,26 @@ fn collect<I: ExactInt>(
         .filter(|&s| hull.simplices[s as usize].alive)
         .collect();
     let mut facet_of = vec![NONE; hull.simplices.len()];
+    // one primitive row per hyperplane; a row that fits in i128 always has its `small`
     let mut rows: Vec<Vec<I>> = Vec::new();
-    let mut index: std::collections::HashMap<Vec<I>, u32> = std::collections::HashMap::new();
+    let mut small: std::collections::HashMap<&[i128], u32> = std::collections::HashMap::new();
+    let mut big: std::collections::HashMap<Vec<I>, u32> = std::collections::HashMap::new();
     for &s in &alive {
-        let key = hull.simplices[s as usize].h.big().to_vec();
+        let h = &hull.simplices[s as usize].h;
         let next = rows.len() as u32;
-        let f = *index.entry(key).or_insert_with_key(|k| {
-            rows.push(k.clone());
-            next
-        });
+        let f = match &h.small {
+            Some(key) => *small.entry(key).or_insert_with(|| {
+                rows.push(h.big().to_vec());
+                next
+            }),
+            None => *big.entry(h.big().to_vec()).or_insert_with_key(|k| {
+                rows.push(k.clone());
+                next
+            }),
+        };
         facet_of[s as usize] = f;
     }
+    drop(small);
     let nf = rows.len();
     let mut tight: Vec<Vec<usize>> = vec![Vec::new(); nf];
     let mut adj: Vec<Vec<u32>> = vec![Vec::new(); nf];

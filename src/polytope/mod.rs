@@ -4,7 +4,8 @@
 //! unbounded with rays). It is built exactly from a V-representation
 //! ([`Polytope::from_generators`], [`Polytope::from_vertices`]) or an H-representation
 //! ([`Polytope::from_inequalities`]) by the double description method over big integers
-//! (see [`dd`]), and carries: its vertices and extreme rays, its facets as primitive
+//! (see [`dd`]) or, from generators, by a randomized incremental hull (see
+//! [`incremental`]; [`HullAlgorithm`] chooses), and carries: its vertices and extreme rays, its facets as primitive
 //! integer inequalities, vertex–facet and ray–facet incidences, the edge graph, vertex
 //! figures and the face lattice.
 //!
@@ -173,8 +174,9 @@ pub struct Limits {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum HullAlgorithm {
     /// Chosen by measurement: the monotone chain for bounded polygons, the incremental
-    /// hull for bounded polytopes in dimension 3 and more, the double description for
-    /// input with rays and in dimension 1.
+    /// hull for bounded polytopes in 3D and for bounded polytopes in dimension `d ≥ 4`
+    /// given by at least `16 d` points, the double description otherwise (input with
+    /// rays, dimension 1, few points in high dimension).
     #[default]
     Auto,
     /// The randomized incremental hull ([`incremental`]) for bounded input in dimension 2
@@ -416,12 +418,16 @@ impl<Q: ExactScalar> Polytope<Q> {
 
     /// [`Polytope::from_generators`] with explicit limits and a progress sink.
     ///
-    /// A bounded polygon (`d = 2`, points only) is built by an exact monotone chain in
-    /// `O(n log n)` (the result is identical to the double description's; the
-    /// double-description limits do not apply to it). Otherwise the double description
-    /// runs, reporting each inserted row to `progress` under the stage [`dd::DD_STAGE`]
-    /// (`done` of `total` generators), and fails with [`PolytopeError::LimitExceeded`]
-    /// or [`PolytopeError::BudgetExceeded`] when `limits` would be exceeded.
+    /// The route is `limits.algorithm` ([`HullAlgorithm`]); every route gives the same
+    /// result. With [`HullAlgorithm::Auto`], a bounded polygon (`d = 2`, points only) is
+    /// built by an exact monotone chain in `O(n log n)` (the limits do not apply to it);
+    /// bounded polytopes in 3D (and from `16 d` points in `d ≥ 4`) by the randomized
+    /// incremental hull ([`incremental`]), reporting each point to `progress` under
+    /// [`incremental::INCREMENTAL_STAGE`]; otherwise the double description runs,
+    /// reporting each inserted row under the stage [`dd::DD_STAGE`] (`done` of `total`
+    /// generators). Both fail with [`PolytopeError::BudgetExceeded`] (and the double
+    /// description with [`PolytopeError::LimitExceeded`]) when `limits` would be
+    /// exceeded.
     pub fn from_generators_with(
         rows: &[Generator<Q>],
         limits: &Limits,
