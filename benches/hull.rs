@@ -132,8 +132,12 @@ fn routes(c: &mut Criterion) {
     ] {
         inputs.push((name.to_string(), load(name), true));
     }
-    for n in [1000, 10000, 100000] {
+    // (100 000 sphere points take seconds per run here: timed with the release CLI
+    // instead, see BENCHMARKS.md)
+    for n in [1000, 10000] {
         inputs.push((format!("sphere3_{n}"), sphere3(n), n <= 1000));
+    }
+    for n in [1000, 10000, 100000] {
         inputs.push((format!("cube3_{n}"), cube3(n), n <= 10000));
     }
     for (name, rows, with_dd) in &inputs {

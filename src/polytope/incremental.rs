@@ -22,8 +22,9 @@
 //! (the new part of the boundary separates it from the removed simplex it saw). A point that
 //! sees no new simplex is inside; if it lies on the hyperplane of one it is kept as a
 //! *coplanar* point of that simplex (it lies on that facet of the current hull), and
-//! re-tested the same way when the simplex goes. Points are inserted in a fixed
-//! pseudo-random order, so the expected work in 3D is `O(n log n)` predicates.
+//! re-tested the same way when the simplex goes. Points are inserted in a biased
+//! randomized order (random rounds of doubling size, each in the caller's order, fixed
+//! seed), so the expected work in 3D is `O(n log n)` predicates with good locality.
 //!
 //! **Incidences.** A generator is on a final facet iff it is a vertex of one of its
 //! simplices (a triangulation vertex on a facet lies in its star, which meets the facet's
@@ -545,8 +546,8 @@ impl<I: ExactInt> Hull<'_, I> {
 /// each facet as its primitive row `h` (`h·g ≥ 0` for every row, `= 0` exactly on the
 /// facet) with the ascending indices of the rows on it, in no particular order.
 ///
-/// `order` lists every row once (the caller's insertion order, shuffled here by a fixed
-/// seed). Reports each point to `progress` under [`INCREMENTAL_STAGE`] and fails with
+/// `order` lists every row once (lexicographic is best: the insertion order is a biased
+/// randomized order built from it with a fixed seed). Reports each point to `progress` under [`INCREMENTAL_STAGE`] and fails with
 /// [`PolytopeError::BudgetExceeded`] before a predicate or a new simplex would pass
 /// [`Limits::max_dd_work`].
 pub(crate) fn facets<I: ExactInt>(
@@ -559,16 +560,23 @@ pub(crate) fn facets<I: ExactInt>(
     let dd = gens.first().map_or(0, Vec::len);
     let d = dd - 1;
     debug_assert!(d >= 2 && n <= u32::MAX as usize);
-    // a fixed pseudo-random insertion order (Fisher–Yates on a 64-bit LCG)
-    let mut order: Vec<usize> = order.to_vec();
+    // a biased randomized insertion order (fixed seed): each point falls in round k with
+    // probability 2^-(k+1) (a 64-bit LCG's trailing zeros), rounds are inserted from the
+    // highest down, and within a round in the caller's (lexicographic) order, so that
+    // consecutive points are near each other while the rounds keep the expected work of a
+    // random order
     let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
-    for i in (1..order.len()).rev() {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        let j = ((state >> 33) % (i as u64 + 1)) as usize;
-        order.swap(i, j);
-    }
+    let mut keyed: Vec<(u32, usize)> = order
+        .iter()
+        .map(|&i| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (u32::MAX - (state >> 16).trailing_zeros().min(24), i)
+        })
+        .collect();
+    keyed.sort_by_key(|&(k, _)| k);
+    let order: Vec<usize> = keyed.into_iter().map(|(_, i)| i).collect();
     let mut budget = Budget { spent: 0, limits };
     // the initial simplex: a greedy basis in insertion order
     let mut basis: Vec<usize> = Vec::with_capacity(dd);
