@@ -48,6 +48,9 @@ use std::cmp::Ordering;
 /// inserted).
 pub const INCREMENTAL_STAGE: &str = "incremental hull";
 
+/// Facets as primitive rows with the ascending indices of the generators on each.
+pub(crate) type FacetData<I> = Vec<(Vec<I>, Vec<usize>)>;
+
 /// No simplex (a point that is inserted, inside, or coplanar).
 const NONE: u32 = u32::MAX;
 
@@ -555,7 +558,7 @@ pub(crate) fn facets<I: ExactInt>(
     order: &[usize],
     limits: &Limits,
     progress: &Progress,
-) -> Result<Vec<(Vec<I>, Vec<usize>)>, PolytopeError> {
+) -> Result<FacetData<I>, PolytopeError> {
     let n = gens.len();
     let dd = gens.first().map_or(0, Vec::len);
     let d = dd - 1;
@@ -651,9 +654,7 @@ pub(crate) fn facets<I: ExactInt>(
 
 /// Merges the simplices with the same hyperplane into facets and finds every generator
 /// on each.
-fn collect<I: ExactInt>(
-    hull: &mut Hull<'_, I>,
-) -> Result<Vec<(Vec<I>, Vec<usize>)>, PolytopeError> {
+fn collect<I: ExactInt>(hull: &mut Hull<'_, I>) -> Result<FacetData<I>, PolytopeError> {
     let alive: Vec<u32> = (0..hull.simplices.len() as u32)
         .filter(|&s| hull.simplices[s as usize].alive)
         .collect();
