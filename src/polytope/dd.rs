@@ -16,7 +16,8 @@
 
 use super::bitset::BitSet;
 use super::hull2d;
-use super::{Generator, Inequality, Limits, Polytope, PolytopeError, RowRole};
+use super::incremental;
+use super::{Generator, HullAlgorithm, Inequality, Limits, Polytope, PolytopeError, RowRole};
 use crate::linalg::{cofactor_vector_int, null_space_int, rank_int, rank_int_of};
 use crate::progress::Progress;
 use crate::scalar::{make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
@@ -33,9 +34,24 @@ pub(crate) enum Engine {
     /// The monotone chain for bounded polygons, the double description otherwise.
     Auto,
     /// Always the double description (the reference the fast paths are tested against).
-    #[cfg_attr(not(test), allow(dead_code))]
     Dd,
+    /// The incremental hull for bounded input in dimension 2 and more.
+    Incremental,
 }
+
+impl Engine {
+    pub(crate) fn of(a: HullAlgorithm) -> Self {
+        match a {
+            HullAlgorithm::Auto => Engine::Auto,
+            HullAlgorithm::Incremental => Engine::Incremental,
+            HullAlgorithm::Dd => Engine::Dd,
+        }
+    }
+}
+
+/// [`HullAlgorithm::Auto`] takes the incremental hull in dimension `d ≥ 4` from
+/// `AUTO_INCREMENTAL_PER_DIM · d` generators on (and always in 3D).
+pub(crate) const AUTO_INCREMENTAL_PER_DIM: usize = 16;
 
 /// A polytope and its homogeneous facet rows `(b, −a)` in facet order.
 type Built<Q> = (Polytope<Q>, Vec<Vec<<Q as ExactScalar>::Int>>);
@@ -407,7 +423,23 @@ fn build<Q: ExactScalar>(
 ) -> Result<Built<Q>, PolytopeError> {
     let d = h.d;
     let ng = h.gens.len();
-    let rank = rank_int(&h.gens);
+    let bounded = !h.is_ray.iter().any(|&r| r);
+    let incremental = bounded
+        && match engine {
+            // measured (BENCHMARKS: benches/hull.rs, same run): in 3D the incremental hull
+            // wins from a few dozen points on; in 4–8D the double description wins on
+            // small degenerate inputs (the 6-cube: 64 points, 12 facets of 32 points) and
+            // the incremental hull on many points in general position
+            Engine::Auto => d == 3 || (d >= 4 && ng >= AUTO_INCREMENTAL_PER_DIM * d),
+            Engine::Incremental => d >= 2,
+            Engine::Dd => false,
+        };
+    // the incremental hull finds the rank itself (a greedy basis, the same error)
+    let rank = if incremental {
+        d + 1
+    } else {
+        rank_int(&h.gens)
+    };
     if rank < d + 1 {
         return Err(PolytopeError::NotFullDimensional {
             dim: d,
@@ -422,24 +454,24 @@ fn build<Q: ExactScalar>(
             .then_with(|| h.coords[i].cmp(&h.coords[j]))
     });
     // the facet rows (b, −a) with the generators tight on each, ascending
-    let mut facet_data: Vec<(Vec<Q::Int>, Vec<usize>)> =
-        if engine == Engine::Auto && d == 2 && !h.is_ray.iter().any(|&r| r) {
-            // a polygon: O(n log n) by the monotone chain (the rank test above excluded
-            // collinear input, so the chain closes)
-            hull2d::polygon_facets(&h.gens, &order).ok_or(PolytopeError::NotFullDimensional {
-                dim: d,
-                affine_dim: 1,
-            })?
-        } else {
-            let (dual, dual_zeros) =
-                extreme_rays_with_incidence(&h.gens, &order, limits, progress)?;
-            // drop the face at infinity (1, 0, …, 0)
-            dual.into_iter()
-                .zip(dual_zeros)
-                .filter(|(f, _)| f[1..].iter().any(|x| !x.is_zero()))
-                .map(|(f, z)| (f, z.iter().collect()))
-                .collect()
-        };
+    let mut facet_data: Vec<(Vec<Q::Int>, Vec<usize>)> = if incremental {
+        incremental::facets(&h.gens, &order, limits, progress)?
+    } else if engine == Engine::Auto && d == 2 && bounded {
+        // a polygon: O(n log n) by the monotone chain (the rank test above excluded
+        // collinear input, so the chain closes)
+        hull2d::polygon_facets(&h.gens, &order).ok_or(PolytopeError::NotFullDimensional {
+            dim: d,
+            affine_dim: 1,
+        })?
+    } else {
+        let (dual, dual_zeros) = extreme_rays_with_incidence(&h.gens, &order, limits, progress)?;
+        // drop the face at infinity (1, 0, …, 0)
+        dual.into_iter()
+            .zip(dual_zeros)
+            .filter(|(f, _)| f[1..].iter().any(|x| !x.is_zero()))
+            .map(|(f, z)| (f, z.iter().collect()))
+            .collect()
+    };
     // sort the facets lexicographically: (b, a), i.e. b ascending, then −a descending
     facet_data.sort_by(|(x, _), (y, _)| x[0].cmp(&y[0]).then_with(|| y[1..].cmp(&x[1..])));
     let (facets, facet_gens): (Vec<Vec<Q::Int>>, Vec<Vec<usize>>) = facet_data.into_iter().unzip();
@@ -712,7 +744,7 @@ pub(crate) fn from_inequalities<Q: ExactScalar>(
         h.gens.push(r);
         h.is_ray.push(true);
     }
-    let (mut p, facet_rows) = build(h, limits, progress, Engine::Auto)?;
+    let (mut p, facet_rows) = build(h, limits, progress, Engine::of(limits.algorithm))?;
     // every facet is defined by some input row; facets follow the first such row
     let index: HashMap<&Vec<Q::Int>, usize> =
         facet_rows.iter().enumerate().map(|(k, f)| (f, k)).collect();
@@ -826,7 +858,11 @@ mod tests {
         let hook = |s: &str, d: u64, t: u64| seen.lock().unwrap().push((s.to_string(), d, t));
         let progress = Progress::new(&hook);
         let rows: Vec<Generator<Rational>> = cube().into_iter().map(Generator::Point).collect();
-        let p = Polytope::from_generators_with(&rows, &Limits::default(), &progress).unwrap();
+        let dd_limits = Limits {
+            algorithm: crate::polytope::HullAlgorithm::Dd,
+            ..Limits::default()
+        };
+        let p = Polytope::from_generators_with(&rows, &dd_limits, &progress).unwrap();
         assert_eq!(p.facets().len(), 6);
         // hand: one report before each of the 8 generators is inserted, then 8 of 8
         let dd = |n: u64| (0..=n).map(move |d| (DD_STAGE.to_string(), d, n));
@@ -835,7 +871,7 @@ mod tests {
         // hand: the cube's 6 inequalities plus t ≥ 0 are 7 rows (H→V), then the facets
         // are recomputed from the 8 vertices (V→H)
         let ineqs: Vec<Inequality<Rational>> = p.facets().to_vec();
-        Polytope::from_inequalities_with(&ineqs, &Limits::default(), &progress).unwrap();
+        Polytope::from_inequalities_with(&ineqs, &dd_limits, &progress).unwrap();
         assert_eq!(
             *seen.lock().unwrap(),
             dd(7).chain(dd(8)).collect::<Vec<_>>()

@@ -4,7 +4,8 @@
 //! unbounded with rays). It is built exactly from a V-representation
 //! ([`Polytope::from_generators`], [`Polytope::from_vertices`]) or an H-representation
 //! ([`Polytope::from_inequalities`]) by the double description method over big integers
-//! (see [`dd`]), and carries: its vertices and extreme rays, its facets as primitive
+//! (see [`dd`]) or, from generators, by a randomized incremental hull (see
+//! [`incremental`]; [`HullAlgorithm`] chooses), and carries: its vertices and extreme rays, its facets as primitive
 //! integer inequalities, vertex–facet and ray–facet incidences, the edge graph, vertex
 //! figures and the face lattice.
 //!
@@ -15,6 +16,7 @@ mod bitset;
 pub mod dd;
 mod faces;
 mod hull2d;
+pub mod incremental;
 mod input;
 pub mod triangulation;
 
@@ -158,8 +160,30 @@ pub struct Limits {
     /// cost of one product of the largest entries involved (schoolbook below 64 limbs,
     /// quasi-linear above, plus a constant), `words` the size of an incidence set. The
     /// charges are deterministic (never time-based) and accumulate over the run; on the
-    /// reference machine one unit is about 1–2 ns.
+    /// reference machine one unit is about 1–2 ns. The incremental hull
+    /// ([`HullAlgorithm::Incremental`]) charges the same budget: `D · M` per predicate and
+    /// `D⁴ · M` per new simplex, each before the work.
     pub max_dd_work: u64,
+    /// Which route finds the facets of a V-representation.
+    pub algorithm: HullAlgorithm,
+}
+
+/// The route from generators to facets ([`Limits::algorithm`]). Every route gives the
+/// same [`Polytope`]: the same vertices, rays, facets (in the same order), incidences,
+/// edges and row roles.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum HullAlgorithm {
+    /// Chosen by measurement: the monotone chain for bounded polygons, the incremental
+    /// hull for bounded polytopes in 3D and for bounded polytopes in dimension `d ≥ 4`
+    /// given by at least `16 d` points, the double description otherwise (input with
+    /// rays, dimension 1, few points in high dimension).
+    #[default]
+    Auto,
+    /// The randomized incremental hull ([`incremental`]) for bounded input in dimension 2
+    /// and more; input with rays, and dimension 1, use the double description.
+    Incremental,
+    /// Always the double description ([`dd`]).
+    Dd,
 }
 
 /// The default of [`Limits::max_dd_work`]: `2^33` ≈ 8.6·10⁹ units, about 10–20 s of
@@ -175,6 +199,7 @@ impl Default for Limits {
             max_dim: 32,
             max_dd_rays: 2_000_000,
             max_dd_work: DEFAULT_MAX_DD_WORK,
+            algorithm: HullAlgorithm::Auto,
         }
     }
 }
@@ -393,18 +418,22 @@ impl<Q: ExactScalar> Polytope<Q> {
 
     /// [`Polytope::from_generators`] with explicit limits and a progress sink.
     ///
-    /// A bounded polygon (`d = 2`, points only) is built by an exact monotone chain in
-    /// `O(n log n)` (the result is identical to the double description's; the
-    /// double-description limits do not apply to it). Otherwise the double description
-    /// runs, reporting each inserted row to `progress` under the stage [`dd::DD_STAGE`]
-    /// (`done` of `total` generators), and fails with [`PolytopeError::LimitExceeded`]
-    /// or [`PolytopeError::BudgetExceeded`] when `limits` would be exceeded.
+    /// The route is `limits.algorithm` ([`HullAlgorithm`]); every route gives the same
+    /// result. With [`HullAlgorithm::Auto`], a bounded polygon (`d = 2`, points only) is
+    /// built by an exact monotone chain in `O(n log n)` (the limits do not apply to it);
+    /// bounded polytopes in 3D (and from `16 d` points in `d ≥ 4`) by the randomized
+    /// incremental hull ([`incremental`]), reporting each point to `progress` under
+    /// [`incremental::INCREMENTAL_STAGE`]; otherwise the double description runs,
+    /// reporting each inserted row under the stage [`dd::DD_STAGE`] (`done` of `total`
+    /// generators). Both fail with [`PolytopeError::BudgetExceeded`] (and the double
+    /// description with [`PolytopeError::LimitExceeded`]) when `limits` would be
+    /// exceeded.
     pub fn from_generators_with(
         rows: &[Generator<Q>],
         limits: &Limits,
         progress: &Progress,
     ) -> Result<Self, PolytopeError> {
-        dd::from_generators(rows, limits, progress, dd::Engine::Auto)
+        dd::from_generators(rows, limits, progress, dd::Engine::of(limits.algorithm))
     }
 
     /// The polyhedron `{y : a·y ≤ b for every row}`, exactly. Uses the default [`Limits`]
