@@ -15,7 +15,7 @@
 //! | identity | definition |
 //! |---|---|
 //! | [`HULL_BUILDS`] | the exact hull of the input is computed without error |
-//! | [`HULL_ROUTES_AGREE`] | V input without rays: the incremental hull and the double description give the same vertices, facets (in order), incidences, edges and row roles |
+//! | [`HULL_ROUTES_AGREE`] | the input built with `HullAlgorithm::Dd` and with `HullAlgorithm::Incremental` gives the identical polytope (vertices, facets in order, incidences, edges, row roles) or the same error; input with rays and dimension 1 take the DD on both |
 //! | [`V_H_V_ROUNDTRIP`] | V input: `from_inequalities(facets)` has the same vertex set (exact points) and ray set (primitive directions) |
 //! | [`H_V_H_ROUNDTRIP`] | H input: `from_generators(vertices, rays)` has the same facet set (primitive `(b, a)`) |
 //! | [`EULER_POINCARE`] | bounded: `Σ_{i<d} (−1)^i f_i = 1 − (−1)^d`; unbounded: `Σ_{i<d} (−1)^i f_i + (−1)^d = 0` |
