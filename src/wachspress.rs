@@ -76,8 +76,9 @@ pub struct Wachspress<Q: ExactScalar> {
     /// [`Wachspress::coordinates_f64`]; `None` if a rounded normal entry or coefficient is
     /// not a normal `f64` (then every point takes the `WideF64` route).
     fast: Option<Fast>,
-    /// The integer data of the exact route ([`Wachspress::coordinates`]).
-    int: int::IntEval<Q>,
+    /// The integer data of the exact route ([`Wachspress::coordinates`]); `None` when it
+    /// would be too large (see `wachspress_int::MAX_INT_ENTRIES`).
+    int: Option<int::IntEval<Q>>,
     /// The certified float filter for the location and the rounded slacks of the `f64`
     /// path ([`crate::locate`]); `None` if a facet entry is not exactly an `f64`.
     filter: Option<Filter>,

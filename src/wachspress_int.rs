@@ -318,10 +318,32 @@ fn groups<Q: ExactScalar>(
         .collect()
 }
 
+/// The most facet indices the integer data of one polytope may hold (about 8 MB of them):
+/// beyond, [`IntEval::new`] declines and the generic route evaluates every point.
+pub(super) const MAX_INT_ENTRIES: usize = 1 << 20;
+
 impl<Q: ExactScalar> IntEval<Q> {
-    /// The integer data of the closed form `t`.
-    pub(super) fn new(t: &Terms<Q>) -> IntEval<Q> {
+    /// The integer data of the closed form `t`, or `None` when it would hold more than
+    /// [`MAX_INT_ENTRIES`] facet indices (then every point takes the generic route: the
+    /// integer data keeps, per simplex, the facets of its vertex that are not in it, which
+    /// for polytopes with many facets per vertex, such as the cyclic polytope C(30,6) with
+    /// 374 840 simplices, would take gigabytes).
+    pub(super) fn new(t: &Terms<Q>) -> Option<IntEval<Q>> {
         let m = t.a.len();
+        let entries = |groups: &[Vec<super::Term<Q>>]| -> usize {
+            groups
+                .iter()
+                .map(|ts| {
+                    let mut fs: Vec<usize> = ts.iter().flat_map(|t| t.facets.clone()).collect();
+                    fs.sort_unstable();
+                    fs.dedup();
+                    m + ts.len() * (fs.len() + t.dim)
+                })
+                .fold(0usize, usize::saturating_add)
+        };
+        if entries(&t.vertex_terms).saturating_add(entries(&t.ray_terms)) > MAX_INT_ENTRIES {
+            return None;
+        }
         // D_f: the least positive integer making (a_f, b_f) integral
         let scale: Vec<Q::Int> =
             t.a.iter()
@@ -345,7 +367,7 @@ impl<Q: ExactScalar> IntEval<Q> {
             rays: groups(&t.ray_terms, &scale, m, false),
         };
         let word = big.try_map(&|x: &Big<Q>| x.0.to_i128());
-        IntEval { big, word }
+        Some(IntEval { big, word })
     }
 }
 
@@ -363,12 +385,15 @@ pub(super) enum Found<Q> {
 impl<Q: ExactScalar> Wachspress<Q> {
     /// The integer route at `x` (of the right dimension).
     pub(super) fn coordinates_int(&self, x: &[Q], opts: &Options) -> Found<Q> {
-        if let Some(w) = &self.int.word {
+        let Some(int) = &self.int else {
+            return Found::Generic;
+        };
+        if let Some(w) = &int.word {
             if let Some(f) = eval(w, x, opts) {
                 return f.with(ExactRoute::I128);
             }
         }
-        eval(&self.int.big, x, opts)
+        eval(&int.big, x, opts)
             .expect("big integers never overflow")
             .with(ExactRoute::Big)
     }

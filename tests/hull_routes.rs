@@ -331,3 +331,37 @@ fn progress_and_budget() {
     assert_eq!(tight(10).unwrap_err(), e);
     assert!(matches!(e, PolytopeError::BudgetExceeded { limit: 10, .. }));
 }
+
+/// `Auto` in d ≥ 4 tries the incremental hull within a small budget and falls back to the
+/// double description when the trial runs out: the 8-cube (256 points, far beyond the
+/// trial's reach: its 16 facets of 128 points are triangulated) and 200 points of a 4D grid
+/// (within it) both give the DD's polytope. Expected values by hand: the 8-cube has the 16
+/// facets `±y_k ≤ 1` and all 256 points are vertices.
+#[test]
+fn auto_trial_falls_back_to_the_double_description() {
+    let cube: Vec<Vec<Rational>> = (0..256u32)
+        .map(|m| {
+            (0..8)
+                .map(|k| q(if m >> k & 1 == 1 { 1 } else { -1 }))
+                .collect()
+        })
+        .collect();
+    let rows = points(cube);
+    let auto = build(&rows, HullAlgorithm::Auto).expect("the 8-cube builds");
+    assert_eq!(auto.facets().len(), 16);
+    assert_eq!(auto.vertices().len(), 256);
+    let dd = build(&rows, HullAlgorithm::Dd).expect("the 8-cube builds");
+    assert_eq!(everything(&auto), everything(&dd));
+    let grid: Vec<Vec<Rational>> = (0..200i64)
+        .map(|i| vec![q(i % 5), q(i / 5 % 5), q(i / 25 % 4), q(i / 100)])
+        .collect();
+    let rows = points(grid);
+    let auto = build(&rows, HullAlgorithm::Auto).expect("the grid builds");
+    // the box [0,4]×[0,4]×[0,3]×[0,1]: 8 facets, 16 vertices
+    assert_eq!(auto.facets().len(), 8);
+    assert_eq!(auto.vertices().len(), 16);
+    assert_eq!(
+        everything(&auto),
+        everything(&build(&rows, HullAlgorithm::Dd).expect("the grid builds"))
+    );
+}

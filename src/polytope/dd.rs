@@ -49,9 +49,17 @@ impl Engine {
     }
 }
 
-/// [`HullAlgorithm::Auto`] takes the incremental hull in dimension `d ≥ 4` from
-/// `AUTO_INCREMENTAL_PER_DIM · d` generators on (and always in 3D).
+/// [`HullAlgorithm::Auto`] tries the incremental hull in dimension `d ≥ 4` from
+/// `AUTO_INCREMENTAL_PER_DIM · d` generators on (and always takes it in 3D).
 pub(crate) const AUTO_INCREMENTAL_PER_DIM: usize = 16;
+
+/// The work budget of that trial in `d ≥ 4` (`2^31` units of [`Limits::max_dd_work`], a
+/// quarter of the default; refused trials stopped after 0.2–0.5 s here): beyond it the
+/// double description builds the hull instead. Measured here (release CLI): the
+/// incremental hull is 4× faster than the double description on 400 rational points of
+/// the 4-sphere in R^5 (0.28 s, needing about 2^30 units) and 12×, 100× and 700× slower on
+/// the 6-, 8- and 10-cube (the 10-cube: 284 s and 3.5 GB against 0.4 s).
+pub(crate) const AUTO_TRIAL_WORK: u64 = 1 << 31;
 
 /// A polytope and its homogeneous facet rows `(b, −a)` in facet order.
 type Built<Q> = (Polytope<Q>, Vec<Vec<<Q as ExactScalar>::Int>>);
@@ -430,12 +438,39 @@ fn build<Q: ExactScalar>(
             // wins from a few dozen points on; in 4–8D the double description wins on
             // small degenerate inputs (the 6-cube: 64 points, 12 facets of 32 points) and
             // the incremental hull on many points in general position
-            Engine::Auto => d == 3 || (d >= 4 && ng >= AUTO_INCREMENTAL_PER_DIM * d),
+            Engine::Auto => d == 3,
             Engine::Incremental => d >= 2,
             Engine::Dd => false,
         };
+    // d ≥ 4: the incremental hull is tried first on many points, within a small work budget;
+    // on degenerate input (cubes, grids: their triangulated facets explode, the 10-cube
+    // takes minutes) it stops there and the double description runs instead
+    let trial = bounded
+        && engine == Engine::Auto
+        && d >= 4
+        && ng >= AUTO_INCREMENTAL_PER_DIM * d
+        && limits.max_dd_work > 0;
+    // insertion order: points in lexicographic order, then rays
+    let mut order: Vec<usize> = (0..ng).collect();
+    order.sort_by(|&i, &j| {
+        h.is_ray[i]
+            .cmp(&h.is_ray[j])
+            .then_with(|| h.coords[i].cmp(&h.coords[j]))
+    });
+    let mut tried = None;
+    if trial {
+        let small = Limits {
+            max_dd_work: limits.max_dd_work.min(AUTO_TRIAL_WORK),
+            ..limits.clone()
+        };
+        match incremental::facets(&h.gens, &order, &small, progress) {
+            Ok(f) => tried = Some(f),
+            Err(PolytopeError::BudgetExceeded { .. }) => {}
+            Err(e) => return Err(e),
+        }
+    }
     // the incremental hull finds the rank itself (a greedy basis, the same error)
-    let rank = if incremental {
+    let rank = if incremental || tried.is_some() {
         d + 1
     } else {
         rank_int(&h.gens)
@@ -446,15 +481,10 @@ fn build<Q: ExactScalar>(
             affine_dim: rank.saturating_sub(1),
         });
     }
-    // insertion order: points in lexicographic order, then rays
-    let mut order: Vec<usize> = (0..ng).collect();
-    order.sort_by(|&i, &j| {
-        h.is_ray[i]
-            .cmp(&h.is_ray[j])
-            .then_with(|| h.coords[i].cmp(&h.coords[j]))
-    });
     // the facet rows (b, −a) with the generators tight on each, ascending
-    let mut facet_data: Vec<(Vec<Q::Int>, Vec<usize>)> = if incremental {
+    let mut facet_data: Vec<(Vec<Q::Int>, Vec<usize>)> = if let Some(f) = tried {
+        f
+    } else if incremental {
         incremental::facets(&h.gens, &order, limits, progress)?
     } else if engine == Engine::Auto && d == 2 && bounded {
         // a polygon: O(n log n) by the monotone chain (the rank test above excluded
