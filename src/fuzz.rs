@@ -1518,15 +1518,7 @@ pub fn filter(data: &[u8]) {
     let case = format!("{:?} at {x:?}", p.vertices());
     let flt = Filter::new(p.dim(), p.facets().iter().map(|f| (&f.a[..], &f.b)))
         .unwrap_or_else(|| panic!("integer facets of a small polytope: {case}"));
-    let exact: Vec<Rational> = p
-        .facets()
-        .iter()
-        .map(|f| {
-            f.a.iter()
-                .zip(&x)
-                .fold(f.b.clone(), |s, (a, xi)| s.sub(&a.mul(xi)))
-        })
-        .collect();
+    let exact = slacks(&p, &x);
     match flt.locate(&x) {
         Filtered::Interior(ell) => {
             assert_eq!(ell.len(), exact.len());
