@@ -36,6 +36,42 @@ use crate::polytope::{Generator, Inequality};
 use crate::scalar::ExactScalar;
 use std::cmp::Ordering;
 
+/// The value `p/q` of a short integer `[-]digits` or fraction `[-]digits/digits` (at most
+/// 18 digits in each part, within `max_digits`, `q ≠ 0`) as machine integers, the same
+/// value [`parse_number_with`] gives; `None` for anything else, which that parser then reads
+/// (or rejects with its message).
+fn short_ratio(tok: &str, max_digits: usize) -> Option<(i128, i128)> {
+    fn digits(s: &[u8], max_digits: usize) -> Option<i128> {
+        if s.is_empty() || s.len() > 18 || s.len() > max_digits {
+            return None;
+        }
+        let mut v: i128 = 0;
+        for &b in s {
+            if !b.is_ascii_digit() {
+                return None;
+            }
+            v = v * 10 + i128::from(b - b'0');
+        }
+        Some(v)
+    }
+    let b = tok.as_bytes();
+    let (negative, body) = match b.first()? {
+        b'-' => (true, &b[1..]),
+        _ => (false, b),
+    };
+    let (p, q) = match body.iter().position(|&c| c == b'/') {
+        Some(k) => (
+            digits(&body[..k], max_digits)?,
+            digits(&body[k + 1..], max_digits)?,
+        ),
+        None => (digits(body, max_digits)?, 1),
+    };
+    if q == 0 {
+        return None;
+    }
+    Some((if negative { -p } else { p }, q))
+}
+
 fn is_comment(line: &str) -> bool {
     line.trim_start().starts_with('*')
 }
@@ -376,8 +412,12 @@ pub fn read_cdd_with<Q: ExactScalar>(
                 }
             }
             let entry = entries.len();
-            let x = parse_number_with::<Q>(tok, &limits.number)
-                .map_err(|error| ParseError::at(no, ErrorKind::BadNumber { row, entry, error }))?;
+            let x = match short_ratio(tok, limits.number.max_digits) {
+                Some((p, q)) => Q::from_i128_ratio(p, q),
+                None => parse_number_with::<Q>(tok, &limits.number).map_err(|error| {
+                    ParseError::at(no, ErrorKind::BadNumber { row, entry, error })
+                })?,
+            };
             entries.push(x);
             if entries.len() < n {
                 continue;
