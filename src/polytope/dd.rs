@@ -358,7 +358,11 @@ pub(crate) fn from_generators<Q: ExactScalar>(
     let first = rows.first().ok_or(PolytopeError::Empty)?;
     let d = first.coords().len();
     check_dim(d, limits)?;
-    let mut seen: HashMap<Vec<Q::Int>, usize> = HashMap::new();
+    // a repeated row is reported at its row, before a later row's error (one scan)
+    let dup = |gens: &[Vec<Q::Int>]| {
+        incremental::first_duplicate(gens)
+            .map(|(row, first)| PolytopeError::Duplicate { row, first })
+    };
     let mut h = Homogeneous::<Q> {
         d,
         gens: Vec::with_capacity(rows.len()),
@@ -369,22 +373,17 @@ pub(crate) fn from_generators<Q: ExactScalar>(
     for (row, g) in rows.iter().enumerate() {
         let c = g.coords();
         if c.len() != d {
-            return Err(PolytopeError::WrongLength {
+            return Err(dup(&h.gens).unwrap_or(PolytopeError::WrongLength {
                 row,
                 expected: d,
                 got: c.len(),
-            });
+            }));
         }
         let (hom, coords) = match g {
-            Generator::Point(v) => {
-                let mut x = Vec::with_capacity(d + 1);
-                x.push(Q::one());
-                x.extend(v.iter().cloned());
-                (primitive_integer_vector(&x), v.clone())
-            }
+            Generator::Point(v) => (incremental::point_row(v), v.clone()),
             Generator::Ray(r) => {
                 if r.iter().all(|x| x.is_zero()) {
-                    return Err(PolytopeError::ZeroRay { row });
+                    return Err(dup(&h.gens).unwrap_or(PolytopeError::ZeroRay { row }));
                 }
                 let mut x = Vec::with_capacity(d + 1);
                 x.push(Q::zero());
@@ -394,13 +393,12 @@ pub(crate) fn from_generators<Q: ExactScalar>(
                 (p, dir)
             }
         };
-        if let Some(&first) = seen.get(&hom) {
-            return Err(PolytopeError::Duplicate { row, first });
-        }
-        seen.insert(hom.clone(), row);
         h.gens.push(hom);
         h.coords.push(coords);
         h.is_ray.push(g.is_ray());
+    }
+    if let Some(e) = dup(&h.gens) {
+        return Err(e);
     }
     let n_points = h.is_ray.iter().filter(|&&r| !r).count();
     if n_points == 0 {
@@ -451,12 +449,7 @@ fn build<Q: ExactScalar>(
         && ng >= AUTO_INCREMENTAL_PER_DIM * d
         && limits.max_dd_work > 0;
     // insertion order: points in lexicographic order, then rays
-    let mut order: Vec<usize> = (0..ng).collect();
-    order.sort_by(|&i, &j| {
-        h.is_ray[i]
-            .cmp(&h.is_ray[j])
-            .then_with(|| h.coords[i].cmp(&h.coords[j]))
-    });
+    let order = incremental::lex_order(&h.coords, &h.is_ray);
     let mut tried = None;
     if trial {
         let small = Limits {

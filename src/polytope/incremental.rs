@@ -40,7 +40,7 @@
 use super::{Limits, PolytopeError};
 use crate::linalg::{cofactor_vector_int, rank_int_of};
 use crate::progress::Progress;
-use crate::scalar::{make_primitive, ExactInt};
+use crate::scalar::{make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
 use std::cell::OnceCell;
 use std::cmp::Ordering;
 
@@ -84,7 +84,7 @@ fn int_to_i128<I: ExactInt>(x: &I) -> Option<i128> {
     if x.bit_length() > 126 {
         return None;
     }
-    x.to_string().parse().ok()
+    x.to_i128()
 }
 
 impl<I: ExactInt> Row<I> {
@@ -99,6 +99,14 @@ impl<I: ExactInt> Row<I> {
             big,
             approx,
             limbs,
+        }
+    }
+    /// The row of `v`, without a copy of its big integers when every entry fits in
+    /// `i128` (they are rebuilt on demand).
+    fn of(v: &[I]) -> Self {
+        match v.iter().map(int_to_i128).collect::<Option<Vec<i128>>>() {
+            Some(s) => Self::from_small(s),
+            None => Self::from_big(v.to_vec()),
         }
     }
     fn from_small(v: Vec<i128>) -> Self {
@@ -286,6 +294,114 @@ fn cofactor_any(rows: &[&[i128]]) -> Option<Vec<i128>> {
         });
     }
     Some(out)
+}
+
+/// The insertion order of the hull's generators: the points first, then the rays, each
+/// group in lexicographic order of `coords` (a stable sort: the same permutation as sorting
+/// by `(is_ray, coords)` with the exact order of `Q`).
+///
+/// Each coordinate is compared first by a nearest double, which is exact for a fraction
+/// whose numerator and denominator are below `2^53` (one correctly rounded division) and
+/// comes from [`Scalar::to_f64`](crate::scalar::Scalar::to_f64) (rounding to nearest)
+/// otherwise. Rounding to nearest is monotone, so two different doubles order their
+/// rationals the same way; only equal doubles are compared exactly.
+pub fn lex_order<Q: ExactScalar>(coords: &[Vec<Q>], is_ray: &[bool]) -> Vec<usize> {
+    const EXACT: i128 = 1 << 53;
+    let near = |x: &Q| match x.to_i128_ratio() {
+        Some((n, d)) if n.abs() < EXACT && d < EXACT => n as f64 / d as f64,
+        _ => x.to_f64(),
+    };
+    let d = coords.iter().map(Vec::len).max().unwrap_or(0);
+    // the doubles in one flat array, d per row (NaN pads a short row: compared exactly)
+    let mut approx = vec![f64::NAN; coords.len() * d];
+    for (a, c) in approx.chunks_mut(d.max(1)).zip(coords) {
+        for (y, x) in a.iter_mut().zip(c) {
+            *y = near(x);
+        }
+    }
+    // (is_ray, the first double, index): most comparisons end at the first coordinate
+    let mut keyed: Vec<(bool, f64, usize)> = (0..coords.len())
+        .map(|i| (is_ray[i], approx.get(i * d).copied().unwrap_or(f64::NAN), i))
+        .collect();
+    let exact = |i: usize, j: usize| -> Ordering {
+        let (a, b) = (&approx[i * d..(i + 1) * d], &approx[j * d..(j + 1) * d]);
+        for k in 0..d {
+            let o = match a[k].partial_cmp(&b[k]) {
+                Some(Ordering::Equal) | None => coords[i].get(k).cmp(&coords[j].get(k)),
+                Some(o) => o,
+            };
+            if o != Ordering::Equal {
+                return o;
+            }
+        }
+        Ordering::Equal
+    };
+    keyed.sort_by(|x, y| {
+        x.0.cmp(&y.0).then_with(|| match x.1.partial_cmp(&y.1) {
+            Some(o @ (Ordering::Less | Ordering::Greater)) => o,
+            _ => exact(x.2, y.2),
+        })
+    });
+    keyed.into_iter().map(|(_, _, i)| i).collect()
+}
+
+/// The first row of `rows` equal to an earlier one, as `(row, first)` with `first` the
+/// earliest row equal to it; `None` when the rows are pairwise distinct. (What a scan in
+/// row order with a set of the rows seen so far reports.)
+pub fn first_duplicate<I: ExactInt>(rows: &[Vec<I>]) -> Option<(usize, usize)> {
+    let mut seen: std::collections::HashMap<&[I], usize> =
+        std::collections::HashMap::with_capacity(rows.len());
+    for (row, r) in rows.iter().enumerate() {
+        if let Some(&first) = seen.get(r.as_slice()) {
+            return Some((row, first));
+        }
+        seen.insert(r, row);
+    }
+    None
+}
+
+/// The primitive integer row `(t, t·x)`, `t > 0`, of the point `x` (what
+/// [`primitive_integer_vector`] gives for `(1, x)`), in `i128` when every numerator and
+/// denominator is below `2^62` and nothing overflows, else by big integers.
+pub fn point_row<Q: ExactScalar>(x: &[Q]) -> Vec<Q::Int> {
+    fn gcd(mut a: u128, mut b: u128) -> u128 {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    }
+    const SMALL: i128 = 1 << 62;
+    let fast = || -> Option<Vec<i128>> {
+        let ratios: Vec<(i128, i128)> = x
+            .iter()
+            .map(|v| {
+                v.to_i128_ratio()
+                    .filter(|&(n, d)| n.abs() < SMALL && d < SMALL)
+            })
+            .collect::<Option<_>>()?;
+        // t = lcm of the denominators
+        let mut t: i128 = 1;
+        for &(_, d) in &ratios {
+            t = t.checked_mul(d / gcd(t as u128, d as u128) as i128)?;
+        }
+        let mut row = Vec::with_capacity(x.len() + 1);
+        row.push(t);
+        for &(n, d) in &ratios {
+            row.push(n.checked_mul(t / d)?);
+        }
+        // t is the lcm, so the entries are coprime: gcd(t, t·n_i/d_i) = 1 for all i
+        // (a prime dividing t divides some d_i to its full power in t, and then not n_i·t/d_i)
+        Some(row)
+    };
+    match fast() {
+        Some(row) => row.into_iter().map(Q::Int::from_i128).collect(),
+        None => {
+            let mut h = Vec::with_capacity(x.len() + 1);
+            h.push(Q::one());
+            h.extend(x.iter().cloned());
+            primitive_integer_vector(&h)
+        }
+    }
 }
 
 /// One simplex of the boundary.
@@ -579,7 +695,14 @@ pub(crate) fn facets<I: ExactInt>(
         })
         .collect();
     keyed.sort_by_key(|&(k, _)| k);
-    let order: Vec<usize> = keyed.into_iter().map(|(_, i)| i).collect();
+    let mut order: Vec<usize> = keyed.into_iter().map(|(_, i)| i).collect();
+    let approx: Vec<f64> = gens
+        .iter()
+        .flat_map(|g| g.iter().map(ExactInt::to_f64))
+        .collect();
+    if d == 3 {
+        extremes_first(&approx, &mut order);
+    }
     let mut budget = Budget { spent: 0, limits };
     // the initial simplex: a greedy basis in insertion order
     let mut basis: Vec<usize> = Vec::with_capacity(dd);
@@ -612,11 +735,8 @@ pub(crate) fn facets<I: ExactInt>(
     }
     let mut hull = Hull {
         d,
-        approx: gens
-            .iter()
-            .flat_map(|g| g.iter().map(ExactInt::to_f64))
-            .collect(),
-        gens: gens.iter().map(|g| Row::from_big(g.clone())).collect(),
+        approx,
+        gens: gens.iter().map(|g| Row::of(g)).collect(),
         simplices: Vec::new(),
         free: Vec::new(),
         conflict: vec![NONE; n],
@@ -650,6 +770,47 @@ pub(crate) fn facets<I: ExactInt>(
     }
     progress.report(INCREMENTAL_STAGE, n as u64, n as u64);
     collect(&mut hull)
+}
+
+/// Moves to the front of `order` (3D points, `approx` their rows' doubles, 4 per point) the
+/// points that are extreme, by their doubles, in 14 directions: `±e_i` and `(±1, ±1, ±1)`;
+/// the rest keep their order. Inserted first, they span most of the hull when many points
+/// are inside it (a cube of 8 corners and interior points: the whole hull), and every point
+/// they already contain is then dropped after a few predicates, before the randomized
+/// insertions. Only the order changes (any order gives the same hull); the doubles only
+/// choose.
+fn extremes_first(approx: &[f64], order: &mut Vec<usize>) {
+    let mut dirs: Vec<[f64; 3]> = Vec::with_capacity(14);
+    for i in 0..3 {
+        for s in [1.0, -1.0] {
+            let mut e = [0.0; 3];
+            e[i] = s;
+            dirs.push(e);
+        }
+    }
+    for m in 0..8 {
+        dirs.push([0, 1, 2].map(|i| if m >> i & 1 == 1 { -1.0 } else { 1.0 }));
+    }
+    let mut best = vec![(f64::NEG_INFINITY, usize::MAX); dirs.len()];
+    for &i in order.iter() {
+        let g = &approx[4 * i..4 * i + 4];
+        let x = [g[1] / g[0], g[2] / g[0], g[3] / g[0]];
+        for (b, u) in best.iter_mut().zip(&dirs) {
+            let v = u[0] * x[0] + u[1] * x[1] + u[2] * x[2];
+            if v > b.0 {
+                *b = (v, i);
+            }
+        }
+    }
+    let mut front: Vec<usize> = Vec::with_capacity(dirs.len());
+    for &(_, i) in &best {
+        if i != usize::MAX && !front.contains(&i) {
+            front.push(i);
+        }
+    }
+    order.retain(|i| !front.contains(i));
+    front.append(order);
+    *order = front;
 }
 
 /// Merges the simplices with the same hyperplane into facets and finds every generator
