@@ -153,7 +153,7 @@ fn point(v: &[(i64, i64)]) -> Generator<Rational> {
 #[test]
 fn errors_keep_their_row_order() {
     // by hand: row 2 repeats row 0 (1/2 = 2/4), row 3 has the wrong length
-    let dup_then_short = vec![
+    let dup_then_short = [
         point(&[(1, 2), (0, 1)]),
         point(&[(1, 1), (0, 1)]),
         point(&[(2, 4), (0, 1)]),
@@ -286,7 +286,7 @@ fn cube_with_interior_points_has_the_six_cube_facets() {
         let q: Vec<i64> = (0..3).map(|_| 2 + rng.below(999)).collect();
         let p: Vec<Rational> = q
             .iter()
-            .map(|&q| Rational::from_ratio(rng.below(2 * q as u64 - 1) as i64 - (q - 1), q))
+            .map(|&q| Rational::from_ratio(rng.below(2 * q as u64 - 1) - (q - 1), q))
             .collect();
         if seen.insert(p.clone()) {
             pts.push(p);
