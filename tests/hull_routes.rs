@@ -332,13 +332,34 @@ fn progress_and_budget() {
     assert!(matches!(e, PolytopeError::BudgetExceeded { limit: 10, .. }));
 }
 
-/// `Auto` in d ≥ 4 tries the incremental hull within a small budget and falls back to the
-/// double description when the trial runs out: the 8-cube (256 points, far beyond the
-/// trial's reach: its 16 facets of 128 points are triangulated) and 200 points of a 4D grid
-/// (within it) both give the DD's polytope. Expected values by hand: the 8-cube has the 16
-/// facets `±y_k ≤ 1` and all 256 points are vertices.
+/// The stages `Auto` reported progress under: which route(s) it ran, and its polytope.
+fn auto_route(rows: &[Generator<Rational>]) -> (BTreeSet<String>, Polytope<Rational>) {
+    use std::sync::Mutex;
+    let seen = Mutex::new(BTreeSet::new());
+    let hook = |s: &str, _: u64, _: u64| {
+        seen.lock().unwrap().insert(s.to_string());
+    };
+    let p = Polytope::from_generators_with(rows, &Limits::default(), &Progress::new(&hook))
+        .expect("the input builds");
+    (seen.into_inner().unwrap(), p)
+}
+
+/// `Auto` in d ≥ 4 decides its route before any hull work: input with a crowded hyperplane
+/// goes straight to the double description (no incremental progress at all), points in
+/// general position from `8 d` on take the incremental hull only. Both give the DD's
+/// polytope. Expected values by hand: the 8-cube has the 16 facets `±y_k ≤ 1` and all
+/// 256 points are vertices (128 of them on each coordinate-supporting hyperplane, the
+/// crowding); the 200-point grid is the box `[0,4]×[0,4]×[0,3]×[0,1]` (8 facets, 16
+/// vertices; 40 points on `y_4 = 0`); the 40 points `(t, t², t³, t⁴)`, `t = 1..40`, are
+/// all vertices of the cyclic polytope (every point of the moment curve is), no `d + 1` of
+/// them on a hyperplane (a Vandermonde determinant), so no sampled hyperplane holds more
+/// than 4 of them.
 #[test]
-fn auto_trial_falls_back_to_the_double_description() {
+fn auto_route_is_decided_before_the_work() {
+    use polardual::polytope::dd::DD_STAGE;
+    use polardual::polytope::incremental::INCREMENTAL_STAGE;
+    let dd_only: BTreeSet<String> = [DD_STAGE.to_string()].into();
+    let inc_only: BTreeSet<String> = [INCREMENTAL_STAGE.to_string()].into();
     let cube: Vec<Vec<Rational>> = (0..256u32)
         .map(|m| {
             (0..8)
@@ -347,7 +368,8 @@ fn auto_trial_falls_back_to_the_double_description() {
         })
         .collect();
     let rows = points(cube);
-    let auto = build(&rows, HullAlgorithm::Auto).expect("the 8-cube builds");
+    let (stages, auto) = auto_route(&rows);
+    assert_eq!(stages, dd_only);
     assert_eq!(auto.facets().len(), 16);
     assert_eq!(auto.vertices().len(), 256);
     let dd = build(&rows, HullAlgorithm::Dd).expect("the 8-cube builds");
@@ -356,12 +378,26 @@ fn auto_trial_falls_back_to_the_double_description() {
         .map(|i| vec![q(i % 5), q(i / 5 % 5), q(i / 25 % 4), q(i / 100)])
         .collect();
     let rows = points(grid);
-    let auto = build(&rows, HullAlgorithm::Auto).expect("the grid builds");
-    // the box [0,4]×[0,4]×[0,3]×[0,1]: 8 facets, 16 vertices
+    let (stages, auto) = auto_route(&rows);
+    assert_eq!(stages, dd_only);
     assert_eq!(auto.facets().len(), 8);
     assert_eq!(auto.vertices().len(), 16);
     assert_eq!(
         everything(&auto),
         everything(&build(&rows, HullAlgorithm::Dd).expect("the grid builds"))
     );
+    let cyclic: Vec<Vec<Rational>> = (1..=40i64)
+        .map(|t| (1..=4).map(|k| q(t.pow(k))).collect())
+        .collect();
+    let rows = points(cyclic);
+    let (stages, auto) = auto_route(&rows);
+    assert_eq!(stages, inc_only);
+    assert_eq!(auto.vertices().len(), 40);
+    assert_eq!(
+        everything(&auto),
+        everything(&build(&rows, HullAlgorithm::Dd).expect("C(40,4) builds"))
+    );
+    // below 8 d points the double description runs: the first 31 of them
+    let (stages, _) = auto_route(&rows[..31]);
+    assert_eq!(stages, dd_only);
 }

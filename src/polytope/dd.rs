@@ -49,17 +49,95 @@ impl Engine {
     }
 }
 
-/// [`HullAlgorithm::Auto`] tries the incremental hull in dimension `d ≥ 4` from
-/// `AUTO_INCREMENTAL_PER_DIM · d` generators on (and always takes it in 3D).
-pub(crate) const AUTO_INCREMENTAL_PER_DIM: usize = 16;
+/// The number of generators from which [`HullAlgorithm::Auto`] takes the incremental hull
+/// in dimension `d ≥ 4` (it always does in 3D), unless the input is [`crowded`]: `8 d` up
+/// to 6D, `16 d` above. Measured here (release CLI, whole process, rational sphere points
+/// and cyclic polytopes, same run): the incremental hull is as fast as the double
+/// description at about `7 d`–`8 d` points in 4–6D (sphere5_40 0.048 s against 0.049 s,
+/// sphere6_48 0.22 against 0.24) and 1.5–6× faster beyond (cyclic_60_4, sphere6_70,
+/// cyclic_60_5); in 7D and 8D the crossover lies higher (sphere7_56: 2.8 s against 1.5 s,
+/// sphere7_80: 6.4 s against 13 s; cyclic_30_8: 7.2 s against 2.6 s).
+pub(crate) fn auto_incremental_from(d: usize) -> usize {
+    if d <= 6 {
+        8 * d
+    } else {
+        16 * d
+    }
+}
 
-/// The work budget of that trial in `d ≥ 4` (`2^31` units of [`Limits::max_dd_work`], a
-/// quarter of the default; refused trials stopped after 0.2–0.5 s here): beyond it the
-/// double description builds the hull instead. Measured here (release CLI): the
-/// incremental hull is 4× faster than the double description on 400 rational points of
-/// the 4-sphere in R^5 (0.28 s, needing about 2^30 units) and 12×, 100× and 700× slower on
-/// the 6-, 8- and 10-cube (the 10-cube: 284 s and 3.5 GB against 0.4 s).
-pub(crate) const AUTO_TRIAL_WORK: u64 = 1 << 31;
+/// A sampled hyperplane holding `AUTO_CROWDED_PER_DIM · d` input points or more makes
+/// [`HullAlgorithm::Auto`] take the double description in `d ≥ 4` (see [`crowded`]).
+pub(crate) const AUTO_CROWDED_PER_DIM: usize = 2;
+
+/// Whether a cheap sample of hyperplanes holds at least `AUTO_CROWDED_PER_DIM · d` of the
+/// points `gens` (homogeneous `(t, t·v)`, `coords` the `v`): the supporting hyperplanes
+/// `x_i = min` and `x_i = max` of every coordinate, and the `d + 1` hyperplanes of the
+/// simplex of a greedy basis in `order`. Exact, `O(n d²)` integer operations, decided
+/// before any hull work.
+///
+/// Points in general position put one point on each axis-supporting hyperplane and `d` on
+/// each simplex hyperplane. Degenerate input (cubes, grids, cross-polytopes, lattice
+/// polytopes) crowds them: the incremental hull then triangulates facets of many points
+/// (the 8-cube: 16 facets of 128 points, 2.4 s against 0.04 s by the double description;
+/// the 10-cube 284 s and 3.5 GB against 0.4 s), while the double description keeps each
+/// facet as one ray. Input of rank below `d + 1` counts as crowded (the double
+/// description then reports the rank).
+pub(crate) fn crowded<Q: ExactScalar>(
+    gens: &[Vec<Q::Int>],
+    coords: &[Vec<Q>],
+    order: &[usize],
+) -> bool {
+    let dd = gens.first().map_or(0, Vec::len);
+    let d = dd.saturating_sub(1);
+    let limit = AUTO_CROWDED_PER_DIM * d;
+    // the faces in the coordinate directions: the points attaining each extreme value
+    for i in 0..d {
+        let (mut lo, mut hi) = (&coords[0][i], &coords[0][i]);
+        let (mut n_lo, mut n_hi) = (0usize, 0usize);
+        for c in coords {
+            let x = &c[i];
+            match x.cmp(lo) {
+                Ordering::Less => (lo, n_lo) = (x, 1),
+                Ordering::Equal => n_lo += 1,
+                Ordering::Greater => {}
+            }
+            match x.cmp(hi) {
+                Ordering::Greater => (hi, n_hi) = (x, 1),
+                Ordering::Equal => n_hi += 1,
+                Ordering::Less => {}
+            }
+        }
+        if n_lo >= limit || n_hi >= limit {
+            return true;
+        }
+    }
+    // the hyperplanes of a simplex: a greedy basis in `order`
+    let mut basis: Vec<usize> = Vec::with_capacity(dd);
+    for &i in order {
+        if basis.len() == dd {
+            break;
+        }
+        basis.push(i);
+        if rank_int_of(gens, basis.iter().copied()) < basis.len() {
+            basis.pop();
+        }
+    }
+    if basis.len() < dd {
+        return true;
+    }
+    (0..dd).any(|j| {
+        let others: Vec<&Vec<Q::Int>> = (0..dd)
+            .filter(|&k| k != j)
+            .map(|k| &gens[basis[k]])
+            .collect();
+        let h = cofactor_vector_int(&others);
+        let mut on = 0usize;
+        gens.iter().any(|g| {
+            on += usize::from(dot(&h, g).is_zero());
+            on >= limit
+        })
+    })
+}
 
 /// A polytope and its homogeneous facet rows `(b, −a)` in facet order.
 type Built<Q> = (Polytope<Q>, Vec<Vec<<Q as ExactScalar>::Int>>);
@@ -442,14 +520,6 @@ fn build<Q: ExactScalar>(
             Engine::Incremental => d >= 2,
             Engine::Dd => false,
         };
-    // d ≥ 4: the incremental hull is tried first on many points, within a small work budget;
-    // on degenerate input (cubes, grids: their triangulated facets explode, the 10-cube
-    // takes minutes) it stops there and the double description runs instead
-    let trial = bounded
-        && engine == Engine::Auto
-        && d >= 4
-        && ng >= AUTO_INCREMENTAL_PER_DIM * d
-        && limits.max_dd_work > 0;
     // insertion order: points in lexicographic order, then rays
     let mut order: Vec<usize> = (0..ng).collect();
     order.sort_by(|&i, &j| {
@@ -457,13 +527,18 @@ fn build<Q: ExactScalar>(
             .cmp(&h.is_ray[j])
             .then_with(|| h.coords[i].cmp(&h.coords[j]))
     });
+    // d ≥ 4: the incremental hull on many points unless a sampled hyperplane is crowded
+    // (degenerate input: cubes, grids; their triangulated facets explode), decided before
+    // any hull work; if it runs out of budget, the double description gets the whole budget
+    // again, so Auto refuses exactly what the double description refuses
     let mut tried = None;
-    if trial {
-        let small = Limits {
-            max_dd_work: limits.max_dd_work.min(AUTO_TRIAL_WORK),
-            ..limits.clone()
-        };
-        match incremental::facets(&h.gens, &order, &small, progress) {
+    if bounded
+        && engine == Engine::Auto
+        && d >= 4
+        && ng >= auto_incremental_from(d)
+        && !crowded(&h.gens, &h.coords, &order)
+    {
+        match incremental::facets(&h.gens, &order, limits, progress) {
             Ok(f) => tried = Some(f),
             Err(PolytopeError::BudgetExceeded { .. }) => {}
             Err(e) => return Err(e),

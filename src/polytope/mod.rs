@@ -175,8 +175,11 @@ pub struct Limits {
 pub enum HullAlgorithm {
     /// Chosen by measurement: the monotone chain for bounded polygons, the incremental
     /// hull for bounded polytopes in 3D and for bounded polytopes in dimension `d ≥ 4`
-    /// given by at least `16 d` points, the double description otherwise (input with
-    /// rays, dimension 1, few points in high dimension).
+    /// given by at least `8 d` points (`16 d` from 7D on) that no sampled hyperplane
+    /// crowds (an exact test before the work: degenerate input such as cubes and grids
+    /// goes to the double description), the double description otherwise (input with
+    /// rays, dimension 1, few points in high dimension, and input the incremental hull
+    /// runs out of budget on).
     #[default]
     Auto,
     /// The randomized incremental hull ([`incremental`]) for bounded input in dimension 2
@@ -421,8 +424,8 @@ impl<Q: ExactScalar> Polytope<Q> {
     /// The route is `limits.algorithm` ([`HullAlgorithm`]); every route gives the same
     /// result. With [`HullAlgorithm::Auto`], a bounded polygon (`d = 2`, points only) is
     /// built by an exact monotone chain in `O(n log n)` (the limits do not apply to it);
-    /// bounded polytopes in 3D (and from `16 d` points in `d ≥ 4`) by the randomized
-    /// incremental hull ([`incremental`]), reporting each point to `progress` under
+    /// bounded polytopes in 3D (and in `d ≥ 4` as described at [`HullAlgorithm::Auto`]) by
+    /// the randomized incremental hull ([`incremental`]), reporting each point to `progress` under
     /// [`incremental::INCREMENTAL_STAGE`]; otherwise the double description runs,
     /// reporting each inserted row under the stage [`dd::DD_STAGE`] (`done` of `total`
     /// generators). Both fail with [`PolytopeError::BudgetExceeded`] (and the double
