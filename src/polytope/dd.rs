@@ -249,6 +249,12 @@ fn extreme_rays_with_incidence<I: ExactInt>(
     let dd64 = dd as u64;
     // the rank test of adjacency eliminates rows of `a`: its products are of their size
     let a_limbs = a.iter().map(|r| limbs(r)).max().unwrap_or(1);
+    // the rows modulo a prime (when every entry fits an i128), for a proof of adjacency
+    // without big integers (see `rank_mod_p`)
+    let a_mod: Option<Vec<Vec<u64>>> = a
+        .iter()
+        .map(|r| r.iter().map(|x| x.to_i128().map(residue)).collect())
+        .collect();
     let mut spent = 0u64;
     for (done, &i) in order.iter().enumerate() {
         progress.report(DD_STAGE, done as u64, m as u64);
@@ -340,7 +346,12 @@ fn extreme_rays_with_incidence<I: ExactInt>(
             for (n, c) in candidates(p) {
                 let common = zeros[p].and(&zeros[n]);
                 let adjacent = if by_rank(c) {
-                    rank_int_of(a, common.iter()) + 2 == dd
+                    // rank mod p ≤ rank ≤ D − 2 (p and n span a plane of the common
+                    // rows' kernel): D − 2 mod p proves it, otherwise the exact rank decides
+                    a_mod
+                        .as_ref()
+                        .is_some_and(|am| rank_mod_p(am, common.iter(), dd) + 2 == dd)
+                        || rank_int_of(a, common.iter()) + 2 == dd
                 } else {
                     (0..rays.len()).all(|k| k == p || k == n || !common.is_subset(&zeros[k]))
                 };
@@ -399,6 +410,68 @@ fn extreme_rays_with_incidence<I: ExactInt>(
     }
     progress.report(DD_STAGE, m as u64, m as u64);
     Ok((rays, zeros))
+}
+
+/// The Mersenne prime `2^61 − 1`, the modulus of [`rank_mod_p`].
+const RANK_PRIME: u64 = (1 << 61) - 1;
+
+/// `x mod RANK_PRIME` in `0..RANK_PRIME`.
+fn residue(x: i128) -> u64 {
+    x.rem_euclid(i128::from(RANK_PRIME)) as u64
+}
+
+/// `a · b mod RANK_PRIME`.
+fn mul_mod(a: u64, b: u64) -> u64 {
+    (u128::from(a) * u128::from(b) % u128::from(RANK_PRIME)) as u64
+}
+
+/// `a^-1 mod RANK_PRIME` for `a ≠ 0` (Fermat: `a^(p−2)`).
+fn inv_mod(a: u64) -> u64 {
+    let (mut r, mut b, mut e) = (1u64, a, RANK_PRIME - 2);
+    while e > 0 {
+        if e & 1 == 1 {
+            r = mul_mod(r, b);
+        }
+        b = mul_mod(b, b);
+        e >>= 1;
+    }
+    r
+}
+
+/// The rank over `Z/p` (`p =` [`RANK_PRIME`]) of the rows `sel` of `m` (residues, `cols`
+/// columns), by Gaussian elimination. Never above the rank over `Q` (a nonzero minor mod
+/// `p` is a nonzero integer minor), so it proves a lower bound on the rational rank.
+fn rank_mod_p(m: &[Vec<u64>], sel: impl IntoIterator<Item = usize>, cols: usize) -> usize {
+    let mut rows: Vec<Vec<u64>> = sel.into_iter().map(|i| m[i].clone()).collect();
+    let mut rank = 0;
+    for c in 0..cols {
+        let Some(piv) = (rank..rows.len()).find(|&r| rows[r][c] != 0) else {
+            continue;
+        };
+        rows.swap(rank, piv);
+        let inv = inv_mod(rows[rank][c]);
+        let (top, rest) = rows.split_at_mut(rank + 1);
+        let prow = &top[rank];
+        for row in rest {
+            if row[c] != 0 {
+                let f = mul_mod(row[c], inv);
+                for k in c..cols {
+                    // row[k] −= f · prow[k]
+                    let t = mul_mod(f, prow[k]);
+                    row[k] = if row[k] >= t {
+                        row[k] - t
+                    } else {
+                        row[k] + RANK_PRIME - t
+                    };
+                }
+            }
+        }
+        rank += 1;
+        if rank == rows.len() {
+            break;
+        }
+    }
+    rank
 }
 
 /// The homogeneous generators of a polyhedron, as given or derived.
@@ -1037,5 +1110,29 @@ mod tests {
             e.sort();
             e
         });
+    }
+
+    /// The modular rank is a lower bound of the rational rank, equal on small entries.
+    /// By hand: `(1,2,3), (2,4,6)` are parallel (rank 1); `e1, e2, e1 + e2` span a plane
+    /// (rank 2); `(1,0,0), (0,1,0), (0,0,1)` rank 3; the row `(p, 0, 0)` is nonzero over Q
+    /// (rank 1) but zero mod p (rank 0); residues of negative entries are `p − |x|`.
+    #[test]
+    fn rank_mod_p_is_a_lower_bound() {
+        let p = i128::from(RANK_PRIME);
+        let res = |rows: &[&[i128]]| -> Vec<Vec<u64>> {
+            rows.iter()
+                .map(|r| r.iter().map(|&x| residue(x)).collect())
+                .collect()
+        };
+        assert_eq!(rank_mod_p(&res(&[&[1, 2, 3], &[2, 4, 6]]), 0..2, 3), 1);
+        let plane = res(&[&[1, 0, 0], &[0, 1, 0], &[1, 1, 0]]);
+        assert_eq!(rank_mod_p(&plane, 0..3, 3), 2);
+        assert_eq!(rank_mod_p(&plane, [0, 2], 3), 2);
+        let id = res(&[&[1, 0, 0], &[0, 1, 0], &[0, 0, 1]]);
+        assert_eq!(rank_mod_p(&id, 0..3, 3), 3);
+        assert_eq!(rank_mod_p(&res(&[&[p, 0, 0]]), 0..1, 3), 0);
+        assert_eq!(residue(-1), RANK_PRIME - 1);
+        assert_eq!(rank_mod_p(&res(&[&[-1, 1], &[1, -1]]), 0..2, 2), 1);
+        assert_eq!(mul_mod(inv_mod(12345), 12345), 1);
     }
 }
