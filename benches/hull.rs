@@ -153,5 +153,59 @@ fn routes(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, hull, face_lattice, routes);
+/// `HullAlgorithm::Auto` in 4–8D against both routes, same run: the route decision made
+/// before the work (the 7- and 8-cube: crowded, straight to the double description; it
+/// used to spend a budgeted incremental trial first) and the double description's
+/// adjacency test on cyclic polytopes, the points `(t, t², …, t^d)`, `t = 1..n` (C(60,4)
+/// now takes the incremental hull).
+fn auto_hd(c: &mut Criterion) {
+    use polardual::polytope::{HullAlgorithm, Limits};
+    use polardual::progress::Progress;
+    let build = |rows: &[Generator<Rational>], algorithm| {
+        let limits = Limits {
+            algorithm,
+            ..Limits::default()
+        };
+        Polytope::from_generators_with(rows, &limits, &Progress::none()).unwrap()
+    };
+    let cube = |d: u32| -> Vec<Generator<Rational>> {
+        (0..1u32 << d)
+            .map(|m| {
+                Generator::Point(
+                    (0..d)
+                        .map(|k| Rational::from_i64(if m >> k & 1 == 1 { 1 } else { -1 }))
+                        .collect(),
+                )
+            })
+            .collect()
+    };
+    let cyclic = |n: i64, d: u32| -> Vec<Generator<Rational>> {
+        (1..=n)
+            .map(|t| Generator::Point((1..=d).map(|k| Rational::from_i64(t.pow(k))).collect()))
+            .collect()
+    };
+    let mut g = c.benchmark_group("auto_hd");
+    g.sample_size(10).measurement_time(Duration::from_secs(3));
+    let inputs = [
+        ("cube7".to_string(), cube(7)),
+        ("cube8".to_string(), cube(8)),
+        ("cyclic_60_4".to_string(), cyclic(60, 4)),
+        ("cyclic_20_6".to_string(), cyclic(20, 6)),
+        ("cyclic_18_8".to_string(), cyclic(18, 8)),
+    ];
+    for (name, rows) in &inputs {
+        for (route, a) in [
+            ("auto", HullAlgorithm::Auto),
+            ("dd", HullAlgorithm::Dd),
+            ("incremental", HullAlgorithm::Incremental),
+        ] {
+            g.bench_function(format!("{name}/{route}"), |b| {
+                b.iter(|| build(black_box(rows), a))
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, hull, face_lattice, routes, auto_hd);
 criterion_main!(benches);
