@@ -49,17 +49,95 @@ impl Engine {
     }
 }
 
-/// [`HullAlgorithm::Auto`] tries the incremental hull in dimension `d ≥ 4` from
-/// `AUTO_INCREMENTAL_PER_DIM · d` generators on (and always takes it in 3D).
-pub(crate) const AUTO_INCREMENTAL_PER_DIM: usize = 16;
+/// The number of generators from which [`HullAlgorithm::Auto`] takes the incremental hull
+/// in dimension `d ≥ 4` (it always does in 3D), unless the input is [`crowded`]: `8 d` up
+/// to 6D, `16 d` above. Measured here (release CLI, whole process, rational sphere points
+/// and cyclic polytopes, same run): the incremental hull is as fast as the double
+/// description at about `7 d`–`8 d` points in 4–6D (sphere5_40 0.048 s against 0.049 s,
+/// sphere6_48 0.22 against 0.24) and 1.5–6× faster beyond (cyclic_60_4, sphere6_70,
+/// cyclic_60_5); in 7D and 8D the crossover lies higher (sphere7_56: 2.8 s against 1.5 s,
+/// sphere7_80: 6.4 s against 13 s; cyclic_30_8: 7.2 s against 2.6 s).
+pub(crate) fn auto_incremental_from(d: usize) -> usize {
+    if d <= 6 {
+        8 * d
+    } else {
+        16 * d
+    }
+}
 
-/// The work budget of that trial in `d ≥ 4` (`2^31` units of [`Limits::max_dd_work`], a
-/// quarter of the default; refused trials stopped after 0.2–0.5 s here): beyond it the
-/// double description builds the hull instead. Measured here (release CLI): the
-/// incremental hull is 4× faster than the double description on 400 rational points of
-/// the 4-sphere in R^5 (0.28 s, needing about 2^30 units) and 12×, 100× and 700× slower on
-/// the 6-, 8- and 10-cube (the 10-cube: 284 s and 3.5 GB against 0.4 s).
-pub(crate) const AUTO_TRIAL_WORK: u64 = 1 << 31;
+/// A sampled hyperplane holding `AUTO_CROWDED_PER_DIM · d` input points or more makes
+/// [`HullAlgorithm::Auto`] take the double description in `d ≥ 4` (see [`crowded`]).
+pub(crate) const AUTO_CROWDED_PER_DIM: usize = 2;
+
+/// Whether a cheap sample of hyperplanes holds at least `AUTO_CROWDED_PER_DIM · d` of the
+/// points `gens` (homogeneous `(t, t·v)`, `coords` the `v`): the supporting hyperplanes
+/// `x_i = min` and `x_i = max` of every coordinate, and the `d + 1` hyperplanes of the
+/// simplex of a greedy basis in `order`. Exact, `O(n d²)` integer operations, decided
+/// before any hull work.
+///
+/// Points in general position put one point on each axis-supporting hyperplane and `d` on
+/// each simplex hyperplane. Degenerate input (cubes, grids, cross-polytopes, lattice
+/// polytopes) crowds them: the incremental hull then triangulates facets of many points
+/// (the 8-cube: 16 facets of 128 points, 2.4 s against 0.04 s by the double description;
+/// the 10-cube 284 s and 3.5 GB against 0.4 s), while the double description keeps each
+/// facet as one ray. Input of rank below `d + 1` counts as crowded (the double
+/// description then reports the rank).
+pub(crate) fn crowded<Q: ExactScalar>(
+    gens: &[Vec<Q::Int>],
+    coords: &[Vec<Q>],
+    order: &[usize],
+) -> bool {
+    let dd = gens.first().map_or(0, Vec::len);
+    let d = dd.saturating_sub(1);
+    let limit = AUTO_CROWDED_PER_DIM * d;
+    // the faces in the coordinate directions: the points attaining each extreme value
+    for i in 0..d {
+        let (mut lo, mut hi) = (&coords[0][i], &coords[0][i]);
+        let (mut n_lo, mut n_hi) = (0usize, 0usize);
+        for c in coords {
+            let x = &c[i];
+            match x.cmp(lo) {
+                Ordering::Less => (lo, n_lo) = (x, 1),
+                Ordering::Equal => n_lo += 1,
+                Ordering::Greater => {}
+            }
+            match x.cmp(hi) {
+                Ordering::Greater => (hi, n_hi) = (x, 1),
+                Ordering::Equal => n_hi += 1,
+                Ordering::Less => {}
+            }
+        }
+        if n_lo >= limit || n_hi >= limit {
+            return true;
+        }
+    }
+    // the hyperplanes of a simplex: a greedy basis in `order`
+    let mut basis: Vec<usize> = Vec::with_capacity(dd);
+    for &i in order {
+        if basis.len() == dd {
+            break;
+        }
+        basis.push(i);
+        if rank_int_of(gens, basis.iter().copied()) < basis.len() {
+            basis.pop();
+        }
+    }
+    if basis.len() < dd {
+        return true;
+    }
+    (0..dd).any(|j| {
+        let others: Vec<&Vec<Q::Int>> = (0..dd)
+            .filter(|&k| k != j)
+            .map(|k| &gens[basis[k]])
+            .collect();
+        let h = cofactor_vector_int(&others);
+        let mut on = 0usize;
+        gens.iter().any(|g| {
+            on += usize::from(dot(&h, g).is_zero());
+            on >= limit
+        })
+    })
+}
 
 /// A polytope and its homogeneous facet rows `(b, −a)` in facet order.
 type Built<Q> = (Polytope<Q>, Vec<Vec<<Q as ExactScalar>::Int>>);
@@ -171,6 +249,12 @@ fn extreme_rays_with_incidence<I: ExactInt>(
     let dd64 = dd as u64;
     // the rank test of adjacency eliminates rows of `a`: its products are of their size
     let a_limbs = a.iter().map(|r| limbs(r)).max().unwrap_or(1);
+    // the rows modulo a prime (when every entry fits an i128), for a proof of adjacency
+    // without big integers (see `rank_mod_p`)
+    let a_mod: Option<Vec<Vec<u64>>> = a
+        .iter()
+        .map(|r| r.iter().map(|x| x.to_i128().map(residue)).collect())
+        .collect();
     let mut spent = 0u64;
     for (done, &i) in order.iter().enumerate() {
         progress.report(DD_STAGE, done as u64, m as u64);
@@ -262,7 +346,12 @@ fn extreme_rays_with_incidence<I: ExactInt>(
             for (n, c) in candidates(p) {
                 let common = zeros[p].and(&zeros[n]);
                 let adjacent = if by_rank(c) {
-                    rank_int_of(a, common.iter()) + 2 == dd
+                    // rank mod p ≤ rank ≤ D − 2 (p and n span a plane of the common
+                    // rows' kernel): D − 2 mod p proves it, otherwise the exact rank decides
+                    a_mod
+                        .as_ref()
+                        .is_some_and(|am| rank_mod_p(am, common.iter(), dd) + 2 == dd)
+                        || rank_int_of(a, common.iter()) + 2 == dd
                 } else {
                     (0..rays.len()).all(|k| k == p || k == n || !common.is_subset(&zeros[k]))
                 };
@@ -321,6 +410,68 @@ fn extreme_rays_with_incidence<I: ExactInt>(
     }
     progress.report(DD_STAGE, m as u64, m as u64);
     Ok((rays, zeros))
+}
+
+/// The Mersenne prime `2^61 − 1`, the modulus of [`rank_mod_p`].
+const RANK_PRIME: u64 = (1 << 61) - 1;
+
+/// `x mod RANK_PRIME` in `0..RANK_PRIME`.
+fn residue(x: i128) -> u64 {
+    x.rem_euclid(i128::from(RANK_PRIME)) as u64
+}
+
+/// `a · b mod RANK_PRIME`.
+fn mul_mod(a: u64, b: u64) -> u64 {
+    (u128::from(a) * u128::from(b) % u128::from(RANK_PRIME)) as u64
+}
+
+/// `a^-1 mod RANK_PRIME` for `a ≠ 0` (Fermat: `a^(p−2)`).
+fn inv_mod(a: u64) -> u64 {
+    let (mut r, mut b, mut e) = (1u64, a, RANK_PRIME - 2);
+    while e > 0 {
+        if e & 1 == 1 {
+            r = mul_mod(r, b);
+        }
+        b = mul_mod(b, b);
+        e >>= 1;
+    }
+    r
+}
+
+/// The rank over `Z/p` (`p =` [`RANK_PRIME`]) of the rows `sel` of `m` (residues, `cols`
+/// columns), by Gaussian elimination. Never above the rank over `Q` (a nonzero minor mod
+/// `p` is a nonzero integer minor), so it proves a lower bound on the rational rank.
+fn rank_mod_p(m: &[Vec<u64>], sel: impl IntoIterator<Item = usize>, cols: usize) -> usize {
+    let mut rows: Vec<Vec<u64>> = sel.into_iter().map(|i| m[i].clone()).collect();
+    let mut rank = 0;
+    for c in 0..cols {
+        let Some(piv) = (rank..rows.len()).find(|&r| rows[r][c] != 0) else {
+            continue;
+        };
+        rows.swap(rank, piv);
+        let inv = inv_mod(rows[rank][c]);
+        let (top, rest) = rows.split_at_mut(rank + 1);
+        let prow = &top[rank];
+        for row in rest {
+            if row[c] != 0 {
+                let f = mul_mod(row[c], inv);
+                for k in c..cols {
+                    // row[k] −= f · prow[k]
+                    let t = mul_mod(f, prow[k]);
+                    row[k] = if row[k] >= t {
+                        row[k] - t
+                    } else {
+                        row[k] + RANK_PRIME - t
+                    };
+                }
+            }
+        }
+        rank += 1;
+        if rank == rows.len() {
+            break;
+        }
+    }
+    rank
 }
 
 /// The homogeneous generators of a polyhedron, as given or derived.
@@ -440,23 +591,20 @@ fn build<Q: ExactScalar>(
             Engine::Incremental => d >= 2,
             Engine::Dd => false,
         };
-    // d ≥ 4: the incremental hull is tried first on many points, within a small work budget;
-    // on degenerate input (cubes, grids: their triangulated facets explode, the 10-cube
-    // takes minutes) it stops there and the double description runs instead
-    let trial = bounded
-        && engine == Engine::Auto
-        && d >= 4
-        && ng >= AUTO_INCREMENTAL_PER_DIM * d
-        && limits.max_dd_work > 0;
     // insertion order: points in lexicographic order, then rays
     let order = incremental::lex_order(&h.coords, &h.is_ray);
+    // d ≥ 4: the incremental hull on many points unless a sampled hyperplane is crowded
+    // (degenerate input: cubes, grids; their triangulated facets explode), decided before
+    // any hull work; if it runs out of budget, the double description gets the whole budget
+    // again, so Auto refuses exactly what the double description refuses
     let mut tried = None;
-    if trial {
-        let small = Limits {
-            max_dd_work: limits.max_dd_work.min(AUTO_TRIAL_WORK),
-            ..limits.clone()
-        };
-        match incremental::facets(&h.gens, &order, &small, progress) {
+    if bounded
+        && engine == Engine::Auto
+        && d >= 4
+        && ng >= auto_incremental_from(d)
+        && !crowded(&h.gens, &h.coords, &order)
+    {
+        match incremental::facets(&h.gens, &order, limits, progress) {
             Ok(f) => tried = Some(f),
             Err(PolytopeError::BudgetExceeded { .. }) => {}
             Err(e) => return Err(e),
@@ -955,5 +1103,29 @@ mod tests {
             e.sort();
             e
         });
+    }
+
+    /// The modular rank is a lower bound of the rational rank, equal on small entries.
+    /// By hand: `(1,2,3), (2,4,6)` are parallel (rank 1); `e1, e2, e1 + e2` span a plane
+    /// (rank 2); `(1,0,0), (0,1,0), (0,0,1)` rank 3; the row `(p, 0, 0)` is nonzero over Q
+    /// (rank 1) but zero mod p (rank 0); residues of negative entries are `p − |x|`.
+    #[test]
+    fn rank_mod_p_is_a_lower_bound() {
+        let p = i128::from(RANK_PRIME);
+        let res = |rows: &[&[i128]]| -> Vec<Vec<u64>> {
+            rows.iter()
+                .map(|r| r.iter().map(|&x| residue(x)).collect())
+                .collect()
+        };
+        assert_eq!(rank_mod_p(&res(&[&[1, 2, 3], &[2, 4, 6]]), 0..2, 3), 1);
+        let plane = res(&[&[1, 0, 0], &[0, 1, 0], &[1, 1, 0]]);
+        assert_eq!(rank_mod_p(&plane, 0..3, 3), 2);
+        assert_eq!(rank_mod_p(&plane, [0, 2], 3), 2);
+        let id = res(&[&[1, 0, 0], &[0, 1, 0], &[0, 0, 1]]);
+        assert_eq!(rank_mod_p(&id, 0..3, 3), 3);
+        assert_eq!(rank_mod_p(&res(&[&[p, 0, 0]]), 0..1, 3), 0);
+        assert_eq!(residue(-1), RANK_PRIME - 1);
+        assert_eq!(rank_mod_p(&res(&[&[-1, 1], &[1, -1]]), 0..2, 2), 1);
+        assert_eq!(mul_mod(inv_mod(12345), 12345), 1);
     }
 }
