@@ -396,8 +396,7 @@ pub fn inertia_certificate<Q: ExactScalar>(m: &SymmetricMatrix<Q>) -> InertiaCer
 
 /// The elimination of [`inertia_certificate`] over any [`Scalar`]. Over `f64` it is an
 /// unpivoted sparse `L D Lᵀ` in minimum-degree order, backward stable for positive
-/// definite matrices (used as the numerical guide of [`crate::linalg::schur`]); its
-/// inertia is only meaningful over an exact field.
+/// definite matrices; its inertia is only meaningful over an exact field.
 pub(crate) fn factor<Q: Scalar>(m: &SymmetricMatrix<Q>) -> InertiaCertificate<Q> {
     let n = m.n();
     let mut rows: Vec<BTreeMap<usize, Q>> =

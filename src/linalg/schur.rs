@@ -36,16 +36,24 @@
 //! `proofs/notes/cdv-inertia.md` has the argument in full.
 
 use crate::linalg::det;
-use crate::linalg::inertia::{
-    factor, inertia, Inertia, InertiaCertificate, Pivot, SymmetricMatrix,
-};
+use crate::linalg::inertia::{inertia, Inertia, SymmetricMatrix};
 use crate::scalar::{ExactInt, ExactScalar, Scalar};
+use std::cmp::Ordering;
 use std::collections::VecDeque;
 use thiserror::Error;
 
 /// The largest separator [`schur_certificate`] tries: the Schur complement is dense and
 /// its exact inertia costs `O(|S|³)` operations on numbers of up to `30·|S|` bits.
 pub const MAX_SEPARATOR: usize = 300;
+
+/// The largest separator [`schur_certificate`] starts with (it starts at `⌊√n⌋` rows up
+/// to this many, and grows by half while `−M[T, T]` is not positive definite in `f64`).
+/// A spread-out sample of about 35–40 rows makes `−M[T, T]` positive definite on the hulls
+/// of 10 000 and 100 000 sphere points (measured), and every row of the separator costs
+/// one solve and one exact residual over all of `M`, so the start stays small; before,
+/// the start was `⌊√n⌋` up to [`MAX_SEPARATOR`], whose dense elimination alone was over
+/// the default work limit at 100 000 vertices.
+pub const SEPARATOR_START: usize = 32;
 
 /// Why [`schur_certificate`] gave up (the exact [`crate::linalg::inertia`] still applies).
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
@@ -156,8 +164,209 @@ pub struct SchurCertificate {
     pub inertia: Inertia,
 }
 
-/// Solves `K z = b` with an unpivoted `f64` factorization of [`factor`] (1×1 pivots only).
-fn solve_f64(f: &InertiaCertificate<f64>, diag: &[f64], b: &[f64]) -> Vec<f64> {
+/// A fill-reducing elimination order of the symmetric pattern `adj` (both triangles, the
+/// diagonal ignored): nested dissection by breadth-first level sets. A part is split at
+/// the middle level of a breadth-first search from a pseudo-peripheral vertex (edges join
+/// only equal or adjacent levels, so the two sides are disconnected once that level is
+/// removed); the sides are ordered first, the level last. Disconnected parts are split
+/// into their components, and parts of at most 32 rows keep their index order. Only the
+/// fill depends on it (the `f64` factorization guides the certificate and is never
+/// trusted). Cost `O(nnz log n)` for planar patterns.
+fn dissection_order(adj: &[Vec<(usize, f64)>]) -> Vec<usize> {
+    const LEAF: usize = 32;
+    let n = adj.len();
+    // `part[i]` is the id of the part row `i` is in while it is being split
+    let mut part = vec![usize::MAX; n];
+    let mut level = vec![usize::MAX; n];
+    let mut order = Vec::with_capacity(n);
+    enum Job {
+        Split(Vec<usize>),
+        Emit(Vec<usize>),
+    }
+    let mut jobs = vec![Job::Split((0..n).collect())];
+    let mut next_id = 0usize;
+    // breadth-first levels from `s` inside part `id`; returns the rows reached in order
+    let bfs = |s: usize, id: usize, part: &[usize], level: &mut [usize], out: &mut Vec<usize>| {
+        out.clear();
+        level[s] = 0;
+        out.push(s);
+        let mut h = 0;
+        while h < out.len() {
+            let u = out[h];
+            h += 1;
+            for &(w, _) in &adj[u] {
+                if part[w] == id && level[w] == usize::MAX {
+                    level[w] = level[u] + 1;
+                    out.push(w);
+                }
+            }
+        }
+    };
+    let mut reached = Vec::new();
+    while let Some(job) = jobs.pop() {
+        let rows = match job {
+            Job::Emit(rows) => {
+                order.extend(rows);
+                continue;
+            }
+            Job::Split(rows) => rows,
+        };
+        if rows.len() <= LEAF {
+            order.extend(rows);
+            continue;
+        }
+        let id = next_id;
+        next_id += 1;
+        for &i in &rows {
+            part[i] = id;
+        }
+        // a pseudo-peripheral start: the last row reached, twice
+        let mut start = rows[0];
+        for _ in 0..2 {
+            bfs(start, id, &part, &mut level, &mut reached);
+            for &i in &reached {
+                level[i] = usize::MAX;
+            }
+            start = *reached.last().expect("the start is reached");
+        }
+        bfs(start, id, &part, &mut level, &mut reached);
+        if reached.len() < rows.len() {
+            // not connected: this component, then the rest
+            let rest: Vec<usize> = rows
+                .iter()
+                .copied()
+                .filter(|&i| level[i] == usize::MAX)
+                .collect();
+            let comp = reached.clone();
+            for &i in &rows {
+                level[i] = usize::MAX;
+                part[i] = usize::MAX;
+            }
+            jobs.push(Job::Split(rest));
+            jobs.push(Job::Split(comp));
+            continue;
+        }
+        let depth = level[*reached.last().expect("not empty")];
+        // the level at which half of the rows are reached
+        let half = reached.len() / 2;
+        let mid = level[reached[half]];
+        let (mut a, mut b, mut sep) = (Vec::new(), Vec::new(), Vec::new());
+        if depth < 2 {
+            // no level separates (e.g. a clique): keep the part as it is
+            order.extend(rows.iter().copied());
+            for &i in &rows {
+                level[i] = usize::MAX;
+                part[i] = usize::MAX;
+            }
+            continue;
+        }
+        let mid = mid.clamp(1, depth - 1);
+        for &i in &reached {
+            match level[i].cmp(&mid) {
+                Ordering::Less => a.push(i),
+                Ordering::Equal => sep.push(i),
+                Ordering::Greater => b.push(i),
+            }
+        }
+        for &i in &rows {
+            level[i] = usize::MAX;
+            part[i] = usize::MAX;
+        }
+        a.sort_unstable();
+        b.sort_unstable();
+        sep.sort_unstable();
+        jobs.push(Job::Emit(sep));
+        jobs.push(Job::Split(b));
+        jobs.push(Job::Split(a));
+    }
+    order
+}
+
+/// `P K Pᵀ = L D Lᵀ` in `f64` with 1×1 pivots, `L` by columns: `l[k]` holds `(i, L_ik)`,
+/// `i > k`, in increasing `i` (indices in the permuted order).
+struct FactorF64 {
+    /// Row `k` of `P K Pᵀ` is row `permutation[k]` of `K`.
+    permutation: Vec<usize>,
+    l: Vec<Vec<(usize, f64)>>,
+    d: Vec<f64>,
+}
+
+/// The up-looking sparse `L D Lᵀ` of the symmetric `K` (rows with both triangles) in the
+/// [`dissection_order`]: the elimination tree gives the pattern of each row of `L`, which
+/// is then solved for against the columns already computed. `None` as soon as a pivot is
+/// not above `min_pivot` (then `K` is not positive definite in `f64`).
+fn ldl_f64(k: &[Vec<(usize, f64)>], min_pivot: f64) -> Option<FactorF64> {
+    let n = k.len();
+    let permutation = dissection_order(k);
+    let mut inv = vec![0; n];
+    for (p, &i) in permutation.iter().enumerate() {
+        inv[i] = p;
+    }
+    // the upper triangle of P K Pᵀ by rows of the lower one: for row p, the entries (q, v)
+    // with q <= p
+    let lower: Vec<Vec<(usize, f64)>> = permutation
+        .iter()
+        .enumerate()
+        .map(|(p, &i)| {
+            k[i].iter()
+                .map(|&(j, v)| (inv[j], v))
+                .filter(|&(q, _)| q <= p)
+                .collect()
+        })
+        .collect();
+    const NONE: usize = usize::MAX;
+    let mut parent = vec![NONE; n];
+    let mut flag = vec![NONE; n];
+    let mut l: Vec<Vec<(usize, f64)>> = vec![Vec::new(); n];
+    let mut d = vec![0.0; n];
+    let mut y = vec![0.0; n];
+    let mut stack = Vec::new();
+    let mut pattern = Vec::new();
+    for p in 0..n {
+        // the pattern of row p of L: the paths of the elimination tree from the entries of
+        // row p up to p, in topological order
+        pattern.clear();
+        flag[p] = p;
+        for &(q, v) in &lower[p] {
+            y[q] += v;
+            let mut i = q;
+            stack.clear();
+            while flag[i] != p {
+                stack.push(i);
+                flag[i] = p;
+                if parent[i] == NONE {
+                    parent[i] = p;
+                }
+                i = parent[i];
+            }
+            while let Some(i) = stack.pop() {
+                pattern.push(i);
+            }
+        }
+        // `pattern` lists each path top-down after the paths found before it; solving in
+        // reverse order is a topological order (descendants first)
+        let mut dp = y[p];
+        y[p] = 0.0;
+        for &i in pattern.iter().rev() {
+            let yi = y[i];
+            y[i] = 0.0;
+            for &(r, lv) in &l[i] {
+                y[r] -= lv * yi;
+            }
+            let lpi = yi / d[i];
+            dp -= lpi * yi;
+            l[i].push((p, lpi));
+        }
+        if dp.is_nan() || dp <= min_pivot {
+            return None;
+        }
+        d[p] = dp;
+    }
+    Some(FactorF64 { permutation, l, d })
+}
+
+/// Solves `K z = b` with a [`FactorF64`].
+fn solve_ldl(f: &FactorF64, b: &[f64]) -> Vec<f64> {
     let n = b.len();
     let mut c: Vec<f64> = f.permutation.iter().map(|&i| b[i]).collect();
     for k in 0..n {
@@ -169,7 +378,7 @@ fn solve_f64(f: &InertiaCertificate<f64>, diag: &[f64], b: &[f64]) -> Vec<f64> {
         }
     }
     for k in 0..n {
-        c[k] /= diag[k];
+        c[k] /= f.d[k];
     }
     for k in (0..n).rev() {
         let mut ck = c[k];
@@ -715,8 +924,8 @@ fn check_kernel<Q: ExactScalar>(m: &SymmetricMatrix<Q>, v: &[Vec<Q>]) -> Result<
 /// Proposes (in `f64`) and proves (exactly) a [`SchurCertificate`] for the inertia of `m`,
 /// given `v` (`n` rows of length `d`) with `m v = 0`.
 ///
-/// The separator starts at `⌊√n⌋` rows and grows by half until `−M[T, T]` is positive
-/// definite in `f64`, up to [`MAX_SEPARATOR`] rows; on small matrices it may become
+/// The separator starts at `⌊√n⌋` rows, at most [`SEPARATOR_START`], and grows by half
+/// until `−M[T, T]` is positive definite in `f64`, up to [`MAX_SEPARATOR`] rows; on small matrices it may become
 /// everything but the kernel rows (then the certificate is the exact inertia of a rounded
 /// `M[R, R]`).
 ///
@@ -760,7 +969,7 @@ pub fn schur_certificate_within<Q: ExactScalar>(
         .map(|i| m.row(i).iter().map(|(j, v)| (*j, v.to_f64())).collect())
         .collect();
     let limit = (n - d).min(MAX_SEPARATOR);
-    let mut size = ((n as f64).sqrt() as usize).min(limit);
+    let mut size = ((n as f64).sqrt() as usize).min(SEPARATOR_START).min(limit);
     let mut left = max_work;
     loop {
         let separator = {
@@ -799,31 +1008,25 @@ fn attempt<Q: ExactScalar>(
     }
     let interior: Vec<usize> = (0..n).filter(|&i| !in_s[i]).collect();
     let tpos = positions(n, &interior);
-    let mut entries = Vec::new();
     let mut top = 0.0f64;
-    for (a, &i) in interior.iter().enumerate() {
-        for &(j, val) in &mf[i] {
-            if tpos[j] != usize::MAX {
-                entries.push((a, tpos[j], -val));
-                top = top.max(val.abs());
-            }
-        }
-    }
-    let k = SymmetricMatrix::from_entries(interior.len(), entries).map_err(|e| e.to_string())?;
-    let f = factor(&k);
-    // Positive pivots, and not tiny ones: a singular K would pass with rounding noise.
-    let diag: Option<Vec<f64>> = f
-        .blocks
+    let k: Vec<Vec<(usize, f64)>> = interior
         .iter()
-        .map(|(_, p)| match p {
-            Pivot::One(d) if *d > 1e-9 * top => Some(*d),
-            _ => None,
+        .map(|&i| {
+            mf[i]
+                .iter()
+                .filter(|&&(j, _)| tpos[j] != usize::MAX)
+                .map(|&(j, val)| {
+                    top = top.max(val.abs());
+                    (tpos[j], -val)
+                })
+                .collect()
         })
         .collect();
-    let diag = diag.ok_or("−M[T, T] is not positive definite in f64")?;
+    // Positive pivots, and not tiny ones: a singular K would pass with rounding noise.
+    let f = ldl_f64(&k, 1e-9 * top).ok_or("−M[T, T] is not positive definite in f64")?;
     let nt = interior.len();
     let ns = separator.len();
-    let x = solve_f64(&f, &diag, &vec![1.0; nt]);
+    let x = solve_ldl(&f, &vec![1.0; nt]);
     let mut y = vec![0.0; nt * ns];
     let mut rhs = vec![0.0; nt];
     for b in 0..ns {
@@ -833,7 +1036,7 @@ fn attempt<Q: ExactScalar>(
                 rhs[tpos[j]] = val;
             }
         }
-        for (a, z) in solve_f64(&f, &diag, &rhs).into_iter().enumerate() {
+        for (a, z) in solve_ldl(&f, &rhs).into_iter().enumerate() {
             y[a * ns + b] = z;
         }
     }
