@@ -31,7 +31,6 @@
 //! is the reference route the closed form is tested equal to.
 
 use crate::cone::ConeError;
-use crate::coordinates::Options;
 use crate::dual::{dual_simplex_count, polar_dual_with, DualOptions, DualRoute};
 use crate::linalg::inertia::{
     inertia_certificate, ldl_operation_count, Inertia, InertiaCertificate, SymmetricMatrix,
@@ -180,6 +179,18 @@ pub const MAX_FACETS_AT_A_VERTEX: usize = 128;
 /// triangulations of the cones' polar duals at the vertices that are not simple.
 pub const MAX_CDV_SIMPLICES: usize = 1_000_000;
 
+/// The default of [`CdvLimits::max_simplices`] for 3-polytopes
+/// ([`CdvLimits::for_dimension`]). In 3D no polar dual is built: a vertex with `k` edges
+/// takes a closed form in `O(k)` integer operations and is charged the `3k − 4` simplices
+/// its polar dual would need, so a triangulated 3-polytope of `n` vertices is charged
+/// about `14 n` (the hull of 100 000 sphere points: 1 399 964, over the general default).
+/// Measured (2 cores, loaded): the closed form costs about 12 µs per charged simplex
+/// (10 000 sphere vertices), a polar dual in `d ≥ 4` about 190 µs per simplex (the
+/// 7-cross-polytope, 40 320 simplices), so 4 000 000 charged simplices in 3D (about
+/// 285 000 vertices of a triangulated polytope) bound the cone construction to less time
+/// than [`MAX_CDV_SIMPLICES`] does in `d ≥ 4`.
+pub const MAX_CDV_SIMPLICES_3D: usize = 4_000_000;
+
 /// Work limits of [`cdv_matrix_within`], checked from the face lattice of `P` before any
 /// cone is built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -190,7 +201,8 @@ pub struct CdvLimits {
     /// The largest total number of simplices in the pulling triangulations of the polar
     /// duals of the cones at the vertices that are not simple
     /// ([`CdvError::TooManySimplices`]; see [`crate::dual::dual_simplex_count`]); default
-    /// [`MAX_CDV_SIMPLICES`].
+    /// [`MAX_CDV_SIMPLICES`] ([`MAX_CDV_SIMPLICES_3D`] in 3D by
+    /// [`CdvLimits::for_dimension`]).
     pub max_simplices: usize,
 }
 
@@ -199,6 +211,22 @@ impl Default for CdvLimits {
         CdvLimits {
             max_facets_at_a_vertex: MAX_FACETS_AT_A_VERTEX,
             max_simplices: MAX_CDV_SIMPLICES,
+        }
+    }
+}
+
+impl CdvLimits {
+    /// The default limits for a polytope of dimension `d`: [`CdvLimits::default`], with
+    /// [`MAX_CDV_SIMPLICES_3D`] simplices in 3D (where the cone construction has a closed
+    /// form) instead of [`MAX_CDV_SIMPLICES`].
+    pub fn for_dimension(d: usize) -> Self {
+        CdvLimits {
+            max_simplices: if d == 3 {
+                MAX_CDV_SIMPLICES_3D
+            } else {
+                MAX_CDV_SIMPLICES
+            },
+            ..CdvLimits::default()
         }
     }
 }
@@ -364,7 +392,8 @@ impl<Q: ExactScalar> Polytope<Q> {
 /// The Colin de Verdière matrix of a bounded polytope with 0 in its interior, by the cone
 /// construction at every vertex (eqs. (7), (8)).
 ///
-/// Default limits ([`CdvLimits::default`]); see [`cdv_matrix_with`].
+/// Default limits for its dimension ([`CdvLimits::for_dimension`]); see
+/// [`cdv_matrix_with`].
 ///
 /// Errors: [`CdvError::Unbounded`], [`CdvError::OriginNotInterior`],
 /// [`CdvError::OriginIsVertex`], [`CdvError::TooLarge`], [`CdvError::TooManySimplices`].
@@ -388,7 +417,7 @@ impl<Q: ExactScalar> Polytope<Q> {
 /// assert!(m.checks().all_hold());
 /// ```
 pub fn cdv_matrix<Q: ExactScalar>(p: &Polytope<Q>) -> Result<CdvMatrix<Q>, CdvError> {
-    cdv_matrix_with(p, &CdvLimits::default(), &Progress::none())
+    cdv_matrix_with(p, &CdvLimits::for_dimension(p.dim()), &Progress::none())
 }
 
 /// [`cdv_matrix`] within explicit [`CdvLimits`].
@@ -629,8 +658,11 @@ fn cone_3d<Q: ExactScalar>(
     let mut at_facet: Vec<Vec<usize>> = vec![Vec::new(); fi.len()];
     let mut edge_facets: Vec<[usize; 2]> = Vec::with_capacity(k);
     for (e, &(j, _)) in nb.iter().enumerate() {
-        let both: Vec<usize> = (0..fi.len())
-            .filter(|&l| vf[j].binary_search(&fi[l]).is_ok())
+        // (vf[j] is searched in fi, not fi in vf[j]: a vertex of degree k has k facets,
+        // so scanning fi for each of its edges would be quadratic in k)
+        let both: Vec<usize> = vf[j]
+            .iter()
+            .filter_map(|f| fi.binary_search(f).ok())
             .collect();
         if both.len() != 2 {
             return None;
@@ -1036,14 +1068,15 @@ impl<Q: ExactScalar> CdvMatrix<Q> {
         Ok(())
     }
 
+    /// Row sums against the Wachspress weights `w_i(0)` of Warren's closed form, evaluated
+    /// directly from the slacks `ℓ_f(0) = b_f` (all positive: 0 is interior, checked by
+    /// `validate`). The coordinates `w_i / Σ_j w_j` are not formed: their common
+    /// denominator grows with `n`, which made this check quadratic (10⁵ vertices: minutes).
     fn check_row_sums(&self, rows: &[Vec<(usize, Q)>]) -> Result<(), String> {
         let zero = vec![Q::zero(); self.p.dim()];
-        let w = self
-            .p
-            .wachspress()
-            .coordinates(&zero, &Options::default())
-            .map_err(|e| e.to_string())?
-            .weights;
+        let wachspress = self.p.wachspress();
+        let terms = wachspress.terms();
+        let (w, _) = terms.weights(&terms.slacks(&zero));
         for (i, row) in rows.iter().enumerate() {
             let s = row.iter().fold(Q::zero(), |s, (_, m)| s.add(m));
             if s != w[i] {

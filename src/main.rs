@@ -139,10 +139,8 @@ fn main() -> ExitCode {
             &file,
             json,
             certificate.as_deref(),
-            &polardual::cdv::CdvLimits {
-                max_simplices,
-                max_facets_at_a_vertex: max_facets_at_vertex,
-            },
+            max_simplices,
+            max_facets_at_vertex,
             &polardual::cdv::InertiaLimits {
                 max_ldl_operations,
                 max_schur_work,

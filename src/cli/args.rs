@@ -208,9 +208,11 @@ pub(crate) enum Command {
         inertia: InertiaArg,
         /// Refuse polytopes whose cone construction needs more than N simplices in all to
         /// triangulate the polar duals of the cones at non-simple vertices (exit 2),
-        /// counted from the face lattice before any exact arithmetic.
-        #[arg(long, value_name = "N", default_value_t = polardual::cdv::MAX_CDV_SIMPLICES)]
-        max_simplices: usize,
+        /// counted from the face lattice before any exact arithmetic. Default 1 000 000;
+        /// in 3D 4 000 000 (a closed form replaces the polar dual there, a vertex with k
+        /// edges is charged 3k - 4).
+        #[arg(long, value_name = "N")]
+        max_simplices: Option<usize>,
         /// Refuse polytopes with a vertex on more than N facets (exit 2).
         #[arg(long, value_name = "N", default_value_t = polardual::cdv::MAX_FACETS_AT_A_VERTEX)]
         max_facets_at_vertex: usize,

@@ -21,11 +21,13 @@ pub(crate) const DENSE_MATRIX_MAX_VERTICES: usize = 1000;
 /// construction (eqs. (7), (8)), its exact checks and its certified inertia. Indices are
 /// vertex indices (vertices in the order of their input rows; for an H-representation,
 /// hull order). Exit 1 if a check fails or the inertia is not `(1, d, n − d − 1)`.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn cdv(
     file: &Path,
     json: bool,
     certificate: Option<&Path>,
-    limits: &CdvLimits,
+    max_simplices: Option<usize>,
+    max_facets_at_vertex: usize,
     inertia_limits: &InertiaLimits,
     method: Option<InertiaMethod>,
     matrix: MatrixArg,
@@ -41,7 +43,12 @@ pub(crate) fn cdv(
         Ok(x) => x,
         Err(code) => return code,
     };
-    let m = match with_progress(|progress| cdv_matrix_with(&p, limits, progress)) {
+    // `--max-simplices` defaults by dimension (CdvLimits::for_dimension)
+    let limits = CdvLimits {
+        max_simplices: max_simplices.unwrap_or(CdvLimits::for_dimension(p.dim()).max_simplices),
+        max_facets_at_a_vertex: max_facets_at_vertex,
+    };
+    let m = match with_progress(|progress| cdv_matrix_with(&p, &limits, progress)) {
         Ok(m) => m,
         Err(e @ CdvError::TooLarge { .. }) => {
             return usage_error(&format!(
