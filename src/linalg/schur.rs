@@ -1152,3 +1152,90 @@ impl SchurCertificate {
         Ok(found)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Rows (both triangles and the diagonal) of the `w × h` grid graph's Laplacian plus
+    /// `shift` on the diagonal: positive definite for `shift > 0` (the Laplacian is
+    /// positive semidefinite).
+    fn grid(w: usize, h: usize, shift: f64) -> Vec<Vec<(usize, f64)>> {
+        let id = |x: usize, y: usize| y * w + x;
+        let mut rows = vec![Vec::new(); w * h];
+        for y in 0..h {
+            for x in 0..w {
+                let mut r = Vec::new();
+                let mut deg = 0.0;
+                for (dx, dy) in [(-1i64, 0i64), (1, 0), (0, -1), (0, 1)] {
+                    let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+                    if nx >= 0 && ny >= 0 && (nx as usize) < w && (ny as usize) < h {
+                        r.push((id(nx as usize, ny as usize), -1.0));
+                        deg += 1.0;
+                    }
+                }
+                r.push((id(x, y), deg + shift));
+                r.sort_by_key(|e| e.0);
+                rows[id(x, y)] = r;
+            }
+        }
+        rows
+    }
+
+    #[test]
+    fn dissection_order_is_a_permutation() {
+        for (w, h) in [(1, 1), (7, 3), (40, 25)] {
+            let mut order = dissection_order(&grid(w, h, 1.0));
+            order.sort_unstable();
+            assert_eq!(order, (0..w * h).collect::<Vec<_>>(), "{w}×{h}");
+        }
+        // two disjoint 20×3 grids: split into components first
+        let mut rows = grid(20, 3, 1.0);
+        rows.extend(
+            grid(20, 3, 1.0)
+                .into_iter()
+                .map(|r| r.into_iter().map(|(j, v)| (j + 60, v)).collect::<Vec<_>>()),
+        );
+        let mut order = dissection_order(&rows);
+        order.sort_unstable();
+        assert_eq!(order, (0..120).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn ldl_f64_pivots_of_a_path_by_hand() {
+        // [[2, −1, 0], [−1, 2, −1], [0, −1, 2]] (3 rows: index order): pivots 2, 2 − 1/2
+        // and 2 − 1/(3/2) = 4/3 (Gaussian elimination by hand).
+        let k = vec![
+            vec![(0, 2.0), (1, -1.0)],
+            vec![(0, -1.0), (1, 2.0), (2, -1.0)],
+            vec![(1, -1.0), (2, 2.0)],
+        ];
+        let f = ldl_f64(&k, 0.0).expect("positive definite");
+        assert_eq!(f.permutation, vec![0, 1, 2]);
+        assert_eq!(f.d[0], 2.0);
+        assert_eq!(f.d[1], 1.5);
+        assert!((f.d[2] - 4.0 / 3.0).abs() < 1e-15);
+        // [[1, 2], [2, 1]]: the second pivot is 1 − 4 = −3, so not positive definite
+        let k = vec![vec![(0, 1.0), (1, 2.0)], vec![(0, 2.0), (1, 1.0)]];
+        assert!(ldl_f64(&k, 0.0).is_none());
+    }
+
+    #[test]
+    fn ldl_f64_solves_a_grid() {
+        // the residual of K z = b, recomputed from K's rows, is at rounding level
+        let k = grid(45, 30, 0.01);
+        let f = ldl_f64(&k, 0.0).expect("positive definite");
+        let b: Vec<f64> = (0..k.len())
+            .map(|i| ((i * 7919) % 13) as f64 - 6.0)
+            .collect();
+        let z = solve_ldl(&f, &b);
+        let worst = k
+            .iter()
+            .zip(&b)
+            .map(|(r, bi)| (r.iter().map(|&(j, v)| v * z[j]).sum::<f64>() - bi).abs())
+            .fold(0.0f64, f64::max);
+        assert!(worst < 1e-9, "residual {worst}");
+        // the Laplacian alone is singular (constants in its kernel): refused
+        assert!(ldl_f64(&grid(45, 30, 0.0), 1e-9).is_none());
+    }
+}
