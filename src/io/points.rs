@@ -161,6 +161,86 @@ pub fn parse_row_with<Q: ExactScalar>(
     Ok(out)
 }
 
+/// Fails when `coords` does not have the `dim` entries expected.
+fn check_dim<Q>(dim: Option<usize>, coords: &[Q]) -> Result<(), PointErrorKind> {
+    match dim {
+        Some(d) if coords.len() != d => Err(PointErrorKind::WrongDimension {
+            expected: d,
+            got: coords.len(),
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// Parses the text of one row of the text form (a line without its comment), and checks
+/// its length: the one parser of [`PointReader`]'s text rows, whichever thread runs it.
+fn parse_text<Q: ExactScalar>(
+    text: &[u8],
+    dim: Option<usize>,
+    limits: &PointsLimits,
+) -> Result<Vec<Q>, PointErrorKind> {
+    let text = std::str::from_utf8(text).map_err(|_| PointErrorKind::NotUtf8)?;
+    let coords = parse_row_with::<Q>(text, limits)?;
+    check_dim(dim, &coords)?;
+    Ok(coords)
+}
+
+/// A row cut by [`PointReader::next_raw`], parsed later by [`RowParser::parse`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RawRow<Q> {
+    /// A row of the text form, not yet parsed: its text is `buf[span]` of the buffer given
+    /// to [`PointReader::next_raw`].
+    Text {
+        /// The 0-based index of the row among the rows of the file.
+        index: usize,
+        /// The 1-based source line.
+        line: usize,
+        /// Where its text is in the buffer.
+        span: std::ops::Range<usize>,
+    },
+    /// A row of the JSON form, parsed while it was cut.
+    Parsed(Point<Q>),
+}
+
+/// Parses the rows cut by [`PointReader::next_raw`] with the reader's file name, dimension
+/// and limits ([`PointReader::row_parser`]); it may be shared by threads.
+#[derive(Clone, Debug)]
+pub struct RowParser {
+    file: String,
+    dim: Option<usize>,
+    limits: PointsLimits,
+}
+
+impl RowParser {
+    /// The row as [`PointReader`]'s iterator gives it: the point, or the error that the
+    /// iterator would give at that row (`FILE:LINE: cause`). `buf` is the buffer the row
+    /// was cut into.
+    pub fn parse<Q: ExactScalar>(
+        &self,
+        row: RawRow<Q>,
+        buf: &[u8],
+    ) -> Result<Point<Q>, PointsError> {
+        match row {
+            RawRow::Parsed(p) => Ok(p),
+            RawRow::Text { index, line, span } => {
+                let text = buf.get(span).unwrap_or_default();
+                match parse_text::<Q>(text, self.dim, &self.limits) {
+                    Ok(coords) => Ok(Point {
+                        index,
+                        line,
+                        coords,
+                    }),
+                    Err(kind) => Err(PointsError {
+                        file: self.file.clone(),
+                        line: Some(line),
+                        kind,
+                    }),
+                }
+            }
+        }
+    }
+}
+
 /// One row read by [`PointReader`].
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Point<Q> {
@@ -348,16 +428,13 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
     }
 
     fn check_dim(&self, coords: &[Q]) -> Result<(), PointErrorKind> {
-        match self.dim {
-            Some(d) if coords.len() != d => Err(PointErrorKind::WrongDimension {
-                expected: d,
-                got: coords.len(),
-            }),
-            _ => Ok(()),
-        }
+        check_dim(self.dim, coords)
     }
 
-    fn next_text(&mut self) -> Option<Result<Point<Q>, PointsError>> {
+    /// Cuts the next text row: reads lines up to the next one that is not blank or a
+    /// comment, checking the length limit and UTF-8; returns its 1-based line and the
+    /// length of its text before any `#` (the text is `self.buf[..len]`), `None` at the end.
+    fn cut_text(&mut self) -> Option<Result<(usize, usize), PointsError>> {
         loop {
             let line = self.line;
             match self.read_line() {
@@ -376,22 +453,102 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
             if text.trim().is_empty() {
                 continue;
             }
-            let parsed = parse_row_with::<Q>(text, &self.limits)
-                .and_then(|c| self.check_dim(&c).map(|()| c));
-            return Some(match parsed {
-                Ok(coords) => {
+            return Some(Ok((line, text.len())));
+        }
+    }
+
+    fn next_text(&mut self) -> Option<Result<Point<Q>, PointsError>> {
+        let (line, len) = match self.cut_text()? {
+            Ok(x) => x,
+            Err(e) => return Some(Err(e)),
+        };
+        let parsed = parse_text::<Q>(&self.buf[..len], self.dim, &self.limits);
+        Some(match parsed {
+            Ok(coords) => {
+                let index = self.rows;
+                self.rows += 1;
+                self.row_end = self.bytes;
+                Ok(Point {
+                    index,
+                    line,
+                    coords,
+                })
+            }
+            Err(k) => Err(self.fail(Some(line), k)),
+        })
+    }
+
+    /// What parsing the rows of [`PointReader::next_raw`] needs (the file name, the
+    /// dimension, the limits), to share with the threads that parse them.
+    pub fn row_parser(&self) -> RowParser {
+        RowParser {
+            file: self.file.clone(),
+            dim: self.dim,
+            limits: self.limits.clone(),
+        }
+    }
+
+    /// The next row **cut but not parsed**, for a batch whose rows are parsed by several
+    /// threads ([`RowParser::parse`]): a text row's text (before any `#`) is appended to
+    /// `buf` and returned as its span there; a JSON row, whose extent is known only by
+    /// parsing it, is returned parsed. Everything the reader checks before parsing — the
+    /// row length limit (with the blank space and comments before it), UTF-8, the form,
+    /// an empty file — is checked here with the same errors and lines as [`Iterator::next`];
+    /// the rest (the numbers, the row's length) by [`RowParser::parse`]. After a row that
+    /// does not parse the reader goes on cutting, so the caller keeps the rows in order
+    /// and stops at the first error, which is then the error [`Iterator::next`] gives.
+    pub fn next_raw(&mut self, buf: &mut Vec<u8>) -> Option<Result<RawRow<Q>, PointsError>> {
+        if self.mode == Mode::Start {
+            if let Err(e) = self.start() {
+                return Some(Err(e));
+            }
+        }
+        let item = match self.mode {
+            Mode::Done | Mode::Start => None,
+            Mode::Text => match self.cut_text() {
+                None => None,
+                Some(Err(e)) => Some(Err(e)),
+                Some(Ok((line, len))) => {
+                    let start = buf.len();
+                    buf.extend_from_slice(&self.buf[..len]);
                     let index = self.rows;
                     self.rows += 1;
                     self.row_end = self.bytes;
-                    Ok(Point {
+                    Some(Ok(RawRow::Text {
                         index,
                         line,
-                        coords,
-                    })
+                        span: start..buf.len(),
+                    }))
                 }
-                Err(k) => Err(self.fail(Some(line), k)),
-            });
+            },
+            Mode::JsonOpen | Mode::JsonAfterRow => self.next_json().map(|r| r.map(RawRow::Parsed)),
+        };
+        if item.is_none() && self.rows == 0 && !self.stopped {
+            return Some(Err(self.fail(None, PointErrorKind::Empty)));
         }
+        item
+    }
+
+    /// Decides the form from the first non-blank byte (a UTF-8 byte order mark skipped).
+    fn start(&mut self) -> Result<(), PointsError> {
+        if let Ok(b) = self.src.fill_buf() {
+            if b.starts_with(&[0xEF, 0xBB, 0xBF]) {
+                self.src.consume(3);
+                self.bytes += 3;
+            }
+        }
+        match self.skip_ws() {
+            Ok(Some(b'[')) => {
+                self.bump(b'[');
+                self.mode = Mode::JsonOpen;
+            }
+            Ok(_) => self.mode = Mode::Text,
+            Err(e) => {
+                let line = self.line;
+                return Err(self.fail(Some(line), e));
+            }
+        }
+        Ok(())
     }
 
     fn json_error(&mut self, message: &str) -> PointsError {
@@ -595,23 +752,8 @@ impl<R: BufRead, Q: ExactScalar> Iterator for PointReader<R, Q> {
 
     fn next(&mut self) -> Option<Self::Item> {
         if self.mode == Mode::Start {
-            // a UTF-8 byte order mark is skipped
-            if let Ok(b) = self.src.fill_buf() {
-                if b.starts_with(&[0xEF, 0xBB, 0xBF]) {
-                    self.src.consume(3);
-                    self.bytes += 3;
-                }
-            }
-            match self.skip_ws() {
-                Ok(Some(b'[')) => {
-                    self.bump(b'[');
-                    self.mode = Mode::JsonOpen;
-                }
-                Ok(_) => self.mode = Mode::Text,
-                Err(e) => {
-                    let line = self.line;
-                    return Some(Err(self.fail(Some(line), e)));
-                }
+            if let Err(e) = self.start() {
+                return Some(Err(e));
             }
         }
         let item = match self.mode {
@@ -988,5 +1130,67 @@ mod tests {
                 ..
             })
         ));
+    }
+
+    /// The batch route ([`PointReader::next_raw`], then [`RowParser::parse`] of each row,
+    /// stopping at the first error) on `text`, as the iterator's items would print.
+    fn raw_route(text: &[u8], dim: Option<usize>, limits: &PointsLimits) -> Vec<String> {
+        let mut r = PointReader::<_, Rational>::with_limits("p", text, dim, limits.clone());
+        let parser = r.row_parser();
+        let mut buf = Vec::new();
+        let mut out = Vec::new();
+        while let Some(item) = r.next_raw(&mut buf) {
+            let item = item.and_then(|row| parser.parse(row, &buf));
+            let stop = item.is_err();
+            out.push(format!("{item:?}"));
+            if stop {
+                break;
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn the_batch_route_gives_the_iterators_rows_and_first_error() {
+        // expected: the iterator, which parses each row as it reads it (pinned by the
+        // tests above); the batch route cuts rows first and parses them later
+        let small = PointsLimits {
+            max_row_bytes: 12,
+            ..PointsLimits::default()
+        };
+        let cases: [&[u8]; 16] = [
+            b"# c\n1 2\n\n 3, 4 # x\n",
+            b"1 2\n1 x\n3 4\n",
+            b"1 2\n1 2 3\n3 4\n",
+            b"1 2\n1 x\n\xff\n",
+            b"1 2\n\xff\n1 x\n",
+            b"",
+            b"# only comments\n\n",
+            b"\xef\xbb\xbf1/2 2\n",
+            b"1 2\n1,,2\n",
+            b"1 2\n                    \n3 4\n",
+            b"1 2\n3 4 5 6 7 8 9 10\n",
+            b"1 2\n1 x\n3 4 5 6 7 8 9 10\n",
+            b"[[1, 2], [\"1/3\", 4]]",
+            b"[[1, 2], [1, 2, 3]]",
+            b"[]",
+            b"  \xc2\xa0\n1 2\n",
+        ];
+        for text in cases {
+            for dim in [None, Some(2)] {
+                for limits in [&PointsLimits::default(), &small] {
+                    let it: Vec<String> =
+                        PointReader::<_, Rational>::with_limits("p", text, dim, limits.clone())
+                            .map(|item| format!("{item:?}"))
+                            .collect();
+                    assert_eq!(
+                        raw_route(text, dim, limits),
+                        it,
+                        "{:?} dim {dim:?}",
+                        String::from_utf8_lossy(text)
+                    );
+                }
+            }
+        }
     }
 }

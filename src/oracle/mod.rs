@@ -67,7 +67,7 @@ use serde_json::{json, Value};
 #[cfg(feature = "proptest")]
 pub mod proptest;
 pub mod values;
-pub use values::{ValuesError, ValuesErrorKind, ValuesReader, ValuesRow};
+pub use values::{RawValues, ValuesError, ValuesErrorKind, ValuesParser, ValuesReader, ValuesRow};
 
 /// The default tolerance, `1e-10`, on the absolute (or relative) error of a coordinate.
 ///

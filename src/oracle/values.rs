@@ -361,7 +361,13 @@ impl<R: BufRead> ValuesReader<R> {
         Ok(true)
     }
 
-    fn next_line(&mut self, json: bool) -> Option<Result<ValuesRow, ValuesError>> {
+    /// Cuts the next row of the text forms: reads lines up to the next one that holds a
+    /// row, checking the length limits and UTF-8; returns its 1-based line and where the
+    /// row's text is in `self.buf` (`None` at the end).
+    fn cut_line(
+        &mut self,
+        json: bool,
+    ) -> Option<Result<(usize, std::ops::Range<usize>), ValuesError>> {
         loop {
             let mut buf = std::mem::take(&mut self.buf);
             let r = match &mut self.mode {
@@ -390,72 +396,282 @@ impl<R: BufRead> ValuesReader<R> {
                 }
                 Err(e) => return Some(Err(self.fail(Some(line), e))),
             }
-            let text = match std::str::from_utf8(&buf) {
-                Ok(t) => t.to_string(),
+            let span = match std::str::from_utf8(&buf) {
+                Ok(text) if json => {
+                    let t = text.trim().trim_end_matches(',');
+                    if !(t.starts_with('{') && t.contains("\"coordinates\"")) {
+                        None
+                    } else {
+                        let start = text.len() - text.trim_start().len();
+                        Some(start..start + t.len())
+                    }
+                }
+                Ok(text) => {
+                    let t = text.split('#').next().unwrap_or("");
+                    if t.trim().is_empty() {
+                        None
+                    } else {
+                        Some(0..t.len())
+                    }
+                }
                 Err(_) => return Some(Err(self.fail(Some(line), ValuesErrorKind::NotUtf8))),
             };
             self.buf = buf;
-            let parsed = if json {
-                let t = text.trim().trim_end_matches(',');
-                if !(t.starts_with('{') && t.contains("\"coordinates\"")) {
-                    continue;
-                }
-                self.json_row(t)
-            } else {
-                let t = text.split('#').next().unwrap_or("");
-                if t.trim().is_empty() {
-                    continue;
-                }
-                parse_text_row(t, &self.limits)
-            };
-            return Some(match parsed {
-                Ok((location, values, rays, gradients)) => {
-                    self.rows += 1;
-                    self.gap = 0;
-                    Ok(ValuesRow {
-                        index: self.rows - 1,
-                        line,
-                        location,
-                        values,
-                        rays,
-                        gradients,
-                    })
-                }
-                Err(e) => Err(self.fail(Some(line), e)),
-            });
+            if let Some(span) = span {
+                return Some(Ok((line, span)));
+            }
         }
     }
 
-    fn json_row(&self, t: &str) -> Result<RowParts, ValuesErrorKind> {
-        let v: Value = serde_json::from_str(t).map_err(|e| ValuesErrorKind::Json(e.to_string()))?;
-        let location = v
-            .get("location")
-            .and_then(Value::as_str)
-            .and_then(location_word);
-        let mut values = Vec::new();
-        json_numbers(v.get("coordinates"), "", &mut values, &self.limits)?;
-        if values.is_empty() {
-            return Err(ValuesErrorKind::EmptyRow);
-        }
-        let rays = match v.get("ray_coordinates") {
-            Some(r) => {
-                let mut out = Vec::new();
-                json_numbers(Some(r), "rays ", &mut out, &self.limits)?;
-                Some(out)
-            }
-            None => None,
+    fn next_line(&mut self, json: bool) -> Option<Result<ValuesRow, ValuesError>> {
+        let (line, span) = match self.cut_line(json)? {
+            Ok(x) => x,
+            Err(e) => return Some(Err(e)),
         };
-        let gradients = match v.get("gradients") {
-            Some(Value::Null) => Some(Vec::new()),
-            Some(g) => {
-                let mut out = Vec::new();
-                json_numbers(Some(g), "gradients ", &mut out, &self.limits)?;
-                Some(out)
+        let parsed = parse_row_text(self.buf.get(span).unwrap_or_default(), json, &self.limits);
+        Some(match parsed {
+            Ok(parts) => {
+                self.rows += 1;
+                self.gap = 0;
+                Ok(row_of(self.rows - 1, line, parts))
             }
-            None => None,
-        };
-        Ok((location, values, rays, gradients))
+            Err(e) => Err(self.fail(Some(line), e)),
+        })
     }
+
+    /// What parsing the rows of [`ValuesReader::next_raw`] needs (the file name, the
+    /// limits), to share with the threads that parse them.
+    pub fn row_parser(&self) -> ValuesParser {
+        ValuesParser {
+            file: self.file.clone(),
+            limits: self.limits.clone(),
+        }
+    }
+
+    /// The next row **cut but not parsed**, for a batch whose rows are parsed by several
+    /// threads ([`ValuesParser::parse`]): the text of a row of the text forms is appended
+    /// to `buf` and returned as its span there; a row of a JSON array is returned parsed.
+    /// What the reader checks before parsing (the length limits, UTF-8, the form) is
+    /// checked here with the errors and lines of [`Iterator::next`]. After a row that does
+    /// not parse the reader goes on cutting: the caller keeps the rows in order and stops
+    /// at the first error, which is then the one [`Iterator::next`] gives.
+    pub fn next_raw(&mut self, buf: &mut Vec<u8>) -> Option<Result<RawValues, ValuesError>> {
+        if let Mode::Start(_) = self.mode {
+            if let Err(e) = self.start()? {
+                return Some(Err(e));
+            }
+        }
+        let json = match &self.mode {
+            Mode::Array(_) => return self.next_array().map(|r| r.map(RawValues::Parsed)),
+            Mode::Text(_) => false,
+            Mode::CoordsJson(_) => true,
+            Mode::Start(_) | Mode::Done => return None,
+        };
+        let (line, span) = match self.cut_line(json)? {
+            Ok(x) => x,
+            Err(e) => return Some(Err(e)),
+        };
+        let start = buf.len();
+        buf.extend_from_slice(self.buf.get(span).unwrap_or_default());
+        self.rows += 1;
+        self.gap = 0;
+        Some(Ok(RawValues::Text {
+            index: self.rows - 1,
+            line,
+            json,
+            span: start..buf.len(),
+        }))
+    }
+
+    /// Decides the form from the first non-blank byte; `None` when already decided.
+    fn start(&mut self) -> Option<Result<(), ValuesError>> {
+        let Mode::Start(src) = &mut self.mode else {
+            return None;
+        };
+        let mut src = src.take()?;
+        // the first non-blank byte decides the form (not consumed)
+        let first = loop {
+            let avail = match src.fill_buf() {
+                Ok(b) => b,
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                Err(e) => return Some(Err(self.fail(None, e.into()))),
+            };
+            match avail.iter().position(|b| !b.is_ascii_whitespace()) {
+                Some(p) => break Some(avail[p]),
+                None if avail.is_empty() => break None,
+                None => {
+                    // blank bytes only: consume them, counting lines
+                    let n = avail.len();
+                    let nl = avail.iter().filter(|&&b| b == b'\n').count();
+                    if self.bytes + n as u64 > self.limits.max_row_bytes as u64 {
+                        let limit = self.limits.max_row_bytes;
+                        return Some(Err(self.fail(None, ValuesErrorKind::RowTooLong { limit })));
+                    }
+                    self.bytes += n as u64;
+                    self.line += nl;
+                    src.consume(n);
+                }
+            }
+        };
+        self.mode = match first {
+            Some(b'[') => {
+                // the array reader counts lines from the start of what it is given
+                let r = PointReader::with_limits(&self.file, src, None, self.limits.clone());
+                Mode::Array(Box::new(r))
+            }
+            Some(b'{') => Mode::CoordsJson(src),
+            _ => Mode::Text(src),
+        };
+        Some(Ok(()))
+    }
+
+    /// The next row of a JSON array of arrays.
+    fn next_array(&mut self) -> Option<Result<ValuesRow, ValuesError>> {
+        let Mode::Array(r) = &mut self.mode else {
+            return None;
+        };
+        match r.next()? {
+            Ok(p) => {
+                self.rows += 1;
+                Some(Ok(ValuesRow {
+                    index: p.index,
+                    line: p.line + self.line,
+                    location: None,
+                    values: p.coords,
+                    rays: None,
+                    gradients: None,
+                }))
+            }
+            Err(e) => {
+                let line = e.line.map(|l| l + self.line);
+                if matches!(e.kind, crate::io::PointErrorKind::Empty) {
+                    self.mode = Mode::Done;
+                    return None;
+                }
+                let kind = points_error(e);
+                Some(Err(self.fail(line, kind)))
+            }
+        }
+    }
+}
+
+/// A row cut by [`ValuesReader::next_raw`], parsed later by [`ValuesParser::parse`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum RawValues {
+    /// A row of the text forms, not yet parsed: its text is `buf[span]` of the buffer
+    /// given to [`ValuesReader::next_raw`].
+    Text {
+        /// 0-based index of the row.
+        index: usize,
+        /// 1-based line of the row.
+        line: usize,
+        /// Whether it is a line of `coords --json` output (else a text row).
+        json: bool,
+        /// Where its text is in the buffer.
+        span: std::ops::Range<usize>,
+    },
+    /// A row of a JSON array, parsed while it was cut.
+    Parsed(ValuesRow),
+}
+
+impl RawValues {
+    /// The 1-based line of the row.
+    pub fn line(&self) -> usize {
+        match self {
+            RawValues::Text { line, .. } => *line,
+            RawValues::Parsed(r) => r.line,
+        }
+    }
+}
+
+/// Parses the rows cut by [`ValuesReader::next_raw`] with the reader's file name and
+/// limits ([`ValuesReader::row_parser`]); it may be shared by threads.
+#[derive(Clone, Debug)]
+pub struct ValuesParser {
+    file: String,
+    limits: PointsLimits,
+}
+
+impl ValuesParser {
+    /// The row as [`ValuesReader`]'s iterator gives it, or the error it would give at that
+    /// row. `buf` is the buffer the row was cut into.
+    pub fn parse(&self, row: RawValues, buf: &[u8]) -> Result<ValuesRow, ValuesError> {
+        match row {
+            RawValues::Parsed(r) => Ok(r),
+            RawValues::Text {
+                index,
+                line,
+                json,
+                span,
+            } => match parse_row_text(buf.get(span).unwrap_or_default(), json, &self.limits) {
+                Ok(parts) => Ok(row_of(index, line, parts)),
+                Err(kind) => Err(ValuesError {
+                    file: self.file.clone(),
+                    line: Some(line),
+                    kind,
+                }),
+            },
+        }
+    }
+}
+
+/// The row of parsed parts.
+fn row_of(index: usize, line: usize, parts: RowParts) -> ValuesRow {
+    let (location, values, rays, gradients) = parts;
+    ValuesRow {
+        index,
+        line,
+        location,
+        values,
+        rays,
+        gradients,
+    }
+}
+
+/// Parses the text of one row (a `coords --json` point object when `json`): the one
+/// parser of [`ValuesReader`]'s text rows, whichever thread runs it.
+fn parse_row_text(
+    text: &[u8],
+    json: bool,
+    limits: &PointsLimits,
+) -> Result<RowParts, ValuesErrorKind> {
+    let t = std::str::from_utf8(text).map_err(|_| ValuesErrorKind::NotUtf8)?;
+    if json {
+        json_row(t, limits)
+    } else {
+        parse_text_row(t, limits)
+    }
+}
+
+fn json_row(t: &str, limits: &PointsLimits) -> Result<RowParts, ValuesErrorKind> {
+    let v: Value = serde_json::from_str(t).map_err(|e| ValuesErrorKind::Json(e.to_string()))?;
+    let location = v
+        .get("location")
+        .and_then(Value::as_str)
+        .and_then(location_word);
+    let mut values = Vec::new();
+    json_numbers(v.get("coordinates"), "", &mut values, limits)?;
+    if values.is_empty() {
+        return Err(ValuesErrorKind::EmptyRow);
+    }
+    let rays = match v.get("ray_coordinates") {
+        Some(r) => {
+            let mut out = Vec::new();
+            json_numbers(Some(r), "rays ", &mut out, limits)?;
+            Some(out)
+        }
+        None => None,
+    };
+    let gradients = match v.get("gradients") {
+        Some(Value::Null) => Some(Vec::new()),
+        Some(g) => {
+            let mut out = Vec::new();
+            json_numbers(Some(g), "gradients ", &mut out, limits)?;
+            Some(out)
+        }
+        None => None,
+    };
+    Ok((location, values, rays, gradients))
 }
 
 fn points_error(e: PointsError) -> ValuesErrorKind {
@@ -466,67 +682,13 @@ impl<R: BufRead> Iterator for ValuesReader<R> {
     type Item = Result<ValuesRow, ValuesError>;
 
     fn next(&mut self) -> Option<Self::Item> {
-        if let Mode::Start(src) = &mut self.mode {
-            let mut src = src.take()?;
-            // the first non-blank byte decides the form (not consumed)
-            let first = loop {
-                let avail = match src.fill_buf() {
-                    Ok(b) => b,
-                    Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
-                    Err(e) => return Some(Err(self.fail(None, e.into()))),
-                };
-                match avail.iter().position(|b| !b.is_ascii_whitespace()) {
-                    Some(p) => break Some(avail[p]),
-                    None if avail.is_empty() => break None,
-                    None => {
-                        // blank bytes only: consume them, counting lines
-                        let n = avail.len();
-                        let nl = avail.iter().filter(|&&b| b == b'\n').count();
-                        if self.bytes + n as u64 > self.limits.max_row_bytes as u64 {
-                            let limit = self.limits.max_row_bytes;
-                            return Some(Err(
-                                self.fail(None, ValuesErrorKind::RowTooLong { limit })
-                            ));
-                        }
-                        self.bytes += n as u64;
-                        self.line += nl;
-                        src.consume(n);
-                    }
-                }
-            };
-            self.mode = match first {
-                Some(b'[') => {
-                    // the array reader counts lines from the start of what it is given
-                    let r = PointReader::with_limits(&self.file, src, None, self.limits.clone());
-                    Mode::Array(Box::new(r))
-                }
-                Some(b'{') => Mode::CoordsJson(src),
-                _ => Mode::Text(src),
-            };
+        if let Mode::Start(_) = self.mode {
+            if let Err(e) = self.start()? {
+                return Some(Err(e));
+            }
         }
         match &mut self.mode {
-            Mode::Array(r) => match r.next()? {
-                Ok(p) => {
-                    self.rows += 1;
-                    Some(Ok(ValuesRow {
-                        index: p.index,
-                        line: p.line + self.line,
-                        location: None,
-                        values: p.coords,
-                        rays: None,
-                        gradients: None,
-                    }))
-                }
-                Err(e) => {
-                    let line = e.line.map(|l| l + self.line);
-                    if matches!(e.kind, crate::io::PointErrorKind::Empty) {
-                        self.mode = Mode::Done;
-                        return None;
-                    }
-                    let kind = points_error(e);
-                    Some(Err(self.fail(line, kind)))
-                }
-            },
+            Mode::Array(_) => self.next_array(),
             Mode::Text(_) => self.next_line(false),
             Mode::CoordsJson(_) => self.next_line(true),
             Mode::Start(_) | Mode::Done => None,
@@ -612,5 +774,60 @@ mod tests {
             r[0].as_ref().unwrap_err().kind,
             ValuesErrorKind::RowTooLong { limit: 8 }
         ));
+    }
+
+    /// The batch route ([`ValuesReader::next_raw`], then [`ValuesParser::parse`] of each
+    /// row, stopping at the first error) on `text`, as the iterator's items would print.
+    fn raw_route(text: &[u8], limits: &PointsLimits) -> Vec<String> {
+        let mut r = ValuesReader::with_limits("v", text, limits.clone());
+        let parser = r.row_parser();
+        let mut buf = Vec::new();
+        let mut out = Vec::new();
+        while let Some(item) = r.next_raw(&mut buf) {
+            let item = item.and_then(|row| parser.parse(row, &buf));
+            let stop = item.is_err();
+            out.push(format!("{item:?}"));
+            if stop {
+                break;
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn the_batch_route_gives_the_iterators_rows_and_first_error() {
+        // expected: the iterator, which parses each row as it reads it (pinned by the
+        // tests above); the batch route cuts rows first and parses them later
+        let small = PointsLimits {
+            max_row_bytes: 16,
+            ..PointsLimits::default()
+        };
+        let cases: [&[u8]; 12] = [
+            b"# header\n0.25 3/4\n\ninterior 1/2 1/2 rays 1\n",
+            b"0.25 3/4\n1 x\n1 2\n",
+            b"0.25 3/4\n1 nan\n\xff\n",
+            b"0.25 3/4\n\xff\n1 x\n",
+            b"vertex 1 0 gradients none\nnone\n",
+            b"1 2\n                          \n3 4\n",
+            b"1 2\n3 4 5 6 7 8 9 10 11 12\n",
+            b"{\n \"points\": [\n  {\"coordinates\": [0.5, 0.5]},\n  {\"coordinates\": []}\n]}\n",
+            b"{\n  {\"coordinates\": [0.5, \"1/2\"], \"gradients\": null},\n  {\"coordinates\": [1, 0]}\n}\n",
+            b"\n\n[[1, 2], [\"1/3\", 4]]",
+            b"[[1, 2], [1, x]]",
+            b"",
+        ];
+        for text in cases {
+            for limits in [&PointsLimits::default(), &small] {
+                let it: Vec<String> = ValuesReader::with_limits("v", text, limits.clone())
+                    .map(|item| format!("{item:?}"))
+                    .collect();
+                assert_eq!(
+                    raw_route(text, limits),
+                    it,
+                    "{:?}",
+                    String::from_utf8_lossy(text)
+                );
+            }
+        }
     }
 }
