@@ -410,3 +410,133 @@ fn verify_is_identical_for_every_thread_count_and_shards_cover_the_corpus() {
     }
     assert_eq!(cat, all);
 }
+
+/// Writes `bytes` to a fresh file named `name`; returns its path.
+fn write_bytes(name: &str, bytes: &[u8]) -> String {
+    let p = common::temp_dir().join(name);
+    std::fs::write(&p, bytes).expect("write temp file");
+    p.display().to_string()
+}
+
+/// `lines` as a file, with line `at` (0-based) replaced by `bad` (any bytes).
+fn file_with(lines: &[String], planted: &[(usize, &[u8])]) -> Vec<u8> {
+    let mut out = Vec::new();
+    for (i, l) in lines.iter().enumerate() {
+        match planted.iter().find(|(at, _)| *at == i) {
+            Some((_, bad)) => out.extend_from_slice(bad),
+            None => out.extend_from_slice(l.as_bytes()),
+        }
+        out.push(b'\n');
+    }
+    out
+}
+
+/// A line longer than the 1 MiB row limit (`PointsLimits::max_row_bytes`, the default):
+/// found by the reading stage, which cuts rows; a row that does not parse is found later,
+/// by the thread that parses its chunk.
+fn too_long() -> Vec<u8> {
+    let mut l = vec![b' '; (1 << 20) + 10];
+    l.extend_from_slice(b"1 1");
+    l
+}
+
+#[test]
+fn a_row_that_does_not_parse_stops_before_a_later_row_that_does_not_read() {
+    let p = write_temp("p.ext", PENTAGON);
+    let lines = inside_points();
+    let long = too_long();
+    // planted (0-based rows; the error names the 1-based line): the earliest is reported,
+    // whichever stage finds it and however far the reading stage has read past it
+    let cases: [(&[(usize, &[u8])], usize, &str); 6] = [
+        (&[(700, b"1 1/0"), (1900, &long)], 701, "entry 2"),
+        (&[(700, &long), (1900, b"1 1/0")], 701, "longer than"),
+        (&[(700, b"1 \xff"), (1900, b"1 x")], 701, "UTF-8"),
+        (&[(700, b"1 x"), (1900, b"1 \xff")], 701, "entry 2"),
+        (&[(1023, b"1 2 3"), (1024, &long)], 1024, "3 coordinates"),
+        (&[(4999, b"1 1/0")], 5000, "entry 2"),
+    ];
+    for (planted, line, cause) in cases {
+        let pts = write_bytes("rows.txt", &file_with(&lines, planted));
+        let at = format!("rows.txt:{line}");
+        for flags in [&[][..], &["--f64", "--json"]] {
+            let mut base = vec!["coords", p.as_str(), "--points", pts.as_str()];
+            base.extend_from_slice(flags);
+            let one = same_for_all_threads(&base);
+            assert_one_line_error(&one, &[&at, cause]);
+            // an independent route: a shard counts the rows of PTS with the sequential
+            // reader (which parses each row as it reads it) before anything is evaluated
+            let mut shard = base.clone();
+            shard.extend_from_slice(&["--shard", "1/1"]);
+            assert_eq!(stderr(&run(&shard)), stderr(&one), "{planted:?}");
+        }
+    }
+}
+
+#[test]
+fn check_reports_the_first_error_in_the_order_pts_then_vals() {
+    let p = write_temp("p.ext", PENTAGON);
+    let lines = inside_points();
+    let vals: Vec<String> = (0..ROWS).map(|_| "0.2 0.2 0.2 0.2 0.2".to_string()).collect();
+    let long = too_long();
+    // (PTS planted, VALS planted, the file and line of the error, its cause); a point's
+    // PTS row is read before its VALS row, so at one point PTS's error comes first
+    let cases: [(&[(usize, &[u8])], &[(usize, &[u8])], &str, &str); 5] = [
+        (&[(900, b"1 x")], &[(900, &long)], "pts.txt:901", "entry 2"),
+        (&[(900, &long)], &[(900, b"1 x")], "pts.txt:901", "longer than"),
+        (&[(1300, &long)], &[(900, b"0.2 x 0.2 0.2 0.2")], "vals.txt:901", "entry 2"),
+        (&[(1300, b"1 x")], &[(900, &long)], "vals.txt:901", "longer than"),
+        (&[], &[(900, b"0.2 0.2")], "vals.txt:901", "2 values"),
+    ];
+    for (pp, vp, at, cause) in cases {
+        let pts = write_bytes("pts.txt", &file_with(&lines, pp));
+        let v = write_bytes("vals.txt", &file_with(&vals, vp));
+        let base = ["check", p.as_str(), "--points", &pts, "--values", &v];
+        let one = same_for_all_threads(&base);
+        assert_one_line_error(&one, &[at, cause]);
+        if at.starts_with("pts") {
+            // the independent route of a PTS error: the shard's first, sequential count
+            let mut shard = base.to_vec();
+            shard.extend_from_slice(&["--shard", "1/1"]);
+            assert_eq!(stderr(&run(&shard)), stderr(&one));
+        }
+    }
+    // a VALS row before a shard's slice that does not parse: every shard reports it, as
+    // the whole run does (the rows before the slice are read, and parsed)
+    let pts = write_bytes("pts.txt", &file_with(&lines, &[]));
+    let v = write_bytes("vals.txt", &file_with(&vals, &[(10, b"0.2 x")]));
+    let whole = run(&["check", &p, "--points", &pts, "--values", &v]);
+    assert_one_line_error(&whole, &["vals.txt:11", "entry 2", "pts.txt:11"]);
+    for k in ["1/3", "2/3", "3/3"] {
+        let o = run(&[
+            "check", &p, "--points", &pts, "--values", &v, "--shard", k, "--threads", "2",
+        ]);
+        assert_eq!(stderr(&o), stderr(&whole), "--shard {k}");
+    }
+}
+
+#[test]
+fn check_golden_reports_the_first_bad_row_of_vals() {
+    let p = write_temp("p.ext", PENTAGON);
+    let pts = write_temp("pts.txt", &file_of(&inside_points()));
+    let g = common::temp_dir()
+        .join("x.golden.json")
+        .display()
+        .to_string();
+    let o = run(&["golden", &p, "--points", &pts, "-o", &g]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let vals: Vec<String> = (0..ROWS).map(|_| "0.2 0.2 0.2 0.2 0.2".to_string()).collect();
+    let long = too_long();
+    let cases: [(&[(usize, &[u8])], &str, &str); 3] = [
+        (&[(700, b"0.2 x"), (1900, &long)], "vals.txt:701", "entry 2"),
+        (&[(700, &long), (1900, b"0.2 x")], "vals.txt:701", "longer than"),
+        (&[(600, b"0.2 \xff")], "vals.txt:601", "UTF-8"),
+    ];
+    for (vp, at, cause) in cases {
+        let v = write_bytes("vals.txt", &file_with(&vals, vp));
+        let one = same_for_all_threads(&["check", "--golden", &g, "--values", &v]);
+        assert_one_line_error(&one, &[at, cause]);
+        // a row before a shard's slice is read and parsed by every shard
+        let o = run(&["check", "--golden", &g, "--values", &v, "--shard", "4/4"]);
+        assert_eq!(stderr(&o), stderr(&one));
+    }
+}

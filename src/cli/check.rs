@@ -6,8 +6,11 @@
 
 use super::common::*;
 use super::coords::{coord_error_message, progress_bar};
-use polardual::io::{Point, PointReader};
-use polardual::oracle::{Judge, Options, OracleError, Sample, ValuesReader, ValuesRow};
+use polardual::io::points::{RawRow, RowParser};
+use polardual::io::PointReader;
+use polardual::oracle::{
+    Judge, Options, OracleError, RawValues, Sample, ValuesParser, ValuesReader,
+};
 use polardual::wachspress::Location;
 use polardual::{Rational, Scalar};
 use std::io::BufRead;
@@ -63,16 +66,26 @@ impl Lockstep {
         })
     }
 
-    fn next_for(&mut self, pts_at: &str, index: u64) -> Result<ValuesRow, String> {
-        match self.reader.next() {
+    /// The next row, cut but not parsed, for the point of PTS on `pts_line` (its `index`),
+    /// its text appended to `buf`; a row that cannot be cut, or no row, is the message.
+    fn next_raw_for(
+        &mut self,
+        pts_name: &str,
+        pts_line: usize,
+        index: u64,
+        buf: &mut Vec<u8>,
+    ) -> Result<RawValues, String> {
+        match self.reader.next_raw(buf) {
             Some(Ok(row)) => {
                 self.rows += 1;
-                self.last_line = row.line;
+                self.last_line = row.line();
                 Ok(row)
             }
-            Some(Err(e)) => Err(format!("{e} (the values of the point at {pts_at})")),
+            Some(Err(e)) => Err(format!(
+                "{e} (the values of the point at {pts_name}:{pts_line})"
+            )),
             None => Err(format!(
-                "{}: no row for the point at {pts_at} (point {index}): the file ends after {} rows{}",
+                "{}: no row for the point at {pts_name}:{pts_line} (point {index}): the file ends after {} rows{}",
                 self.name,
                 self.rows,
                 if self.last_line > 0 {
@@ -167,10 +180,14 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
         Err(code) => return code,
     };
     let vals_name = vals.name.clone();
+    let pts_reader = PointReader::<_, Rational>::new(&pts_name, pts_src, Some(d));
     let ctx = PointContext {
         pts_name: &pts_name,
         vals_name: &vals_name,
         grads_name: grads.as_ref().map(|g| g.name.clone()),
+        pts: pts_reader.row_parser(),
+        vals: vals.reader.row_parser(),
+        grads: grads.as_ref().map(|g| g.reader.row_parser()),
         n_v: order.vertices().len(),
         n_r: order.rays().len(),
         parsed: &parsed,
@@ -182,49 +199,44 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
         },
     };
     let mut judge = Judge::new(a.opts.clone()).fresh_at(lo);
-    let mut reader = PointReader::<_, Rational>::new(&pts_name, pts_src, Some(d));
+    let mut reader = pts_reader;
     let bar = progress_bar(pts);
     let mut pts_last = None;
     let mut n: u64 = 0;
-    // read: PTS, VALS (and GRADS) in lockstep, a chunk of the slice at a time; rows before
-    // the slice are read and skipped; a read error ends the input
-    let read = |chunk: &mut Vec<Input>| {
-        while chunk.len() < CHUNK && n < hi {
-            let pt = match reader.next() {
+    // read: PTS, VALS (and GRADS) in lockstep, a chunk of rows cut (not parsed) at a time;
+    // rows before the slice are cut too, and only parsed; a read error ends the input
+    let read = |chunk: &mut Lots| {
+        while chunk.items.len() < CHUNK && chunk.text.len() < CHUNK_BYTES && n < hi {
+            let pt = match reader.next_raw(&mut chunk.text) {
                 None => return false,
                 Some(Ok(pt)) => pt,
                 Some(Err(e)) => {
-                    chunk.push(Input::Fail(format!("{e} (values: {})", vals.name)));
+                    chunk
+                        .items
+                        .push(Input::Fail(format!("{e} (values: {})", vals.name)));
                     return false;
                 }
             };
-            pts_last = Some(pt.line);
-            let pts_at = format!("{pts_name}:{}", pt.line);
-            let row = match vals.next_for(&pts_at, n) {
-                Ok(r) => r,
-                Err(msg) => {
-                    chunk.push(Input::Fail(msg));
-                    return false;
-                }
+            let line = match &pt {
+                RawRow::Text { line, .. } => *line,
+                RawRow::Parsed(p) => p.line,
             };
-            let grow = grads.as_mut().map(|g| g.next_for(&pts_at, n));
-            let grads_failed = grow.as_ref().is_some_and(Result::is_err);
-            if n >= lo {
-                chunk.push(Input::Point(Box::new(PointRows {
-                    index: n,
-                    pt,
-                    row,
-                    grow,
-                })));
-            } else if grads_failed {
-                // a skipped row's GRADS error: reported as the unsharded run would
-                if let Some(Err(msg)) = grow {
-                    chunk.push(Input::Fail(msg));
-                }
-                return false;
-            }
+            pts_last = Some(line);
+            let row = vals.next_raw_for(&pts_name, line, n, &mut chunk.text);
+            let grow = match (&row, grads.as_mut()) {
+                (Ok(_), Some(g)) => Some(g.next_raw_for(&pts_name, line, n, &mut chunk.text)),
+                _ => None,
+            };
+            let failed = row.is_err() || grow.as_ref().is_some_and(Result::is_err);
+            chunk.items.push(Input::Point(Box::new(PointRows {
+                index: n,
+                judged: n >= lo,
+                pt,
+                row,
+                grow,
+            })));
             n += 1;
-            if grads_failed {
+            if failed {
                 return false;
             }
         }
@@ -232,29 +244,16 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
         bar.set_message(format!("{n} points"));
         n < hi
     };
-    // work: a chunk judged by a judge of its own (chunks run in parallel)
-    let template = &judge.fresh_at(0);
-    let work = |chunk: Vec<Input>| -> (Judge, Option<String>) {
-        let first = chunk.iter().find_map(Input::index).unwrap_or(0);
-        let mut j = template.fresh_at(first);
-        for item in chunk {
-            if let Err(msg) = ctx.judge(&mut j, item) {
-                return (j, Some(msg));
-            }
-        }
-        (j, None)
+    // work: a chunk's rows parsed and judged by a judge of its own (chunks run in parallel);
+    // write: the judges merged in input order, the first error (of the earliest point) stops
+    let first = |chunk: &Lots| chunk.items.iter().find_map(Input::index).unwrap_or(0);
+    let judge_chunk = |j: &mut Judge, chunk: Lots| {
+        let Lots { text, items } = chunk;
+        items
+            .into_iter()
+            .try_for_each(|item| ctx.judge(j, item, &text))
     };
-    // write: the chunks' judges merged in input order; the first error (of the earliest point) stops
-    let mut failed: Option<String> = None;
-    let write = |(j, err): (Judge, Option<String>)| {
-        judge.merge(j);
-        if let Some(msg) = err {
-            failed = Some(msg);
-            return false;
-        }
-        true
-    };
-    pipeline(&pool, read, work, write);
+    let failed = judge_chunks(&pool, &mut judge, read, first, judge_chunk);
     bar.finish_and_clear();
     if let Some(msg) = failed {
         return usage_error(&msg);
@@ -285,29 +284,47 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
     }
 }
 
+/// A chunk of the lockstep read of `check`: the rows' text (of PTS, VALS and GRADS) and
+/// the rows.
+#[derive(Default)]
+struct Lots {
+    text: Vec<u8>,
+    items: Vec<Input>,
+}
+
+impl Chunk for Lots {
+    fn is_empty(&self) -> bool {
+        self.items.is_empty()
+    }
+}
+
 /// One row of the lockstep read of `check`.
 enum Input {
-    /// A point of the slice: its 0-based index in PTS, the point, its VALS row and, with
-    /// `--gradients`, its GRADS row (or the error reading it, reported after the point's
-    /// values are judged, as the sequential run does).
+    /// A point: its rows cut, with their text in the chunk's.
     Point(Box<PointRows>),
     /// A read error: the input ends here.
     Fail(String),
 }
 
-/// The rows of one point of [`Input::Point`].
+/// The rows of one point of [`Input::Point`], cut but not parsed: PTS's, then VALS's (or
+/// the error cutting it, or its absence), then with `--gradients` GRADS's. Their errors
+/// are reported in the order of the sequential read: PTS, VALS, then GRADS after the
+/// point's values are judged.
 struct PointRows {
+    /// The 0-based index of the point in PTS.
     index: u64,
-    pt: Point<Rational>,
-    row: ValuesRow,
-    grow: Option<Result<ValuesRow, String>>,
+    /// Whether it is in the slice (else its rows are only parsed, as the whole run does).
+    judged: bool,
+    pt: RawRow<Rational>,
+    row: Result<RawValues, String>,
+    grow: Option<Result<RawValues, String>>,
 }
 
 impl Input {
     fn index(&self) -> Option<u64> {
         match self {
-            Input::Point(p) => Some(p.index),
-            Input::Fail(_) => None,
+            Input::Point(p) if p.judged => Some(p.index),
+            _ => None,
         }
     }
 }
@@ -317,6 +334,10 @@ struct PointContext<'a> {
     pts_name: &'a str,
     vals_name: &'a str,
     grads_name: Option<String>,
+    /// The parsers of the rows of PTS, VALS and GRADS.
+    pts: RowParser,
+    vals: ValuesParser,
+    grads: Option<ValuesParser>,
     n_v: usize,
     n_r: usize,
     parsed: &'a polardual::io::Parsed<Rational>,
@@ -328,13 +349,36 @@ struct PointContext<'a> {
 impl PointContext<'_> {
     /// Judges one point (exact coordinates, then the values, then the gradients); the
     /// error is the one `error:` line's text.
-    fn judge(&self, judge: &mut Judge, item: Input) -> Result<(), String> {
-        let (pt, row, grow) = match item {
-            Input::Point(p) => (p.pt, p.row, p.grow),
+    /// Judges one point (parses its rows, then the exact coordinates, then the values, then
+    /// the gradients); `text` is the chunk's text; the error is the one `error:` line's text.
+    fn judge(&self, judge: &mut Judge, item: Input, text: &[u8]) -> Result<(), String> {
+        let p = match item {
+            Input::Point(p) => p,
             Input::Fail(msg) => return Err(msg),
         };
-        let (n_v, n_r) = (self.n_v, self.n_r);
+        let pt = self
+            .pts
+            .parse(p.pt, text)
+            .map_err(|e| format!("{e} (values: {})", self.vals_name))?;
         let pts_at = format!("{}:{}", self.pts_name, pt.line);
+        let values_of = |r: RawValues, parser: &ValuesParser| {
+            parser
+                .parse(r, text)
+                .map_err(|e| format!("{e} (the values of the point at {pts_at})"))
+        };
+        let row = values_of(p.row?, &self.vals)?;
+        let grow = match (p.grow, &self.grads) {
+            (Some(g), Some(parser)) => Some(g.and_then(|r| values_of(r, parser))),
+            _ => None,
+        };
+        if !p.judged {
+            // a row before the slice: only read, its errors reported as the whole run does
+            return match grow {
+                Some(Err(msg)) => Err(msg),
+                _ => Ok(()),
+            };
+        }
+        let (n_v, n_r) = (self.n_v, self.n_r);
         let vals_at = format!("{}:{}", self.vals_name, row.line);
         let c = match self.eval.coordinates(&pt.coords, &self.wopts) {
             Ok(c) => c,

@@ -4,12 +4,13 @@
 //! and validated; VALS is streamed row by row, in lockstep with the golden's points.
 
 use super::common::{
-    emit, open_stream_send, pipeline, thread_pool, usage_error, Limits, Shard, CHUNK, LIMITS,
+    emit, judge_chunks, open_stream_send, thread_pool, usage_error, Chunk, Limits, Shard, CHUNK,
+    CHUNK_BYTES, LIMITS,
 };
 use super::coords::progress_bar;
 use polardual::oracle::golden::read_golden_file;
 use polardual::oracle::golden::GoldenFile;
-use polardual::oracle::{Judge, Options, Sample, ValuesReader, ValuesRow};
+use polardual::oracle::{Judge, Options, RawValues, Sample, ValuesReader, ValuesRow};
 use polardual::{Rational, Scalar};
 
 use std::path::Path;
@@ -73,63 +74,53 @@ pub(crate) fn run(
     let bar = progress_bar(values);
     let mut judge = Judge::new(opts).fresh_at(lo as u64);
     let mut reader = ValuesReader::new(&vname, src);
+    let parser = reader.row_parser();
     let mut k = 0usize;
-    // read: the rows of VALS, a chunk of the slice at a time (the last shard reads on to
-    // the end, where an extra row is an error)
-    let read = |chunk: &mut Vec<Result<(usize, ValuesRow), String>>| {
-        while chunk.len() < CHUNK && (last || k < hi) {
-            let row = match reader.next() {
+    // read: the rows of VALS, a chunk of rows cut (not parsed) at a time; rows before the
+    // slice are cut too, and only parsed (the last shard reads on to the end, where an
+    // extra row is an error)
+    let read = |chunk: &mut Rows| {
+        while chunk.items.len() < CHUNK && chunk.text.len() < CHUNK_BYTES && (last || k < hi) {
+            let row = match reader.next_raw(&mut chunk.text) {
                 None => return false,
                 Some(Ok(row)) => row,
                 Some(Err(e)) => {
-                    chunk.push(Err(e.to_string()));
+                    chunk.items.push(Err(e.to_string()));
                     return false;
                 }
             };
-            if k >= total {
-                chunk.push(Err(format!(
-                    "{vname}:{}: row {} of the values has no point in {gname}, which has {total} points",
-                    row.line,
-                    k + 1,
-                )));
+            // a row beyond the golden's points is judged as an error (after it parses)
+            chunk.items.push(Ok((k, k >= lo, row)));
+            k += 1;
+            if k > total {
                 return false;
             }
-            if k >= lo {
-                chunk.push(Ok((k, row)));
-            }
-            k += 1;
         }
         bar.set_position(reader.bytes_read());
         bar.set_message(format!("{k} points"));
         last || k < hi
     };
-    // work: a chunk judged by a judge of its own (chunks run in parallel)
-    let template = &judge.fresh_at(0);
-    let work = |chunk: Vec<Result<(usize, ValuesRow), String>>| -> (Judge, Option<String>) {
-        let first = chunk
+    // work: a chunk's rows parsed and judged by a judge of its own (chunks run in parallel);
+    // write: merged in order, the first error (of the earliest row) stops
+    let first = |chunk: &Rows| {
+        chunk
+            .items
             .iter()
-            .find_map(|r| r.as_ref().ok())
-            .map_or(0, |r| r.0);
-        let mut j = template.fresh_at(first as u64);
-        for item in chunk {
-            let r = item.and_then(|(k, row)| ctx.judge(&mut j, k, &row));
-            if let Err(msg) = r {
-                return (j, Some(msg));
+            .find_map(|r| r.as_ref().ok().filter(|r| r.1))
+            .map_or(0, |r| r.0 as u64)
+    };
+    let judge_chunk = |j: &mut Judge, chunk: Rows| {
+        let Rows { text, items } = chunk;
+        items.into_iter().try_for_each(|item| {
+            let (k, judged, raw) = item?;
+            let row = parser.parse(raw, &text).map_err(|e| e.to_string())?;
+            if judged || k >= total {
+                ctx.judge(j, k, &row)?;
             }
-        }
-        (j, None)
+            Ok(())
+        })
     };
-    // write: merged in order; the first error (of the earliest row) stops
-    let mut failed: Option<String> = None;
-    let write = |(j, err): (Judge, Option<String>)| {
-        judge.merge(j);
-        if let Some(msg) = err {
-            failed = Some(msg);
-            return false;
-        }
-        true
-    };
-    pipeline(&pool, read, work, write);
+    let failed = judge_chunks(&pool, &mut judge, read, first, judge_chunk);
     bar.finish_and_clear();
     if let Some(msg) = failed {
         return usage_error(&msg);
@@ -156,6 +147,20 @@ pub(crate) fn run(
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
+    }
+}
+
+/// A chunk of VALS cut by the reading stage: the rows' text and the rows (0-based index,
+/// whether it is in the slice, the row cut), or the read error that ends the input.
+#[derive(Default)]
+struct Rows {
+    text: Vec<u8>,
+    items: Vec<Result<(usize, bool, RawValues), String>>,
+}
+
+impl Chunk for Rows {
+    fn is_empty(&self) -> bool {
+        self.items.is_empty()
     }
 }
 

@@ -297,6 +297,22 @@ pub(crate) fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, E
 /// `O(CHUNK · threads)` rows, never `O(file)`.
 pub(crate) const CHUNK: usize = 512;
 
+/// Bytes of row text after which a chunk of cut rows is full even with fewer than
+/// [`CHUNK`] rows, so that long rows keep a chunk's memory bounded too.
+pub(crate) const CHUNK_BYTES: usize = 1 << 20;
+
+/// A chunk of the batch pipeline ([`pipeline`]): what the reading stage fills.
+pub(crate) trait Chunk: Default + Send {
+    /// Whether the reading stage put nothing in it (then it is not worked on).
+    fn is_empty(&self) -> bool;
+}
+
+impl<I: Send> Chunk for Vec<I> {
+    fn is_empty(&self) -> bool {
+        Vec::is_empty(self)
+    }
+}
+
 /// Chunks per thread that may be read ahead of the one being written.
 pub(crate) const IN_FLIGHT_PER_THREAD: usize = 4;
 
@@ -312,10 +328,10 @@ pub(crate) const IN_FLIGHT_PER_THREAD: usize = 4;
 /// by at most [`IN_FLIGHT_PER_THREAD`] chunks per thread of the last one written, so
 /// memory stays bounded. On a pool of one thread it is the sequential loop: read a chunk,
 /// work, write, next chunk. A panic in `work` stops the others and is raised again.
-pub(crate) fn pipeline<I: Send, O: Send>(
+pub(crate) fn pipeline<C: Chunk, O: Send>(
     pool: &rayon::ThreadPool,
-    read: impl FnMut(&mut Vec<I>) -> bool + Send,
-    work: impl Fn(Vec<I>) -> O + Sync,
+    read: impl FnMut(&mut C) -> bool + Send,
+    work: impl Fn(C) -> O + Sync,
     write: impl FnMut(O) -> bool + Send,
 ) {
     use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -324,7 +340,7 @@ pub(crate) fn pipeline<I: Send, O: Send>(
     let threads = pool.current_num_threads();
     if threads <= 1 {
         loop {
-            let mut chunk = Vec::with_capacity(CHUNK);
+            let mut chunk = C::default();
             let more = read(&mut chunk);
             if !chunk.is_empty() && !write(work(chunk)) {
                 return;
@@ -379,7 +395,7 @@ pub(crate) fn pipeline<I: Send, O: Send>(
             if !src.more || stop.load(Ordering::Relaxed) {
                 return;
             }
-            let mut chunk = Vec::with_capacity(CHUNK);
+            let mut chunk = C::default();
             src.more = (src.read)(&mut chunk);
             if chunk.is_empty() {
                 continue;
@@ -419,6 +435,36 @@ pub(crate) fn pipeline<I: Send, O: Send>(
             scope.spawn(|_| worker());
         }
     });
+}
+
+/// The chunk judging of `check` and `check --golden`: [`pipeline`] where each chunk is
+/// judged by `judge_chunk` with a fresh judge of its own (starting at the chunk's first
+/// row, `first`), the judges merged into `judge` in input order; the first error (of the
+/// earliest row) stops, and is returned.
+pub(crate) fn judge_chunks<C: Chunk>(
+    pool: &rayon::ThreadPool,
+    judge: &mut polardual::oracle::Judge,
+    read: impl FnMut(&mut C) -> bool + Send,
+    first: impl Fn(&C) -> u64 + Sync,
+    judge_chunk: impl Fn(&mut polardual::oracle::Judge, C) -> Result<(), String> + Sync,
+) -> Option<String> {
+    let template = judge.fresh_at(0);
+    let work = |chunk: C| {
+        let mut j = template.fresh_at(first(&chunk));
+        let r = judge_chunk(&mut j, chunk);
+        (j, r.err())
+    };
+    let mut failed = None;
+    let write = |(j, err): (polardual::oracle::Judge, Option<String>)| {
+        judge.merge(j);
+        if let Some(msg) = err {
+            failed = Some(msg);
+            return false;
+        }
+        true
+    };
+    pipeline(pool, read, work, write);
+    failed
 }
 
 /// Opens a file for streaming like [`open_stream`], as a reader that may move to another

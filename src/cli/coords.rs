@@ -4,9 +4,10 @@
 use super::common::*;
 use indicatif::{ProgressBar, ProgressStyle};
 use polardual::coordinates::{CoordError, Coordinates, Options};
+use polardual::io::points::RawRow;
 use polardual::io::print::Print;
 use polardual::io::report::{self, CoordsFormat};
-use polardual::io::{InputOrder, Parsed, Point, PointReader, PointsError};
+use polardual::io::{InputOrder, Parsed, PointReader, PointsError};
 use polardual::Rational;
 use std::io::{BufWriter, IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -181,19 +182,23 @@ pub(crate) fn coords_run<T: Print>(
     };
     let bar = progress_bar(pts);
     let mut reader = PointReader::<_, Rational>::new(&name, src, Some(d));
-    // read: the next chunk of rows of the slice (a read error ends the input)
+    let parser = reader.row_parser();
+    // read: the next chunk of rows of the slice, cut but not parsed (a read error ends the
+    // input); the rows before a shard's slice were read by `count_rows` already
     let mut index: u64 = 0;
-    let read = |chunk: &mut Vec<Result<(u64, Point<Rational>), PointsError>>| {
-        while chunk.len() < CHUNK && index < hi {
-            match reader.next() {
+    let read = |chunk: &mut Cut| {
+        while chunk.rows.len() < CHUNK && chunk.text.len() < CHUNK_BYTES && index < hi {
+            match reader.next_raw(&mut chunk.text) {
                 None => return false,
                 Some(Err(e)) => {
-                    chunk.push(Err(e));
+                    chunk.error = Some(e);
                     return false;
                 }
-                Some(Ok(pt)) => {
+                Some(Ok(row)) => {
                     if index >= lo {
-                        chunk.push(Ok((index, pt)));
+                        chunk.rows.push((index, row));
+                    } else {
+                        chunk.text.clear();
                     }
                     index += 1;
                 }
@@ -203,67 +208,69 @@ pub(crate) fn coords_run<T: Print>(
         bar.set_message(format!("{index} points"));
         index < hi
     };
-    // work: a chunk's points evaluated and printed (chunks run in parallel)
-    let work = |chunk: Vec<Result<(u64, Point<Rational>), PointsError>>| -> Vec<Printed> {
-        chunk
-            .into_iter()
-            .map(|item| match item {
-                Err(e) => Printed::Stop {
-                    line: e.line,
-                    msg: e.to_string(),
-                },
-                Ok((i, pt)) => match evaluate(&pt.coords) {
-                    Ok(c) => {
-                        let mut text = report::coords_separator(f, i == 0).to_string();
-                        text.push_str(&report::coords_entry(
-                            f,
-                            &pt.coords,
-                            c.location,
-                            &order.report(&c),
-                            with_rays,
-                        ));
-                        Printed::Point {
-                            first: i == 0,
-                            text,
-                        }
+    // work: a chunk's rows parsed, evaluated and printed into one text (chunks run in
+    // parallel); the header goes before row 0 of PTS
+    let work = |chunk: Cut| -> Printed {
+        let mut out = Printed {
+            first: false,
+            text: String::new(),
+            rows: 0,
+            stop: None,
+        };
+        for (i, row) in chunk.rows {
+            let pt = match parser.parse(row, &chunk.text) {
+                Ok(pt) => pt,
+                Err(e) => {
+                    out.stop = Some((e.line, e.to_string()));
+                    return out;
+                }
+            };
+            match evaluate(&pt.coords) {
+                Ok(c) => {
+                    if i == 0 {
+                        out.first = true;
+                        out.text.push_str(&header);
                     }
-                    Err(e) => {
-                        let origin = point_origin(Some((&name, pt.line)));
-                        Printed::Stop {
-                            line: Some(pt.line),
-                            msg: coord_error_message(&origin, &e, order, parsed),
-                        }
-                    }
-                },
-            })
-            .collect()
+                    out.text.push_str(report::coords_separator(f, i == 0));
+                    out.text.push_str(&report::coords_entry(
+                        f,
+                        &pt.coords,
+                        c.location,
+                        &order.report(&c),
+                        with_rays,
+                    ));
+                    out.rows += 1;
+                }
+                Err(e) => {
+                    let origin = point_origin(Some((&name, pt.line)));
+                    let msg = coord_error_message(&origin, &e, order, parsed);
+                    out.stop = Some((Some(pt.line), msg));
+                    return out;
+                }
+            }
+        }
+        if let Some(e) = chunk.error {
+            out.stop = Some((e.line, e.to_string()));
+        }
+        out
     };
     // write: in input order; the first error (of the earliest point) ends the output
     // the header went out with row 0 (in this shard or an earlier one)
     let mut started = lo > 0;
     let mut written = lo;
     let mut failed: Option<String> = None;
-    let write = |printed: Vec<Printed>| {
-        for p in printed {
-            match p {
-                Printed::Point { first, text } => {
-                    if first {
-                        started = true;
-                        sink.put(&header);
-                    }
-                    if !sink.put(&text) {
-                        return false;
-                    }
-                    written += 1;
-                }
-                Printed::Stop { line, msg } => {
-                    if started {
-                        sink.put(&report::coords_incomplete(f, written, line, &msg));
-                    }
-                    failed = Some(msg);
-                    return false;
-                }
+    let write = |p: Printed| {
+        started |= p.first;
+        if !p.text.is_empty() && !sink.put(&p.text) {
+            return false;
+        }
+        written += p.rows;
+        if let Some((line, msg)) = p.stop {
+            if started {
+                sink.put(&report::coords_incomplete(f, written, line, &msg));
             }
+            failed = Some(msg);
+            return false;
         }
         true
     };
@@ -278,13 +285,32 @@ pub(crate) fn coords_run<T: Print>(
     sink.finish(ExitCode::SUCCESS)
 }
 
-/// One evaluated row of `coords --points`, ready to write.
-enum Printed {
-    /// Its text, with the separator before it; `first`: row 0 of PTS (the header goes
-    /// before it).
-    Point { first: bool, text: String },
-    /// An unreadable row or a point that cannot be evaluated: the output stops here.
-    Stop { line: Option<usize>, msg: String },
+/// A chunk of PTS as the reading stage cuts it: the rows' text, the rows (0-based index
+/// in PTS, the row cut), and the read error that ends the input after them.
+#[derive(Default)]
+struct Cut {
+    text: Vec<u8>,
+    rows: Vec<(u64, RawRow<Rational>)>,
+    error: Option<PointsError>,
+}
+
+impl Chunk for Cut {
+    fn is_empty(&self) -> bool {
+        self.rows.is_empty() && self.error.is_none()
+    }
+}
+
+/// A chunk of `coords --points` evaluated, ready to write.
+struct Printed {
+    /// Whether it starts with row 0 of PTS (and the header before it).
+    first: bool,
+    /// Its points printed, each with the separator before it.
+    text: String,
+    /// The number of points in `text`.
+    rows: u64,
+    /// An unreadable row or a point that cannot be evaluated after them: the output stops
+    /// here (the line, the message).
+    stop: Option<(Option<usize>, String)>,
 }
 
 /// A progress bar over the bytes of PTS on a terminal; hidden otherwise.
