@@ -174,14 +174,21 @@ pub fn check_case<Q: ExactScalar>(case: &Case<Q>) -> CaseReport {
         Ok(p) => {
             let h = HullView::of(&p);
             let mut checks = vec![Check::pass(HULL_BUILDS)];
-            checks.extend(view_checks(&case.input, &h));
-            if h.dim <= COORDINATE_CHECKS_MAX_DIM {
-                checks.extend(coordinate_checks(&p));
-                checks.extend(cone_checks(&p));
-                if p.is_bounded() {
-                    checks.extend(cdv_checks(&case.name, &p));
-                }
-            }
+            // the groups of checks are independent: on the threads of the current pool
+            // (one case can be a large share of the corpus), reported in this fixed order
+            let low = h.dim <= COORDINATE_CHECKS_MAX_DIM;
+            let group = |k: usize| match k {
+                0 => view_checks(&case.input, &h),
+                1 if low => coordinate_checks(&p),
+                2 if low => cone_checks(&p),
+                3 if low && p.is_bounded() => cdv_checks(&case.name, &p),
+                _ => Vec::new(),
+            };
+            let groups: Vec<Vec<Check>> = {
+                use rayon::prelude::*;
+                (0..4usize).into_par_iter().with_max_len(1).map(group).collect()
+            };
+            checks.extend(groups.into_iter().flatten());
             CaseReport {
                 name: case.name.clone(),
                 dimension: h.dim,
