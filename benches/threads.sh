@@ -5,7 +5,9 @@
 # points (default 1 000 000) inside a pentagon with small integer vertices, with
 # --threads 1 and --threads 2 in the same run, each REPEATS times (default 3; the minimum
 # is kept). Prints the wall ratio t(1 thread) / t(2 threads) for each command, the CPU time
-# (user + system) of each, and checks that both outputs are byte-identical. With BASELINE=path/to/an/older/polardual (one without
+# (user + system) of each, and checks that both outputs are byte-identical; `check --golden`
+# (judging against a golden file) and `verify` too. Each line shows the 1-minute load
+# average after its runs (/proc/loadavg), so a ratio measured on a loaded machine shows it. With BASELINE=path/to/an/older/polardual (one without
 # --threads) its sequential time is measured too, for the cost of the pipeline itself.
 #
 # The machine may be shared: run it with nothing else of yours running, under `nice`, and
@@ -60,11 +62,13 @@ run_case() {
   fi
   # wall ratio t1/t2; CPU ratio c2/c1 (the parallel overhead); 2·c1/c2 is the speed-up two
   # idle cores would give at that overhead
-  printf '%-13s baseline %6s s | 1 thread %6.2f s (cpu %6.2f) | 2 threads %6.2f s (cpu %6.2f) | wall 1/2 = %.2fx, cpu 2/1 = %.2f, 2·cpu1/cpu2 = %.2fx\n' \
-    "$name" "$base" "$t1" "$c1" "$t2" "$c2" "$(echo "$t1 / $t2" | bc -l)" "$(echo "$c2 / $c1" | bc -l)" "$(echo "2 * $c1 / $c2" | bc -l)"
+  printf '%-14s load %-5s baseline %6s s | 1 thread %6.2f s (cpu %6.2f) | 2 threads %6.2f s (cpu %6.2f) | wall 1/2 = %.2fx, cpu 2/1 = %.2f, 2·cpu1/cpu2 = %.2fx\n' \
+    "$name" "$(cut -d' ' -f1 /proc/loadavg)" "$base" "$t1" "$c1" "$t2" "$c2" "$(echo "$t1 / $t2" | bc -l)" "$(echo "$c2 / $c1" | bc -l)" "$(echo "2 * $c1 / $c2" | bc -l)"
 }
 
 run_case "coords exact" coords "$dir/p.ext" --points "$dir/pts.txt"
 run_case "coords --f64" coords "$dir/p.ext" --points "$dir/pts.txt" --f64
 run_case "check" check "$dir/p.ext" --points "$dir/pts.txt" --values "$dir/vals.txt" --json
+"$BIN" golden "$dir/p.ext" --points "$dir/pts.txt" -o "$dir/p.golden.json"
+run_case "check --golden" check --golden "$dir/p.golden.json" --values "$dir/vals.txt" --json --max-input-bytes 8000000000
 run_case "verify" verify --json
