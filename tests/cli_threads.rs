@@ -476,15 +476,32 @@ fn a_row_that_does_not_parse_stops_before_a_later_row_that_does_not_read() {
 fn check_reports_the_first_error_in_the_order_pts_then_vals() {
     let p = write_temp("p.ext", PENTAGON);
     let lines = inside_points();
-    let vals: Vec<String> = (0..ROWS).map(|_| "0.2 0.2 0.2 0.2 0.2".to_string()).collect();
+    let vals: Vec<String> = (0..ROWS)
+        .map(|_| "0.2 0.2 0.2 0.2 0.2".to_string())
+        .collect();
     let long = too_long();
     // (PTS planted, VALS planted, the file and line of the error, its cause); a point's
     // PTS row is read before its VALS row, so at one point PTS's error comes first
     let cases: [(&[(usize, &[u8])], &[(usize, &[u8])], &str, &str); 5] = [
         (&[(900, b"1 x")], &[(900, &long)], "pts.txt:901", "entry 2"),
-        (&[(900, &long)], &[(900, b"1 x")], "pts.txt:901", "longer than"),
-        (&[(1300, &long)], &[(900, b"0.2 x 0.2 0.2 0.2")], "vals.txt:901", "entry 2"),
-        (&[(1300, b"1 x")], &[(900, &long)], "vals.txt:901", "longer than"),
+        (
+            &[(900, &long)],
+            &[(900, b"1 x")],
+            "pts.txt:901",
+            "longer than",
+        ),
+        (
+            &[(1300, &long)],
+            &[(900, b"0.2 x 0.2 0.2 0.2")],
+            "vals.txt:901",
+            "entry 2",
+        ),
+        (
+            &[(1300, b"1 x")],
+            &[(900, &long)],
+            "vals.txt:901",
+            "longer than",
+        ),
         (&[], &[(900, b"0.2 0.2")], "vals.txt:901", "2 values"),
     ];
     for (pp, vp, at, cause) in cases {
@@ -508,7 +525,16 @@ fn check_reports_the_first_error_in_the_order_pts_then_vals() {
     assert_one_line_error(&whole, &["vals.txt:11", "entry 2", "pts.txt:11"]);
     for k in ["1/3", "2/3", "3/3"] {
         let o = run(&[
-            "check", &p, "--points", &pts, "--values", &v, "--shard", k, "--threads", "2",
+            "check",
+            &p,
+            "--points",
+            &pts,
+            "--values",
+            &v,
+            "--shard",
+            k,
+            "--threads",
+            "2",
         ]);
         assert_eq!(stderr(&o), stderr(&whole), "--shard {k}");
     }
@@ -524,11 +550,17 @@ fn check_golden_reports_the_first_bad_row_of_vals() {
         .to_string();
     let o = run(&["golden", &p, "--points", &pts, "-o", &g]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let vals: Vec<String> = (0..ROWS).map(|_| "0.2 0.2 0.2 0.2 0.2".to_string()).collect();
+    let vals: Vec<String> = (0..ROWS)
+        .map(|_| "0.2 0.2 0.2 0.2 0.2".to_string())
+        .collect();
     let long = too_long();
     let cases: [(&[(usize, &[u8])], &str, &str); 3] = [
         (&[(700, b"0.2 x"), (1900, &long)], "vals.txt:701", "entry 2"),
-        (&[(700, &long), (1900, b"0.2 x")], "vals.txt:701", "longer than"),
+        (
+            &[(700, &long), (1900, b"0.2 x")],
+            "vals.txt:701",
+            "longer than",
+        ),
         (&[(600, b"0.2 \xff")], "vals.txt:601", "UTF-8"),
     ];
     for (vp, at, cause) in cases {

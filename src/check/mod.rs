@@ -186,7 +186,11 @@ pub fn check_case<Q: ExactScalar>(case: &Case<Q>) -> CaseReport {
             };
             let groups: Vec<Vec<Check>> = {
                 use rayon::prelude::*;
-                (0..4usize).into_par_iter().with_max_len(1).map(group).collect()
+                (0..4usize)
+                    .into_par_iter()
+                    .with_max_len(1)
+                    .map(group)
+                    .collect()
             };
             checks.extend(groups.into_iter().flatten());
             CaseReport {
