@@ -418,8 +418,11 @@ fn write_bytes(name: &str, bytes: &[u8]) -> String {
     p.display().to_string()
 }
 
-/// `lines` as a file, with line `at` (0-based) replaced by `bad` (any bytes).
-fn file_with(lines: &[String], planted: &[(usize, &[u8])]) -> Vec<u8> {
+/// Planted rows: (0-based row, its bytes).
+type Planted<'a> = &'a [(usize, &'a [u8])];
+
+/// `lines` as a file, with the `planted` rows replaced (by any bytes).
+fn file_with(lines: &[String], planted: Planted<'_>) -> Vec<u8> {
     let mut out = Vec::new();
     for (i, l) in lines.iter().enumerate() {
         match planted.iter().find(|(at, _)| *at == i) {
@@ -447,7 +450,7 @@ fn a_row_that_does_not_parse_stops_before_a_later_row_that_does_not_read() {
     let long = too_long();
     // planted (0-based rows; the error names the 1-based line): the earliest is reported,
     // whichever stage finds it and however far the reading stage has read past it
-    let cases: [(&[(usize, &[u8])], usize, &str); 6] = [
+    let cases: [(Planted<'_>, usize, &str); 6] = [
         (&[(700, b"1 1/0"), (1900, &long)], 701, "entry 2"),
         (&[(700, &long), (1900, b"1 1/0")], 701, "longer than"),
         (&[(700, b"1 \xff"), (1900, b"1 x")], 701, "UTF-8"),
@@ -482,7 +485,7 @@ fn check_reports_the_first_error_in_the_order_pts_then_vals() {
     let long = too_long();
     // (PTS planted, VALS planted, the file and line of the error, its cause); a point's
     // PTS row is read before its VALS row, so at one point PTS's error comes first
-    let cases: [(&[(usize, &[u8])], &[(usize, &[u8])], &str, &str); 5] = [
+    let cases: [(Planted<'_>, Planted<'_>, &str, &str); 5] = [
         (&[(900, b"1 x")], &[(900, &long)], "pts.txt:901", "entry 2"),
         (
             &[(900, &long)],
@@ -554,7 +557,7 @@ fn check_golden_reports_the_first_bad_row_of_vals() {
         .map(|_| "0.2 0.2 0.2 0.2 0.2".to_string())
         .collect();
     let long = too_long();
-    let cases: [(&[(usize, &[u8])], &str, &str); 3] = [
+    let cases: [(Planted<'_>, &str, &str); 3] = [
         (&[(700, b"0.2 x"), (1900, &long)], "vals.txt:701", "entry 2"),
         (
             &[(700, &long), (1900, b"0.2 x")],
