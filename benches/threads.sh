@@ -6,7 +6,7 @@
 # --threads 1 and --threads 2 in the same run, each REPEATS times (default 3; the minimum
 # is kept). Prints the wall ratio t(1 thread) / t(2 threads) for each command, the CPU time
 # (user + system) of each, and checks that both outputs are byte-identical; `check --golden`
-# (judging against a golden file) and `verify` too. Each line shows the 1-minute load
+# (judging against a golden file of the first GOLDEN points) and `verify` too. Each line shows the 1-minute load
 # average after its runs (/proc/loadavg), so a ratio measured on a loaded machine shows it. With BASELINE=path/to/an/older/polardual (one without
 # --threads) its sequential time is measured too, for the cost of the pipeline itself.
 #
@@ -69,6 +69,11 @@ run_case() {
 run_case "coords exact" coords "$dir/p.ext" --points "$dir/pts.txt"
 run_case "coords --f64" coords "$dir/p.ext" --points "$dir/pts.txt" --f64
 run_case "check" check "$dir/p.ext" --points "$dir/pts.txt" --values "$dir/vals.txt" --json
-"$BIN" golden "$dir/p.ext" --points "$dir/pts.txt" -o "$dir/p.golden.json"
-run_case "check --golden" check --golden "$dir/p.golden.json" --values "$dir/vals.txt" --json --max-input-bytes 8000000000
+# a golden file holds at most 5 000 000 JSON values (MAX_JSON_VALUES): the first
+# GOLDEN points (default 200 000) of the same points, with their rows of VALS
+GOLDEN=$(( POINTS < ${GOLDEN:-200000} ? POINTS : ${GOLDEN:-200000} ))
+head -n "$GOLDEN" "$dir/pts.txt" > "$dir/gpts.txt"
+grep -v '^#' "$dir/vals.txt" | head -n "$GOLDEN" > "$dir/gvals.txt"
+"$BIN" golden "$dir/p.ext" --points "$dir/gpts.txt" -o "$dir/p.golden.json"
+run_case "check --golden" check --golden "$dir/p.golden.json" --values "$dir/gvals.txt" --json
 run_case "verify" verify --json
