@@ -73,7 +73,8 @@ run_case "check" check "$dir/p.ext" --points "$dir/pts.txt" --values "$dir/vals.
 # GOLDEN points (default 200 000) of the same points, with their rows of VALS
 GOLDEN=$(( POINTS < ${GOLDEN:-200000} ? POINTS : ${GOLDEN:-200000} ))
 head -n "$GOLDEN" "$dir/pts.txt" > "$dir/gpts.txt"
-grep -v '^#' "$dir/vals.txt" | head -n "$GOLDEN" > "$dir/gvals.txt"
+# (awk, not grep | head: under pipefail a closed pipe would end the script)
+awk -v n="$GOLDEN" '!/^#/ { if (c++ < n) print; else exit }' "$dir/vals.txt" > "$dir/gvals.txt"
 "$BIN" golden "$dir/p.ext" --points "$dir/gpts.txt" -o "$dir/p.golden.json"
 run_case "check --golden" check --golden "$dir/p.golden.json" --values "$dir/gvals.txt" --json
 run_case "verify" verify --json
