@@ -35,3 +35,40 @@ fn short_decimals_read_to_the_same_rationals() {
         assert_eq!(parse_number::<Rational>(&text), Ok(expected), "{text}");
     }
 }
+
+/// Fractions `±p/q` of 1 to 20 digits each (the fast path takes at most 18 per part, so
+/// both routes are exercised), leading zeros included, against the big-integer route
+/// (`from_decimal_ratio` on the same digit strings).
+#[test]
+fn short_fractions_read_to_the_same_rationals() {
+    let mut s: u64 = 11;
+    let mut next = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        s
+    };
+    for _ in 0..20_000 {
+        let mut part = |nonzero: bool| {
+            let r = next();
+            let digits = 1 + (r >> 59) as usize % 20; // 1..=20 digits
+            let mut t: String = (0..digits)
+                .map(|i| char::from(b'0' + (((r >> (i % 16 * 4)) + i as u64) % 10) as u8))
+                .collect();
+            if nonzero && t.bytes().all(|b| b == b'0') {
+                t.push('7');
+            }
+            t
+        };
+        let (p, q) = (part(false), part(true));
+        let sign = ["", "-", "+"][(next() % 3) as usize];
+        let text = format!("{sign}{p}/{q}");
+        let numer = format!("{}{p}", if sign == "-" { "-" } else { "" });
+        let expected = Rational::from_decimal_ratio(&numer, &q).unwrap();
+        assert_eq!(parse_number::<Rational>(&text), Ok(expected), "{text}");
+    }
+    // the words are still refused in any case (read without a lowercase copy now)
+    for w in ["nan", "NaN", "-Inf", "+INFINITY", "iNf"] {
+        assert!(parse_number::<Rational>(w).is_err(), "{w}");
+    }
+}

@@ -147,8 +147,10 @@ pub fn parse_number_with<Q: ExactScalar>(s: &str, limits: &NumberLimits) -> Resu
         b'+' => (false, &t[1..]),
         _ => (false, t),
     };
-    let lower = body.to_ascii_lowercase();
-    if matches!(lower.as_str(), "nan" | "inf" | "infinity") {
+    if ["nan", "inf", "infinity"]
+        .iter()
+        .any(|w| body.eq_ignore_ascii_case(w))
+    {
         return Err(NumberError::NanOrInfinity);
     }
     if body.is_empty() {
@@ -180,6 +182,9 @@ pub fn parse_number_with<Q: ExactScalar>(s: &str, limits: &NumberLimits) -> Resu
             return Err(NumberError::ZeroDenominator {
                 text: snippet(t, 40),
             });
+        }
+        if let Some(x) = small_fraction(p, q, negative) {
+            return Ok(x);
         }
         let numer = format!("{sign}{p}");
         return Q::from_decimal_ratio(&numer, q).ok_or_else(|| malformed(t, "unreadable fraction"));
@@ -292,4 +297,19 @@ fn small_decimal<Q: ExactScalar>(int: &str, frac: &str, scale: i128, negative: b
         return Some(Q::from_i64(m.checked_mul(p)?));
     }
     Some(Q::from_ratio(m, 10i64.pow((-scale) as u32)))
+}
+
+/// The fast path of [`parse_number_with`] for a fraction `±p/q` whose parts have at most 18
+/// digits each (the common case of point files, e.g. `13/32`): both read as `i64` (below
+/// `10^18 < 2^63`, no overflow) and given to `from_ratio`, which reduces to lowest terms,
+/// instead of decimal strings of big integers. The same exact rational; `None` when a part
+/// is longer (then the general route reads it). The caller has checked that `p` and `q`
+/// are digit strings and `q` is not zero.
+fn small_fraction<Q: ExactScalar>(p: &str, q: &str, negative: bool) -> Option<Q> {
+    if p.len() > 18 || q.len() > 18 {
+        return None;
+    }
+    let read = |s: &str| s.bytes().fold(0i64, |m, b| m * 10 + i64::from(b - b'0'));
+    let n = read(p);
+    Some(Q::from_ratio(if negative { -n } else { n }, read(q)))
 }
