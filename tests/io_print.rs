@@ -38,3 +38,50 @@ fn f64_text_is_rusts_formatting_bit_patterns() {
         assert_eq!(x.text(), text_by_format(x), "{:#x}", x.to_bits());
     }
 }
+
+/// The exact printer's machine-word path (numerator and denominator below `2^128`, printed
+/// by `itoa`) against the backend's own decimal string (`Scalar::to_exact_string`, the
+/// route `Print::text` takes for larger values): integers, negative values, zero, and
+/// fractions around the `u64` and `u128` limits (`2^64 ± k`, `2^128 ± k` over odd and even
+/// denominators), so both routes of `write_text` run.
+#[test]
+fn rational_text_is_the_backends_string() {
+    use polardual::{Rational, Scalar};
+    let two = Rational::from_i64(2);
+    let pow2 = |k: u32| (0..k).fold(Rational::one(), |s, _| s.mul(&two));
+    let mut xs = vec![Rational::zero(), Rational::one(), Rational::from_i64(-7)];
+    let mut s: u64 = 3;
+    for _ in 0..2_000 {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let n = (s >> 33) as i64 - (1 << 30);
+        let d = ((s >> 3) % 100_000) as i64 + 1;
+        xs.push(Rational::from_ratio(n, d));
+    }
+    for k in [63, 64, 65, 127, 128, 129] {
+        for e in [-3, -1, 0, 1, 2] {
+            let big = pow2(k).add(&Rational::from_i64(e));
+            for d in [1, 2, 3, 1 << 20] {
+                let v = big.div(&Rational::from_i64(d));
+                xs.push(v.clone());
+                xs.push(v.neg());
+                xs.push(Rational::one().div(&v));
+            }
+        }
+    }
+    let mut line = String::new();
+    for x in &xs {
+        let mut one = String::new();
+        x.write_text(&mut one);
+        assert_eq!(one, x.to_exact_string(), "{x:?}");
+        assert_eq!(x.text(), x.to_exact_string());
+        line.push(' ');
+        x.write_text(&mut line);
+    }
+    let expected: String = xs
+        .iter()
+        .map(|x| format!(" {}", x.to_exact_string()))
+        .collect();
+    assert_eq!(line, expected);
+}

@@ -2,7 +2,7 @@
 //! as `"p/q"` strings in lowest terms, `f64` as JSON numbers and as the shortest text that
 //! reads back to the same `f64`.
 
-use crate::scalar::{Rational, Scalar};
+use crate::scalar::{ExactScalar, Rational, Scalar};
 use serde_json::Value;
 
 /// How a number is printed: exact values as `"p/q"` strings, `f64` as JSON numbers.
@@ -13,6 +13,10 @@ pub trait Print: Scalar {
     fn text(&self) -> String;
     /// An exact input value (a vertex, the point x) in this representation.
     fn of(q: &Rational) -> Self;
+    /// [`Print::text`] appended to `out` (the writers' hot path: no `String` per number).
+    fn write_text(&self, out: &mut String) {
+        out.push_str(&self.text());
+    }
 }
 
 impl Print for Rational {
@@ -27,6 +31,24 @@ impl Print for Rational {
     fn of(q: &Rational) -> Self {
         q.clone()
     }
+    /// As [`Print::text`]; numerator and denominator that fit in `u128` are printed by
+    /// `itoa` without building the backend's decimal string.
+    fn write_text(&self, out: &mut String) {
+        match self.to_u128_parts() {
+            Some((negative, n, d)) => {
+                let mut buf = itoa::Buffer::new();
+                if negative {
+                    out.push('-');
+                }
+                out.push_str(buf.format(n));
+                if d != 1 {
+                    out.push('/');
+                    out.push_str(buf.format(d));
+                }
+            }
+            None => out.push_str(&self.to_exact_string()),
+        }
+    }
 }
 
 impl Print for f64 {
@@ -37,19 +59,24 @@ impl Print for f64 {
     /// The shortest text that reads back to the same `f64` (Rust's formatting), in
     /// exponent form outside `[1e-5, 1e16)` so that `1e-91` is not 91 zeros long.
     fn text(&self) -> String {
-        let a = self.abs();
-        if !a.is_finite() {
-            return format!("{self}");
-        }
-        if may_tie(*self) {
-            return text_by_format(*self);
-        }
-        let plain = *self == 0.0 || (1e-5..1e16).contains(&a);
-        shortest_text(*self, plain)
+        let mut out = String::new();
+        self.write_text(&mut out);
+        out
     }
     /// The nearest `f64`.
     fn of(q: &Rational) -> Self {
         q.to_f64()
+    }
+    fn write_text(&self, out: &mut String) {
+        let a = self.abs();
+        if !a.is_finite() {
+            out.push_str(&format!("{self}"));
+        } else if may_tie(*self) {
+            out.push_str(&text_by_format(*self));
+        } else {
+            let plain = *self == 0.0 || (1e-5..1e16).contains(&a);
+            shortest_text(*self, plain, out);
+        }
     }
 }
 
@@ -70,7 +97,19 @@ pub fn json_mat<T: Print>(m: &[Vec<T>]) -> Value {
 
 /// The text forms of the numbers of `v`, joined by `sep`.
 pub fn text_vec<T: Print>(v: &[T], sep: &str) -> String {
-    v.iter().map(Print::text).collect::<Vec<_>>().join(sep)
+    let mut out = String::new();
+    write_text_vec(&mut out, v, sep);
+    out
+}
+
+/// [`text_vec`] appended to `out`.
+pub fn write_text_vec<T: Print>(out: &mut String, v: &[T], sep: &str) {
+    for (i, x) in v.iter().enumerate() {
+        if i > 0 {
+            out.push_str(sep);
+        }
+        x.write_text(out);
+    }
 }
 
 /// `true` unless `x` is provably not a tie between two shortest round-trip decimals (then
@@ -99,7 +138,7 @@ fn may_tie(x: f64) -> bool {
 /// (both print the shortest decimal that reads back to the same `f64`, the closest one;
 /// `tests/io_print.rs` compares the two on random bit patterns) laid out without the
 /// general formatting machinery (the hot path of `coords --f64` text).
-fn shortest_text(x: f64, plain: bool) -> String {
+fn shortest_text(x: f64, plain: bool, out: &mut String) {
     let mut buf = ryu::Buffer::new();
     let r = buf.format_finite(x);
     let (neg, r) = match r.strip_prefix('-') {
@@ -113,13 +152,16 @@ fn shortest_text(x: f64, plain: bool) -> String {
         None => (r, 0),
     };
     let (int, frac) = mant.split_once('.').unwrap_or((mant, ""));
-    let mut digits = String::with_capacity(int.len() + frac.len());
-    digits.push_str(int);
-    digits.push_str(frac);
+    // the digits side by side on the stack (ryu prints at most 17 of them)
+    let mut bytes = [0u8; 40];
+    let len = (int.len() + frac.len()).min(bytes.len());
+    for (slot, b) in bytes.iter_mut().zip(int.bytes().chain(frac.bytes())) {
+        *slot = b;
+    }
+    let digits = std::str::from_utf8(&bytes[..len]).unwrap_or_default();
     let lead = digits.len() - digits.trim_start_matches('0').len();
     let point = int.len() as i32 - lead as i32 + exp10; // digits before the decimal point
     let digits = digits.trim_matches('0');
-    let mut out = String::with_capacity(digits.len() + 8);
     if neg {
         out.push('-');
     }
@@ -128,7 +170,7 @@ fn shortest_text(x: f64, plain: bool) -> String {
         if !plain {
             out.push_str("e0");
         }
-        return out;
+        return;
     }
     if plain {
         if point <= 0 {
@@ -150,9 +192,8 @@ fn shortest_text(x: f64, plain: bool) -> String {
             out.push_str(&digits[1..]);
         }
         out.push('e');
-        out.push_str(&(point - 1).to_string());
+        out.push_str(itoa::Buffer::new().format(point - 1));
     }
-    out
 }
 
 /// [`Print::text`] of an `f64` computed by Rust's own formatting (`{}` / `{:e}`), the

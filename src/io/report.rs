@@ -6,7 +6,7 @@
 //! Every function returns the text to print; none writes anything itself.
 
 use super::points::{InputOrder, Reported};
-use super::print::{json_exact_vec, json_mat, json_vec, text_vec, Print};
+use super::print::{json_exact_vec, json_mat, json_vec, text_vec, write_text_vec, Print};
 use super::Kind;
 use crate::cone::{Cone, VectorCoordinates};
 use crate::coordinates::Location;
@@ -216,15 +216,25 @@ pub fn coords_entry<T: Print>(
         s.push('}');
         s
     } else {
-        let mut s = format!("{} {}", location.name(), text_vec(&r.coordinates, " "));
+        // one String for the line, every number appended to it
+        let mut s = String::with_capacity(64);
+        s.push_str(location.name());
+        s.push(' ');
+        write_text_vec(&mut s, &r.coordinates, " ");
         if with_rays {
-            s.push_str(&format!(" rays {}", text_vec(&r.ray_coordinates, " ")));
+            s.push_str(" rays ");
+            write_text_vec(&mut s, &r.ray_coordinates, " ");
         }
         if f.gradient {
             match &r.gradients {
                 Some(g) => {
-                    let gs: Vec<String> = g.iter().map(|v| text_vec(v, ",")).collect();
-                    s.push_str(&format!(" gradients {}", gs.join(" ")));
+                    s.push_str(" gradients ");
+                    for (i, v) in g.iter().enumerate() {
+                        if i > 0 {
+                            s.push(' ');
+                        }
+                        write_text_vec(&mut s, v, ",");
+                    }
                 }
                 None => s.push_str(" gradients none"),
             }

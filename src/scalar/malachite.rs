@@ -103,6 +103,11 @@ impl ExactScalar for Rational {
         let d = i128::try_from(u128::try_from(self.denominator_ref()).ok()?).ok()?;
         Some((if *self < 0u32 { -n } else { n }, d))
     }
+    fn to_u128_parts(&self) -> Option<(bool, u128, u128)> {
+        let n = u128::try_from(self.numerator_ref()).ok()?;
+        let d = u128::try_from(self.denominator_ref()).ok()?;
+        Some((*self < 0u32, n, d))
+    }
     fn from_i128_ratio(n: i128, d: i128) -> Self {
         assert!(d != 0, "from_i128_ratio: zero denominator");
         Rational::from_signeds(n, d)

@@ -173,6 +173,14 @@ pub trait ExactScalar: Scalar + Eq + Ord + Hash {
     fn to_i128_ratio(&self) -> Option<(i128, i128)> {
         Some((self.numer().to_i128()?, self.denom().to_i128()?))
     }
+    /// The sign (`true` when negative), the magnitude of the numerator and the
+    /// denominator in lowest terms as `u128`s, `None` if either does not fit (the fast
+    /// printer of [`crate::io::print`]; a backend may override it to avoid building its big
+    /// integers).
+    fn to_u128_parts(&self) -> Option<(bool, u128, u128)> {
+        let (n, d) = self.to_i128_ratio()?;
+        Some((n < 0, n.unsigned_abs(), d.unsigned_abs()))
+    }
     /// The rational `n/d` in lowest terms from machine integers.
     ///
     /// # Panics
