@@ -24,6 +24,11 @@
 //!   point (from `∇w_i = Σ_S (c_S / Π_S ℓ) Σ_{f∈S} a_f / ℓ_f` and `a_f / ℓ_f = q A_f / L_f`);
 //!   where `w_i = 0` (outside only), `∇b_i = ∇w_i / W`.
 //!
+//! Polygons have a shorter route ([`ExactRoute::Polygon`], interior points without
+//! gradients): one simplex per vertex, so `b_i = M_i / Σ_k M_k` directly, in `i128`, each
+//! coordinate reduced by one machine gcd; on overflow (or outside, or with gradients) the
+//! general route below runs.
+//!
 //! The integers are accumulated without any reduction, first in `i128` with checked
 //! operations (the common case on small data); the first overflow sends the point to the
 //! backend's big integers, which cannot overflow. Denominators are per vertex the product of
@@ -42,6 +47,10 @@ use std::cmp::Ordering;
 pub enum ExactRoute {
     /// The integer closed form in `i128` (no overflow).
     I128,
+    /// The polygon route: the 2D closed form in `i128` at an interior point without
+    /// gradients, `b_i = M_i / Σ M` with `M_i = K_i Π_{f ∉ F_i} L_f`, each coordinate one
+    /// reduction of machine integers.
+    Polygon,
     /// The integer closed form in the backend's big integers (an `i128` overflowed, or
     /// the data do not fit in `i128`).
     Big,
@@ -246,6 +255,122 @@ impl<W> IntTerms<W> {
 pub(super) struct IntEval<Q: ExactScalar> {
     big: IntTerms<Big<Q>>,
     word: Option<IntTerms<i128>>,
+    /// The polygon route's data, for a polygon whose data fit in `i128`.
+    polygon: Option<Polygon>,
+}
+
+/// A polygon's integer data for [`ExactRoute::Polygon`]: per edge `f` its row
+/// `(A_f, B_f)`, per vertex `i` its two edges `F_i`, `K_i` (the one simplex of a polygon's
+/// vertex: its dual facet is a segment) and the edges not at it; `den` the common
+/// denominator. With `M_i = K_i C_i = K_i Π_{f ∉ F_i} L_f`, `w_i = q² K_i / (den D_i)` and
+/// `b_i = w_i / Σ_k w_k = M_i / Σ_k M_k` (multiply numerator and denominator by
+/// `den Δ / q²`, `Δ = D_i C_i`), so each coordinate is one fraction of machine integers,
+/// reduced once, and the big product `Δ` never appears.
+#[derive(Clone, Debug)]
+struct Polygon {
+    rows: Vec<([i128; 2], i128)>,
+    vertices: Vec<PolygonVertex>,
+    den: i128,
+}
+
+/// One vertex of [`Polygon`].
+#[derive(Clone, Debug)]
+struct PolygonVertex {
+    edges: [usize; 2],
+    coef: i128,
+    others: Vec<usize>,
+}
+
+impl Polygon {
+    /// The polygon route's data from the `i128` closed form, or `None` unless it is a
+    /// polygon's (dimension 2, no rays, two edges and one simplex per vertex).
+    fn new(t: &IntTerms<i128>) -> Option<Polygon> {
+        if t.dim != 2 || !t.rays.is_empty() || t.vertices.is_empty() {
+            return None;
+        }
+        let vertices = t
+            .vertices
+            .iter()
+            .map(|g| match (g.facets.as_slice(), g.simplices.as_slice()) {
+                (&[e, f], [s]) if s.outside.is_empty() => Some(PolygonVertex {
+                    edges: [e, f],
+                    coef: s.coef,
+                    others: g.others.clone(),
+                }),
+                _ => None,
+            })
+            .collect::<Option<Vec<_>>>()?;
+        Some(Polygon {
+            rows: t
+                .a
+                .iter()
+                .zip(&t.b)
+                .map(|(a, &b)| ([a[0], a[1]], b))
+                .collect(),
+            vertices,
+            den: t.vertices[0].den,
+        })
+    }
+
+    /// The coordinates at `x` (two coordinates) by the polygon route; `None` when it does
+    /// not apply (a slack is not positive: the other routes decide) or an `i128`
+    /// operation overflows.
+    fn eval<Q: ExactScalar>(&self, x: &[Q]) -> Option<Coordinates<Q>> {
+        let (n0, d0) = x[0].to_i128_ratio()?;
+        let (n1, d1) = x[1].to_i128_ratio()?;
+        // x = X / q, q = lcm(d0, d1)
+        let g = <i128 as Word<Q>>::gcd(&d0, &d1);
+        let m0 = d1 / g;
+        let q = d0.checked_mul(m0)?;
+        let x0 = n0.checked_mul(m0)?;
+        let x1 = n1.checked_mul(d0 / g)?;
+        let mut ell = Vec::with_capacity(self.rows.len());
+        for ([a0, a1], b) in &self.rows {
+            let l = q
+                .checked_mul(*b)?
+                .checked_sub(a0.checked_mul(x0)?)?
+                .checked_sub(a1.checked_mul(x1)?)?;
+            if l <= 0 {
+                return None;
+            }
+            ell.push(l);
+        }
+        let q2 = q.checked_mul(q)?;
+        let mut weights = Vec::with_capacity(self.vertices.len());
+        let mut m = Vec::with_capacity(self.vertices.len());
+        let mut total: i128 = 0;
+        for v in &self.vertices {
+            let dv = ell[v.edges[0]].checked_mul(ell[v.edges[1]])?;
+            weights.push(Q::from_i128_ratio(
+                q2.checked_mul(v.coef)?,
+                self.den.checked_mul(dv)?,
+            ));
+            let mut mi = v.coef;
+            for &f in &v.others {
+                mi = mi.checked_mul(ell[f])?;
+            }
+            total = total.checked_add(mi)?;
+            m.push(mi);
+        }
+        // every term is positive inside, so total > 0; each b_i = M_i / Σ M reduced by one
+        // gcd of machine integers before the backend sees it
+        let coordinates = m
+            .iter()
+            .map(|&mi| {
+                let g = <i128 as Word<Q>>::gcd(&mi, &total);
+                Q::from_i128_ratio(mi / g, total / g)
+            })
+            .collect();
+        Some(Coordinates {
+            location: Location::Interior,
+            weights,
+            ray_weights: Vec::new(),
+            coordinates,
+            ray_coordinates: Vec::new(),
+            gradients: None,
+            face: (0..self.vertices.len()).collect(),
+        })
+    }
 }
 
 impl<Q: ExactScalar> std::fmt::Debug for Big<Q> {
@@ -367,7 +492,8 @@ impl<Q: ExactScalar> IntEval<Q> {
             rays: groups(&t.ray_terms, &scale, m, false),
         };
         let word = big.try_map(&|x: &Big<Q>| x.0.to_i128());
-        Some(IntEval { big, word })
+        let polygon = word.as_ref().and_then(Polygon::new);
+        Some(IntEval { big, word, polygon })
     }
 }
 
@@ -388,6 +514,11 @@ impl<Q: ExactScalar> Wachspress<Q> {
         let Some(int) = &self.int else {
             return Found::Generic;
         };
+        if let Some(poly) = int.polygon.as_ref().filter(|_| !opts.gradient) {
+            if let Some(c) = poly.eval(x) {
+                return Found::Done(c, ExactRoute::Polygon);
+            }
+        }
         if let Some(w) = &int.word {
             if let Some(f) = eval(w, x, opts) {
                 return f.with(ExactRoute::I128);

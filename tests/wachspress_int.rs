@@ -171,10 +171,15 @@ fn routes_taken() {
     let p = pentagon();
     let w = p.wachspress();
     let x = [r(1, 2), r(1, 2)];
-    // small data: every option set stays in i128
+    // small data: every option set stays in i128 (the polygon route without gradients)
     for o in &OPTIONS {
         let (c, route) = w.coordinates_route(&x, o).unwrap();
-        assert_eq!(route, ExactRoute::I128, "{o:?}");
+        let expected = if o.gradient {
+            ExactRoute::I128
+        } else {
+            ExactRoute::Polygon
+        };
+        assert_eq!(route, expected, "{o:?}");
         // CGAL's published values (tests/wachspress.rs, cgal_pentagon)
         assert_eq!(
             c.coordinates,
@@ -285,7 +290,8 @@ fn h_representation_with_rational_rows() {
     ];
     let p = Polytope::from_inequalities(&rows).unwrap();
     let routes = routes_agree(&p, &[r(1, 7), r(1, 9)]);
-    assert_eq!(routes[0], Some(ExactRoute::I128));
+    assert_eq!(routes[0], Some(ExactRoute::Polygon));
+    assert_eq!(routes[1], Some(ExactRoute::I128));
     routes_agree(&p, &[r(5, 1), r(-2, 3)]);
 }
 
@@ -300,8 +306,94 @@ fn centroid(pts: &[Vec<Rational>]) -> Vec<Rational> {
         .collect()
 }
 
+/// The routes at `x` without gradients, in and outside: the same result as the generic
+/// route (`routes_agree`); the route of the first option set.
+fn polygon_route(p: &Polytope<Rational>, x: &[Rational]) -> Option<ExactRoute> {
+    routes_agree(p, x)[0]
+}
+
+#[test]
+fn polygon_route_on_a_grid() {
+    // the points k/64 of the pentagon's bounding box [-1/4, 5/4] × [0, 3/2] (the point
+    // files of benches/compare/wachspress2d.sh are such points), and k/7 + 1/64 (unequal
+    // denominators): every interior one by the polygon route, every value equal to the
+    // generic route's; boundary points (k/64 on the bottom edge) take the generic route
+    let p = pentagon();
+    let mut interior = 0;
+    for (den, shift) in [(64, r(0, 1)), (7, r(1, 64))] {
+        for i in -den / 4..=5 * den / 4 {
+            for j in 0..=3 * den / 2 {
+                let x = [r(i, den).add(&shift), r(j, den).add(&shift)];
+                let route = polygon_route(&p, &x);
+                let inside = p.wachspress().coordinates(&x, &Options::default());
+                if matches!(&inside, Ok(c) if c.location == Location::Interior) {
+                    assert_eq!(route, Some(ExactRoute::Polygon), "{x:?}");
+                    interior += 1;
+                } else {
+                    assert_ne!(route, Some(ExactRoute::Polygon), "{x:?}");
+                }
+            }
+        }
+    }
+    // the pentagon covers about 60 % of its box: thousands of interior points were met
+    assert!(interior > 2000, "{interior}");
+}
+
+#[test]
+fn polygon_route_overflow_falls_back() {
+    // a lattice 24-gon (the points (±a, ±b), (±b, ±a) for (a, b) in (1, 9), (4, 8),
+    // (6, 7): slopes −1/3, −1/2, −1, −2, −3 in the first quadrant, so all 24 are
+    // vertices): at a point p/64 the products of 22 slacks exceed i128, so the polygon
+    // route declines and the general route (big integers) answers; and the pentagon
+    // scaled by 2^60 at a point of denominator 64, whose slacks are near 2^66: the product
+    // of two of them overflows already, the general route takes over (big integers too)
+    let mut rows = Vec::new();
+    for (a, b) in [(1, 9), (4, 8), (6, 7)] {
+        for (sa, sb) in [(1, 1), (-1, 1), (1, -1), (-1, -1)] {
+            rows.push(vec![r(sa * a, 1), r(sb * b, 1)]);
+            rows.push(vec![r(sb * b, 1), r(sa * a, 1)]);
+        }
+    }
+    let big_gon = Polytope::from_vertices(&rows).unwrap();
+    assert_eq!(big_gon.vertices().len(), 24);
+    let route = polygon_route(&big_gon, &[r(13, 64), r(-25, 64)]);
+    assert_eq!(route, Some(ExactRoute::Big));
+    let s = pow2(60);
+    let p = scaled(&pentagon(), &s);
+    let x = [r(13, 32).mul(&s).add(&r(1, 64)), r(25, 32).mul(&s)];
+    let route = polygon_route(&p, &x);
+    assert_eq!(route, Some(ExactRoute::Big));
+}
+
 proptest! {
     #![proptest_config(config(48))]
+
+    /// Random polygons (integer vertices in [-4, 4]², and scaled by 2^20 and 2^100) at
+    /// random interior points `c + t (v − c)` between the centroid `c` and a vertex `v`,
+    /// `t = k / m`, and at the centroid: the polygon route (or its fallback on overflow)
+    /// equals the generic route; unscaled, the polygon route is taken inside.
+    #[test]
+    fn random_polygons(
+        (pts, c) in strategies::polytope_with_interior_point(2),
+        k in 0i64..50, m in 51i64..200, vi in 0usize..64, scale in 0usize..3,
+    ) {
+        let s = pow2([0, 20, 100][scale]);
+        let p = scaled(&Polytope::from_vertices(&pts).unwrap(), &s);
+        let c: Vec<Rational> = c.iter().map(|v| v.mul(&s)).collect();
+        let v = p.vertices()[vi % p.vertices().len()].clone();
+        let t = r(k, m);
+        let x: Vec<Rational> = c.iter().zip(&v).map(|(a, b)| a.add(&t.mul(&b.sub(a)))).collect();
+        for y in [&x, &c] {
+            let route = polygon_route(&p, y);
+            prop_assert!(route.is_some());
+        }
+        // at the centroid of a small polygon (denominator at most 8, slacks below 2^10,
+        // products of at most 4 of them) nothing overflows: the polygon route is taken
+        if scale == 0 && p.vertices().len() <= 6 && pts.len() <= 8 {
+            prop_assert_eq!(polygon_route(&p, &c), Some(ExactRoute::Polygon));
+        }
+        routes_agree(&p, &outside(&p, &c));
+    }
 
     /// Random bounded polytopes in 2–5D: the routes agree at the centroid, at an exterior
     /// point, and at both scaled by `2^100` with the polytope.
