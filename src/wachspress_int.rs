@@ -335,16 +335,14 @@ impl Polygon {
             }
             ell.push(l);
         }
+        // the integers first (an overflow declines before any rational is built)
         let q2 = q.checked_mul(q)?;
-        let mut weights = Vec::with_capacity(self.vertices.len());
+        let mut w = Vec::with_capacity(self.vertices.len());
         let mut m = Vec::with_capacity(self.vertices.len());
         let mut total: i128 = 0;
         for v in &self.vertices {
             let dv = ell[v.edges[0]].checked_mul(ell[v.edges[1]])?;
-            weights.push(Q::from_i128_ratio(
-                q2.checked_mul(v.coef)?,
-                self.den.checked_mul(dv)?,
-            ));
+            w.push((q2.checked_mul(v.coef)?, self.den.checked_mul(dv)?));
             let mut mi = v.coef;
             for &f in &v.others {
                 mi = mi.checked_mul(ell[f])?;
@@ -352,13 +350,20 @@ impl Polygon {
             total = total.checked_add(mi)?;
             m.push(mi);
         }
-        // every term is positive inside, so total > 0; each b_i = M_i / Σ M reduced by one
-        // gcd of machine integers before the backend sees it
+        let weights = w.iter().map(|&(n, d)| Q::from_i128_ratio(n, d)).collect();
+        // every term is positive inside, so 0 < M_i ≤ Σ M; each b_i = M_i / Σ M reduced
+        // once: by the backend alone when Σ M fits in 64 bits (its machine-word gcd), else
+        // first by a gcd of machine integers (so the backend gets small values)
+        let small = u64::try_from(total).is_ok();
         let coordinates = m
             .iter()
             .map(|&mi| {
-                let g = <i128 as Word<Q>>::gcd(&mi, &total);
-                Q::from_i128_ratio(mi / g, total / g)
+                if small {
+                    Q::from_i128_ratio(mi, total)
+                } else {
+                    let g = <i128 as Word<Q>>::gcd(&mi, &total);
+                    Q::from_i128_ratio(mi / g, total / g)
+                }
             })
             .collect();
         Some(Coordinates {
