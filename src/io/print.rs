@@ -141,6 +141,12 @@ fn may_tie(x: f64) -> bool {
 fn shortest_text(x: f64, plain: bool, out: &mut String) {
     let mut buf = ryu::Buffer::new();
     let r = buf.format_finite(x);
+    // in the plain range ryu lays the digits out as `{}` does (`d.ddd`, `0.000ddd`), but
+    // for a `.0` after an integer: its text is used as it is
+    if plain && !r.contains('e') {
+        out.push_str(r.strip_suffix(".0").unwrap_or(r));
+        return;
+    }
     let (neg, r) = match r.strip_prefix('-') {
         Some(t) => (true, t),
         None => (false, r),
