@@ -110,7 +110,15 @@ impl ExactScalar for Rational {
     }
     fn from_i128_ratio(n: i128, d: i128) -> Self {
         assert!(d != 0, "from_i128_ratio: zero denominator");
-        Rational::from_signeds(n, d)
+        // machine words straight to naturals (the common case of the integer routes), not
+        // through signed big integers
+        match (
+            u64::try_from(n.unsigned_abs()),
+            u64::try_from(d.unsigned_abs()),
+        ) {
+            (Ok(a), Ok(b)) => Rational::from_sign_and_unsigneds((n < 0) == (d < 0), a, b),
+            _ => Rational::from_signeds(n, d),
+        }
     }
 }
 

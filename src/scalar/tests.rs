@@ -331,6 +331,35 @@ fn exact_parts<Q: ExactScalar>() {
     let y = Q::from_ints(&n, &d);
     assert_eq!((y.numer(), y.denom()), (n, d));
     assert_eq!(y.numer().to_string(), "-1180591620717411303425");
+    // from_i128_ratio and to_u128_parts (machine-word fast paths of some backends) against
+    // from_ints on the same values: signs on either part, zero, and magnitudes around the
+    // u64 and i128 limits
+    let m = i128::from(u64::MAX);
+    let vals = [
+        0,
+        1,
+        -1,
+        6,
+        -4,
+        15,
+        m - 1,
+        m,
+        m + 1,
+        -m,
+        -(m + 1),
+        i128::MAX,
+        -i128::MAX,
+    ];
+    for &a in &vals {
+        for &b in vals.iter().filter(|&&b| b != 0) {
+            let big = Q::from_ints(&Q::Int::from_i128(a), &Q::Int::from_i128(b));
+            assert_eq!(Q::from_i128_ratio(a, b), big, "{a}/{b}");
+            // every value here is at most i128::MAX in magnitude, so its parts fit i128
+            let (n, d) = big.to_i128_ratio().expect("within i128");
+            let expected = (n < 0, n.unsigned_abs(), d.unsigned_abs());
+            assert_eq!(big.to_u128_parts(), Some(expected), "{a}/{b}");
+        }
+    }
 }
 
 fn exact_from_f64<Q: ExactScalar>() {
