@@ -16,6 +16,12 @@ use polardual::io;
 use polardual::wachspress::Options;
 use std::process::ExitCode;
 
+/// The allocator of the command-line tool: per-thread heaps, so the batch pipeline's
+/// threads do not queue on one allocator lock (measured with glibc's malloc: two threads
+/// formatting exact values spent a third of their time in its lock, BENCHMARKS.md).
+#[global_allocator]
+static ALLOC: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn main() -> ExitCode {
     // clap prints help/version with status 0 and usage errors with status 2
     let cli = match Cli::try_parse() {
