@@ -104,36 +104,7 @@ fn parse_point(origin: &str, texts: &[String], d: usize) -> Result<Vec<Rational>
 /// One line `FILE:LINE: problem` for a polytope-level error, as the CLI prints it
 /// (`src/cli/common.rs`, `polytope_error_message`; the flags named are the CLI's).
 fn polytope_error_message(parsed: &Parsed<Rational>, e: &PolytopeError) -> String {
-    let file = &parsed.file;
-    let at = |row: usize| match parsed.line_of_row(row) {
-        Some(l) => format!("{file}:{l}"),
-        None => file.clone(),
-    };
-    let line = |row: usize| {
-        parsed
-            .line_of_row(row)
-            .map_or_else(|| format!("row {row}"), |l| format!("line {l}"))
-    };
-    match *e {
-        PolytopeError::WrongLength { row, expected, got } => {
-            format!("{}: row has {got} coordinates, expected {expected}", at(row))
-        }
-        PolytopeError::Duplicate { row, first } => {
-            format!("{}: this row duplicates the row on {}", at(row), line(first))
-        }
-        PolytopeError::ZeroRay { row } => format!("{}: a ray with zero direction", at(row)),
-        PolytopeError::ContradictoryRow { row } => format!(
-            "{}: an inequality with zero normal and negative right-hand side: the polyhedron is empty",
-            at(row)
-        ),
-        PolytopeError::BudgetExceeded { .. } => {
-            format!("{file}: {e}; raise the limit with --max-dd-work N")
-        }
-        PolytopeError::LimitExceeded { what, .. } if what.contains("rays") => {
-            format!("{file}: {e}; raise the limit with --max-dd-rays N")
-        }
-        _ => format!("{file}: {e}"),
-    }
+    parsed.polytope_error_message(e)
 }
 
 /// The text of a coordinate error at a point, as the CLI's (`src/cli/coords.rs`,
@@ -144,18 +115,7 @@ fn coord_error_message(
     order: &InputOrder<Rational>,
     parsed: &Parsed<Rational>,
 ) -> String {
-    let facet = match *e {
-        CoordError::Outside { facet, .. } | CoordError::OnFacetHyperplane { facet, .. } => {
-            Some(facet)
-        }
-        _ => None,
-    };
-    let hint = facet
-        .and_then(|k| Some((k, parsed.line_of_row(order.facet_row(k)?)?)))
-        .map_or_else(String::new, |(k, l)| {
-            format!(" [facet {k} is the inequality on {}:{l}]", parsed.file)
-        });
-    format!("{origin}: {e}{hint}")
+    parsed.coord_error_message(origin, e, order)
 }
 
 /// Builds the polytope of a parsed input (V or H).

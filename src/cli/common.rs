@@ -134,36 +134,7 @@ pub(crate) fn load(file: &Path) -> Result<(Parsed<Rational>, Polytope<Rational>)
 /// One line `FILE:LINE: problem` for a polytope-level error, the 0-based row index mapped
 /// to its source line.
 pub(crate) fn polytope_error_message(parsed: &Parsed<Rational>, e: &PolytopeError) -> String {
-    let file = &parsed.file;
-    let at = |row: usize| match parsed.line_of_row(row) {
-        Some(l) => format!("{file}:{l}"),
-        None => file.clone(),
-    };
-    let line = |row: usize| {
-        parsed
-            .line_of_row(row)
-            .map_or_else(|| format!("row {row}"), |l| format!("line {l}"))
-    };
-    match *e {
-        PolytopeError::WrongLength { row, expected, got } => {
-            format!("{}: row has {got} coordinates, expected {expected}", at(row))
-        }
-        PolytopeError::Duplicate { row, first } => {
-            format!("{}: this row duplicates the row on {}", at(row), line(first))
-        }
-        PolytopeError::ZeroRay { row } => format!("{}: a ray with zero direction", at(row)),
-        PolytopeError::ContradictoryRow { row } => format!(
-            "{}: an inequality with zero normal and negative right-hand side: the polyhedron is empty",
-            at(row)
-        ),
-        PolytopeError::BudgetExceeded { .. } => {
-            format!("{file}: {e}; raise the limit with --max-dd-work N")
-        }
-        PolytopeError::LimitExceeded { what, .. } if what.contains("rays") => {
-            format!("{file}: {e}; raise the limit with --max-dd-rays N")
-        }
-        _ => format!("{file}: {e}"),
-    }
+    parsed.polytope_error_message(e)
 }
 
 /// Writes to stdout, treating a closed pipe as success; any other write error (a full

@@ -44,18 +44,7 @@ pub(crate) fn coord_error_message(
     order: &InputOrder<Rational>,
     parsed: &Parsed<Rational>,
 ) -> String {
-    let facet = match *e {
-        CoordError::Outside { facet, .. } | CoordError::OnFacetHyperplane { facet, .. } => {
-            Some(facet)
-        }
-        _ => None,
-    };
-    let hint = facet
-        .and_then(|k| Some((k, parsed.line_of_row(order.facet_row(k)?)?)))
-        .map_or_else(String::new, |(k, l)| {
-            format!(" [facet {k} is the inequality on {}:{l}]", parsed.file)
-        });
-    format!("{origin}: {e}{hint}")
+    parsed.coord_error_message(origin, e, order)
 }
 
 /// The buffered standard output of `coords`, remembering the first write error.

@@ -250,6 +250,64 @@ impl<Q: ExactScalar> Parsed<Q> {
         let i = *self.linearity.get(k)?;
         self.lines.get(i).copied()
     }
+
+    /// The one-line message `FILE:LINE: problem` of a polytope-level error, the 0-based
+    /// row index mapped to its source line; the text the CLI prints after `error: ` (the
+    /// budget errors name the CLI flag that raises the limit).
+    pub fn polytope_error_message(&self, e: &crate::PolytopeError) -> String {
+        use crate::PolytopeError as E;
+        let file = &self.file;
+        let at = |row: usize| match self.line_of_row(row) {
+            Some(l) => format!("{file}:{l}"),
+            None => file.clone(),
+        };
+        let line = |row: usize| {
+            self.line_of_row(row)
+                .map_or_else(|| format!("row {row}"), |l| format!("line {l}"))
+        };
+        match *e {
+            E::WrongLength { row, expected, got } => {
+                format!("{}: row has {got} coordinates, expected {expected}", at(row))
+            }
+            E::Duplicate { row, first } => {
+                format!("{}: this row duplicates the row on {}", at(row), line(first))
+            }
+            E::ZeroRay { row } => format!("{}: a ray with zero direction", at(row)),
+            E::ContradictoryRow { row } => format!(
+                "{}: an inequality with zero normal and negative right-hand side: the polyhedron is empty",
+                at(row)
+            ),
+            E::BudgetExceeded { .. } => {
+                format!("{file}: {e}; raise the limit with --max-dd-work N")
+            }
+            E::LimitExceeded { what, .. } if what.contains("rays") => {
+                format!("{file}: {e}; raise the limit with --max-dd-rays N")
+            }
+            _ => format!("{file}: {e}"),
+        }
+    }
+
+    /// The message `ORIGIN: problem` of a coordinate error at a point (`origin` names the
+    /// point, e.g. `PTS:LINE` or `--at`); for an H-representation the violated facet is
+    /// also named by its line in this file.
+    pub fn coord_error_message(
+        &self,
+        origin: &str,
+        e: &crate::coordinates::CoordError,
+        order: &points::InputOrder<Q>,
+    ) -> String {
+        use crate::coordinates::CoordError as E;
+        let facet = match *e {
+            E::Outside { facet, .. } | E::OnFacetHyperplane { facet, .. } => Some(facet),
+            _ => None,
+        };
+        let hint = facet
+            .and_then(|k| Some((k, self.line_of_row(order.facet_row(k)?)?)))
+            .map_or_else(String::new, |(k, l)| {
+                format!(" [facet {k} is the inequality on {}:{l}]", self.file)
+            });
+        format!("{origin}: {e}{hint}")
+    }
 }
 
 /// An error of [`read_file`] / [`read_str`]: the file name with the cause. `Display` is one
