@@ -13,7 +13,7 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
 use polardual::cdv::{CdvError, InertiaMethod};
 use polardual::cone::{Cone, ConeError};
-use polardual::coordinates::{CoordError, Coordinates, Options};
+use polardual::coordinates::{Coordinates, Options};
 use polardual::io::{self, InputOrder, Kind, Parsed, Rows};
 use polardual::oracle::golden::{
     golden_point, golden_polytope, read_golden_file, write_golden, Golden, GoldenOptions,
@@ -21,7 +21,7 @@ use polardual::oracle::golden::{
 };
 use polardual::oracle::{self, Judge, Sample};
 use polardual::wachspress::Wachspress;
-use polardual::{Generator, Inequality, Polytope, PolytopeError, Rational, Scalar};
+use polardual::{Generator, Inequality, Polytope, Rational, Scalar};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use rayon::prelude::*;
@@ -101,23 +101,6 @@ fn parse_point(origin: &str, texts: &[String], d: usize) -> Result<Vec<Rational>
     Ok(x)
 }
 
-/// One line `FILE:LINE: problem` for a polytope-level error, as the CLI prints it
-/// (`src/cli/common.rs`, `polytope_error_message`; the flags named are the CLI's).
-fn polytope_error_message(parsed: &Parsed<Rational>, e: &PolytopeError) -> String {
-    parsed.polytope_error_message(e)
-}
-
-/// The text of a coordinate error at a point, as the CLI's (`src/cli/coords.rs`,
-/// `coord_error_message`): for an H-representation the violated facet is named by its line.
-fn coord_error_message(
-    origin: &str,
-    e: &CoordError,
-    order: &InputOrder<Rational>,
-    parsed: &Parsed<Rational>,
-) -> String {
-    parsed.coord_error_message(origin, e, order)
-}
-
 /// Builds the polytope of a parsed input (V or H).
 fn build(parsed: &Parsed<Rational>) -> Result<Polytope<Rational>, String> {
     let built = match parsed.kind() {
@@ -126,7 +109,7 @@ fn build(parsed: &Parsed<Rational>) -> Result<Polytope<Rational>, String> {
             Polytope::from_inequalities(&parsed.clone().into_inequalities().unwrap_or_default())
         }
     };
-    built.map_err(|e| polytope_error_message(parsed, &e))
+    built.map_err(|e| parsed.polytope_error_message(&e))
 }
 
 /// An exact polytope with the rows it was built from (for messages and the input order).
@@ -171,7 +154,7 @@ impl NativePolytope {
     ) -> Result<Coordinates<Rational>, String> {
         self.eval()?
             .coordinates(x, opts)
-            .map_err(|e| coord_error_message(origin, &e, &self.order, &self.parsed))
+            .map_err(|e| self.parsed.coord_error_message(origin, &e, &self.order))
     }
 
     /// For each reported vertex (input point row), the polytope's vertex, if any.
@@ -355,7 +338,7 @@ impl NativePolytope {
                             })?);
                         }
                         let c = eval.coordinates_f64(&x, &opts).map_err(|e| {
-                            coord_error_message(&origin(), &e, &self.order, &self.parsed)
+                            self.parsed.coord_error_message(&origin(), &e, &self.order)
                         })?;
                         for (slot, vi) in o.iter_mut().zip(&map) {
                             if let Some(vi) = vi {
@@ -535,7 +518,7 @@ impl NativePolytope {
                         for (i, (x, g)) in xs.iter().zip(gs.chunks(m.max(1))).enumerate() {
                             let origin = format!("points[{}]", first + i);
                             let c = eval.coordinates(x, &wopts).map_err(|e| {
-                                coord_error_message(&origin, &e, &self.order, &self.parsed)
+                                self.parsed.coord_error_message(&origin, &e, &self.order)
                             })?;
                             let r = self.order.report(&c);
                             let given = g
@@ -603,7 +586,8 @@ impl NativePolytope {
                 .enumerate()
                 .map(|(i, x)| {
                     golden_point(eval, &self.order, x, &opts).map_err(|e| {
-                        coord_error_message(&format!("points[{i}]"), &e, &self.order, &self.parsed)
+                        self.parsed
+                            .coord_error_message(&format!("points[{i}]"), &e, &self.order)
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()?;
@@ -718,7 +702,7 @@ impl NativeCone {
             };
             let at = |row: usize| format!("{what}:{}", row + 1);
             let cone = Cone::from_rays(&rows).map_err(|e| match e {
-                ConeError::Polytope(e) => polytope_error_message(&parsed, &e),
+                ConeError::Polytope(e) => parsed.polytope_error_message(&e),
                 e @ (ConeError::PointRow { row } | ConeError::NotThroughOrigin { row, .. }) => {
                     format!("{}: {e}", at(row))
                 }

@@ -5,7 +5,7 @@
 //! judging and the report are the library's.
 
 use super::common::*;
-use super::coords::{coord_error_message, progress_bar};
+use super::coords::progress_bar;
 use polardual::io::points::{RawRow, RowParser};
 use polardual::io::PointReader;
 use polardual::oracle::{
@@ -383,7 +383,7 @@ impl PointContext<'_> {
         let c = match self.eval.coordinates(&pt.coords, &self.wopts) {
             Ok(c) => c,
             Err(e) => {
-                let msg = coord_error_message(&pts_at, &e, self.order, self.parsed);
+                let msg = self.parsed.coord_error_message(&pts_at, &e, self.order);
                 return Err(format!("{msg} (values: {vals_at})"));
             }
         };

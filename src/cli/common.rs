@@ -3,7 +3,7 @@
 
 use polardual::io::{self, InputOrder, Kind, Parsed};
 use polardual::wachspress::Wachspress;
-use polardual::{Polytope, PolytopeError, Rational};
+use polardual::{Polytope, Rational};
 use std::io::{BufRead, Write};
 use std::path::Path;
 use std::process::ExitCode;
@@ -127,14 +127,8 @@ pub(crate) fn load(file: &Path) -> Result<(Parsed<Rational>, Polytope<Rational>)
     });
     match built {
         Ok(p) => Ok((parsed, p)),
-        Err(e) => Err(usage_error(&polytope_error_message(&parsed, &e))),
+        Err(e) => Err(usage_error(&parsed.polytope_error_message(&e))),
     }
-}
-
-/// One line `FILE:LINE: problem` for a polytope-level error, the 0-based row index mapped
-/// to its source line.
-pub(crate) fn polytope_error_message(parsed: &Parsed<Rational>, e: &PolytopeError) -> String {
-    parsed.polytope_error_message(e)
 }
 
 /// Writes to stdout, treating a closed pipe as success; any other write error (a full

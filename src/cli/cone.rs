@@ -24,7 +24,7 @@ pub(crate) fn cone(file: &Path, vector: &str, json: bool) -> ExitCode {
     };
     let cone = match built {
         Ok(c) => c,
-        Err(ConeError::Polytope(e)) => return usage_error(&polytope_error_message(&parsed, &e)),
+        Err(ConeError::Polytope(e)) => return usage_error(&parsed.polytope_error_message(&e)),
         Err(e @ (ConeError::PointRow { row } | ConeError::NotThroughOrigin { row, .. })) => {
             return usage_error(&format!("{}: {e}", at(row)))
         }

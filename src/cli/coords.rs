@@ -36,17 +36,6 @@ pub(crate) fn point_origin(pts: Option<(&str, usize)>) -> String {
     }
 }
 
-/// The `error:` text of a coordinate error at a point; for an H-representation the violated
-/// facet is also named by its line in FILE.
-pub(crate) fn coord_error_message(
-    origin: &str,
-    e: &CoordError,
-    order: &InputOrder<Rational>,
-    parsed: &Parsed<Rational>,
-) -> String {
-    parsed.coord_error_message(origin, e, order)
-}
-
 /// The buffered standard output of `coords`, remembering the first write error.
 pub(crate) struct Sink {
     out: BufWriter<std::io::Stdout>,
@@ -140,7 +129,7 @@ pub(crate) fn coords_run<T: Print>(
     if let Some(x) = single {
         let c = match evaluate(&x) {
             Ok(c) => c,
-            Err(e) => return usage_error(&coord_error_message("--at", &e, order, parsed)),
+            Err(e) => return usage_error(&parsed.coord_error_message("--at", &e, order)),
         };
         sink.put(&header);
         print(&mut sink, &x, &c);
@@ -232,7 +221,7 @@ pub(crate) fn coords_run<T: Print>(
                 }
                 Err(e) => {
                     let origin = point_origin(Some((&name, pt.line)));
-                    let msg = coord_error_message(&origin, &e, order, parsed);
+                    let msg = parsed.coord_error_message(&origin, &e, order);
                     out.stop = Some((Some(pt.line), msg));
                     return out;
                 }

@@ -2,7 +2,7 @@
 //! golden file (`docs/GOLDEN.md`), written atomically, the points streamed from PTS.
 
 use super::common::{load_wachspress, open_stream, usage_error, Loaded};
-use super::coords::{coord_error_message, point_origin, progress_bar};
+use super::coords::{point_origin, progress_bar};
 use polardual::io::{check_output, write_atomic, PointReader};
 use polardual::oracle::golden::{
     golden_point, golden_polytope, write_head, write_point, write_tail, Golden, GoldenOptions,
@@ -74,7 +74,7 @@ pub(crate) fn golden(a: &GoldenArgs) -> ExitCode {
                 Ok(gp) => gp,
                 Err(e) => {
                     let origin = point_origin(Some((&name, pt.line)));
-                    failure = Some(coord_error_message(&origin, &e, &order, &parsed));
+                    failure = Some(parsed.coord_error_message(&origin, &e, &order));
                     return Err(std::io::Error::other("bad point"));
                 }
             };

@@ -457,6 +457,15 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
         }
     }
 
+    /// Counts a row that was read whole: returns its 0-based index and marks its end, from
+    /// which the next row's bytes are counted against the row limit.
+    fn accept_row(&mut self) -> usize {
+        let index = self.rows;
+        self.rows += 1;
+        self.row_end = self.bytes;
+        index
+    }
+
     fn next_text(&mut self) -> Option<Result<Point<Q>, PointsError>> {
         let (line, len) = match self.cut_text()? {
             Ok(x) => x,
@@ -465,9 +474,7 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
         let parsed = parse_text::<Q>(&self.buf[..len], self.dim, &self.limits);
         Some(match parsed {
             Ok(coords) => {
-                let index = self.rows;
-                self.rows += 1;
-                self.row_end = self.bytes;
+                let index = self.accept_row();
                 Ok(Point {
                     index,
                     line,
@@ -511,9 +518,7 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
                 Some(Ok((line, len))) => {
                     let start = buf.len();
                     buf.extend_from_slice(&self.buf[..len]);
-                    let index = self.rows;
-                    self.rows += 1;
-                    self.row_end = self.bytes;
+                    let index = self.accept_row();
                     Some(Ok(RawRow::Text {
                         index,
                         line,
@@ -613,9 +618,7 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
         if let Err(k) = self.check_dim(&coords) {
             return Err(self.fail(Some(line), k));
         }
-        let index = self.rows;
-        self.rows += 1;
-        self.row_end = self.bytes;
+        let index = self.accept_row();
         Ok(Point {
             index,
             line,
