@@ -9,10 +9,11 @@
 # memory); the answer is checked by cdv_check.py (N vertices, every check true, inertia
 # (1, 3, N-4)); growth exponents log(t2/t1)/log(n2/n1) of the cdv time. Results: ok, FAIL
 # (exit 1), LIMIT (polardual refused at a documented work budget with exit 2; raise it with
-# PD_ARGS, e.g. "--max-dd-work 1000000000000000") or TIMEOUT (TIMEOUT s, default 1800).
+# CDV_ARGS, e.g. "--max-simplices 100000000") or TIMEOUT (TIMEOUT s, default 1800).
 # Baseline: Lovasz's closed formula on the same polytopes is in `cargo bench --bench cdv`
 # (criterion; in process, so not in this table).
-# Environment: POLARDUAL, OUT, PD_ARGS (extra flags for both commands), TIMEOUT,
+# Environment: POLARDUAL, OUT, PD_ARGS (extra flags for both commands: the ones hull and
+# cdv share, e.g. "--threads 1"), CDV_ARGS (extra flags for cdv only: its budgets), TIMEOUT,
 # REPEAT_BELOW (runs are repeated, best of 3, while under it; default 20 s).
 # --quick: 1000 vertices, one run.
 set -euo pipefail
@@ -33,10 +34,11 @@ reps=3
 [ ${#sizes[@]} -gt 0 ] || sizes=(1000 10000 100000)
 if [ $quick = 1 ]; then sizes=(1000); reps=1; fi
 read -r -a pd_args <<<"${PD_ARGS:-}"
+read -r -a cdv_args <<<"${CDV_ARGS:-}"
 w="$cmp_out/cdv"
 mkdir -p "$w"
 
-echo "polardual: $pd ($("$pd" --version)) ${PD_ARGS:+with $PD_ARGS}"
+echo "polardual: $pd ($("$pd" --version)) ${PD_ARGS:+with $PD_ARGS}${CDV_ARGS:+, cdv with $CDV_ARGS}"
 fmt='%-8s %7s %9s %9s %8s %9s %9s  %s\n'
 printf "$fmt" n edges t_hull t_cdv hull% hull_MB cdv_MB result
 failed=0
@@ -49,7 +51,7 @@ for n in "${sizes[@]}"; do
   mkdir -p "$d"
   timed $reps "$d/hull.ine" /usr/bin/time -v -o "$d/hull.time" "$pd" hull "$f" --out ine "${pd_args[@]}"
   th=$t; okh=$ok; toh=$timed_out
-  timed $reps "$d/cdv.json" /usr/bin/time -v -o "$d/cdv.time" "$pd" cdv "$f" --json "${pd_args[@]}"
+  timed $reps "$d/cdv.json" /usr/bin/time -v -o "$d/cdv.time" "$pd" cdv "$f" --json "${pd_args[@]}" "${cdv_args[@]}"
   tc=$t; okc=$ok; toc=$timed_out
   edges=-
   if [ $okc = 1 ]; then
