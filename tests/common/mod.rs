@@ -20,10 +20,15 @@ pub fn run(args: &[&str]) -> Output {
 
 static SEQ: AtomicUsize = AtomicUsize::new(0);
 
-/// A fresh unique temp directory.
+/// A fresh unique temp directory. Each test module compiles its own copy of this file (with
+/// its own counter) into the one test binary, so the name carries the module's path too.
 pub fn temp_dir() -> PathBuf {
     let n = SEQ.fetch_add(1, Ordering::SeqCst);
-    let dir = std::env::temp_dir().join(format!("polardual-test-{}-{n}", std::process::id()));
+    let module = module_path!().replace("::", "-");
+    let dir = std::env::temp_dir().join(format!(
+        "polardual-test-{}-{module}-{n}",
+        std::process::id()
+    ));
     std::fs::create_dir_all(&dir).expect("temp dir");
     dir
 }
