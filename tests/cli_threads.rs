@@ -575,3 +575,51 @@ fn check_golden_reports_the_first_bad_row_of_vals() {
         assert_eq!(stderr(&o), stderr(&one));
     }
 }
+
+#[test]
+fn check_golden_reports_the_first_bad_point_of_the_golden_file() {
+    // the golden's points are validated in parallel, in chunks of 256 points: errors
+    // planted at points 700 and 1900 (in different chunks) report point 700 for every
+    // thread count, and point 1900 alone is found too
+    let p = write_temp("p.ext", PENTAGON);
+    let pts = write_temp("pts.txt", &file_of(&inside_points()));
+    let g = common::temp_dir()
+        .join("planted.golden.json")
+        .display()
+        .to_string();
+    let o = run(&["golden", &p, "--points", &pts, "-o", &g]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&g).expect("the golden file");
+    let lines: Vec<&str> = text.lines().collect();
+    // the writer puts each point on a line of its own; the k-th such line is point k
+    let point_line: Vec<usize> = (0..lines.len())
+        .filter(|&i| lines[i].trim_start().starts_with("{\"x\""))
+        .collect();
+    assert_eq!(point_line.len(), ROWS);
+    let vals: Vec<String> = (0..ROWS)
+        .map(|_| "0.2 0.2 0.2 0.2 0.2".to_string())
+        .collect();
+    let v = write_temp("vals.txt", &file_of(&vals));
+    // every point is interior (the points are), so "boundary" or "vertex" is wrong there
+    let planted = |at: &[(usize, &str)]| {
+        let mut out: Vec<String> = lines.iter().map(|l| (*l).to_string()).collect();
+        for &(k, loc) in at {
+            let l = &mut out[point_line[k]];
+            assert!(l.contains("\"location\": \"interior\""));
+            *l = l.replacen("\"interior\"", &format!("\"{loc}\""), 1);
+        }
+        write_temp("bad.golden.json", &file_of(&out))
+    };
+    for (at, k) in [
+        (&[(700, "boundary"), (1900, "vertex")][..], 700),
+        (&[(1900, "vertex")][..], 1900),
+    ] {
+        let bad = planted(at);
+        let one = same_for_all_threads(&["check", "--golden", &bad, "--values", &v]);
+        let line = format!(
+            "bad.golden.json:{}: points[{k}].location",
+            point_line[k] + 1
+        );
+        assert_one_line_error(&one, &[&line, "the point is interior, not"]);
+    }
+}

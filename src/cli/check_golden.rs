@@ -37,7 +37,12 @@ pub(crate) fn run(
     shard: Option<Shard>,
 ) -> ExitCode {
     let limit = LIMITS.get_or_init(Limits::default).read.max_file_bytes;
-    let file = match read_golden_file(golden, limit) {
+    let pool = match thread_pool(threads) {
+        Ok(p) => p,
+        Err(code) => return code,
+    };
+    // the golden's points are validated on the pool's threads too
+    let file = match pool.install(|| read_golden_file(golden, limit)) {
         Ok(f) => f,
         Err(e) => return usage_error(&e.to_string()),
     };
@@ -50,10 +55,6 @@ pub(crate) fn run(
     if values.as_os_str() == "-" && golden.as_os_str() == "-" {
         return usage_error("--golden and --values cannot both be standard input");
     }
-    let pool = match thread_pool(threads) {
-        Ok(p) => p,
-        Err(code) => return code,
-    };
     let (vname, src) = match open_stream_send(values) {
         Ok(x) => x,
         Err(code) => return code,

@@ -442,6 +442,28 @@ struct Node {
     v: J,
 }
 
+/// Where the lexer is in the document: its JSON path, written out only for an error.
+#[derive(Clone, Copy)]
+enum At<'p> {
+    /// The document itself (the path "").
+    Root,
+    /// A field of an object.
+    Key(&'p At<'p>, &'p str),
+    /// An entry of an array.
+    Index(&'p At<'p>, usize),
+}
+
+impl At<'_> {
+    /// The path as the error messages write it: `key`, `a.b`, `a[3]`.
+    fn path(&self) -> String {
+        match self {
+            At::Root => String::new(),
+            At::Key(parent, key) => join(&parent.path(), key),
+            At::Index(parent, k) => format!("{}[{k}]", parent.path()),
+        }
+    }
+}
+
 struct Lexer<'a> {
     s: &'a [u8],
     i: usize,
@@ -476,34 +498,38 @@ impl<'a> Lexer<'a> {
         }
     }
 
-    fn fail<T>(&self, path: &str, message: impl Into<String>) -> Result<T, GoldenError> {
-        err_at(self.line, path, format!("invalid JSON: {}", message.into()))
+    fn fail<T>(&self, at: &At<'_>, message: impl Into<String>) -> Result<T, GoldenError> {
+        err_at(
+            self.line,
+            &at.path(),
+            format!("invalid JSON: {}", message.into()),
+        )
     }
 
-    fn literal(&mut self, word: &str, path: &str) -> Result<(), GoldenError> {
+    fn literal(&mut self, word: &str, at: &At<'_>) -> Result<(), GoldenError> {
         if self.s.get(self.i..self.i + word.len()) == Some(word.as_bytes()) {
             self.i += word.len();
             Ok(())
         } else {
-            self.fail(path, "unexpected character")
+            self.fail(at, "unexpected character")
         }
     }
 
-    fn value(&mut self, path: &str, depth: usize) -> Result<Node, GoldenError> {
+    fn value(&mut self, at: &At<'_>, depth: usize) -> Result<Node, GoldenError> {
         self.ws();
         let line = self.line;
         self.values += 1;
         if self.values > MAX_JSON_VALUES {
             return self.fail(
-                path,
+                at,
                 format!("more than {MAX_JSON_VALUES} values (MAX_JSON_VALUES): too large for a golden file"),
             );
         }
         let v = match self.peek() {
-            None => return self.fail(path, "unexpected end of input"),
+            None => return self.fail(at, "unexpected end of input"),
             Some(b'{') => {
                 if depth >= MAX_DEPTH {
-                    return self.fail(path, format!("nested more than {MAX_DEPTH} deep"));
+                    return self.fail(at, format!("nested more than {MAX_DEPTH} deep"));
                 }
                 self.i += 1;
                 let mut fields: Vec<(String, Node)> = Vec::new();
@@ -514,17 +540,13 @@ impl<'a> Lexer<'a> {
                     loop {
                         self.ws();
                         if self.peek() != Some(b'"') {
-                            return self.fail(path, "expected a string key");
+                            return self.fail(at, "expected a string key");
                         }
                         let key_line = self.line;
-                        let key = self.string(path)?;
-                        let sub = if path.is_empty() {
-                            key.clone()
-                        } else {
-                            format!("{path}.{key}")
-                        };
+                        let key = self.string(at)?;
+                        let sub = At::Key(at, &key);
                         if fields.iter().any(|(k, _)| *k == key) {
-                            return err_at(key_line, &sub, "duplicate field");
+                            return err_at(key_line, &sub.path(), "duplicate field");
                         }
                         self.ws();
                         if self.peek() != Some(b':') {
@@ -540,7 +562,7 @@ impl<'a> Lexer<'a> {
                                 self.i += 1;
                                 break;
                             }
-                            _ => return self.fail(path, "expected `,` or `}`"),
+                            _ => return self.fail(at, "expected `,` or `}`"),
                         }
                     }
                 }
@@ -548,7 +570,7 @@ impl<'a> Lexer<'a> {
             }
             Some(b'[') => {
                 if depth >= MAX_DEPTH {
-                    return self.fail(path, format!("nested more than {MAX_DEPTH} deep"));
+                    return self.fail(at, format!("nested more than {MAX_DEPTH} deep"));
                 }
                 self.i += 1;
                 let mut items = Vec::new();
@@ -557,7 +579,7 @@ impl<'a> Lexer<'a> {
                     self.i += 1;
                 } else {
                     loop {
-                        let sub = format!("{path}[{}]", items.len());
+                        let sub = At::Index(at, items.len());
                         items.push(self.value(&sub, depth + 1)?);
                         self.ws();
                         match self.peek() {
@@ -566,27 +588,27 @@ impl<'a> Lexer<'a> {
                                 self.i += 1;
                                 break;
                             }
-                            _ => return self.fail(path, "expected `,` or `]`"),
+                            _ => return self.fail(at, "expected `,` or `]`"),
                         }
                     }
                 }
                 J::Arr(items)
             }
-            Some(b'"') => J::Str(self.string(path)?),
+            Some(b'"') => J::Str(self.string(at)?),
             Some(b't') => {
-                self.literal("true", path)?;
+                self.literal("true", at)?;
                 J::Bool(true)
             }
             Some(b'f') => {
-                self.literal("false", path)?;
+                self.literal("false", at)?;
                 J::Bool(false)
             }
             Some(b'n') => {
-                self.literal("null", path)?;
+                self.literal("null", at)?;
                 J::Null
             }
-            Some(c) if c == b'-' || c.is_ascii_digit() => J::Num(self.number(path)?),
-            Some(_) => return self.fail(path, "unexpected character"),
+            Some(c) if c == b'-' || c.is_ascii_digit() => J::Num(self.number(at)?),
+            Some(_) => return self.fail(at, "unexpected character"),
         };
         Ok(Node { line, v })
     }
@@ -599,7 +621,7 @@ impl<'a> Lexer<'a> {
         self.i - start
     }
 
-    fn number(&mut self, path: &str) -> Result<String, GoldenError> {
+    fn number(&mut self, at: &At<'_>) -> Result<String, GoldenError> {
         let start = self.i;
         if self.peek() == Some(b'-') {
             self.i += 1;
@@ -609,12 +631,12 @@ impl<'a> Lexer<'a> {
             Some(c) if c.is_ascii_digit() => {
                 self.digits();
             }
-            _ => return self.fail(path, "malformed number"),
+            _ => return self.fail(at, "malformed number"),
         }
         if self.peek() == Some(b'.') {
             self.i += 1;
             if self.digits() == 0 {
-                return self.fail(path, "malformed number");
+                return self.fail(at, "malformed number");
             }
         }
         if matches!(self.peek(), Some(b'e' | b'E')) {
@@ -623,44 +645,44 @@ impl<'a> Lexer<'a> {
                 self.i += 1;
             }
             if self.digits() == 0 {
-                return self.fail(path, "malformed number");
+                return self.fail(at, "malformed number");
             }
         }
         let text = self.s.get(start..self.i).unwrap_or_default();
         Ok(String::from_utf8_lossy(text).into_owned())
     }
 
-    fn hex4(&mut self, path: &str) -> Result<u32, GoldenError> {
+    fn hex4(&mut self, at: &At<'_>) -> Result<u32, GoldenError> {
         let Some(h) = self.s.get(self.i..self.i + 4) else {
-            return self.fail(path, "truncated \\u escape");
+            return self.fail(at, "truncated \\u escape");
         };
         let Ok(text) = std::str::from_utf8(h) else {
-            return self.fail(path, "bad \\u escape");
+            return self.fail(at, "bad \\u escape");
         };
         let Ok(n) = u32::from_str_radix(text, 16) else {
-            return self.fail(path, "bad \\u escape");
+            return self.fail(at, "bad \\u escape");
         };
         if !h.iter().all(u8::is_ascii_hexdigit) {
-            return self.fail(path, "bad \\u escape");
+            return self.fail(at, "bad \\u escape");
         }
         self.i += 4;
         Ok(n)
     }
 
-    fn string(&mut self, path: &str) -> Result<String, GoldenError> {
+    fn string(&mut self, at: &At<'_>) -> Result<String, GoldenError> {
         // at the opening quote
         self.i += 1;
         let mut out: Vec<u8> = Vec::new();
         loop {
             let Some(c) = self.peek() else {
-                return self.fail(path, "unterminated string");
+                return self.fail(at, "unterminated string");
             };
             self.i += 1;
             match c {
                 b'"' => break,
                 b'\\' => {
                     let Some(e) = self.peek() else {
-                        return self.fail(path, "unterminated string");
+                        return self.fail(at, "unterminated string");
                     };
                     self.i += 1;
                     let ch = match e {
@@ -673,15 +695,15 @@ impl<'a> Lexer<'a> {
                         b'r' => '\r',
                         b't' => '\t',
                         b'u' => {
-                            let hi = self.hex4(path)?;
+                            let hi = self.hex4(at)?;
                             let code = if (0xD800..0xDC00).contains(&hi) {
                                 if self.s.get(self.i..self.i + 2) != Some(b"\\u") {
-                                    return self.fail(path, "unpaired surrogate in \\u escape");
+                                    return self.fail(at, "unpaired surrogate in \\u escape");
                                 }
                                 self.i += 2;
-                                let lo = self.hex4(path)?;
+                                let lo = self.hex4(at)?;
                                 if !(0xDC00..0xE000).contains(&lo) {
-                                    return self.fail(path, "unpaired surrogate in \\u escape");
+                                    return self.fail(at, "unpaired surrogate in \\u escape");
                                 }
                                 0x10000 + ((hi - 0xD800) << 10) + (lo - 0xDC00)
                             } else {
@@ -689,22 +711,20 @@ impl<'a> Lexer<'a> {
                             };
                             match char::from_u32(code) {
                                 Some(ch) => ch,
-                                None => return self.fail(path, "unpaired surrogate in \\u escape"),
+                                None => return self.fail(at, "unpaired surrogate in \\u escape"),
                             }
                         }
-                        _ => return self.fail(path, "unknown escape in a string"),
+                        _ => return self.fail(at, "unknown escape in a string"),
                     };
                     let mut buf = [0u8; 4];
                     out.extend_from_slice(ch.encode_utf8(&mut buf).as_bytes());
                 }
-                c if c < 0x20 => {
-                    return self.fail(path, "control character in a string (escape it)")
-                }
+                c if c < 0x20 => return self.fail(at, "control character in a string (escape it)"),
                 c => out.push(c),
             }
         }
         // the input is a &str, and escapes produce UTF-8, so this cannot fail
-        String::from_utf8(out).or_else(|_| self.fail(path, "string is not UTF-8"))
+        String::from_utf8(out).or_else(|_| self.fail(at, "string is not UTF-8"))
     }
 }
 
@@ -715,10 +735,10 @@ fn parse_json(text: &str) -> Result<Node, GoldenError> {
         line: 1,
         values: 0,
     };
-    let node = lx.value("", 0)?;
+    let node = lx.value(&At::Root, 0)?;
     lx.ws();
     if lx.i != lx.s.len() {
-        return lx.fail("", "text after the end of the document");
+        return lx.fail(&At::Root, "text after the end of the document");
     }
     Ok(node)
 }
@@ -1186,12 +1206,9 @@ pub fn parse_golden_file_with(text: &str, max_check_work: u64) -> Result<GoldenF
     let options = GoldenOptions { extend, gradient };
 
     let (n, p) = top.req("points")?;
-    let mut points = Vec::new();
-    let mut point_lines = Vec::new();
-    for (k, v) in as_array(n, &p)?.iter().enumerate() {
-        points.push(read_point(v, &format!("points[{k}]"), &polytope, &options)?);
-        point_lines.push(v.line);
-    }
+    let items = as_array(n, &p)?;
+    let points = read_points(items, &polytope, &options)?;
+    let point_lines = items.iter().map(|v| v.line).collect();
     Ok(GoldenFile {
         golden: Golden {
             polardual,
@@ -1202,6 +1219,55 @@ pub fn parse_golden_file_with(text: &str, max_check_work: u64) -> Result<GoldenF
         },
         point_lines,
     })
+}
+
+/// Points validated per chunk of [`read_points`] (a unit of work of one thread).
+const POINTS_CHUNK: usize = 256;
+
+/// [`read_point`] on every entry of `points`, in chunks on the threads of the current
+/// `rayon` pool (one file of many points is most of `check --golden`'s work); the points
+/// come back in order and the error is that of the earliest point, as when they are read
+/// one after another. A chunk after one that failed is not validated.
+fn read_points(
+    items: &[Node],
+    poly: &GoldenPolytope,
+    opts: &GoldenOptions,
+) -> Result<Vec<GoldenPoint>, GoldenError> {
+    use rayon::prelude::*;
+    use std::sync::atomic::{AtomicUsize, Ordering as AtomicOrdering};
+    let chunk = |c: usize, entries: &[Node]| -> Result<Vec<GoldenPoint>, GoldenError> {
+        entries
+            .iter()
+            .enumerate()
+            .map(|(k, v)| read_point(v, &format!("points[{}]", c * POINTS_CHUNK + k), poly, opts))
+            .collect()
+    };
+    if items.len() <= POINTS_CHUNK {
+        return chunk(0, items);
+    }
+    // the first chunk known to fail: later chunks are skipped (their result is never used)
+    let failed = AtomicUsize::new(usize::MAX);
+    let chunks: Vec<Option<Result<Vec<GoldenPoint>, GoldenError>>> = items
+        .par_chunks(POINTS_CHUNK)
+        .enumerate()
+        .with_max_len(1)
+        .map(|(c, entries)| {
+            if c > failed.load(AtomicOrdering::Relaxed) {
+                return None;
+            }
+            let r = chunk(c, entries);
+            if r.is_err() {
+                failed.fetch_min(c, AtomicOrdering::Relaxed);
+            }
+            Some(r)
+        })
+        .collect();
+    let mut points = Vec::with_capacity(items.len());
+    // every chunk before the first failing one ran, so the first `None` comes after an error
+    for r in chunks.into_iter().map_while(|r| r) {
+        points.extend(r?);
+    }
+    Ok(points)
 }
 
 fn read_polytope((n, path): (&Node, String)) -> Result<GoldenPolytope, GoldenError> {
