@@ -578,9 +578,9 @@ fn check_golden_reports_the_first_bad_row_of_vals() {
 
 #[test]
 fn check_golden_reports_the_first_bad_point_of_the_golden_file() {
-    // the golden's points are validated in parallel, in chunks of 256 points: errors
-    // planted at points 700 and 1900 (in different chunks) report point 700 for every
-    // thread count, and point 1900 alone is found too
+    // the golden's points are lexed and validated in parallel (validated in chunks of 256
+    // points): errors planted at points 700 and 1900 (in different chunks) report point
+    // 700 for every thread count, and point 1900 alone is found too
     let p = write_temp("p.ext", PENTAGON);
     let pts = write_temp("pts.txt", &file_of(&inside_points()));
     let g = common::temp_dir()
@@ -600,19 +600,32 @@ fn check_golden_reports_the_first_bad_point_of_the_golden_file() {
         .map(|_| "0.2 0.2 0.2 0.2 0.2".to_string())
         .collect();
     let v = write_temp("vals.txt", &file_of(&vals));
-    // every point is interior (the points are), so "boundary" or "vertex" is wrong there
+    // every point is interior (the points are), so "boundary" or "vertex" is wrong there;
+    // an unquoted location is not JSON
     let planted = |at: &[(usize, &str)]| {
         let mut out: Vec<String> = lines.iter().map(|l| (*l).to_string()).collect();
         for &(k, loc) in at {
             let l = &mut out[point_line[k]];
             assert!(l.contains("\"location\": \"interior\""));
-            *l = l.replacen("\"interior\"", &format!("\"{loc}\""), 1);
+            *l = l.replacen("\"interior\"", loc, 1);
         }
         write_temp("bad.golden.json", &file_of(&out))
     };
-    for (at, k) in [
-        (&[(700, "boundary"), (1900, "vertex")][..], 700),
-        (&[(1900, "vertex")][..], 1900),
+    let wrong = "the point is interior, not";
+    for (at, k, cause) in [
+        (
+            &[(700, "\"boundary\""), (1900, "\"vertex\"")][..],
+            700,
+            wrong,
+        ),
+        (&[(1900, "\"vertex\"")][..], 1900, wrong),
+        // the whole document is parsed as JSON before any point is validated (the entries
+        // of `points` are lexed in parallel): the JSON error comes first
+        (
+            &[(700, "\"boundary\""), (1900, "interior")][..],
+            1900,
+            "invalid JSON: unexpected character",
+        ),
     ] {
         let bad = planted(at);
         let one = same_for_all_threads(&["check", "--golden", &bad, "--values", &v]);
@@ -620,6 +633,6 @@ fn check_golden_reports_the_first_bad_point_of_the_golden_file() {
             "bad.golden.json:{}: points[{k}].location",
             point_line[k] + 1
         );
-        assert_one_line_error(&one, &[&line, "the point is interior, not"]);
+        assert_one_line_error(&one, &[&line, cause]);
     }
 }

@@ -442,6 +442,10 @@ struct Node {
     v: J,
 }
 
+/// The smallest array (in bytes of text) that [`Lexer::array_in_parallel`] lexes in
+/// parallel.
+const PARALLEL_ARRAY_BYTES: usize = 1 << 16;
+
 /// Where the lexer is in the document: its JSON path, written out only for an error.
 #[derive(Clone, Copy)]
 enum At<'p> {
@@ -553,7 +557,16 @@ impl<'a> Lexer<'a> {
                             return self.fail(&sub, "expected `:` after the key");
                         }
                         self.i += 1;
-                        let node = self.value(&sub, depth + 1)?;
+                        // the points of a golden file are most of it: lexed in parallel
+                        let parallel = if depth == 0 && key == "points" {
+                            self.array_in_parallel(&sub, depth + 1)
+                        } else {
+                            None
+                        };
+                        let node = match parallel {
+                            Some(node) => node,
+                            None => self.value(&sub, depth + 1)?,
+                        };
                         fields.push((key, node));
                         self.ws();
                         match self.peek() {
@@ -611,6 +624,104 @@ impl<'a> Lexer<'a> {
             Some(_) => return self.fail(at, "unexpected character"),
         };
         Ok(Node { line, v })
+    }
+
+    /// [`Lexer::value`] on a large array, its entries lexed on the threads of the current
+    /// `rayon` pool: the entries are cut at the commas outside brackets and strings, each
+    /// lexed by a lexer of its own (from its line, with the values counted so far), and the
+    /// lexer moves past the array. On anything but a valid array of at least
+    /// [`PARALLEL_ARRAY_BYTES`] bytes it moves nowhere and returns `None`, and the caller
+    /// lexes the array sequentially (which finds the same error, at the same place, as if
+    /// nothing had been tried).
+    fn array_in_parallel(&mut self, at: &At<'_>, depth: usize) -> Option<Node> {
+        use rayon::prelude::*;
+        let (i0, line0) = (self.i, self.line);
+        self.ws();
+        let line = self.line;
+        let base = self.values + 1;
+        if self.peek() != Some(b'[') || depth >= MAX_DEPTH || base > MAX_JSON_VALUES {
+            (self.i, self.line) = (i0, line0);
+            return None;
+        }
+        // the entries' spans (start, end, line at the start), cut by brackets and quotes
+        // alone; what they hold is checked by the lexers
+        let s = self.s;
+        let mut spans = Vec::new();
+        let (mut j, mut ln) = (self.i + 1, self.line);
+        let (mut start, mut start_line) = (j, ln);
+        let (mut nest, mut in_str) = (0usize, false);
+        let cut = loop {
+            let Some(&c) = s.get(j) else {
+                break None;
+            };
+            j += 1;
+            if in_str {
+                match c {
+                    b'\\' => j += 1,
+                    b'"' => in_str = false,
+                    _ => {}
+                }
+                continue;
+            }
+            match c {
+                b'"' => in_str = true,
+                b'[' | b'{' => nest += 1,
+                b'\n' => ln += 1,
+                b']' | b'}' if nest > 0 => nest -= 1,
+                b',' if nest == 0 => {
+                    spans.push((start, j - 1, start_line));
+                    (start, start_line) = (j, ln);
+                }
+                b']' => {
+                    spans.push((start, j - 1, start_line));
+                    break Some(j);
+                }
+                b'}' => break None,
+                _ => {}
+            }
+        };
+        let end = match cut {
+            Some(end) if end - i0 >= PARALLEL_ARRAY_BYTES => end,
+            _ => {
+                (self.i, self.line) = (i0, line0);
+                return None;
+            }
+        };
+        let lexed: Vec<Option<(Node, usize)>> = spans
+            .par_iter()
+            .enumerate()
+            .with_min_len(64)
+            .map(|(k, &(a, b, l))| {
+                let mut sub = Lexer {
+                    s: s.get(..b)?,
+                    i: a,
+                    line: l,
+                    values: base,
+                };
+                let node = sub.value(&At::Index(at, k), depth + 1).ok()?;
+                sub.ws();
+                (sub.i == b).then_some((node, sub.values - base))
+            })
+            .collect();
+        let mut values = base;
+        let mut items = Vec::with_capacity(lexed.len());
+        for r in lexed {
+            let Some((node, n)) = r else {
+                (self.i, self.line) = (i0, line0);
+                return None;
+            };
+            values += n;
+            items.push(node);
+        }
+        if values > MAX_JSON_VALUES {
+            (self.i, self.line) = (i0, line0);
+            return None;
+        }
+        (self.i, self.line, self.values) = (end, ln, values);
+        Some(Node {
+            line,
+            v: J::Arr(items),
+        })
     }
 
     fn digits(&mut self) -> usize {
