@@ -1320,6 +1320,7 @@ pub fn parse_golden_file_with(text: &str, max_check_work: u64) -> Result<GoldenF
     let items = as_array(n, &p)?;
     let points = read_points(items, &polytope, &options)?;
     let point_lines = items.iter().map(|v| v.line).collect();
+    drop_in_parallel(root);
     Ok(GoldenFile {
         golden: Golden {
             polardual,
@@ -1330,6 +1331,24 @@ pub fn parse_golden_file_with(text: &str, max_check_work: u64) -> Result<GoldenF
         },
         point_lines,
     })
+}
+
+/// Frees the document tree, the entries of its large top-level arrays (the points) on the
+/// threads of the current `rayon` pool: freeing them is a few per cent of reading a golden
+/// file, done after the reading.
+fn drop_in_parallel(root: Node) {
+    use rayon::prelude::*;
+    let J::Obj(fields) = root.v else {
+        return;
+    };
+    for (_, n) in fields {
+        match n.v {
+            J::Arr(a) if a.len() > POINTS_CHUNK => {
+                a.into_par_iter().with_min_len(POINTS_CHUNK).for_each(drop)
+            }
+            other => drop(other),
+        }
+    }
 }
 
 /// Points validated per chunk of [`read_points`] (a unit of work of one thread).
