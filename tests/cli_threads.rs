@@ -575,3 +575,64 @@ fn check_golden_reports_the_first_bad_row_of_vals() {
         assert_eq!(stderr(&o), stderr(&one));
     }
 }
+
+#[test]
+fn check_golden_reports_the_first_bad_point_of_the_golden_file() {
+    // the golden's points are lexed and validated in parallel (validated in chunks of 256
+    // points): errors planted at points 700 and 1900 (in different chunks) report point
+    // 700 for every thread count, and point 1900 alone is found too
+    let p = write_temp("p.ext", PENTAGON);
+    let pts = write_temp("pts.txt", &file_of(&inside_points()));
+    let g = common::temp_dir()
+        .join("planted.golden.json")
+        .display()
+        .to_string();
+    let o = run(&["golden", &p, "--points", &pts, "-o", &g]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&g).expect("the golden file");
+    let lines: Vec<&str> = text.lines().collect();
+    // the writer puts each point on a line of its own; the k-th such line is point k
+    let point_line: Vec<usize> = (0..lines.len())
+        .filter(|&i| lines[i].trim_start().starts_with("{\"x\""))
+        .collect();
+    assert_eq!(point_line.len(), ROWS);
+    let vals: Vec<String> = (0..ROWS)
+        .map(|_| "0.2 0.2 0.2 0.2 0.2".to_string())
+        .collect();
+    let v = write_temp("vals.txt", &file_of(&vals));
+    // every point is interior (the points are), so "boundary" or "vertex" is wrong there;
+    // an unquoted location is not JSON
+    let planted = |at: &[(usize, &str)]| {
+        let mut out: Vec<String> = lines.iter().map(|l| (*l).to_string()).collect();
+        for &(k, loc) in at {
+            let l = &mut out[point_line[k]];
+            assert!(l.contains("\"location\": \"interior\""));
+            *l = l.replacen("\"interior\"", loc, 1);
+        }
+        write_temp("bad.golden.json", &file_of(&out))
+    };
+    let wrong = "the point is interior, not";
+    for (at, k, cause) in [
+        (
+            &[(700, "\"boundary\""), (1900, "\"vertex\"")][..],
+            700,
+            wrong,
+        ),
+        (&[(1900, "\"vertex\"")][..], 1900, wrong),
+        // the whole document is parsed as JSON before any point is validated (the entries
+        // of `points` are lexed in parallel): the JSON error comes first
+        (
+            &[(700, "\"boundary\""), (1900, "interior")][..],
+            1900,
+            "invalid JSON: unexpected character",
+        ),
+    ] {
+        let bad = planted(at);
+        let one = same_for_all_threads(&["check", "--golden", &bad, "--values", &v]);
+        let line = format!(
+            "bad.golden.json:{}: points[{k}].location",
+            point_line[k] + 1
+        );
+        assert_one_line_error(&one, &[&line, cause]);
+    }
+}
