@@ -32,6 +32,7 @@ pub mod wachspress;
 
 pub use polytope::{Generator, Inequality, Polytope, PolytopeError};
 pub use scalar::{ExactInt, ExactScalar, Int, Rational, Scalar};
+pub use scalar::{Field, Interval};
 
 /// The examples of `README.md`, compiled and run as doctests.
 #[cfg(doctest)]

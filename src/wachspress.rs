@@ -33,8 +33,9 @@ use crate::linalg::{det_int, independent_columns};
 use crate::locate::{Filter, Filtered};
 use crate::polytope::triangulation::{pulling_triangulation, Pull, PullingCounter};
 use crate::polytope::{EdgeEnd, Generator, Polytope};
-use crate::scalar::{ExactInt, ExactScalar, Scalar, WideF64};
+use crate::scalar::{ExactInt, ExactScalar, Field, Interval, Scalar, WideF64};
 use std::cmp::Ordering;
+use std::sync::OnceLock;
 
 #[path = "wachspress_int.rs"]
 mod int;
@@ -82,6 +83,9 @@ pub struct Wachspress<Q: ExactScalar> {
     /// The certified float filter for the location and the rounded slacks of the `f64`
     /// path ([`crate::locate`]); `None` if a facet entry is not exactly an `f64`.
     filter: Option<Filter>,
+    /// The exact terms enclosed in intervals (each value by [`Interval::enclose`]), built
+    /// on the first call of [`Wachspress::coordinates_interval`].
+    interval: OnceLock<Terms<Interval>>,
 }
 
 /// How [`Wachspress::coordinates_f64_located`] decided the location and the slacks.
@@ -148,7 +152,12 @@ impl<T: Scalar> Terms<T> {
     fn convert_to_f64(&self) -> Terms<f64> {
         self.map(T::to_f64)
     }
+}
 
+/// The evaluation of the closed form, bounded by [`Field`] alone: no comparison can be
+/// written here, so an [`crate::Interval`] evaluation never needs one (the location and
+/// the combinatorics are decided exactly before, as on the `f64` path).
+impl<T: Field> Terms<T> {
     /// `ℓ_f(x) = b_f − a_f·x` for every facet.
     pub fn slacks(&self, x: &[T]) -> Vec<T> {
         self.a
@@ -356,6 +365,7 @@ impl<Q: ExactScalar> Polytope<Q> {
             fast,
             int,
             filter,
+            interval: OnceLock::new(),
         })
     }
 
@@ -657,6 +667,109 @@ impl<Q: ExactScalar> Wachspress<Q> {
         }
     }
 
+    /// The closed-form terms enclosed in intervals: every facet entry and coefficient by
+    /// its tightest enclosure ([`Interval::enclose`]), which contains the value the `f64`
+    /// path rounds it to. Built once, on first use.
+    pub fn interval_terms(&self) -> &Terms<Interval> {
+        self.interval
+            .get_or_init(|| self.exact.map(Interval::enclose))
+    }
+
+    /// Certified enclosures of [`Wachspress::coordinates`]: every weight, coordinate, ray
+    /// weight, ray coordinate and gradient component is an [`Interval`] that contains the
+    /// exact value **and** the value [`Wachspress::coordinates_f64`] returns (whichever of
+    /// its routes it takes), unless that call is refused.
+    ///
+    /// How, mirroring the `f64` path step by step: the location, the smallest face and
+    /// the exterior pole are decided exactly (or by the certified filter of
+    /// [`crate::locate`] at interior points, as the `f64` path does); the slacks are
+    /// enclosed (the filter's correctly rounded slack `r` as `[next_down r, next_up r]`,
+    /// an exact slack by its tightest enclosure), so each contains the rounded slack the
+    /// `f64` path uses; the closed form is then evaluated by the **same generic code**
+    /// (`interior`, bounded by [`Field`]: no comparison is possible there) in the same
+    /// order on enclosures of the same data. Outward rounding contains every
+    /// round-to-nearest result of the same operation on members of the operands (rounding
+    /// is monotone), so by induction each intermediate of the plain-`f64` route and of the
+    /// `WideF64` route (53 bits, unbounded exponent) lies in the matching enclosure. On the
+    /// boundary the smallest face is evaluated the same way as a polytope of its own (as
+    /// the `f64` path's face route); at a vertex the values are exact (`[1, 1]`, `[0, 0]`).
+    ///
+    /// Outside `P` ([`Options::extend`]): the exact pole (`Σ w = 0`) is still
+    /// [`CoordError::Pole`]; near it the enclosure of `Σ w` may contain 0, and then the
+    /// coordinates are [`Interval::ENTIRE`] (too wide to be useful, not an error: the
+    /// caller may fall back to the exact value, as `coords --interval=exact-fallback`
+    /// does). The bounds stay in the range of `f64` (no unbounded exponent): at extreme
+    /// scales an enclosure may become unbounded or very wide, never wrong.
+    ///
+    /// ```
+    /// use polardual::{Interval, Polytope, Rational, Scalar};
+    /// use polardual::coordinates::Options;
+    /// let q = |a: i64, b: i64| Rational::from_ratio(a, b);
+    /// let tri = vec![vec![q(0, 1), q(0, 1)], vec![q(1, 1), q(0, 1)], vec![q(0, 1), q(1, 1)]];
+    /// let w = Polytope::from_vertices(&tri).unwrap().wachspress();
+    /// let x = [q(1, 4), q(1, 2)];
+    /// let c = w.coordinates_interval(&x, &Options::default()).unwrap();
+    /// // barycentric coordinates (1/4, 1/4, 1/2), each inside its enclosure
+    /// for (i, b) in c.coordinates.iter().enumerate() {
+    ///     assert!(b.contains_exact(&[q(1, 4), q(1, 4), q(1, 2)][i]));
+    ///     assert!(b.width() < 1e-15);
+    /// }
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Wachspress::coordinates`]: [`CoordError::WrongDimension`],
+    /// [`CoordError::Outside`], [`CoordError::OnFacetHyperplane`], [`CoordError::Pole`]
+    /// (never [`CoordError::NotRepresentableInF64`]).
+    pub fn coordinates_interval(
+        &self,
+        x: &[Q],
+        opts: &Options,
+    ) -> Result<Coordinates<Interval>, CoordError> {
+        self.coordinates_interval_located(x, opts, true)
+            .map(|(c, _)| c)
+    }
+
+    /// [`Wachspress::coordinates_interval`] and where the location and the slacks came
+    /// from ([`Locate::Filter`] or [`Locate::Exact`]); with `filter == false` the filter is
+    /// never tried (for tests: both sources give valid enclosures).
+    #[doc(hidden)]
+    pub fn coordinates_interval_located(
+        &self,
+        x: &[Q],
+        opts: &Options,
+        filter: bool,
+    ) -> Result<(Coordinates<Interval>, Locate), CoordError> {
+        let face = || (0..self.p.vertices().len()).collect();
+        if let Some(flt) = self.filter.as_ref().filter(|_| filter) {
+            if let Filtered::Interior(ell) = flt.locate(x) {
+                // (the filter's slacks are finite)
+                let ell: Option<Vec<Interval>> = ell.iter().map(|&r| Interval::around(r)).collect();
+                if let Some(ell) = ell {
+                    let c = interior(
+                        Location::Interior,
+                        &ell,
+                        self.interval_terms(),
+                        opts,
+                        face(),
+                    );
+                    return Ok((c, Locate::Filter));
+                }
+            }
+        }
+        let c = match self.evaluate(x, opts, &Interval::enclose, &|p, y, o| {
+            p.wachspress()
+                .coordinates_interval_located(y, o, filter)
+                .map(|(c, _)| c)
+        })? {
+            Located::Open(location, ell) => {
+                let ell: Vec<Interval> = ell.iter().map(Interval::enclose).collect();
+                interior(location, &ell, self.interval_terms(), opts, face())
+            }
+            Located::Face(c) => c,
+        };
+        Ok((c, Locate::Exact))
+    }
+
     /// The relative error bound `γ_N` of [`Wachspress::coordinates_f64`] at interior points:
     /// `N = 4d + 2m + n + 2` (see there), `γ_N = N u / (1 − N u)`, `u = 2^-53`, rounded up.
     pub fn f64_relative_error_bound(&self) -> f64 {
@@ -679,7 +792,7 @@ impl<Q: ExactScalar> Wachspress<Q> {
     /// closed form in its scalar type; at a vertex or on the boundary the coordinates
     /// themselves (the smallest face evaluated by `face_coords` as a polytope of its own).
     #[allow(clippy::type_complexity)]
-    fn evaluate<T: Scalar>(
+    fn evaluate<T: Field>(
         &self,
         x: &[Q],
         opts: &Options,
@@ -836,7 +949,7 @@ enum Located<Q, T> {
 
 /// The closed form at a point off every facet hyperplane, from its slacks `ell`: interior
 /// (all positive) or exterior (signed).
-fn interior<T: Scalar>(
+fn interior<T: Field>(
     location: Location,
     ell: &[T],
     terms: &Terms<T>,

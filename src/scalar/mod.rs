@@ -14,6 +14,7 @@ use std::fmt::{Debug, Display};
 use std::hash::Hash;
 
 mod float;
+mod interval;
 #[cfg(feature = "malachite")]
 mod malachite;
 #[cfg(feature = "num")]
@@ -22,6 +23,7 @@ mod num;
 mod rug;
 mod wide;
 
+pub use interval::Interval;
 pub(crate) use wide::WideF64;
 
 #[cfg(not(any(feature = "malachite", feature = "num", feature = "rug")))]
@@ -145,6 +147,96 @@ pub trait Scalar: Clone + PartialEq + PartialOrd + Debug + Display + Send + Sync
     /// `f64` the shortest round-trip decimal.
     fn to_exact_string(&self) -> String {
         self.to_string()
+    }
+}
+
+/// The arithmetic of a field, **without any comparison**: the bound of the evaluation code
+/// (Warren's terms, weights, coordinates, gradients in [`crate::wachspress`]), so that the
+/// compiler rejects a comparison there and an [`Interval`] never has to decide one.
+///
+/// Every [`Scalar`] is a `Field` (a blanket impl delegating to the `Scalar` methods, so the
+/// operations are the very same ones, bit for bit). It is a separate trait rather than a
+/// supertrait so that `use polardual::Scalar` alone keeps calling `add`, `mul`, … on
+/// concrete types, as every existing caller does (a supertrait's methods need that trait
+/// in scope). Do not import both traits where concrete types call these methods (the calls
+/// would be ambiguous); generic code bounded by `Field` only needs `Field`.
+///
+/// The point of the trait, checked by the compiler (this does not build):
+/// ```compile_fail
+/// fn smaller<T: polardual::Field>(a: &T, b: &T) -> bool {
+///     a < b
+/// }
+/// ```
+pub trait Field: Clone + Debug + Send + Sync + 'static {
+    /// The additive identity.
+    fn zero() -> Self;
+    /// The multiplicative identity.
+    fn one() -> Self;
+    /// `self + o`.
+    fn add(&self, o: &Self) -> Self;
+    /// `self - o`.
+    fn sub(&self, o: &Self) -> Self;
+    /// `self * o`.
+    fn mul(&self, o: &Self) -> Self;
+    /// `self / o` (callers that need a value exclude a zero divisor beforehand, exactly;
+    /// an [`Interval`] divisor containing 0 gives [`Interval::ENTIRE`]).
+    fn div(&self, o: &Self) -> Self;
+    /// `-self`.
+    fn neg(&self) -> Self;
+    /// `self += o`.
+    fn add_assign(&mut self, o: &Self);
+    /// `self -= o`.
+    fn sub_assign(&mut self, o: &Self);
+    /// `self *= o`.
+    fn mul_assign(&mut self, o: &Self);
+    /// `self += a * b` (two roundings in the float types: no fused multiply-add).
+    fn add_mul_assign(&mut self, a: &Self, b: &Self);
+}
+
+impl<T: Scalar> Field for T {
+    #[inline]
+    fn zero() -> Self {
+        <T as Scalar>::zero()
+    }
+    #[inline]
+    fn one() -> Self {
+        <T as Scalar>::one()
+    }
+    #[inline]
+    fn add(&self, o: &Self) -> Self {
+        Scalar::add(self, o)
+    }
+    #[inline]
+    fn sub(&self, o: &Self) -> Self {
+        Scalar::sub(self, o)
+    }
+    #[inline]
+    fn mul(&self, o: &Self) -> Self {
+        Scalar::mul(self, o)
+    }
+    #[inline]
+    fn div(&self, o: &Self) -> Self {
+        Scalar::div(self, o)
+    }
+    #[inline]
+    fn neg(&self) -> Self {
+        Scalar::neg(self)
+    }
+    #[inline]
+    fn add_assign(&mut self, o: &Self) {
+        Scalar::add_assign(self, o)
+    }
+    #[inline]
+    fn sub_assign(&mut self, o: &Self) {
+        Scalar::sub_assign(self, o)
+    }
+    #[inline]
+    fn mul_assign(&mut self, o: &Self) {
+        Scalar::mul_assign(self, o)
+    }
+    #[inline]
+    fn add_mul_assign(&mut self, a: &Self, b: &Self) {
+        Scalar::add_mul_assign(self, a, b)
     }
 }
 
