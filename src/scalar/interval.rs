@@ -41,6 +41,9 @@ pub struct Interval {
     hi: f64,
 }
 
+/// The 52 stored mantissa bits of an `f64`.
+const MANTISSA: u64 = (1 << 52) - 1;
+
 /// `x · y` for bounds, with `0 · ±∞ = 0`, rounded down (exact when an operand is 0).
 #[inline]
 fn mul_down(x: f64, y: f64) -> f64 {
@@ -333,18 +336,47 @@ impl Scalar for Interval {
     fn mul(&self, o: &Self) -> Self {
         let (a, b) = (self, o);
         if a.lo >= 0.0 && b.lo >= 0.0 {
-            // both non-negative (every product on the interior of a polytope)
+            // both non-negative (every product on the interior of a polytope); `1 · b`
+            // (the first factor of every product of slacks) is exact
+            if a.lo == 1.0 && a.hi == 1.0 {
+                return *b;
+            }
             return Interval {
                 lo: mul_down(a.lo, b.lo),
                 hi: mul_up(a.hi, b.hi),
             };
         }
-        if a.lo == a.hi && b.lo == b.hi {
-            let (x, y) = (a.lo, b.lo);
-            return Interval {
-                lo: mul_down(x, y),
-                hi: mul_up(x, y),
-            };
+        // one operand a point `y` (a facet normal's entry in the gradients): two products
+        let by_point = |a: &Interval, y: f64| {
+            if y.to_bits() & MANTISSA == 0 && y.is_normal() {
+                // y = ±2^k: a product is exact unless it leaves the normal range
+                let (p, q) = (a.lo * y, a.hi * y);
+                let exact = |v: f64, x: f64| v.is_normal() || x == 0.0;
+                if exact(p, a.lo) && exact(q, a.hi) {
+                    return if y > 0.0 {
+                        Interval { lo: p, hi: q }
+                    } else {
+                        Interval { lo: q, hi: p }
+                    };
+                }
+            }
+            if y >= 0.0 {
+                Interval {
+                    lo: mul_down(a.lo, y),
+                    hi: mul_up(a.hi, y),
+                }
+            } else {
+                Interval {
+                    lo: mul_down(a.hi, y),
+                    hi: mul_up(a.lo, y),
+                }
+            }
+        };
+        if b.lo == b.hi {
+            return by_point(a, b.lo);
+        }
+        if a.lo == a.hi {
+            return by_point(b, a.lo);
         }
         let lo = mul_down(a.lo, b.lo)
             .min(mul_down(a.lo, b.hi))
