@@ -8,6 +8,7 @@
 //! these types, so `polardual::wachspress::Coordinates` keeps working.
 
 use crate::polytope::PolytopeError;
+use crate::scalar::{ExactScalar, Interval};
 
 /// Where a point lies relative to the polytope.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
@@ -134,4 +135,52 @@ pub struct Coordinates<T> {
     pub gradients: Option<Vec<Vec<T>>>,
     /// The vertices of the smallest face containing the point (all vertices inside).
     pub face: Vec<usize>,
+}
+
+/// The widest relative width an enclosure may have and still count as useful
+/// ([`Coordinates::is_useful`]): `2^-20 ≈ 9.5e-7`.
+pub const USEFUL_WIDTH: f64 = 1.0 / (1u64 << 20) as f64;
+
+impl Coordinates<Interval> {
+    /// The widest enclosure of a coordinate or ray coordinate ([`Interval::width`], `+∞`
+    /// when one is unbounded; 0 when there are none).
+    pub fn max_width(&self) -> f64 {
+        self.coordinates
+            .iter()
+            .chain(&self.ray_coordinates)
+            .map(Interval::width)
+            .fold(0.0, f64::max)
+    }
+
+    /// `true` if every enclosure is bounded and every coordinate, ray coordinate and
+    /// gradient component has `width ≤ USEFUL_WIDTH · max(1, magnitude)` (relative to
+    /// its size above 1, absolute below; coordinates sum to 1). Points near a pole of the
+    /// exterior extension fail it (the enclosure of `Σ w` then contains or nearly
+    /// contains 0); `coords --interval=exact-fallback` evaluates those exactly.
+    pub fn is_useful(&self) -> bool {
+        let ok = |i: &Interval| i.width() <= USEFUL_WIDTH * i.magnitude().max(1.0);
+        self.weights
+            .iter()
+            .chain(&self.ray_weights)
+            .all(Interval::is_bounded)
+            && self.coordinates.iter().chain(&self.ray_coordinates).all(ok)
+            && self.gradients.iter().flatten().flatten().all(ok)
+    }
+}
+
+impl<Q: ExactScalar> Coordinates<Q> {
+    /// Every exact value replaced by its tightest enclosure ([`Interval::enclose`]: the
+    /// value itself if it is a double, else the two doubles around it).
+    pub fn enclose(&self) -> Coordinates<Interval> {
+        let v = |x: &Vec<Q>| x.iter().map(Interval::enclose).collect::<Vec<_>>();
+        Coordinates {
+            location: self.location,
+            weights: v(&self.weights),
+            ray_weights: v(&self.ray_weights),
+            coordinates: v(&self.coordinates),
+            ray_coordinates: v(&self.ray_coordinates),
+            gradients: self.gradients.as_ref().map(|g| g.iter().map(v).collect()),
+            face: self.face.clone(),
+        }
+    }
 }

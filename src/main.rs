@@ -102,6 +102,7 @@ fn main() -> ExitCode {
             max_simplices,
             threads,
             shard,
+            interval,
         } => cli::coords::coords(&cli::coords::CoordsArgs {
             file,
             at,
@@ -112,6 +113,7 @@ fn main() -> ExitCode {
             max_simplices,
             threads,
             shard,
+            interval,
         }),
         Command::Golden {
             file,

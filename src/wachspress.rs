@@ -729,6 +729,27 @@ impl<Q: ExactScalar> Wachspress<Q> {
             .map(|(c, _)| c)
     }
 
+    /// [`Wachspress::coordinates_interval`], or where its enclosure is not useful
+    /// ([`Coordinates::is_useful`]: unbounded, or wider than
+    /// [`crate::coordinates::USEFUL_WIDTH`], e.g. near a pole of the exterior extension)
+    /// the exact coordinates ([`Wachspress::coordinates`]) enclosed as tightly as possible
+    /// ([`Coordinates::enclose`]); the flag says which (`true`: exact). The
+    /// `coords --interval=exact-fallback` route.
+    ///
+    /// # Errors
+    /// As [`Wachspress::coordinates_interval`].
+    pub fn coordinates_interval_or_exact(
+        &self,
+        x: &[Q],
+        opts: &Options,
+    ) -> Result<(Coordinates<Interval>, bool), CoordError> {
+        let c = self.coordinates_interval(x, opts)?;
+        if c.is_useful() {
+            return Ok((c, false));
+        }
+        Ok((self.coordinates(x, opts)?.enclose(), true))
+    }
+
     /// [`Wachspress::coordinates_interval`] and where the location and the slacks came
     /// from ([`Locate::Filter`] or [`Locate::Exact`]); with `filter == false` the filter is
     /// never tried (for tests: both sources give valid enclosures).

@@ -150,6 +150,13 @@ pub(crate) enum Command {
         /// a batch"): rows floor((k-1)R/n) to floor(kR/n) - 1 of the R rows.
         #[arg(long, value_name = "k/n", value_parser = crate::cli::common::parse_shard)]
         shard: Option<crate::cli::common::Shard>,
+        /// Certified enclosures [lo, hi] of every number (lo <= exact <= hi) at about float
+        /// speed, JSON "intervals" and "max_width"; `--interval=exact-fallback` evaluates a
+        /// point exactly when its enclosure is unbounded or wider than 2^-20 (relative,
+        /// above 1), e.g. near a pole of --extend, and flags it "exact".
+        #[arg(long, value_name = "MODE", num_args = 0..=1, require_equals = true,
+              default_missing_value = "plain", conflicts_with = "float")]
+        interval: Option<crate::cli::coords::IntervalMode>,
     },
     /// Write an exact golden file (docs/GOLDEN.md): the polytope, the points and their
     /// exact Wachspress coordinates, for regression tests in any language.

@@ -4,11 +4,11 @@
 use super::common::*;
 use indicatif::{ProgressBar, ProgressStyle};
 use polardual::coordinates::{CoordError, Coordinates, Options};
+use polardual::io::interval;
 use polardual::io::points::RawRow;
-use polardual::io::print::Print;
 use polardual::io::report::{self, CoordsFormat};
 use polardual::io::{InputOrder, Parsed, PointReader, PointsError};
-use polardual::Rational;
+use polardual::{Interval, Rational};
 use std::io::{BufWriter, IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -26,6 +26,17 @@ pub(crate) struct CoordsArgs {
     pub(crate) threads: Option<usize>,
     /// `--shard k/n`.
     pub(crate) shard: Option<Shard>,
+    /// `--interval[=MODE]`.
+    pub(crate) interval: Option<IntervalMode>,
+}
+
+/// `coords --interval[=MODE]`: certified enclosures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum IntervalMode {
+    /// The enclosures of the interval evaluation, however wide (`--interval`).
+    Plain,
+    /// Points whose enclosure is not useful (`Coordinates::is_useful`) evaluated exactly.
+    ExactFallback,
 }
 
 /// Where a point came from, for error messages: `--at` or `PTS:LINE`.
@@ -83,23 +94,64 @@ pub(crate) fn coords(a: &CoordsArgs) -> ExitCode {
         Ok(x) => x,
         Err(code) => return code,
     };
+    let f = CoordsFormat {
+        json: a.json,
+        gradient: a.opts.gradient,
+    };
+    let with_rays = !order.rays().is_empty();
+    if let Some(mode) = a.interval {
+        let header =
+            report::coords_header::<f64>(f, parsed.dim, &order) + interval::coords_interval_note(f);
+        let entry = |x: &[Rational], (c, exact): &(Coordinates<Interval>, bool)| {
+            let r = order.report(c);
+            interval::coords_interval_entry(f, x, c.location, &r, with_rays, c.max_width(), *exact)
+        };
+        return match mode {
+            IntervalMode::Plain => coords_run(a, &parsed, &order, &header, &entry, &|x| {
+                eval.coordinates_interval(x, &a.opts).map(|c| (c, false))
+            }),
+            IntervalMode::ExactFallback => coords_run(a, &parsed, &order, &header, &entry, &|x| {
+                eval.coordinates_interval_or_exact(x, &a.opts)
+            }),
+        };
+    }
     if a.float {
-        coords_run::<f64>(a, &parsed, &order, &|x| eval.coordinates_f64(x, &a.opts))
+        coords_run(
+            a,
+            &parsed,
+            &order,
+            &report::coords_header::<f64>(f, parsed.dim, &order),
+            &|x, c: &Coordinates<f64>| {
+                report::coords_entry(f, x, c.location, &order.report(c), with_rays)
+            },
+            &|x| eval.coordinates_f64(x, &a.opts),
+        )
     } else {
-        coords_run::<Rational>(a, &parsed, &order, &|x| eval.coordinates(x, &a.opts))
+        coords_run(
+            a,
+            &parsed,
+            &order,
+            &report::coords_header::<Rational>(f, parsed.dim, &order),
+            &|x, c: &Coordinates<Rational>| {
+                report::coords_entry(f, x, c.location, &order.report(c), with_rays)
+            },
+            &|x| eval.coordinates(x, &a.opts),
+        )
     }
 }
 
-/// The points of `coords`, one at a time (streamed for `--points`).
+/// The points of `coords`, one at a time (streamed for `--points`): `header` before the
+/// first point, `entry` prints one evaluated point (without separator).
 #[allow(clippy::type_complexity)]
-pub(crate) fn coords_run<T: Print>(
+pub(crate) fn coords_run<R>(
     a: &CoordsArgs,
     parsed: &Parsed<Rational>,
     order: &InputOrder<Rational>,
-    evaluate: &(dyn Fn(&[Rational]) -> Result<Coordinates<T>, CoordError> + Sync),
+    header: &str,
+    entry: &(dyn Fn(&[Rational], &R) -> String + Sync),
+    evaluate: &(dyn Fn(&[Rational]) -> Result<R, CoordError> + Sync),
 ) -> ExitCode {
     let d = parsed.dim;
-    let with_rays = !order.rays().is_empty();
     // Input errors found before any output are reported without printing anything.
     let single = match &a.at {
         Some(text) => match parse_point("--at", "point", text, d, "polytope") {
@@ -113,11 +165,10 @@ pub(crate) fn coords_run<T: Print>(
         json: a.json,
         gradient: a.opts.gradient,
     };
-    let header = report::coords_header::<T>(f, d, order);
     let mut first = true;
     // Prints one evaluated point; `false` once output fails (e.g. a closed pipe).
-    let mut print = |sink: &mut Sink, x: &[Rational], c: &Coordinates<T>| {
-        let body = report::coords_entry(f, x, c.location, &order.report(c), with_rays);
+    let mut print = |sink: &mut Sink, x: &[Rational], c: &R| {
+        let body = entry(x, c);
         let sep = report::coords_separator(f, first);
         first = false;
         sink.put(sep) && sink.put(&body)
@@ -131,7 +182,7 @@ pub(crate) fn coords_run<T: Print>(
             Ok(c) => c,
             Err(e) => return usage_error(&parsed.coord_error_message("--at", &e, order)),
         };
-        sink.put(&header);
+        sink.put(header);
         print(&mut sink, &x, &c);
         sink.put(footer);
         return sink.finish(ExitCode::SUCCESS);
@@ -207,16 +258,10 @@ pub(crate) fn coords_run<T: Print>(
                 Ok(c) => {
                     if i == 0 {
                         out.first = true;
-                        out.text.push_str(&header);
+                        out.text.push_str(header);
                     }
                     out.text.push_str(report::coords_separator(f, i == 0));
-                    out.text.push_str(&report::coords_entry(
-                        f,
-                        &pt.coords,
-                        c.location,
-                        &order.report(&c),
-                        with_rays,
-                    ));
+                    out.text.push_str(&entry(&pt.coords, &c));
                     out.rows += 1;
                 }
                 Err(e) => {

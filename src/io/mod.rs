@@ -24,6 +24,7 @@
 
 mod cdd;
 mod error;
+pub mod interval;
 mod json;
 mod number;
 mod off;
