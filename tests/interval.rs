@@ -11,7 +11,7 @@ use polardual::check::sample_points;
 use polardual::coordinates::{CoordError, Coordinates, Location, Options};
 use polardual::corpus::{corpus, CaseInput};
 use polardual::wachspress::Wachspress;
-use polardual::{Generator, Interval, Polytope, Rational, Scalar};
+use polardual::{Interval, Polytope, Rational, Scalar};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
 
@@ -19,10 +19,10 @@ use proptest::test_runner::{Config, TestRunner};
 #[allow(dead_code)]
 #[path = "../src/strategies.rs"]
 mod strategies;
-#[cfg(not(feature = "proptest"))]
-use polardual::linalg;
 #[cfg(feature = "proptest")]
 use polardual::strategies;
+#[cfg(not(feature = "proptest"))]
+use polardual::{linalg, Generator};
 use strategies::polytope_with_interior_point;
 
 fn q(p: i64, d: i64) -> Rational {

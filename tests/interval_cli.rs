@@ -36,6 +36,9 @@ fn q(p: i64, d: i64) -> Rational {
     Rational::from_ratio(p, d)
 }
 
+/// The bounds of one enclosure, as exact rationals.
+type Bounds = (Rational, Rational);
+
 /// One `[lo,hi]` token of the text output, parsed by Rust's correctly rounded `f64`
 /// parser (the JSON reader of the tests is not guaranteed to round correctly).
 fn pair(t: &str) -> (Rational, Rational) {
@@ -50,7 +53,7 @@ fn pair(t: &str) -> (Rational, Rational) {
 
 /// The coordinate enclosures and the gradient enclosures (one vector per coordinate) of
 /// a text line of `coords --interval`.
-fn text_line(line: &str) -> (Vec<(Rational, Rational)>, Vec<Vec<(Rational, Rational)>>) {
+fn text_line(line: &str) -> (Vec<Bounds>, Vec<Vec<Bounds>>) {
     let mut coords = Vec::new();
     let mut grads = Vec::new();
     let mut in_grads = false;
