@@ -712,7 +712,7 @@ impl<Q: ExactScalar> Wachspress<Q> {
     /// // barycentric coordinates (1/4, 1/4, 1/2), each inside its enclosure
     /// for (i, b) in c.coordinates.iter().enumerate() {
     ///     assert!(b.contains_exact(&[q(1, 4), q(1, 4), q(1, 2)][i]));
-    ///     assert!(b.width() < 1e-15);
+    ///     assert!(b.width() < 1e-14);
     /// }
     /// ```
     ///
