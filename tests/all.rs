@@ -63,6 +63,10 @@ mod hull_props;
 mod hull_routes;
 #[path = "inertia.rs"]
 mod inertia;
+#[path = "interval.rs"]
+mod interval;
+#[path = "interval_cli.rs"]
+mod interval_cli;
 #[path = "io.rs"]
 mod io;
 #[path = "io_number_fast.rs"]
