@@ -85,3 +85,71 @@ fn rational_text_is_the_backends_string() {
         .collect();
     assert_eq!(line, expected);
 }
+
+/// The exact printer's large path (numerator or denominator beyond `2^128`: the schoolbook
+/// conversion by `10^9` on the stack, with the backend's decimal string beyond `2^4096`)
+/// against the backend's own decimal string (`Scalar::to_exact_string`, an independent
+/// implementation): products of random 64-bit factors of every size up to 80 words, powers
+/// of ten and their neighbours (`10^(9k) ± 1`: a base-`10^9` digit of zeros, a carry
+/// through all of them), values with runs of zero words, the `2^4096` limit itself, and
+/// the 100-gon's sizes (about 870 bits over 870 bits).
+#[test]
+fn rational_text_large_is_the_backends_string() {
+    use polardual::{Rational, Scalar};
+    let int = |k: i64| Rational::from_i64(k);
+    let pow = |b: i64, k: u32| (0..k).fold(Rational::one(), |s, _| s.mul(&int(b)));
+    let mut xs = Vec::new();
+    let mut s: u64 = 11;
+    let mut next = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        s
+    };
+    for words in 1..=80u32 {
+        // a product of `words` random 31-bit factors over one of a random size
+        let mut n = Rational::one();
+        for _ in 0..words {
+            n = n.mul(&int((next() >> 33) as i64 | 1));
+        }
+        let mut d = Rational::one();
+        for _ in 0..(next() % 40) {
+            d = d.mul(&int((next() >> 34) as i64 + 2));
+        }
+        let v = n.div(&d);
+        xs.push(v.clone());
+        xs.push(v.neg());
+        xs.push(Rational::one().div(&v));
+    }
+    for k in [2u32, 3, 4, 5, 9, 10, 27, 28, 29, 60, 100] {
+        let t = pow(10, 9 * k);
+        for e in [-1, 0, 1] {
+            let v = t.add(&int(e));
+            xs.push(v.clone());
+            xs.push(Rational::from_i64(7).div(&v));
+        }
+        // zero words inside: 2^(64k) + 1 and 2^(32k) · 3
+        let w = pow(2, 64 * k).add(&int(1));
+        xs.push(w.div(&int(3)));
+        xs.push(pow(2, 32 * k).mul(&int(3)));
+    }
+    for k in [4095u32, 4096, 4097, 5000] {
+        let v = pow(2, k).add(&int(-1));
+        xs.push(v.clone());
+        xs.push(v.div(&pow(3, 500)));
+        xs.push(pow(3, 101).div(&v));
+    }
+    let mut line = String::new();
+    for x in &xs {
+        let mut one = String::new();
+        x.write_text(&mut one);
+        assert_eq!(one, x.to_exact_string(), "{x:?}");
+        line.push(' ');
+        x.write_text(&mut line);
+    }
+    let expected: String = xs
+        .iter()
+        .map(|x| format!(" {}", x.to_exact_string()))
+        .collect();
+    assert_eq!(line, expected);
+}

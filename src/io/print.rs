@@ -32,7 +32,8 @@ impl Print for Rational {
         q.clone()
     }
     /// As [`Print::text`]; numerator and denominator that fit in `u128` are printed by
-    /// `itoa` without building the backend's decimal string.
+    /// `itoa`, larger ones (malachite) by a schoolbook conversion on the stack
+    /// ([`write_natural`]), without building the backend's decimal string.
     fn write_text(&self, out: &mut String) {
         match self.to_u128_parts() {
             Some((negative, n, d)) => {
@@ -46,9 +47,136 @@ impl Print for Rational {
                     out.push_str(buf.format(d));
                 }
             }
-            None => out.push_str(&self.to_exact_string()),
+            None => write_big(self, out),
         }
     }
+}
+
+/// The text of an exact value beyond `u128`: numerator and denominator by
+/// [`write_natural`] (malachite), else the backend's own decimal string.
+fn write_big(x: &Rational, out: &mut String) {
+    #[cfg(feature = "malachite")]
+    {
+        if *x < 0u32 {
+            out.push('-');
+        }
+        let (n, d) = (x.numerator_ref(), x.denominator_ref());
+        if write_natural(n, out) {
+            if *d != 1u32 {
+                out.push('/');
+                if !write_natural(d, out) {
+                    out.push_str(&d.to_string());
+                }
+            }
+            return;
+        }
+        // too long for the stack buffers: the backend prints (the sign is out already)
+        out.push_str(&n.to_string());
+        if *d != 1u32 {
+            out.push('/');
+            out.push_str(&d.to_string());
+        }
+    }
+    #[cfg(not(feature = "malachite"))]
+    out.push_str(&x.to_exact_string());
+}
+
+/// The most 64-bit words [`write_natural`] handles (numbers below `2^4096`).
+#[cfg(feature = "malachite")]
+const MAX_WORDS: usize = 64;
+
+/// `10^19`, the largest power of ten below `2^64`; its top bit is set (`10^19 > 2^63`), as
+/// [`div_2by1`] needs.
+#[cfg(feature = "malachite")]
+const TEN19: u64 = 10_000_000_000_000_000_000;
+
+/// `⌊(2^128 − 1) / 10^19⌋ − 2^64`, the reciprocal of [`TEN19`] for [`div_2by1`].
+#[cfg(feature = "malachite")]
+const TEN19_INV: u64 = (u128::MAX / TEN19 as u128 - (1u128 << 64)) as u64;
+
+/// `(hi·2^64 + lo) / 10^19` and the remainder, for `hi < 10^19`: the two-by-one division
+/// by a precomputed reciprocal of Möller and Granlund ("Improved division by invariant
+/// integers", 2011, algorithm 4), two multiplications instead of a 128-bit division.
+#[cfg(feature = "malachite")]
+fn div_2by1(hi: u64, lo: u64) -> (u64, u64) {
+    let p = u128::from(TEN19_INV) * u128::from(hi) + ((u128::from(hi) << 64) | u128::from(lo));
+    let mut q = ((p >> 64) as u64).wrapping_add(1);
+    let mut r = lo.wrapping_sub(q.wrapping_mul(TEN19));
+    if r > p as u64 {
+        q = q.wrapping_sub(1);
+        r = r.wrapping_add(TEN19);
+    }
+    if r >= TEN19 {
+        q += 1;
+        r -= TEN19;
+    }
+    (q, r)
+}
+
+/// The decimal digits of `n` appended to `out`, `false` (and nothing appended) when `n`
+/// has more than [`MAX_WORDS`] 64-bit words. Schoolbook conversion on the stack: the
+/// magnitude as 64-bit words, divided by `10^19` word by word ([`div_2by1`]) until it is
+/// zero; the remainders are the base-`10^19` digits, printed with zero padding after the
+/// first. No heap allocation but `out`'s.
+#[cfg(feature = "malachite")]
+fn write_natural(n: &malachite_nz::natural::Natural, out: &mut String) -> bool {
+    let mut words = [0u64; MAX_WORDS];
+    let mut len = 0;
+    // limbs are 64-bit, or 32-bit on targets built with malachite's 32-bit limbs
+    let mut half = false;
+    for limb in n.limbs() {
+        let wide = size_of_val(&limb) == 8;
+        let limb = u64::from(limb);
+        if wide {
+            if len == MAX_WORDS {
+                return false;
+            }
+            words[len] = limb;
+            len += 1;
+        } else if half {
+            words[len - 1] |= limb << 32;
+            half = false;
+        } else {
+            if len == MAX_WORDS {
+                return false;
+            }
+            words[len] = limb;
+            len += 1;
+            half = true;
+        }
+    }
+    while len > 0 && words[len - 1] == 0 {
+        len -= 1;
+    }
+    // base-10^19 digits, least significant first: 4096 bits are at most 1 234 decimal
+    // digits, 65 of them
+    let mut chunks = [0u64; MAX_WORDS * 64 / 63 + 2];
+    let mut k = 0;
+    while len > 0 {
+        let mut rem: u64 = 0;
+        for w in words[..len].iter_mut().rev() {
+            let (q, r) = div_2by1(rem, *w);
+            *w = q;
+            rem = r;
+        }
+        chunks[k] = rem;
+        k += 1;
+        while len > 0 && words[len - 1] == 0 {
+            len -= 1;
+        }
+    }
+    if k == 0 {
+        out.push('0');
+        return true;
+    }
+    let mut buf = itoa::Buffer::new();
+    out.push_str(buf.format(chunks[k - 1]));
+    for &c in chunks[..k - 1].iter().rev() {
+        let s = buf.format(c);
+        out.push_str(&"0000000000000000000"[s.len()..]);
+        out.push_str(s);
+    }
+    true
 }
 
 impl Print for f64 {
