@@ -126,6 +126,8 @@ fn write_natural(n: &malachite_nz::natural::Natural, out: &mut String) -> bool {
     let mut half = false;
     for limb in n.limbs() {
         let wide = size_of_val(&limb) == 8;
+        // the identity with 64-bit limbs, a widening with 32-bit ones
+        #[allow(clippy::useless_conversion)]
         let limb = u64::from(limb);
         if wide {
             if len == MAX_WORDS {
