@@ -1,4 +1,9 @@
 //! A plain fixed-size bit set for incidence sets.
+//!
+//! Every method is `#[inline]`: the generic hull code that calls them is instantiated in
+//! the crates that use the library (the binary), and without the attribute each one-word
+//! `and_count` of the double description's pair screen was a call across crates (8–31 %
+//! of the samples of the 6D–8D bench files, `perf record`).
 
 /// A set of indices `0..len` stored as 64-bit words.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -8,24 +13,29 @@ pub(crate) struct BitSet {
 
 impl BitSet {
     /// The empty set able to hold `0..len`.
+    #[inline]
     pub(crate) fn new(len: usize) -> Self {
         BitSet {
             words: vec![0; len.div_ceil(64)],
         }
     }
     /// Adds `i`.
+    #[inline]
     pub(crate) fn insert(&mut self, i: usize) {
         self.words[i / 64] |= 1 << (i % 64);
     }
     /// `true` if `i` is in the set.
+    #[inline]
     pub(crate) fn contains(&self, i: usize) -> bool {
         self.words[i / 64] >> (i % 64) & 1 == 1
     }
     /// The number of elements.
+    #[inline]
     pub(crate) fn count(&self) -> usize {
         self.words.iter().map(|w| w.count_ones() as usize).sum()
     }
     /// `self ∩ o`.
+    #[inline]
     pub(crate) fn and(&self, o: &BitSet) -> BitSet {
         BitSet {
             words: self
@@ -37,12 +47,14 @@ impl BitSet {
         }
     }
     /// `self ∪= o`.
+    #[inline]
     pub(crate) fn union_with(&mut self, o: &BitSet) {
         for (a, b) in self.words.iter_mut().zip(&o.words) {
             *a |= b;
         }
     }
     /// `|self ∩ o|`.
+    #[inline]
     pub(crate) fn and_count(&self, o: &BitSet) -> usize {
         self.words
             .iter()
@@ -51,15 +63,18 @@ impl BitSet {
             .sum()
     }
     /// `true` if `self ⊆ o`.
+    #[inline]
     pub(crate) fn is_subset(&self, o: &BitSet) -> bool {
         self.words.iter().zip(&o.words).all(|(a, b)| a & !b == 0)
     }
     /// `true` if the set is empty.
+    #[inline]
     #[cfg(test)]
     pub(crate) fn is_empty(&self) -> bool {
         self.words.iter().all(|&w| w == 0)
     }
     /// The elements in increasing order.
+    #[inline]
     pub(crate) fn iter(&self) -> impl Iterator<Item = usize> + '_ {
         self.words.iter().enumerate().flat_map(|(k, &w)| {
             let mut w = w;
@@ -75,6 +90,7 @@ impl BitSet {
         })
     }
     /// The set of the given indices.
+    #[inline]
     pub(crate) fn from_indices(len: usize, idx: impl IntoIterator<Item = usize>) -> Self {
         let mut s = BitSet::new(len);
         for i in idx {

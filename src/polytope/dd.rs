@@ -420,11 +420,31 @@ fn residue(x: i128) -> u64 {
     x.rem_euclid(i128::from(RANK_PRIME)) as u64
 }
 
-/// `a · b mod RANK_PRIME`.
+/// `a · b mod RANK_PRIME` for `a, b < RANK_PRIME`, without a 128-bit division: with
+/// `p = 2^61 − 1`, `2^61 ≡ 1`, so `x = hi·2^61 + lo ≡ hi + lo`, and for `x < p²`
+/// that sum is below `2p`, one subtraction from reduced.
+#[inline]
 fn mul_mod(a: u64, b: u64) -> u64 {
-    (u128::from(a) * u128::from(b) % u128::from(RANK_PRIME)) as u64
+    let x = u128::from(a) * u128::from(b);
+    let r = (x as u64 & RANK_PRIME) + (x >> 61) as u64;
+    if r >= RANK_PRIME {
+        r - RANK_PRIME
+    } else {
+        r
+    }
 }
 
+/// `a − b mod RANK_PRIME` for `a, b < RANK_PRIME`.
+#[inline]
+fn sub_mod(a: u64, b: u64) -> u64 {
+    if a >= b {
+        a - b
+    } else {
+        a + RANK_PRIME - b
+    }
+}
+
+#[cfg(test)]
 /// `a^-1 mod RANK_PRIME` for `a ≠ 0` (Fermat: `a^(p−2)`).
 fn inv_mod(a: u64) -> u64 {
     let (mut r, mut b, mut e) = (1u64, a, RANK_PRIME - 2);
@@ -439,8 +459,10 @@ fn inv_mod(a: u64) -> u64 {
 }
 
 /// The rank over `Z/p` (`p =` [`RANK_PRIME`]) of the rows `sel` of `m` (residues, `cols`
-/// columns), by Gaussian elimination. Never above the rank over `Q` (a nonzero minor mod
-/// `p` is a nonzero integer minor), so it proves a lower bound on the rational rank.
+/// columns), by fraction-free Gaussian elimination (each row below the pivot becomes
+/// `piv · row − row[c] · prow`, which keeps the rank since `piv ≠ 0`; no inverses). Never
+/// above the rank over `Q` (a nonzero minor mod `p` is a nonzero integer minor), so it
+/// proves a lower bound on the rational rank.
 fn rank_mod_p(m: &[Vec<u64>], sel: impl IntoIterator<Item = usize>, cols: usize) -> usize {
     let mut rows: Vec<Vec<u64>> = sel.into_iter().map(|i| m[i].clone()).collect();
     let mut rank = 0;
@@ -449,20 +471,14 @@ fn rank_mod_p(m: &[Vec<u64>], sel: impl IntoIterator<Item = usize>, cols: usize)
             continue;
         };
         rows.swap(rank, piv);
-        let inv = inv_mod(rows[rank][c]);
         let (top, rest) = rows.split_at_mut(rank + 1);
         let prow = &top[rank];
+        let pc = prow[c];
         for row in rest {
-            if row[c] != 0 {
-                let f = mul_mod(row[c], inv);
+            let f = row[c];
+            if f != 0 {
                 for k in c..cols {
-                    // row[k] −= f · prow[k]
-                    let t = mul_mod(f, prow[k]);
-                    row[k] = if row[k] >= t {
-                        row[k] - t
-                    } else {
-                        row[k] + RANK_PRIME - t
-                    };
+                    row[k] = sub_mod(mul_mod(pc, row[k]), mul_mod(f, prow[k]));
                 }
             }
         }
@@ -742,7 +758,7 @@ fn build<Q: ExactScalar>(
         let to_rays = (0..nv).flat_map(|i| (0..ray_gen.len()).map(move |r| (i, r)));
         (pairs.collect(), to_rays.collect())
     } else {
-        edges(&vertex_facets, &ray_facets, &facet_vertices, &facet_rays)
+        edges(d, &vertex_facets, &ray_facets, &facet_vertices, &facet_rays)
     };
     let inequalities = facets
         .iter()
@@ -769,37 +785,65 @@ fn build<Q: ExactScalar>(
 
 /// The edges of a polyhedron from its incidences: `u` and `w` span an edge iff the smallest
 /// face containing both (the generators tight on every facet through both) is `{u, w}`.
-/// Works per vertex on the generators sharing a facet with it, in time
-/// `O(Σ_u k_u² · deg_u / 64)` with `k_u` that number.
+/// Works per vertex on the generators sharing at least `d − 1` facets with it (an edge of
+/// a `d`-polyhedron lies on at least `d − 1` facets, and a set of common facets that is a
+/// superset of an edge's is at least as large, so the others can neither be an edge nor
+/// hide one), in time `O(Σ_u (Σ_{f ∋ u} |f| + k_u² · deg_u / 64))` with `k_u` that number.
 #[allow(clippy::type_complexity)]
 fn edges(
+    d: usize,
     vertex_facets: &[Vec<usize>],
     ray_facets: &[Vec<usize>],
     facet_vertices: &[Vec<usize>],
     facet_rays: &[Vec<usize>],
 ) -> (Vec<(usize, usize)>, Vec<(usize, usize)>) {
     let nv = vertex_facets.len();
+    let ng = nv + ray_facets.len();
+    let need = d.saturating_sub(1).max(1);
     let mut edges = Vec::new();
     let mut ray_edges = Vec::new();
+    // generator ids: vertices 0..nv, rays nv..; `shared[w]`: facets of u through w
+    let mut shared = vec![0usize; ng];
+    let mut touched: Vec<usize> = Vec::new();
+    let mut slot = vec![usize::MAX; ng];
     for (u, fu) in vertex_facets.iter().enumerate() {
-        // local incidence: for each other generator, which facets of u it lies on
-        // generator ids: vertices 0..nv, rays nv..
-        let mut local: HashMap<usize, BitSet> = HashMap::new();
-        for (k, &f) in fu.iter().enumerate() {
-            let others = facet_vertices[f]
+        let others = |f: usize| {
+            facet_vertices[f]
                 .iter()
                 .copied()
-                .filter(|&w| w != u)
-                .chain(facet_rays[f].iter().map(|&r| nv + r));
-            for w in others {
-                local
-                    .entry(w)
-                    .or_insert_with(|| BitSet::new(fu.len()))
-                    .insert(k);
+                .filter(move |&w| w != u)
+                .chain(facet_rays[f].iter().map(move |&r| nv + r))
+        };
+        for &f in fu {
+            for w in others(f) {
+                if shared[w] == 0 {
+                    touched.push(w);
+                }
+                shared[w] += 1;
             }
         }
-        let mut cand: Vec<(usize, BitSet)> = local.into_iter().collect();
-        cand.sort_by_key(|a| a.0);
+        // the local incidences of the generators with enough common facets: which facets
+        // of u each lies on
+        touched.sort_unstable();
+        let mut cand: Vec<(usize, BitSet)> = Vec::new();
+        for &w in &touched {
+            if shared[w] >= need {
+                slot[w] = cand.len();
+                cand.push((w, BitSet::new(fu.len())));
+            }
+        }
+        for (k, &f) in fu.iter().enumerate() {
+            for w in others(f) {
+                if slot[w] != usize::MAX {
+                    cand[slot[w]].1.insert(k);
+                }
+            }
+        }
+        for &w in &touched {
+            shared[w] = 0;
+            slot[w] = usize::MAX;
+        }
+        touched.clear();
         for (i, (w, s)) in cand.iter().enumerate() {
             if *w < u && *w < nv {
                 continue; // each bounded edge once, from its smaller end
@@ -817,7 +861,6 @@ fn edges(
             }
         }
     }
-    let _ = ray_facets;
     edges.sort_unstable();
     ray_edges.sort_unstable();
     (edges, ray_edges)
@@ -1127,5 +1170,17 @@ mod tests {
         assert_eq!(residue(-1), RANK_PRIME - 1);
         assert_eq!(rank_mod_p(&res(&[&[-1, 1], &[1, -1]]), 0..2, 2), 1);
         assert_eq!(mul_mod(inv_mod(12345), 12345), 1);
+        // the reduction without division against u128 `%`, at the extremes of its range
+        for (a, b) in [
+            (RANK_PRIME - 1, RANK_PRIME - 1),
+            (RANK_PRIME - 1, 2),
+            (1 << 60, 1 << 60),
+            (0, 5),
+            (123_456_789, 987_654_321),
+        ] {
+            let by_div = (u128::from(a) * u128::from(b) % u128::from(RANK_PRIME)) as u64;
+            assert_eq!(mul_mod(a, b), by_div);
+        }
+        assert_eq!(sub_mod(3, 5), RANK_PRIME - 2);
     }
 }
