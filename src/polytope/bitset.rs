@@ -62,6 +62,35 @@ impl BitSet {
             .map(|(a, b)| (a & b).count_ones() as usize)
             .sum()
     }
+    /// `true` if `self ∩ o ⊆ t`, without building the intersection.
+    #[inline]
+    pub(crate) fn and_is_subset(&self, o: &BitSet, t: &BitSet) -> bool {
+        self.words
+            .iter()
+            .zip(&o.words)
+            .zip(&t.words)
+            .all(|((a, b), c)| a & b & !c == 0)
+    }
+    /// The elements of `self ∩ o` in increasing order, without building the intersection.
+    #[inline]
+    pub(crate) fn and_iter<'a>(&'a self, o: &'a BitSet) -> impl Iterator<Item = usize> + 'a {
+        self.words
+            .iter()
+            .zip(&o.words)
+            .enumerate()
+            .flat_map(|(k, (&a, &b))| {
+                let mut w = a & b;
+                std::iter::from_fn(move || {
+                    if w == 0 {
+                        None
+                    } else {
+                        let bit = w.trailing_zeros() as usize;
+                        w &= w - 1;
+                        Some(k * 64 + bit)
+                    }
+                })
+            })
+    }
     /// `true` if `self ⊆ o`.
     #[inline]
     pub(crate) fn is_subset(&self, o: &BitSet) -> bool {
@@ -115,5 +144,9 @@ mod tests {
         assert!(!a.is_subset(&b));
         assert!(a.contains(129) && !a.contains(128));
         assert!(BitSet::new(10).is_empty());
+        // hand: a ∩ b = {5, 64}
+        assert_eq!(a.and_iter(&b).collect::<Vec<_>>(), vec![5, 64]);
+        assert!(a.and_is_subset(&b, &BitSet::from_indices(130, [5, 64])));
+        assert!(!a.and_is_subset(&b, &BitSet::from_indices(130, [5])));
     }
 }

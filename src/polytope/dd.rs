@@ -150,6 +150,16 @@ fn dot<I: ExactInt>(a: &[I], b: &[I]) -> I {
     s
 }
 
+/// `a · b` in `i128` with overflow checks (`None` when an entry of `b` or a partial sum
+/// does not fit).
+fn dot_i128<I: ExactInt>(a: &[i128], b: &[I]) -> Option<i128> {
+    let mut s: i128 = 0;
+    for (x, y) in a.iter().zip(b) {
+        s = s.checked_add(x.checked_mul(y.to_i128()?)?)?;
+    }
+    Some(s)
+}
+
 /// The extreme rays of the pointed cone `{x ∈ R^D : a_i · x ≥ 0 for every row i}`, as
 /// primitive integer vectors, in no particular order. Rows are inserted in the order
 /// `order` (which must list every row index once).
@@ -198,6 +208,78 @@ fn charge(spent: &mut u64, cost: u64, limits: &Limits) -> Result<(), PolytopeErr
         });
     }
     Ok(())
+}
+
+/// The most screened pairs of one insertion kept in memory (12 bytes each) for the work
+/// after the budget's charge; past it the pairs are screened a second time instead.
+const CACHED_PAIRS: usize = 1 << 21;
+
+/// The primitive integer vector of `vp·xn − vn·xp` (entrywise, `xn ∈ rn`, `xp ∈ rp`): the
+/// combination of two rays of the double description that is tight on the inserted row.
+/// In `i128` when every input is below `2^63` in magnitude (each entry is then below
+/// `2^127`; gcd by the binary algorithm), else in big integers.
+fn combine<I: ExactInt>(vp: &I, vn: &I, rn: &[I], rp: &[I]) -> Vec<I> {
+    const SMALL: u128 = 1 << 63;
+    let small = |x: &I| x.to_i128().filter(|v| v.unsigned_abs() < SMALL);
+    if let (Some(a), Some(b)) = (small(vp), small(vn)) {
+        let mut out: Vec<i128> = Vec::with_capacity(rn.len());
+        let fits = rn
+            .iter()
+            .zip(rp)
+            .all(|(xn, xp)| match (small(xn), small(xp)) {
+                (Some(xn), Some(xp)) => {
+                    out.push(a * xn - b * xp);
+                    true
+                }
+                _ => false,
+            });
+        if fits {
+            let g = out.iter().fold(0u128, |g, x| gcd_u128(g, x.unsigned_abs()));
+            if g > 1 {
+                // g divides every entry, and |x| / g ≤ |x| < 2^127
+                let g = g as i128;
+                for x in &mut out {
+                    *x /= g;
+                }
+            }
+            return out.into_iter().map(I::from_i128).collect();
+        }
+    }
+    let neg_vn = vn.neg();
+    let mut r: Vec<I> = rn
+        .iter()
+        .zip(rp)
+        .map(|(xn, xp)| {
+            let mut t = vp.mul(xn);
+            t.add_mul_assign(&neg_vn, xp);
+            t
+        })
+        .collect();
+    make_primitive(&mut r);
+    r
+}
+
+/// The greatest common divisor of `a` and `b` (binary algorithm: shifts and subtractions,
+/// no 128-bit division); `gcd(0, b) = b`.
+fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
+    if a == 0 {
+        return b;
+    }
+    if b == 0 {
+        return a;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
 }
 
 /// [`extreme_rays`] together with, for each ray, the set of rows it is tight on (exact:
@@ -269,7 +351,16 @@ fn extreme_rays_with_incidence<I: ExactInt>(
             (rays.len() as u64).saturating_mul(dd64.saturating_mul(mul_cost(row_limbs, ray_limbs))),
             limits,
         )?;
-        let vals: Vec<I> = rays.iter().map(|r| dot(row, r)).collect();
+        let row_small: Option<Vec<i128>> = row.iter().map(ExactInt::to_i128).collect();
+        let vals: Vec<I> = rays
+            .iter()
+            .map(|r| {
+                row_small
+                    .as_deref()
+                    .and_then(|rs| dot_i128(rs, r))
+                    .map_or_else(|| dot(row, r), I::from_i128)
+            })
+            .collect();
         let (mut pos, mut neg, mut zer) = (Vec::new(), Vec::new(), Vec::new());
         for (k, v) in vals.iter().enumerate() {
             match v.sign() {
@@ -328,60 +419,72 @@ fn extreme_rays_with_incidence<I: ExactInt>(
                 .saturating_mul(words),
             limits,
         )?;
+        // the pairs that pass the screen, kept for the work below (up to a cap; past it they
+        // are screened again) so that each pair's incidence words are counted once
         let mut pair_work = 0u64;
+        let mut pairs: Vec<(u32, u32, u32)> = Vec::new();
+        let mut cached = true;
         for &p in &pos {
-            for (_, c) in candidates(p) {
+            for (n, c) in candidates(p) {
                 let test = if by_rank(c) {
                     by_rank_cost(c)
                 } else {
                     by_incidence_cost
                 };
                 pair_work = pair_work.saturating_add(test.saturating_add(combine_cost));
+                if cached {
+                    if pairs.len() < CACHED_PAIRS {
+                        pairs.push((p as u32, n as u32, c as u32));
+                    } else {
+                        cached = false;
+                        pairs = Vec::new();
+                    }
+                }
             }
         }
         charge(&mut spent, pair_work, limits)?;
         let mut new_rays = Vec::new();
         let mut new_zeros = Vec::new();
-        for &p in &pos {
-            for (n, c) in candidates(p) {
-                let common = zeros[p].and(&zeros[n]);
-                let adjacent = if by_rank(c) {
-                    // rank mod p ≤ rank ≤ D − 2 (p and n span a plane of the common
-                    // rows' kernel): D − 2 mod p proves it, otherwise the exact rank decides
-                    a_mod
-                        .as_ref()
-                        .is_some_and(|am| rank_mod_p(am, common.iter(), dd) + 2 == dd)
-                        || rank_int_of(a, common.iter()) + 2 == dd
-                } else {
-                    (0..rays.len()).all(|k| k == p || k == n || !common.is_subset(&zeros[k]))
-                };
-                if !adjacent {
-                    continue;
-                }
-                // (a·p) n − (a·n) p is tight on row i and a positive combination
-                let neg_vn = vals[n].neg();
-                let mut r: Vec<I> = rays[n]
-                    .iter()
-                    .zip(&rays[p])
-                    .map(|(xn, xp)| {
-                        let mut t = vals[p].mul(xn);
-                        t.add_mul_assign(&neg_vn, xp);
-                        t
-                    })
-                    .collect();
-                make_primitive(&mut r);
-                let mut z = common;
-                z.insert(i);
-                new_rays.push(r);
-                new_zeros.push(z);
-                if pos.len() + zer.len() + new_rays.len() > limits.max_dd_rays {
-                    return Err(PolytopeError::LimitExceeded {
-                        what: "the number of intermediate rays of the double description",
-                        limit: limits.max_dd_rays,
-                    });
+        let mut scratch = Vec::new();
+        let mut visit = |p: usize, n: usize, c: u64| -> Result<(), PolytopeError> {
+            let adjacent = if by_rank(c) {
+                // rank mod p ≤ rank ≤ D − 2 (p and n span a plane of the common
+                // rows' kernel): D − 2 mod p proves it, otherwise the exact rank decides
+                a_mod.as_ref().is_some_and(|am| {
+                    rank_mod_p_in(am, zeros[p].and_iter(&zeros[n]), dd, &mut scratch) + 2 == dd
+                }) || rank_int_of(a, zeros[p].and_iter(&zeros[n])) + 2 == dd
+            } else {
+                (0..rays.len())
+                    .all(|k| k == p || k == n || !zeros[p].and_is_subset(&zeros[n], &zeros[k]))
+            };
+            if !adjacent {
+                return Ok(());
+            }
+            // (a·p) n − (a·n) p is tight on row i and a positive combination
+            new_rays.push(combine(&vals[p], &vals[n], &rays[n], &rays[p]));
+            let mut z = zeros[p].and(&zeros[n]);
+            z.insert(i);
+            new_zeros.push(z);
+            if pos.len() + zer.len() + new_rays.len() > limits.max_dd_rays {
+                return Err(PolytopeError::LimitExceeded {
+                    what: "the number of intermediate rays of the double description",
+                    limit: limits.max_dd_rays,
+                });
+            }
+            Ok(())
+        };
+        if cached {
+            for &(p, n, c) in &pairs {
+                visit(p as usize, n as usize, u64::from(c))?;
+            }
+        } else {
+            for &p in &pos {
+                for (n, c) in candidates(p) {
+                    visit(p, n, c)?;
                 }
             }
         }
+        drop(pairs);
         let kept = pos.len() + zer.len() + new_rays.len();
         if kept > limits.max_dd_rays {
             return Err(PolytopeError::LimitExceeded {
@@ -463,18 +566,37 @@ fn inv_mod(a: u64) -> u64 {
 /// `piv · row − row[c] · prow`, which keeps the rank since `piv ≠ 0`; no inverses). Never
 /// above the rank over `Q` (a nonzero minor mod `p` is a nonzero integer minor), so it
 /// proves a lower bound on the rational rank.
+#[cfg(test)]
 fn rank_mod_p(m: &[Vec<u64>], sel: impl IntoIterator<Item = usize>, cols: usize) -> usize {
-    let mut rows: Vec<Vec<u64>> = sel.into_iter().map(|i| m[i].clone()).collect();
+    rank_mod_p_in(m, sel, cols, &mut Vec::new())
+}
+
+/// [`rank_mod_p`] with the rows copied into `buf` (one flat buffer, reused across calls).
+fn rank_mod_p_in(
+    m: &[Vec<u64>],
+    sel: impl IntoIterator<Item = usize>,
+    cols: usize,
+    buf: &mut Vec<u64>,
+) -> usize {
+    buf.clear();
+    for i in sel {
+        buf.extend_from_slice(&m[i][..cols]);
+    }
+    let n = buf.len() / cols.max(1);
     let mut rank = 0;
     for c in 0..cols {
-        let Some(piv) = (rank..rows.len()).find(|&r| rows[r][c] != 0) else {
+        let Some(piv) = (rank..n).find(|&r| buf[r * cols + c] != 0) else {
             continue;
         };
-        rows.swap(rank, piv);
-        let (top, rest) = rows.split_at_mut(rank + 1);
-        let prow = &top[rank];
+        if piv != rank {
+            for k in 0..cols {
+                buf.swap(rank * cols + k, piv * cols + k);
+            }
+        }
+        let (top, rest) = buf.split_at_mut((rank + 1) * cols);
+        let prow = &top[rank * cols..];
         let pc = prow[c];
-        for row in rest {
+        for row in rest.chunks_exact_mut(cols) {
             let f = row[c];
             if f != 0 {
                 for k in c..cols {
@@ -483,7 +605,7 @@ fn rank_mod_p(m: &[Vec<u64>], sel: impl IntoIterator<Item = usize>, cols: usize)
             }
         }
         rank += 1;
-        if rank == rows.len() {
+        if rank == n {
             break;
         }
     }
@@ -1182,5 +1304,36 @@ mod tests {
             assert_eq!(mul_mod(a, b), by_div);
         }
         assert_eq!(sub_mod(3, 5), RANK_PRIME - 2);
+    }
+
+    /// The machine-word combination equals the big-integer one (by hand: `3·(2, 4) −
+    /// (−1)·(−2, 6) = (4, 18)`, primitive `(2, 9)`), also when one entry is too large for it.
+    #[test]
+    fn combine_small_and_big_agree() {
+        let v = |x: &[i64]| x.iter().map(|&y| Int::from_i64(y)).collect::<Vec<Int>>();
+        let r = combine(
+            &Int::from_i64(3),
+            &Int::from_i64(-1),
+            &v(&[2, 4]),
+            &v(&[-2, 6]),
+        );
+        assert_eq!(r, v(&[2, 9]));
+        // 2^62 · 4 is beyond the i128 route's inputs: the same value by big integers
+        let big = Int::from_i128(1 << 62).mul(&Int::from_i64(4));
+        let r = combine(
+            &Int::from_i64(3),
+            &Int::from_i64(-1),
+            &[big.clone(), Int::from_i64(4)],
+            &v(&[0, 6]),
+        );
+        let expect_first = big.mul(&Int::from_i64(3));
+        // gcd(3·2^64, 18) = 6: (2^63, 3)
+        assert_eq!(
+            r,
+            vec![expect_first.div_exact(&Int::from_i64(6)), Int::from_i64(3)]
+        );
+        assert_eq!(gcd_u128(12, 18), 6);
+        assert_eq!(gcd_u128(0, 7), 7);
+        assert_eq!(gcd_u128(1 << 100, 3 << 90), 1 << 90);
     }
 }
