@@ -261,7 +261,7 @@ fn combine<I: ExactInt>(vp: &I, vn: &I, rn: &[I], rp: &[I]) -> Vec<I> {
 
 /// The greatest common divisor of `a` and `b` (binary algorithm: shifts and subtractions,
 /// no 128-bit division); `gcd(0, b) = b`.
-fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
+pub(crate) fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
     if a == 0 {
         return b;
     }

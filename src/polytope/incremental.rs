@@ -214,7 +214,12 @@ fn det_i128(a: &mut [Vec<i128>]) -> Option<i128> {
                 let t = a[k][k]
                     .checked_mul(a[i][j])?
                     .checked_sub(a[i][k].checked_mul(a[k][j])?)?;
-                a[i][j] = t / prev;
+                // the exact division in 64 bits when both fit (a hardware division; the
+                // 128-bit one is a library call)
+                a[i][j] = match (i64::try_from(t), i64::try_from(prev)) {
+                    (Ok(t), Ok(q)) if q != -1 => i128::from(t / q),
+                    _ => t / prev,
+                };
             }
         }
         prev = a[k][k];
@@ -231,14 +236,9 @@ fn cofactor_i128(rows: &[&[i128]]) -> Option<Vec<i128>> {
     } else {
         cofactor_any(rows)?
     };
-    let mut g: u128 = 0;
-    for x in &out {
-        let (mut a, mut b) = (g, x.unsigned_abs());
-        while b != 0 {
-            (a, b) = (b, a % b);
-        }
-        g = a;
-    }
+    let g = out
+        .iter()
+        .fold(0u128, |g, x| super::dd::gcd_u128(g, x.unsigned_abs()));
     if g > 1 {
         let g = g as i128;
         for x in &mut out {
