@@ -181,6 +181,7 @@ fn main() -> ExitCode {
             points,
             values,
             tol,
+            widen,
             relative,
             weights,
             gradients,
@@ -196,8 +197,13 @@ fn main() -> ExitCode {
             values,
             gradients,
             golden,
+            certified: matches!(tol, cli::args::TolArg::Certified),
+            widen,
             opts: polardual::oracle::Options {
-                tol,
+                tol: match tol {
+                    cli::args::TolArg::Value(t) => t,
+                    cli::args::TolArg::Certified => polardual::oracle::DEFAULT_TOL,
+                },
                 relative,
                 weights,
                 extend,

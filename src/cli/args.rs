@@ -269,9 +269,15 @@ pub(crate) enum Command {
         #[arg(long, value_name = "VALS")]
         values: PathBuf,
         /// Tolerance on each coordinate's error (compared exactly); the default 1e-10 passes
-        /// honest f64 rounding and fails an error of 1e-9.
-        #[arg(long, value_name = "T", allow_hyphen_values = true, default_value_t = polardual::oracle::DEFAULT_TOL)]
-        tol: f64,
+        /// honest f64 rounding and fails an error of 1e-9. `certified`: a value passes when
+        /// it lies in the interval enclosure of a plain f64 evaluation of the closed form,
+        /// widened by --widen (see proofs/interval-inclusion.md).
+        #[arg(long, value_name = "T", allow_hyphen_values = true, default_value = "1e-10", value_parser = parse_tol)]
+        tol: TolArg,
+        /// With --tol certified: the band of a value is its enclosure's midpoint ± K times
+        /// its radius (K ≥ 1; default 4, the reason is in the README).
+        #[arg(long, value_name = "K")]
+        widen: Option<f64>,
         /// Judge the relative error (the absolute error where the exact value is 0).
         #[arg(long)]
         relative: bool,
@@ -325,4 +331,23 @@ pub(crate) enum MatrixArg {
     Dense,
     /// `"entries"`: the non-zero entries `[i, j, "p/q"]`.
     Sparse,
+}
+
+/// `--tol` of `check`: a number, or `certified`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum TolArg {
+    /// An absolute (or relative) tolerance.
+    Value(f64),
+    /// `--tol certified`.
+    Certified,
+}
+
+/// Parses `--tol T|certified` (a number as `f64` parses it).
+fn parse_tol(text: &str) -> Result<TolArg, String> {
+    if text == "certified" {
+        return Ok(TolArg::Certified);
+    }
+    text.parse::<f64>()
+        .map(TolArg::Value)
+        .map_err(|e| e.to_string())
 }

@@ -31,6 +31,10 @@ pub(crate) struct CheckArgs {
     pub(crate) threads: Option<usize>,
     /// `--shard k/n`.
     pub(crate) shard: Option<Shard>,
+    /// `--tol certified`.
+    pub(crate) certified: bool,
+    /// `--widen K` (only with `--tol certified`).
+    pub(crate) widen: Option<f64>,
 }
 
 /// `check --golden G --values VALS …`: judging against a golden file without recomputing
@@ -112,6 +116,38 @@ impl Lockstep {
     }
 }
 
+/// The scalar of the certified bands.
+type Enc = f64; // TODO: polardual::Interval once merged
+
+/// The usage errors of `--tol certified` and `--widen` (see `polardual::oracle::certified`):
+/// `--widen` needs `--tol certified`, is a finite number ≥ 1, and `--tol certified` does not
+/// judge gradients or golden files.
+fn certified_usage(a: &CheckArgs) -> Option<String> {
+    if !a.certified {
+        return a
+            .widen
+            .map(|k| format!("--widen {k}: only with --tol certified"));
+    }
+    if let Some(k) = a.widen {
+        if !(k.is_finite() && k >= 1.0) {
+            return Some(format!(
+                "--widen {k}: the widening factor must be a finite number >= 1"
+            ));
+        }
+    }
+    if a.golden.is_some() {
+        return Some(
+            "--tol certified with --golden is not supported: a golden file holds exact values, not the polytope's closed form; use --tol T".to_string(),
+        );
+    }
+    if a.gradients.is_some() {
+        return Some(
+            "--tol certified with --gradients is not supported (only the coordinates are enclosed); use --tol T for gradients".to_string(),
+        );
+    }
+    None
+}
+
 /// `check …`.
 pub(crate) fn check(a: &CheckArgs) -> ExitCode {
     if !(a.opts.tol.is_finite() && a.opts.tol >= 0.0) {
@@ -119,6 +155,9 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
             "--tol {}: the tolerance must be a finite number >= 0",
             a.opts.tol
         ));
+    }
+    if let Some(msg) = certified_usage(a) {
+        return usage_error(&msg);
     }
     if let Some(g) = &a.golden {
         return run_golden(a, g);
@@ -145,6 +184,14 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
         Err(code) => return code,
     };
     let d = parsed.dim;
+    let form = if a.certified {
+        match polardual::oracle::certified::ClosedForm::<Enc>::new(&eval) {
+            Ok(f) => Some(f),
+            Err(e) => return usage_error(&format!("{}: {e}", parsed.file)),
+        }
+    } else {
+        None
+    };
     let pool = match thread_pool(a.threads) {
         Ok(p) => p,
         Err(code) => return code,
@@ -197,8 +244,16 @@ pub(crate) fn check(a: &CheckArgs) -> ExitCode {
             gradient: grads.is_some(),
             extend: a.opts.extend,
         },
+        form: form.as_ref(),
     };
-    let mut judge = Judge::new(a.opts.clone()).fresh_at(lo);
+    let mut judge = if a.certified {
+        let k = a
+            .widen
+            .unwrap_or(polardual::oracle::certified::DEFAULT_WIDEN);
+        Judge::certified(a.opts.clone(), k).fresh_at(lo)
+    } else {
+        Judge::new(a.opts.clone()).fresh_at(lo)
+    };
     let mut reader = pts_reader;
     let bar = progress_bar(pts);
     let mut pts_last = None;
@@ -344,6 +399,8 @@ struct PointContext<'a> {
     order: &'a polardual::io::InputOrder<Rational>,
     eval: &'a polardual::wachspress::Wachspress<Rational>,
     wopts: polardual::wachspress::Options,
+    /// The closed form enclosed (`--tol certified`).
+    form: Option<&'a polardual::oracle::certified::ClosedForm<Enc>>,
 }
 
 impl PointContext<'_> {
@@ -429,7 +486,17 @@ impl PointContext<'_> {
             location: Some(c.location),
             lines: Some((pt.line, row.line)),
         };
-        if let Err(e) = judge.add_sample(&sample) {
+        let added = match self.form {
+            None => judge.add_sample(&sample),
+            Some(form) => {
+                let bands = polardual::oracle::certified::enclosures(
+                    form, self.eval, &pt.coords, c.location, &c.face,
+                )
+                .map(|b| self.order.by_vertex(&b, &(0.0, 0.0)));
+                judge.add_certified(&sample, bands.as_deref())
+            }
+        };
+        if let Err(e) = added {
             return Err(oracle_message(&e, &vals_at, &pts_at));
         }
         if let (Some(grow), Some(gname)) = (grow, &self.grads_name) {

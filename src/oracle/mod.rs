@@ -56,12 +56,14 @@
 //! assert!(!report.passed());
 //! ```
 
+pub mod certified;
 pub mod golden;
 
 use crate::polytope::Polytope;
 use crate::scalar::Scalar;
 use crate::wachspress::{CoordError, Location};
 use crate::Rational;
+use certified::{CertTally, CertifiedReport};
 use serde_json::{json, Value};
 
 #[cfg(feature = "proptest")]
@@ -287,6 +289,10 @@ pub struct Report {
     pub scale: Option<Scale>,
     /// The gradient section (when gradients were added or skipped).
     pub gradients: Option<GradientReport>,
+    /// The band verdict of `--tol certified` ([`Judge::certified`]); then
+    /// `beyond_tolerance`, `first_beyond` count the points outside their band and
+    /// `worst_point` is the worst of them (if any, else the largest error as always).
+    pub certified: Option<CertifiedReport>,
 }
 
 /// One point with everything known about it, for [`Judge::add_sample`].
@@ -465,6 +471,8 @@ pub struct Judge {
     scale_relative: bool,
     /// Index of the next point.
     next: u64,
+    /// `--tol certified`: the band verdict ([`Judge::certified`]).
+    certified: Option<Box<CertTally>>,
 }
 
 /// Converts `f64` values exactly, refusing NaN and infinities.
@@ -506,7 +514,27 @@ impl Judge {
             scale: None,
             scale_relative: true,
             next: 0,
+            certified: None,
         }
+    }
+
+    /// A judge for `check --tol certified` ([`certified`]): every value is judged against
+    /// its band, the enclosure given to [`Judge::add_certified`] widened by `widen` (`K`,
+    /// finite and at least 1, else [`certified::DEFAULT_WIDEN`]); the errors against the
+    /// exact values and their histogram are reported as always (in the measure of
+    /// `opts.relative`), `opts.tol` is not used.
+    pub fn certified(opts: Options, widen: f64) -> Judge {
+        let widen = if widen.is_finite() && widen >= 1.0 {
+            widen
+        } else {
+            certified::DEFAULT_WIDEN
+        };
+        let mut j = Judge::new(Options {
+            tol: f64::INFINITY,
+            ..opts
+        });
+        j.certified = Some(Box::new(CertTally::new(widen)));
+        j
     }
 
     /// The options.
@@ -556,6 +584,27 @@ impl Judge {
     /// Judges one point with everything known about it (lines, location, ray entries,
     /// polardual's weight sum); see [`Sample`].
     pub fn add_sample(&mut self, s: &Sample) -> Result<(), OracleError> {
+        self.add_sample_banded(s, None)
+    }
+
+    /// [`Judge::add_sample`] for a judge made by [`Judge::certified`]: `bands` holds the
+    /// enclosure `(lo, hi)` of each expected value (the same order and length), or is
+    /// `None` when the enclosure is unbounded (see [`certified`]). The value is judged
+    /// against the exact one as always (errors, histogram) and against its band (the
+    /// verdict). On a judge without `certified` the bands are ignored.
+    pub fn add_certified(
+        &mut self,
+        s: &Sample,
+        bands: Option<&[(f64, f64)]>,
+    ) -> Result<(), OracleError> {
+        self.add_sample_banded(s, Some(bands))
+    }
+
+    fn add_sample_banded(
+        &mut self,
+        s: &Sample,
+        bands: Option<Option<&[(f64, f64)]>>,
+    ) -> Result<(), OracleError> {
         let index = self.next;
         if s.given.len() != s.expected.len() {
             return Err(OracleError::Length {
@@ -603,6 +652,9 @@ impl Judge {
             s.given
         };
         self.values.judge(&self.ctx, index, s, given);
+        if let (Some(c), Some(bands)) = (self.certified.as_mut(), bands) {
+            c.judge(index, s, given, bands);
+        }
         self.next += 1;
         Ok(())
     }
@@ -707,6 +759,7 @@ impl Judge {
             scale: None,
             scale_relative: true,
             next: first,
+            certified: self.certified.as_ref().map(|c| Box::new(c.fresh())),
         }
     }
 
@@ -734,18 +787,37 @@ impl Judge {
         }
         self.scale_relative &= later.scale_relative;
         self.next = self.next.max(later.next);
+        if let (Some(mine), Some(theirs)) = (self.certified.as_mut(), later.certified) {
+            mine.absorb(*theirs);
+        }
     }
 
     /// The report so far.
     pub fn report(&self) -> Report {
         let f = |m: &Option<Rational>| m.as_ref().map_or(0.0, Scalar::to_f64);
+        let cert = self.certified.as_ref().map(|c| c.report());
+        let (beyond, first_beyond, worst) = match (&self.certified, &cert) {
+            (Some(c), Some(r)) => {
+                let (n, first) = c.outside();
+                let worst = r
+                    .worst_outside
+                    .clone()
+                    .or_else(|| self.values.worst.clone());
+                (n, first, worst)
+            }
+            _ => (
+                self.values.beyond,
+                self.values.first_beyond,
+                self.values.worst.clone(),
+            ),
+        };
         Report {
             points: self.values.points,
             max_abs_error: f(&self.values.max_abs),
             max_rel_error: f(&self.values.max_rel),
-            worst_point: self.values.worst.clone(),
-            beyond_tolerance: self.values.beyond,
-            first_beyond: self.values.first_beyond,
+            worst_point: worst,
+            beyond_tolerance: beyond,
+            first_beyond,
             histogram: self.values.histogram.clone(),
             options: self.opts.clone(),
             scale: self.scale.as_ref().map(|(lo, hi)| Scale {
@@ -762,6 +834,7 @@ impl Judge {
                 beyond_tolerance: t.beyond,
                 histogram: t.histogram.clone(),
             }),
+            certified: cert,
         }
     }
 }
@@ -883,6 +956,10 @@ impl Report {
                 "of": if s.relative_to_polardual { "sum of given weights / sum of polardual's weights" } else { "sum of given weights" },
             });
         }
+        if let Some(c) = &self.certified {
+            o["tol"] = json!("certified");
+            o["certified"] = c.to_json();
+        }
         if let Some(g) = &self.gradients {
             o["gradients"] = json!({
                 "points": g.points,
@@ -910,11 +987,18 @@ impl Report {
         } else {
             "coordinates"
         };
-        writeln!(
-            w,
-            "polardual check: {} points ({what}), tolerance {:e} on the {measure} error",
-            self.points, self.options.tol
-        )?;
+        match &self.certified {
+            Some(c) => writeln!(
+                w,
+                "polardual check: {} points ({what}), tolerance certified: the enclosure of a float evaluation widened by {} (errors below are {measure} errors against the exact values)",
+                self.points, c.widen
+            )?,
+            None => writeln!(
+                w,
+                "polardual check: {} points ({what}), tolerance {:e} on the {measure} error",
+                self.points, self.options.tol
+            )?,
+        }
         writeln!(w, "max absolute error: {:e}", self.max_abs_error)?;
         writeln!(w, "max relative error: {:e}", self.max_rel_error)?;
         writeln!(
@@ -924,6 +1008,9 @@ impl Report {
             self.first_beyond
                 .map_or_else(String::new, |i| format!(" (first: point {i})"))
         )?;
+        if let Some(c) = &self.certified {
+            c.write_text(w)?;
+        }
         if let Some(s) = &self.scale {
             let of = if s.relative_to_polardual {
                 "sum of given weights / sum of polardual's weights"
