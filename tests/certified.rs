@@ -1,0 +1,307 @@
+//! `check --tol certified` end to end (issue 13, "Done when"): the release CLI accepts the
+//! correct `f64` output of another implementation of the same closed form on 10 000 points,
+//! rejects one coordinate perturbed by `1e-9`, naming that point, and reports how wide the
+//! accepted band was.
+//!
+//! "Another implementation" is written here, independently of polardual's code, in plain
+//! `f64` with another operation order:
+//! - 2D (the pentagon of CGAL's documentation, MATH.md): Meyer–Lee–Barr–Desbrun's area form
+//!   `w_i = A(v_{i−1}, v_i, v_{i+1}) / (A(x, v_{i−1}, v_i) A(x, v_i, v_{i+1}))`, `A` the
+//!   signed triangle area by the shoelace formula (edge normals, not polardual's primitive
+//!   facet rows);
+//! - 3D and 4D (simple polytopes, a cube and a tesseract each with one corner cut off, facets
+//!   written down by hand below): Warren's form for simple vertices,
+//!   `w_i = |det(n_f : f ∋ v_i)| / Π_{f ∋ v_i} ℓ_f(x)` (the factor `1/(d−1)!` is common to all
+//!   vertices and dropped), the determinant by Gaussian elimination in `f64`, the normals
+//!   scaled by 3, and the slack as `n_f · (v − x)` with `v` a vertex on `f`.
+//!
+//! The facets through each vertex are found by exact integer evaluation of the inequalities.
+//! The points are convex combinations of the vertices with pseudo-random positive weights,
+//! printed as the shortest decimal of their `f64` value (read back exactly by `check`), so
+//! both sides evaluate at the same point.
+
+mod common;
+use common::{assert_one_line_error, run, stderr, write_temp};
+use serde_json::Value;
+
+/// A deterministic generator (64-bit LCG, top bits).
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> u64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        self.0 >> 11
+    }
+    fn unit(&mut self) -> f64 {
+        // in (0, 1]
+        (self.next() % 1_000_000 + 1) as f64 / 1_000_000.0
+    }
+}
+
+/// `n` interior points: convex combinations of `verts` with weights in (0, 1].
+fn interior_points(verts: &[Vec<f64>], n: usize, seed: u64) -> Vec<Vec<f64>> {
+    let mut r = Lcg(seed);
+    let d = verts[0].len();
+    (0..n)
+        .map(|_| {
+            let lam: Vec<f64> = verts.iter().map(|_| r.unit().powi(3)).collect();
+            let tot: f64 = lam.iter().sum();
+            (0..d)
+                .map(|k| verts.iter().zip(&lam).map(|(v, l)| v[k] * l).sum::<f64>() / tot)
+                .collect()
+        })
+        .collect()
+}
+
+/// Meyer–Lee–Barr–Desbrun in f64 (counter-clockwise polygon).
+fn mlbd(verts: &[Vec<f64>], x: &[f64]) -> Vec<f64> {
+    let n = verts.len();
+    let area = |a: &[f64], b: &[f64], c: &[f64]| {
+        0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]))
+    };
+    let w: Vec<f64> = (0..n)
+        .map(|i| {
+            let (p, v, q) = (&verts[(i + n - 1) % n], &verts[i], &verts[(i + 1) % n]);
+            area(p, v, q) / (area(x, p, v) * area(x, v, q))
+        })
+        .collect();
+    let s: f64 = w.iter().sum();
+    w.iter().map(|wi| wi / s).collect()
+}
+
+/// A simple polytope given by its vertices and facets `n·y ≤ b` (integers).
+struct Simple {
+    verts: Vec<Vec<i64>>,
+    facets: Vec<(Vec<i64>, i64)>,
+}
+
+impl Simple {
+    /// The facets through vertex `i` (exact integer test).
+    fn tight(&self, i: usize) -> Vec<usize> {
+        let v = &self.verts[i];
+        (0..self.facets.len())
+            .filter(|&f| {
+                let (n, b) = &self.facets[f];
+                n.iter().zip(v).map(|(a, c)| a * c).sum::<i64>() == *b
+            })
+            .collect()
+    }
+
+    /// Warren's form for simple vertices in f64 (see the module documentation).
+    fn warren(&self, x: &[f64]) -> Vec<f64> {
+        let d = x.len();
+        let w: Vec<f64> = (0..self.verts.len())
+            .map(|i| {
+                let t = self.tight(i);
+                assert_eq!(t.len(), d, "vertex {i} is not simple");
+                let rows: Vec<Vec<f64>> = t
+                    .iter()
+                    .map(|&f| self.facets[f].0.iter().map(|&a| 3.0 * a as f64).collect())
+                    .collect();
+                let det = det_f64(rows.clone()).abs();
+                let v: Vec<f64> = self.verts[i].iter().map(|&c| c as f64).collect();
+                let prod = rows.iter().fold(1.0, |p, n| {
+                    p * n.iter().zip(&v).zip(x).map(|((a, vk), xk)| a * (vk - xk)).sum::<f64>()
+                });
+                det / prod
+            })
+            .collect();
+        let s: f64 = w.iter().sum();
+        w.iter().map(|wi| wi / s).collect()
+    }
+
+    fn ext(&self) -> String {
+        let d = self.verts[0].len();
+        let mut s = format!("V-representation\nbegin\n{} {} integer\n", self.verts.len(), d + 1);
+        for v in &self.verts {
+            let row: Vec<String> = v.iter().map(i64::to_string).collect();
+            s.push_str(&format!("1 {}\n", row.join(" ")));
+        }
+        s.push_str("end\n");
+        s
+    }
+
+    fn verts_f64(&self) -> Vec<Vec<f64>> {
+        self.verts
+            .iter()
+            .map(|v| v.iter().map(|&c| c as f64).collect())
+            .collect()
+    }
+}
+
+/// Determinant by Gaussian elimination with partial pivoting, in f64.
+fn det_f64(mut m: Vec<Vec<f64>>) -> f64 {
+    let n = m.len();
+    let mut det = 1.0;
+    for c in 0..n {
+        let p = (c..n)
+            .max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs()))
+            .unwrap();
+        if m[p][c] == 0.0 {
+            return 0.0;
+        }
+        if p != c {
+            m.swap(p, c);
+            det = -det;
+        }
+        det *= m[c][c];
+        for r in c + 1..n {
+            let f = m[r][c] / m[c][c];
+            for k in c..n {
+                m[r][k] -= f * m[c][k];
+            }
+        }
+    }
+    det
+}
+
+/// The box `[0, 2]^d` with the corner `(2, …, 2)` cut off by `Σ y ≤ 2d − 1`: a simple
+/// polytope (the cut meets only the d edges at that corner, at their midpoints).
+fn cut_box(d: usize) -> Simple {
+    let mut verts = Vec::new();
+    for m in 0..(1u32 << d) {
+        let v: Vec<i64> = (0..d).map(|k| 2 * ((m >> k) & 1) as i64).collect();
+        if v.iter().all(|&c| c == 2) {
+            for k in 0..d {
+                let mut u = vec![2; d];
+                u[k] = 1;
+                verts.push(u);
+            }
+        } else {
+            verts.push(v);
+        }
+    }
+    let mut facets = Vec::new();
+    for k in 0..d {
+        let mut n = vec![0; d];
+        n[k] = -1;
+        facets.push((n.clone(), 0));
+        n[k] = 1;
+        facets.push((n, 2));
+    }
+    facets.push((vec![1; d], 2 * d as i64 - 1));
+    Simple { verts, facets }
+}
+
+fn rows(v: &[Vec<f64>]) -> String {
+    v.iter()
+        .map(|r| {
+            let s: Vec<String> = r.iter().map(|c| format!("{c:e}")).collect();
+            s.join(" ") + "\n"
+        })
+        .collect()
+}
+
+fn check_json(file: &str, pts: &str, vals: &str) -> (Option<i32>, Value) {
+    let o = run(&[
+        "check", file, "--points", pts, "--values", vals, "--tol", "certified", "--json",
+    ]);
+    let v = serde_json::from_slice(&o.stdout).unwrap_or_else(|_| panic!("JSON: {}", stderr(&o)));
+    (o.status.code(), v)
+}
+
+/// The whole done-when on one polytope: pass, report the band, reject the perturbation.
+fn done_when(name: &str, ext: &str, pts: &[Vec<f64>], vals: &[Vec<f64>]) {
+    let file = write_temp(&format!("{name}.ext"), ext);
+    let p = write_temp(&format!("{name}.pts"), &rows(pts));
+    let good = write_temp(&format!("{name}.vals"), &rows(vals));
+    let (code, r) = check_json(&file, &p, &good);
+    assert_eq!(code, Some(0), "{name}: {r:#}");
+    let c = &r["certified"];
+    assert_eq!(r["points"], pts.len() as u64, "{name}");
+    assert_eq!(c["outside"], 0, "{name}");
+    assert_eq!(c["unbounded"], 0, "{name}: interior points well inside");
+    // the band is reported and is narrow: far below the 1e-9 that must fail, and not 0
+    // (the interior coordinates are not all exact in f64)
+    let bw = &c["band_width"];
+    let max_rel = bw["max_rel"].as_f64().unwrap();
+    let median_abs = bw["median_abs"].as_f64().unwrap();
+    assert!(max_rel > 0.0 && max_rel < 1e-10, "{name}: {bw}");
+    assert!(median_abs > 0.0 && median_abs <= bw["max_abs"].as_f64().unwrap());
+    let widened = c["only_by_widening"].as_u64().unwrap();
+    let inside = c["in_enclosure"].as_u64().unwrap();
+    assert_eq!(widened + inside, pts.len() as u64, "{name}");
+    eprintln!(
+        "{name}: {} points, {inside} in the enclosure, {widened} only by the widening, band width {bw}",
+        pts.len()
+    );
+    // one coordinate of one point perturbed by 1e-9
+    let (at, entry) = (pts.len() * 3 / 7, 2);
+    let mut bad = vals.to_vec();
+    bad[at][entry] += 1e-9;
+    let badf = write_temp(&format!("{name}.bad"), &rows(&bad));
+    let (code, r) = check_json(&file, &p, &badf);
+    assert_eq!(code, Some(1), "{name}: {r:#}");
+    assert_eq!(r["beyond_tolerance"], 1, "{name}");
+    assert_eq!(r["worst_point"], at as u64, "{name}");
+    assert_eq!(r["first_beyond"], at as u64, "{name}");
+    assert_eq!(r["worst"]["entry"], entry as u64, "{name}");
+}
+
+#[test]
+fn certified_accepts_another_implementation_and_rejects_1e_9() {
+    const N: usize = 10_000;
+    // the pentagon of MATH.md (CGAL's documentation), counter-clockwise, scaled by 4 to
+    // integers: (0,0), (4,0), (5,3), (2,6), (-1,3)
+    let pent = Simple {
+        verts: vec![
+            vec![0, 0],
+            vec![4, 0],
+            vec![5, 3],
+            vec![2, 6],
+            vec![-1, 3],
+        ],
+        facets: Vec::new(),
+    };
+    let pv = pent.verts_f64();
+    let pts = interior_points(&pv, N, 1);
+    let vals: Vec<Vec<f64>> = pts.iter().map(|x| mlbd(&pv, x)).collect();
+    done_when("pentagon", &pent.ext(), &pts, &vals);
+
+    for d in [3, 4] {
+        let p = cut_box(d);
+        let pts = interior_points(&p.verts_f64(), N, d as u64);
+        let vals: Vec<Vec<f64>> = pts.iter().map(|x| p.warren(x)).collect();
+        done_when(&format!("cut-box-{d}"), &p.ext(), &pts, &vals);
+    }
+}
+
+/// What `--tol certified` does not support, and `--widen` misuse: one `error:` line, exit 2.
+#[test]
+fn certified_usage_errors() {
+    let sq = write_temp(
+        "sq.ext",
+        "V-representation\nbegin\n4 3 integer\n1 0 0\n1 1 0\n1 1 1\n1 0 1\nend\n",
+    );
+    let pts = write_temp("sq.pts", "1/2 1/2\n");
+    let vals = write_temp("sq.vals", "0.25 0.25 0.25 0.25\n");
+    let base = ["check", &sq, "--points", &pts, "--values", &vals];
+    let with = |extra: &[&str]| {
+        let mut a = base.to_vec();
+        a.extend_from_slice(extra);
+        run(&a)
+    };
+    assert_one_line_error(&with(&["--widen", "2"]), &["--widen", "--tol certified"]);
+    assert_one_line_error(
+        &with(&["--tol", "certified", "--widen", "0.5"]),
+        &["--widen", ">= 1"],
+    );
+    assert_one_line_error(
+        &with(&["--tol", "certified", "--gradients", &vals]),
+        &["--gradients", "not supported"],
+    );
+    let ray = write_temp(
+        "ray.ext",
+        "V-representation\nbegin\n3 3 integer\n1 0 0\n0 1 0\n0 0 1\nend\n",
+    );
+    let o = run(&[
+        "check", &ray, "--points", &pts, "--values", &vals, "--tol", "certified",
+    ]);
+    assert_one_line_error(&o, &["unbounded", "not supported"]);
+    // the bilinear square at (1/2, 1/2): 1/4 each (MATH.md, "Box"); exact in f64, so the
+    // band is degenerate there and the exact values pass
+    let o = with(&["--tol", "certified"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}
