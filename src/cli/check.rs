@@ -117,7 +117,7 @@ impl Lockstep {
 }
 
 /// The scalar of the certified bands.
-type Enc = f64; // TODO: polardual::Interval once merged
+type Enc = polardual::Interval;
 
 /// The usage errors of `--tol certified` and `--widen` (see `polardual::oracle::certified`):
 /// `--widen` needs `--tol certified`, is a finite number ≥ 1, and `--tol certified` does not

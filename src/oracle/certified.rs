@@ -89,21 +89,12 @@ impl Enclosure for f64 {
     }
 }
 
-/// The tightest `f64` bounds of an exact rational: `lo ≤ q ≤ hi`, equal when `q` is a
-/// double. Values beyond the range of `f64` get an infinite bound.
-pub fn tight_bounds(q: &Rational) -> (f64, f64) {
-    let f = q.to_f64();
-    if f.is_infinite() {
-        return if f > 0.0 {
-            (f64::MAX, f64::INFINITY)
-        } else {
-            (f64::NEG_INFINITY, f64::MIN)
-        };
+impl Enclosure for crate::Interval {
+    fn enclose(q: &Rational) -> crate::Interval {
+        crate::Interval::enclose(q)
     }
-    match Rational::from_f64(f) {
-        Some(e) if e == *q => (f, f),
-        Some(e) if e < *q => (f, f.next_up()),
-        _ => (f.next_down(), f),
+    fn bounds(&self) -> (f64, f64) {
+        (self.lo(), self.hi())
     }
 }
 
