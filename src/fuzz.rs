@@ -309,15 +309,16 @@ fn decode_bounded(data: &[u8]) -> Option<(Vec<Generator<Rational>>, Polytope<Rat
 }
 
 /// Wachspress coordinates at an interior point of a decoded bounded polytope: the exact
-/// values satisfy partition of unity, linear precision and positivity, and the `f64` path
-/// (same generic code, same exact combinatorics) stays within `1e-9` of them.
+/// values satisfy partition of unity, linear precision and positivity, and the exact value
+/// and the `f64` path's value (same generic code, same exact combinatorics) both lie in the
+/// interval enclosure of [`crate::wachspress::Wachspress::coordinates_interval`] — a hard
+/// identity (`proofs/interval-inclusion.md`) that replaced an absolute `1e-9` bound.
 ///
 /// The point is a convex combination of the vertices with weights `1 + byte` taken from
-/// the tail of the input, so it is strictly inside; coordinates are in `[0, 1]` and the
-/// inputs are small integers, so an absolute bound is meaningful.
+/// the tail of the input, so it is strictly inside.
 ///
 /// # Panics
-/// On any violated identity or an `f64` error beyond the bound.
+/// On any violated identity or a value outside its enclosure.
 pub fn coords(data: &[u8]) {
     let Some((g, p)) = decode_bounded(data) else {
         return;
@@ -363,11 +364,15 @@ pub fn coords(data: &[u8]) {
             .fold(Rational::zero(), |s, (b, v)| s.add(&b.mul(&v[k])));
         assert_eq!(s, x[k], "linear precision on {g:?} at {x:?}");
     }
-    for (e, f) in exact.coordinates.iter().zip(&float.coordinates) {
+    for e in &exact.coordinates {
         assert!(*e > Rational::zero(), "positivity on {g:?} at {x:?}");
-        let err = (e.to_f64() - f).abs();
-        assert!(err <= 1e-9, "f64 error {err} on {g:?} at {x:?}");
     }
+    let iv = w
+        .coordinates_interval(&x, &opts)
+        .expect("an interior point");
+    assert_enclosed(&iv, &exact, &[("f64", &float)], &|| {
+        format!("{g:?} at {x:?}")
+    });
 }
 
 /// Cones and Colin de Verdière matrices of a decoded bounded polytope (translated so that
@@ -1225,6 +1230,13 @@ pub fn float(data: &[u8]) {
             );
         }
     }
+    // both inside the interval enclosure (proofs/interval-inclusion.md)
+    let iv = w
+        .coordinates_interval(&x, &opts)
+        .unwrap_or_else(|e| panic!("{e} (interval) on {verts:?} at {x:?}"));
+    assert_enclosed(&iv, &exact, &[("f64", &float)], &|| {
+        format!("{verts:?} at {x:?}")
+    });
     // the two routes, bit for bit
     let with_grad = Options {
         gradient: true,
@@ -1568,6 +1580,161 @@ pub fn filter(data: &[u8]) {
             }
             (Err(a), Err(b)) => assert_eq!(a, b, "{case}"),
             (a, b) => panic!("{case}: with the filter {a:?}, without {b:?}"),
+        }
+    }
+}
+
+/// Asserts that every value of `exact` lies in the matching enclosure of `iv` (weights,
+/// coordinates, ray weights, ray coordinates, gradients), and every value of each `floats`
+/// too; `what` names the case in the message.
+fn assert_enclosed(
+    iv: &crate::wachspress::Coordinates<crate::Interval>,
+    exact: &crate::wachspress::Coordinates<Rational>,
+    floats: &[(&str, &crate::wachspress::Coordinates<f64>)],
+    what: &dyn Fn() -> String,
+) {
+    fn flat<T: Clone>(c: &crate::wachspress::Coordinates<T>) -> Vec<(String, T)> {
+        let mut out = Vec::new();
+        let mut push = |name: &str, v: &[T]| {
+            for (i, x) in v.iter().enumerate() {
+                out.push((format!("{name}_{i}"), x.clone()));
+            }
+        };
+        push("w", &c.weights);
+        push("b", &c.coordinates);
+        push("mu", &c.ray_weights);
+        push("c", &c.ray_coordinates);
+        if let Some(g) = &c.gradients {
+            for (i, gi) in g.iter().enumerate() {
+                for (k, x) in gi.iter().enumerate() {
+                    out.push((format!("grad b_{i}[{k}]"), x.clone()));
+                }
+            }
+        }
+        out
+    }
+    let ivs = flat(iv);
+    let ex = flat(exact);
+    assert_eq!(ivs.len(), ex.len(), "the same values on {}", what());
+    for ((name, i), (_, e)) in ivs.iter().zip(&ex) {
+        assert!(
+            i.contains_exact(e),
+            "exact {name} = {} outside {i} on {}",
+            e.to_exact_string(),
+            what()
+        );
+    }
+    for (route, f) in floats {
+        let fl = flat(f);
+        assert_eq!(
+            ivs.len(),
+            fl.len(),
+            "the same values ({route}) on {}",
+            what()
+        );
+        for ((name, i), (_, x)) in ivs.iter().zip(&fl) {
+            assert!(
+                i.contains(*x),
+                "{route} {name} = {x:e} outside {i} on {}",
+                what()
+            );
+        }
+    }
+}
+
+/// The interval enclosures as hard identities ([`crate::Interval`],
+/// `proofs/interval-inclusion.md`), on a decoded polytope and point ([`decode_polytope`],
+/// [`decode_point`]: interior, boundary, vertex or anywhere; outside with the exterior
+/// extension):
+/// - [`crate::wachspress::Wachspress::coordinates_interval`] succeeds exactly when the
+///   exact route does, at the same location and face, and every enclosure (weights,
+///   coordinates, ray values, gradients) contains the exact value and the value of the
+///   `f64` path — both of its routes (plain `f64` and `WideF64`), whenever they are not
+///   refused;
+/// - the oracle's enclosure of a straightforward float evaluation
+///   ([`crate::oracle::certified::ClosedForm`], the bands of `check --tol certified`)
+///   contains, at interior and exterior points, the exact coordinates, the same sequence
+///   run in `f64` (`ClosedForm<f64>`) and the `f64` path's coordinates.
+///
+/// No tolerance anywhere: an enclosure either contains a number or the body panics.
+///
+/// # Panics
+/// On a value outside its enclosure, or the interval route failing where the exact one
+/// does not.
+pub fn interval(data: &[u8]) {
+    use crate::oracle::certified::ClosedForm;
+    use crate::wachspress::{Location, Options};
+    let Some((p, rest)) = decode_polytope(data) else {
+        return;
+    };
+    let (_, x) = decode_point(&p, rest);
+    let w = p.wachspress();
+    let verts = p.vertices();
+    let what = || format!("{verts:?} at {x:?}");
+    let opts = Options {
+        gradient: rest.get(30).is_some_and(|b| b % 2 == 1),
+        extend: true,
+    };
+    let exact = w.coordinates(&x, &opts);
+    let iv = w.coordinates_interval(&x, &opts);
+    let (exact, iv) = match (exact, iv) {
+        (Ok(e), Ok(i)) => (e, i),
+        (Err(a), Err(b)) => {
+            assert_eq!(a, b, "the same refusal on {}", what());
+            return;
+        }
+        (e, i) => panic!("exact {e:?} but interval {i:?} on {}", what()),
+    };
+    assert_eq!(iv.location, exact.location, "location on {}", what());
+    assert_eq!(iv.face, exact.face, "face on {}", what());
+    let fast = w.coordinates_f64_route(&x, &opts, true).ok();
+    let wide = w.coordinates_f64_route(&x, &opts, false).ok();
+    let mut floats = Vec::new();
+    if let Some((c, _)) = &fast {
+        floats.push(("f64", c));
+    }
+    if let Some((c, _)) = &wide {
+        floats.push(("f64 (wide route)", c));
+    }
+    assert_enclosed(&iv, &exact, &floats, &what);
+    // the bands of check --tol certified
+    if matches!(exact.location, Location::Interior | Location::Exterior) {
+        let (Ok(fi), Ok(ff)) = (
+            ClosedForm::<crate::Interval>::new(&w),
+            ClosedForm::<f64>::new(&w),
+        ) else {
+            return; // rays: not enclosed by the oracle
+        };
+        let Some(ei) = fi.evaluate(&x) else {
+            return; // an enclosure of a slack or of Σ w contains 0: unbounded band
+        };
+        for (i, (b, e)) in ei.coordinates.iter().zip(&exact.coordinates).enumerate() {
+            assert!(
+                b.contains_exact(e),
+                "oracle band: exact b_{i} = {} outside {b} on {}",
+                e.to_exact_string(),
+                what()
+            );
+            if let Some((c, _)) = &fast {
+                assert!(
+                    b.contains(c.coordinates[i]),
+                    "oracle band: the f64 path's b_{i} = {:e} outside {b} on {}",
+                    c.coordinates[i],
+                    what()
+                );
+            }
+        }
+        // the same sequence in f64: a zero slack or weight sum there is also a zero in the
+        // enclosure, excluded above, so it evaluates
+        let ef = ff
+            .evaluate(&x)
+            .unwrap_or_else(|| panic!("f64 closed form undefined on {}", what()));
+        for (i, (b, f)) in ei.coordinates.iter().zip(&ef.coordinates).enumerate() {
+            assert!(
+                b.contains(*f),
+                "oracle band: its own f64 run b_{i} = {f:e} outside {b} on {}",
+                what()
+            );
         }
     }
 }

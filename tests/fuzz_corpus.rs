@@ -66,6 +66,11 @@ fn f64_corpus() {
 }
 
 #[test]
+fn interval_corpus() {
+    assert!(replay("interval", polardual::fuzz::interval) > 0);
+}
+
+#[test]
 fn cone_corpus() {
     assert!(replay("cone", polardual::fuzz::cone) > 0);
 }
