@@ -1,4 +1,4 @@
-//! `check FILE --points PTS --values VALS [--tol T] [--relative] [--weights]
+//! `check FILE --points PTS --values VALS [--tol T|certified [--widen K]] [--relative] [--weights]
 //! [--gradients GRADS] [--extend] [--json]`: judges another implementation's values against
 //! the exact coordinates, streaming PTS, VALS (and GRADS) in lockstep. A thin caller of
 //! `polardual::oracle`: this file reads, pairs rows and maps errors to `error:` lines; the
