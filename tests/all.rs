@@ -21,6 +21,8 @@ mod backends;
 mod budgets;
 #[path = "cdv.rs"]
 mod cdv;
+#[path = "certified.rs"]
+mod certified;
 #[path = "cli.rs"]
 mod cli;
 #[path = "cli_cdv_sparse.rs"]
