@@ -12,65 +12,23 @@
 //!
 //! Run with `nice cargo bench --bench interval`; send the ratios of the same run.
 
+#[path = "common/cases.rs"]
+mod cases;
+use cases::{r, Case};
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use polardual::wachspress::Options;
 use polardual::{Polytope, Rational, Scalar};
 use std::hint::black_box;
 use std::time::Duration;
 
-fn r(p: i64, q: i64) -> Rational {
-    Rational::from_ratio(p, q)
-}
-
-/// A named polytope (its vertices) with an interior point.
-type Case = (&'static str, Vec<Vec<Rational>>, Vec<Rational>);
-
+/// The cases of `benches/coords.rs` this bench times.
 fn cases() -> Vec<Case> {
-    let pentagon = vec![
-        vec![r(0, 1), r(0, 1)],
-        vec![r(1, 1), r(0, 1)],
-        vec![r(5, 4), r(3, 4)],
-        vec![r(1, 2), r(3, 2)],
-        vec![r(-1, 4), r(3, 4)],
-    ];
-    let mut octahedron = Vec::new();
-    for k in 0..3 {
-        for s in [1, -1] {
-            let mut v = vec![r(0, 1); 3];
-            v[k] = r(s, 1);
-            octahedron.push(v);
-        }
-    }
-    let mut cell24 = Vec::new();
-    for i in 0..4 {
-        for j in i + 1..4 {
-            for si in [1, -1] {
-                for sj in [1, -1] {
-                    let mut v = vec![r(0, 1); 4];
-                    v[i] = r(si, 1);
-                    v[j] = r(sj, 1);
-                    cell24.push(v);
-                }
-            }
-        }
-    }
-    let cube5 = (0..32)
-        .map(|m| {
-            (0..5)
-                .map(|k| r(if m >> k & 1 == 1 { 1 } else { -1 }, 1))
-                .collect()
-        })
-        .collect();
-    vec![
-        ("pentagon", pentagon, vec![r(1, 2), r(1, 2)]),
-        ("octahedron", octahedron, vec![r(1, 5), r(-1, 7), r(1, 3)]),
-        ("cell24", cell24, vec![r(1, 5), r(-1, 7), r(1, 3), r(2, 9)]),
-        (
-            "5-cube",
-            cube5,
-            vec![r(1, 5), r(-1, 7), r(1, 3), r(2, 9), r(-1, 11)],
-        ),
-    ]
+    const NAMES: [&str; 4] = ["pentagon", "octahedron", "cell24", "5-cube"];
+    cases::cases()
+        .into_iter()
+        .filter(|(name, _, _)| NAMES.contains(name))
+        .collect()
 }
 
 /// `n` interior points of the polytope with vertices `v`: `Σ λ_i v_i / Σ λ_i`, `λ_i` in
