@@ -108,23 +108,7 @@ impl<Q: ExactScalar> Word<Q> for i128 {
         // binary gcd on the magnitudes; the callers' values are never i128::MIN in
         // magnitude (they are at most 2^127 − 1 in absolute value, or the operation that
         // made them overflowed)
-        let (mut a, mut b) = (self.unsigned_abs(), o.unsigned_abs());
-        if a == 0 || b == 0 {
-            return (a | b) as i128;
-        }
-        let shift = (a | b).trailing_zeros();
-        a >>= a.trailing_zeros();
-        loop {
-            b >>= b.trailing_zeros();
-            if a > b {
-                std::mem::swap(&mut a, &mut b);
-            }
-            b -= a;
-            if b == 0 {
-                break;
-            }
-        }
-        (a << shift) as i128
+        crate::scalar::gcd_u128(self.unsigned_abs(), o.unsigned_abs()) as i128
     }
     fn sign(&self) -> Ordering {
         self.cmp(&0)

@@ -20,7 +20,7 @@ use super::incremental;
 use super::{Generator, HullAlgorithm, Inequality, Limits, Polytope, PolytopeError, RowRole};
 use crate::linalg::{cofactor_vector_int, null_space_int, rank_int, rank_int_of};
 use crate::progress::Progress;
-use crate::scalar::{make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
+use crate::scalar::{gcd_u128, make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
 use std::cmp::Ordering;
 use std::collections::HashMap;
 
@@ -257,29 +257,6 @@ fn combine<I: ExactInt>(vp: &I, vn: &I, rn: &[I], rp: &[I]) -> Vec<I> {
         .collect();
     make_primitive(&mut r);
     r
-}
-
-/// The greatest common divisor of `a` and `b` (binary algorithm: shifts and subtractions,
-/// no 128-bit division); `gcd(0, b) = b`.
-pub(crate) fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
-    if a == 0 {
-        return b;
-    }
-    if b == 0 {
-        return a;
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    loop {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-        if b == 0 {
-            return a << shift;
-        }
-    }
 }
 
 /// [`extreme_rays`] together with, for each ray, the set of rows it is tight on (exact:

@@ -238,7 +238,7 @@ fn cofactor_i128(rows: &[&[i128]]) -> Option<Vec<i128>> {
     };
     let g = out
         .iter()
-        .fold(0u128, |g, x| super::dd::gcd_u128(g, x.unsigned_abs()));
+        .fold(0u128, |g, x| crate::scalar::gcd_u128(g, x.unsigned_abs()));
     if g > 1 {
         let g = g as i128;
         for x in &mut out {
