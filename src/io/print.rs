@@ -33,7 +33,7 @@ impl Print for Rational {
     }
     /// As [`Print::text`]; numerator and denominator that fit in `u128` are printed by
     /// `itoa`, larger ones (malachite) by a schoolbook conversion on the stack
-    /// ([`write_natural`]), without building the backend's decimal string.
+    /// (`write_natural` in this module), without building the backend's decimal string.
     fn write_text(&self, out: &mut String) {
         match self.to_u128_parts() {
             Some((negative, n, d)) => {
