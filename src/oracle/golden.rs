@@ -1441,12 +1441,12 @@ fn read_polytope((n, path): (&Node, String)) -> Result<GoldenPolytope, GoldenErr
         let line = farr.get(k).map_or(fnode.line, |x| x.line);
         let path = format!("{fp}[{k}]");
         // primitive integer rows (b, a) with a ≠ 0
-        if !row.iter().all(Rational::is_integer) {
+        if !row.iter().all(<Rational as ExactScalar>::is_integer) {
             return err_at(line, &path, "a facet row must be integers");
         }
         let mut g = Int::from_i64(0);
         for q in &row {
-            g = g.gcd(&q.numer());
+            g = g.gcd(&ExactScalar::numer(q));
         }
         if g != Int::from_i64(1) {
             return err_at(
