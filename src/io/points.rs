@@ -512,19 +512,12 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
         }
         let item = match self.mode {
             Mode::Done | Mode::Start => None,
-            Mode::Text => match self.cut_text() {
-                None => None,
-                Some(Err(e)) => Some(Err(e)),
-                Some(Ok((line, len))) => {
-                    let start = buf.len();
-                    buf.extend_from_slice(&self.buf[..len]);
+            Mode::Text => match self.cut_ascii_row(buf) {
+                Some((line, span)) => {
                     let index = self.accept_row();
-                    Some(Ok(RawRow::Text {
-                        index,
-                        line,
-                        span: start..buf.len(),
-                    }))
+                    Some(Ok(RawRow::Text { index, line, span }))
                 }
+                None => self.cut_text_raw(buf),
             },
             Mode::JsonOpen | Mode::JsonAfterRow => self.next_json().map(|r| r.map(RawRow::Parsed)),
         };
@@ -532,6 +525,62 @@ impl<R: BufRead, Q: ExactScalar> PointReader<R, Q> {
             return Some(Err(self.fail(None, PointErrorKind::Empty)));
         }
         item
+    }
+
+    /// [`PointReader::next_raw`]'s text row by [`PointReader::cut_text`] (any case).
+    fn cut_text_raw(&mut self, buf: &mut Vec<u8>) -> Option<Result<RawRow<Q>, PointsError>> {
+        match self.cut_text() {
+            None => None,
+            Some(Err(e)) => Some(Err(e)),
+            Some(Ok((line, len))) => {
+                let start = buf.len();
+                buf.extend_from_slice(&self.buf[..len]);
+                let index = self.accept_row();
+                Some(Ok(RawRow::Text {
+                    index,
+                    line,
+                    span: start..buf.len(),
+                }))
+            }
+        }
+    }
+
+    /// The common case of [`PointReader::cut_text`] in one pass over the reader's buffer:
+    /// while the next line is whole in it, within the row limit and ASCII, a blank or
+    /// comment line is skipped and a row's text (before any `#`) is appended to `out`
+    /// straight from the buffer; returns the row's 1-based line and its span in `out`.
+    /// Anything else (a line across the buffer's end, a long line, non-ASCII bytes, a read
+    /// error, the end of the input) returns `None` with that line not consumed, for
+    /// [`PointReader::cut_text`], which then gives the same rows, lines and errors.
+    fn cut_ascii_row(&mut self, out: &mut Vec<u8>) -> Option<(usize, std::ops::Range<usize>)> {
+        loop {
+            let avail = self.src.fill_buf().ok()?;
+            let end = avail.iter().position(|&b| b == b'\n')?;
+            let limit = self.limits.max_row_bytes;
+            if (self.bytes - self.row_end).saturating_add(end as u64) > limit as u64 {
+                return None;
+            }
+            let row = avail.get(..end)?;
+            if !row.is_ascii() {
+                return None;
+            }
+            let text = row.split(|&b| b == b'#').next().unwrap_or_default();
+            // `str::trim`'s white space, in ASCII
+            let blank = text
+                .iter()
+                .all(|b| matches!(b, b' ' | b'\t' | b'\n' | b'\r' | 0x0B | 0x0C));
+            let line = self.line;
+            let start = out.len();
+            if !blank {
+                out.extend_from_slice(text);
+            }
+            self.src.consume(end + 1);
+            self.bytes += end as u64 + 1;
+            self.line += 1;
+            if !blank {
+                return Some((line, start..out.len()));
+            }
+        }
     }
 
     /// Decides the form from the first non-blank byte (a UTF-8 byte order mark skipped).
@@ -1138,7 +1187,16 @@ mod tests {
     /// The batch route ([`PointReader::next_raw`], then [`RowParser::parse`] of each row,
     /// stopping at the first error) on `text`, as the iterator's items would print.
     fn raw_route(text: &[u8], dim: Option<usize>, limits: &PointsLimits) -> Vec<String> {
-        let mut r = PointReader::<_, Rational>::with_limits("p", text, dim, limits.clone());
+        raw_route_from(text, dim, limits)
+    }
+
+    /// [`raw_route`] from any reader (e.g. a small buffer, so lines cross its end).
+    fn raw_route_from(
+        src: impl std::io::BufRead,
+        dim: Option<usize>,
+        limits: &PointsLimits,
+    ) -> Vec<String> {
+        let mut r = PointReader::<_, Rational>::with_limits("p", src, dim, limits.clone());
         let parser = r.row_parser();
         let mut buf = Vec::new();
         let mut out = Vec::new();
@@ -1192,6 +1250,51 @@ mod tests {
                         "{:?} dim {dim:?}",
                         String::from_utf8_lossy(text)
                     );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_one_pass_cut_gives_the_rows_lines_and_errors_of_the_iterator() {
+        // expected: the iterator (it cuts every line by `read_line`, `from_utf8` and
+        // `str::trim`); the batch route takes its one-pass ASCII cut when a line is whole
+        // in the reader's buffer, so each text is also read through buffers of 1, 3 and 7
+        // bytes (every line then crosses a buffer end and takes the general cut)
+        let small = PointsLimits {
+            max_row_bytes: 12,
+            ..PointsLimits::default()
+        };
+        let cases: [&[u8]; 10] = [
+            // white space of `str::trim` that `u8::is_ascii_whitespace` lacks (\x0B)
+            b"1 2\n\x0b\x0c \t\r\n3 4\n",
+            b"1 2\r\n3 4\r\n",
+            b"1 2 # \xc3\xa9\n3 4\n",
+            b"1 2\n\xc3\xa9 4\n",
+            b"1 2\n3 4",
+            b"\n\n# a\n  # b\n1 2\n",
+            b"1 2#3\n#\n4 5 #\n",
+            b"1 2\n\n\n\n\n\n\n\n\n\n\n\n\n3 4\n",
+            b"1 2\n123456789012 3\n",
+            b"1 2\n1 \x0b 2\n",
+        ];
+        for text in cases {
+            for dim in [None, Some(2)] {
+                for limits in [&PointsLimits::default(), &small] {
+                    let it: Vec<String> =
+                        PointReader::<_, Rational>::with_limits("p", text, dim, limits.clone())
+                            .map(|item| format!("{item:?}"))
+                            .collect();
+                    let what = String::from_utf8_lossy(text);
+                    assert_eq!(raw_route(text, dim, limits), it, "{what:?} dim {dim:?}");
+                    for cap in [1, 3, 7] {
+                        let src = std::io::BufReader::with_capacity(cap, text);
+                        assert_eq!(
+                            raw_route_from(src, dim, limits),
+                            it,
+                            "{what:?} dim {dim:?} buffer {cap}"
+                        );
+                    }
                 }
             }
         }
