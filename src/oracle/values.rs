@@ -467,20 +467,78 @@ impl<R: BufRead> ValuesReader<R> {
             Mode::CoordsJson(_) => true,
             Mode::Start(_) | Mode::Done => return None,
         };
-        let (line, span) = match self.cut_line(json)? {
-            Ok(x) => x,
-            Err(e) => return Some(Err(e)),
+        let span = match self.cut_ascii_line(json, buf) {
+            Some(x) => x,
+            None => {
+                let (line, span) = match self.cut_line(json)? {
+                    Ok(x) => x,
+                    Err(e) => return Some(Err(e)),
+                };
+                let start = buf.len();
+                buf.extend_from_slice(self.buf.get(span).unwrap_or_default());
+                (line, start..buf.len())
+            }
         };
-        let start = buf.len();
-        buf.extend_from_slice(self.buf.get(span).unwrap_or_default());
+        let (line, span) = span;
         self.rows += 1;
         self.gap = 0;
         Some(Ok(RawValues::Text {
             index: self.rows - 1,
             line,
             json,
-            span: start..buf.len(),
+            span,
         }))
+    }
+
+    /// The common case of [`ValuesReader::cut_line`] for the plain text form, in one pass
+    /// over the reader's buffer: while the next line is whole in it, ASCII and within the
+    /// length limits (its own, and with the blank and comment lines before it), a blank
+    /// or comment line is skipped and a row's text (before any `#`) is appended to `out`
+    /// straight from the buffer; returns its 1-based line and its span in `out`. Anything
+    /// else (the `coords --json` form, a line across the buffer's end, a limit, non-ASCII
+    /// bytes, a read error, the end of the input) returns `None` with that line not
+    /// consumed, for [`ValuesReader::cut_line`], which then gives the same rows, lines
+    /// and errors.
+    fn cut_ascii_line(
+        &mut self,
+        json: bool,
+        out: &mut Vec<u8>,
+    ) -> Option<(usize, std::ops::Range<usize>)> {
+        let limit = self.limits.max_row_bytes;
+        loop {
+            let Mode::Text(src) = &mut self.mode else {
+                return None;
+            };
+            if json {
+                return None;
+            }
+            let avail = src.fill_buf().ok()?;
+            let end = avail.iter().position(|&b| b == b'\n')?;
+            let gap = self.gap.saturating_add(end as u64 + 1);
+            if end > limit || gap > limit as u64 {
+                return None;
+            }
+            let row = avail.get(..end)?;
+            if !row.is_ascii() {
+                return None;
+            }
+            let text = row.split(|&b| b == b'#').next().unwrap_or_default();
+            // `str::trim`'s white space, in ASCII
+            let blank = text
+                .iter()
+                .all(|b| matches!(b, b' ' | b'\t' | b'\n' | b'\r' | 0x0B | 0x0C));
+            let start = out.len();
+            if !blank {
+                out.extend_from_slice(text);
+            }
+            src.consume(end + 1);
+            self.line += 1;
+            self.bytes += end as u64 + 1;
+            self.gap = gap;
+            if !blank {
+                return Some((self.line, start..out.len()));
+            }
+        }
     }
 
     /// Decides the form from the first non-blank byte; `None` when already decided.
@@ -779,7 +837,12 @@ mod tests {
     /// The batch route ([`ValuesReader::next_raw`], then [`ValuesParser::parse`] of each
     /// row, stopping at the first error) on `text`, as the iterator's items would print.
     fn raw_route(text: &[u8], limits: &PointsLimits) -> Vec<String> {
-        let mut r = ValuesReader::with_limits("v", text, limits.clone());
+        raw_route_from(text, limits)
+    }
+
+    /// [`raw_route`] from any reader (e.g. a small buffer, so lines cross its end).
+    fn raw_route_from(src: impl BufRead, limits: &PointsLimits) -> Vec<String> {
+        let mut r = ValuesReader::with_limits("v", src, limits.clone());
         let parser = r.row_parser();
         let mut buf = Vec::new();
         let mut out = Vec::new();
@@ -827,6 +890,44 @@ mod tests {
                     "{:?}",
                     String::from_utf8_lossy(text)
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn the_one_pass_cut_gives_the_rows_lines_and_errors_of_the_iterator() {
+        // expected: the iterator (every line by `read_line`, `from_utf8` and `str::trim`);
+        // the batch route takes its one-pass ASCII cut when a line is whole in the
+        // reader's buffer, so each text is also read through buffers of 1, 3 and 7 bytes
+        // (every line then crosses a buffer end and takes the general cut)
+        let small = PointsLimits {
+            max_row_bytes: 16,
+            ..PointsLimits::default()
+        };
+        let cases: [&[u8]; 10] = [
+            // white space of `str::trim` that `u8::is_ascii_whitespace` lacks (\x0B)
+            b"0.5 0.5\n\x0b\x0c \t\r\n1 0\n",
+            b"0.5 0.5\r\n1 0\r\n",
+            b"0.5 0.5 # \xc3\xa9\n1 0\n",
+            b"0.5 0.5\n\xc3\xa9 0\n",
+            b"0.5 0.5\n1 0",
+            b"# a\n\n  # b\n0.5 0.5\n",
+            b"0.5 0.5#1\n#\n1 0 #\n",
+            b"1 0\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n\n0 1\n",
+            b"1 0\n1234567890123456 1\n",
+            b"1 0\n12345678901234\n",
+        ];
+        for text in cases {
+            for limits in [&PointsLimits::default(), &small] {
+                let it: Vec<String> = ValuesReader::with_limits("v", text, limits.clone())
+                    .map(|item| format!("{item:?}"))
+                    .collect();
+                let what = String::from_utf8_lossy(text);
+                assert_eq!(raw_route(text, limits), it, "{what:?}");
+                for cap in [1, 3, 7] {
+                    let src = std::io::BufReader::with_capacity(cap, text);
+                    assert_eq!(raw_route_from(src, limits), it, "{what:?} buffer {cap}");
+                }
             }
         }
     }
