@@ -215,7 +215,14 @@ pub(crate) fn coords_run<R>(
     // read: the next chunk of rows of the slice, cut but not parsed (a read error ends the
     // input); the rows before a shard's slice were read by `count_rows` already
     let mut index: u64 = 0;
+    // buffers handed back after use (a chunk's cut rows by its worker, its printed text
+    // by the writer) and reused by later chunks: no buffer grows again or is freed on
+    // another thread than the one that made it while the batch runs
+    let spare = Spare::default();
     let read = |chunk: &mut Cut| {
+        if let Some((text, rows)) = spare.take(&spare.cuts) {
+            (chunk.text, chunk.rows) = (text, rows);
+        }
         while chunk.rows.len() < CHUNK && chunk.text.len() < CHUNK_BYTES && index < hi {
             match reader.next_raw(&mut chunk.text) {
                 None => return false,
@@ -242,12 +249,17 @@ pub(crate) fn coords_run<R>(
     let work = |chunk: Cut| -> Printed {
         let mut out = Printed {
             first: false,
-            text: String::new(),
+            text: spare.take(&spare.texts).unwrap_or_default(),
             rows: 0,
             stop: None,
         };
-        for (i, row) in chunk.rows {
-            let pt = match parser.parse(row, &chunk.text) {
+        let Cut {
+            mut text,
+            mut rows,
+            error,
+        } = chunk;
+        for (i, row) in rows.drain(..) {
+            let pt = match parser.parse(row, &text) {
                 Ok(pt) => pt,
                 Err(e) => {
                     out.stop = Some((e.line, e.to_string()));
@@ -272,9 +284,11 @@ pub(crate) fn coords_run<R>(
                 }
             }
         }
-        if let Some(e) = chunk.error {
+        if let Some(e) = error {
             out.stop = Some((e.line, e.to_string()));
         }
+        text.clear();
+        spare.give(&spare.cuts, (text, rows));
         out
     };
     // write: in input order; the first error (of the earliest point) ends the output
@@ -282,11 +296,13 @@ pub(crate) fn coords_run<R>(
     let mut started = lo > 0;
     let mut written = lo;
     let mut failed: Option<String> = None;
-    let write = |p: Printed| {
+    let write = |mut p: Printed| {
         started |= p.first;
         if !p.text.is_empty() && !sink.put(&p.text) {
             return false;
         }
+        p.text.clear();
+        spare.give(&spare.texts, std::mem::take(&mut p.text));
         written += p.rows;
         if let Some((line, msg)) = p.stop {
             if started {
@@ -320,6 +336,32 @@ struct Cut {
 impl Chunk for Cut {
     fn is_empty(&self) -> bool {
         self.rows.is_empty() && self.error.is_none()
+    }
+}
+
+/// The buffers of the `coords --points` pipeline kept for reuse: the cut rows' text and
+/// row list of a chunk, and a chunk's printed text (each list at most [`Spare::KEEP`]).
+#[derive(Default)]
+struct Spare {
+    cuts: std::sync::Mutex<Vec<(Vec<u8>, Vec<(u64, RawRow<Rational>)>)>>,
+    texts: std::sync::Mutex<Vec<String>>,
+}
+
+impl Spare {
+    /// Buffers kept per list: more than the chunks alive at once with few threads; with
+    /// more threads the rest are freed as before.
+    const KEEP: usize = 4 * IN_FLIGHT_PER_THREAD;
+
+    fn take<T>(&self, list: &std::sync::Mutex<Vec<T>>) -> Option<T> {
+        list.lock().ok()?.pop()
+    }
+
+    fn give<T>(&self, list: &std::sync::Mutex<Vec<T>>, item: T) {
+        if let Ok(mut l) = list.lock() {
+            if l.len() < Self::KEEP {
+                l.push(item);
+            }
+        }
     }
 }
 
