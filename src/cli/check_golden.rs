@@ -42,7 +42,7 @@ pub(crate) fn run(
         Err(code) => return code,
     };
     // the golden's points are validated on the pool's threads too
-    let file = match pool.install(|| read_golden_file(golden, limit)) {
+    let mut file = match pool.install(|| read_golden_file(golden, limit)) {
         Ok(f) => f,
         Err(e) => return usage_error(&e.to_string()),
     };
@@ -133,6 +133,13 @@ pub(crate) fn run(
             g.points.len()
         ));
     }
+    // the golden's points freed on the pool's threads (a few per cent of the run, on one
+    // thread otherwise)
+    let points = std::mem::take(&mut file.golden.points);
+    pool.install(|| {
+        use rayon::prelude::*;
+        points.into_par_iter().with_min_len(256).for_each(drop)
+    });
     let report = judge.report();
     if json {
         emit(&format!(
