@@ -249,12 +249,29 @@ pub(crate) const MAX_THREADS: usize = 1024;
 /// The thread pool of `--threads N` (`None`: one thread per core); a pool that cannot
 /// start is the one `error:` line and status 2.
 pub(crate) fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, ExitCode> {
-    let mut b = rayon::ThreadPoolBuilder::new();
+    let mut b = rayon::ThreadPoolBuilder::new().start_handler(|_| keep_small_blocks());
     if let Some(n) = threads {
         b = b.num_threads(n);
     }
     b.build()
         .map_err(|e| usage_error(&format!("--threads: cannot start the threads: {e}")))
+}
+
+/// Holds one block of each small size (16 to 1024 bytes) for the life of the calling
+/// thread (each thread of [`thread_pool`] calls it as it starts).
+///
+/// A batch thread's heap otherwise holds only the temporaries of the point at hand, so
+/// each of its allocator pages empties after every point, and mimalloc 2 then retires the
+/// page (and later returns it to the OS and faults it in again): measured with `perf` on
+/// `coords --points`, 2.0 % of two threads' time in `_mi_page_retire` (0.5 % on one thread,
+/// where the main thread's heap also holds the polytope) and 5 times the page faults. One
+/// long-lived block per size class keeps a page of that class in use, as on the main
+/// thread.
+fn keep_small_blocks() {
+    thread_local! {
+        static KEPT: Vec<Vec<u8>> = (1..=64).map(|k| Vec::with_capacity(16 * k)).collect();
+    }
+    KEPT.with(|k| std::hint::black_box(k.len()));
 }
 
 /// Rows per chunk of the batch pipeline ([`pipeline`]): the unit of work of one thread.
