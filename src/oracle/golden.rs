@@ -1207,7 +1207,7 @@ fn array_len(n: Option<(&Node, String)>) -> u64 {
 /// refused before any check.
 pub fn parse_golden_file_with(text: &str, max_check_work: u64) -> Result<GoldenFile, GoldenError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let root = parse_json(text)?;
+    let mut root = parse_json(text)?;
     let top = Fields::new(
         &root,
         "",
@@ -1317,9 +1317,21 @@ pub fn parse_golden_file_with(text: &str, max_check_work: u64) -> Result<GoldenF
     let options = GoldenOptions { extend, gradient };
 
     let (n, p) = top.req("points")?;
-    let items = as_array(n, &p)?;
+    let point_lines = as_array(n, &p)?.iter().map(|v| v.line).collect();
+    // the points' nodes move into the reading, which frees each chunk as soon as it is
+    // read, so the values read reuse their memory instead of new pages
+    let items = match root.v {
+        J::Obj(ref mut fields) => fields
+            .iter_mut()
+            .find(|(k, _)| k == "points")
+            .map(|(_, n)| std::mem::replace(&mut n.v, J::Null)),
+        _ => None,
+    };
+    let items = match items {
+        Some(J::Arr(items)) => items,
+        _ => Vec::new(),
+    };
     let points = read_points(items, &polytope, &options)?;
-    let point_lines = items.iter().map(|v| v.line).collect();
     drop_in_parallel(root);
     Ok(GoldenFile {
         golden: Golden {
@@ -1357,9 +1369,10 @@ const POINTS_CHUNK: usize = 256;
 /// [`read_point`] on every entry of `points`, in chunks on the threads of the current
 /// `rayon` pool (one file of many points is most of `check --golden`'s work); the points
 /// come back in order and the error is that of the earliest point, as when they are read
-/// one after another. A chunk after one that failed is not validated.
+/// one after another. A chunk after one that failed is not validated. Each chunk's
+/// entries are freed as soon as they are read, so the points read reuse their memory.
 fn read_points(
-    items: &[Node],
+    items: Vec<Node>,
     poly: &GoldenPolytope,
     opts: &GoldenOptions,
 ) -> Result<Vec<GoldenPoint>, GoldenError> {
@@ -1373,26 +1386,38 @@ fn read_points(
             .collect()
     };
     if items.len() <= POINTS_CHUNK {
-        return chunk(0, items);
+        return chunk(0, &items);
+    }
+    // the entries in chunks of their own, each freed by the thread that reads it
+    let total = items.len();
+    let mut parts: Vec<Vec<Node>> = Vec::with_capacity(total.div_ceil(POINTS_CHUNK));
+    let mut entries = items.into_iter();
+    loop {
+        let part: Vec<Node> = entries.by_ref().take(POINTS_CHUNK).collect();
+        if part.is_empty() {
+            break;
+        }
+        parts.push(part);
     }
     // the first chunk known to fail: later chunks are skipped (their result is never used)
     let failed = AtomicUsize::new(usize::MAX);
-    let chunks: Vec<Option<Result<Vec<GoldenPoint>, GoldenError>>> = items
-        .par_chunks(POINTS_CHUNK)
+    let chunks: Vec<Option<Result<Vec<GoldenPoint>, GoldenError>>> = parts
+        .into_par_iter()
         .enumerate()
         .with_max_len(1)
         .map(|(c, entries)| {
             if c > failed.load(AtomicOrdering::Relaxed) {
                 return None;
             }
-            let r = chunk(c, entries);
+            let r = chunk(c, &entries);
+            drop(entries);
             if r.is_err() {
                 failed.fetch_min(c, AtomicOrdering::Relaxed);
             }
             Some(r)
         })
         .collect();
-    let mut points = Vec::with_capacity(items.len());
+    let mut points = Vec::with_capacity(total);
     // every chunk before the first failing one ran, so the first `None` comes after an error
     for r in chunks.into_iter().map_while(|r| r) {
         points.extend(r?);
