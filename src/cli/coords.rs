@@ -339,11 +339,14 @@ impl Chunk for Cut {
     }
 }
 
+/// The buffers of a [`Cut`]: its text and its row list.
+type CutBuffers = (Vec<u8>, Vec<(u64, RawRow<Rational>)>);
+
 /// The buffers of the `coords --points` pipeline kept for reuse: the cut rows' text and
 /// row list of a chunk, and a chunk's printed text (each list at most [`Spare::KEEP`]).
 #[derive(Default)]
 struct Spare {
-    cuts: std::sync::Mutex<Vec<(Vec<u8>, Vec<(u64, RawRow<Rational>)>)>>,
+    cuts: std::sync::Mutex<Vec<CutBuffers>>,
     texts: std::sync::Mutex<Vec<String>>,
 }
 
