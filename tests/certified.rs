@@ -21,24 +21,8 @@
 //! both sides evaluate at the same point.
 
 mod common;
-use common::{assert_one_line_error, run, stderr, write_temp};
+use common::{assert_one_line_error, run, stderr, write_temp, Lcg};
 use serde_json::Value;
-
-/// A deterministic generator (64-bit LCG, top bits).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> u64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        self.0 >> 11
-    }
-    fn unit(&mut self) -> f64 {
-        // in (0, 1]
-        (self.next() % 1_000_000 + 1) as f64 / 1_000_000.0
-    }
-}
 
 /// `n` interior points: convex combinations of `verts` with weights in (0, 1].
 fn interior_points(verts: &[Vec<f64>], n: usize, seed: u64) -> Vec<Vec<f64>> {
@@ -46,7 +30,7 @@ fn interior_points(verts: &[Vec<f64>], n: usize, seed: u64) -> Vec<Vec<f64>> {
     let d = verts[0].len();
     (0..n)
         .map(|_| {
-            let lam: Vec<f64> = verts.iter().map(|_| r.unit().powi(3)).collect();
+            let lam: Vec<f64> = verts.iter().map(|_| r.unit_millionths().powi(3)).collect();
             let tot: f64 = lam.iter().sum();
             (0..d)
                 .map(|k| verts.iter().zip(&lam).map(|(v, l)| v[k] * l).sum::<f64>() / tot)

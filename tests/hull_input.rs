@@ -8,28 +8,14 @@
 //! general route it replaces (named in each test), which stays in the library; the cube's
 //! facets and incidences are derived by hand in the test.
 
+mod common;
+use common::Lcg;
 use polardual::io::{read_str, read_str_with, Format, IoError, ReadLimits};
 use polardual::polytope::incremental::{first_duplicate, lex_order, point_row};
 use polardual::polytope::{HullAlgorithm, Limits};
 use polardual::progress::Progress;
 use polardual::scalar::primitive_integer_vector;
 use polardual::{ExactScalar, Generator, Int, Polytope, PolytopeError, Rational, Scalar};
-
-/// A 64-bit LCG (deterministic test data).
-struct Lcg(u64);
-
-impl Lcg {
-    fn next(&mut self) -> u64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        self.0 >> 11
-    }
-    fn below(&mut self, n: u64) -> i64 {
-        (self.next() % n) as i64
-    }
-}
 
 /// Rationals of every kind the fast paths must tell apart: small fractions, integers,
 /// zero, numerators and denominators near and beyond 2^53 and 2^62 (whose doubles

@@ -3,6 +3,8 @@
 //! independent route here is the same call with the filter switched off,
 //! `coordinates_f64_located(.., filter = false)`, which computes every slack in rationals).
 
+mod common;
+use common::Lcg;
 use polardual::check::{sample_points, SampleKind};
 use polardual::corpus::{corpus, CaseInput};
 use polardual::locate::{split, Filter, Filtered};
@@ -173,21 +175,6 @@ fn polytopes_scaled_by_two_to_the_500_agree() {
     }
 }
 
-/// A deterministic generator (64-bit LCG, Knuth's constants).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> u64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        self.0 >> 11
-    }
-    fn unit(&mut self) -> f64 {
-        self.next() as f64 / (1u64 << 53) as f64
-    }
-}
-
 #[test]
 fn random_decimal_points_in_the_pentagon_take_the_filter() {
     // 17-significant-digit decimals as Python's repr prints doubles (what a point file
@@ -210,7 +197,7 @@ fn random_decimal_points_in_the_pentagon_take_the_filter() {
         let x: Vec<Rational> = [(-0.25, 1.5), (0.0, 1.5)]
             .iter()
             .map(|&(lo, len)| {
-                let f = lo + len * rng.unit();
+                let f = lo + len * rng.unit_53_bits();
                 let t = format!("{f:.16e}");
                 let (m, e) = t.split_once('e').unwrap();
                 let digits = m.replace('.', "");
@@ -252,7 +239,7 @@ fn the_filter_is_exact_where_it_decides_on_near_facet_points() {
     let mut rng = Lcg(5);
     let mut seen = [0usize; 3];
     for _ in 0..2000 {
-        let t = rng.unit();
+        let t = rng.unit_53_bits();
         let mut y = 1.0 - t;
         for _ in 0..(rng.next() % 5) {
             y = if rng.next().is_multiple_of(2) {

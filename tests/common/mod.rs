@@ -129,3 +129,34 @@ begin
 1 1 1 1
 end
 ";
+
+/// A deterministic generator of test data: the 64-bit linear congruential generator with
+/// Knuth's MMIX constants, of which each draw keeps the top 53 bits of the state.
+pub struct Lcg(pub u64);
+
+impl Lcg {
+    /// The next draw: the top 53 bits of the next state, in `0 .. 2^53`.
+    pub fn next(&mut self) -> u64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        self.0 >> 11
+    }
+
+    /// A multiple of `10^-6` in `(0, 1]`: `(k + 1) / 10^6` for the next draw `k` modulo
+    /// `10^6`.
+    pub fn unit_millionths(&mut self) -> f64 {
+        (self.next() % 1_000_000 + 1) as f64 / 1_000_000.0
+    }
+
+    /// A multiple of `2^-53` in `[0, 1)`: the next draw divided by `2^53` (exact).
+    pub fn unit_53_bits(&mut self) -> f64 {
+        self.next() as f64 / (1u64 << 53) as f64
+    }
+
+    /// An integer in `0 .. n`: the next draw modulo `n` (`n ≥ 1`).
+    pub fn below(&mut self, n: u64) -> i64 {
+        (self.next() % n) as i64
+    }
+}
