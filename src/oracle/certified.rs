@@ -47,7 +47,7 @@ use crate::scalar::Scalar;
 use crate::wachspress::{Location, Wachspress};
 use crate::Rational;
 
-use super::{Sample, Worst};
+use super::{entry_error, Sample, Worst};
 
 /// The default widening factor `K` of `check --tol certified` (`--widen K`): the band of a
 /// coordinate is its enclosure's midpoint ± `K` times its radius.
@@ -445,31 +445,16 @@ impl CertTally {
                     let mut abs_max = Rational::zero();
                     let mut rel_max = Rational::zero();
                     for (e, g) in s.expected.iter().zip(given) {
-                        let abs = g.sub(e).abs();
-                        let rel = if e.is_zero() {
-                            abs.clone()
-                        } else {
-                            abs.div(&e.abs())
-                        };
-                        if abs > abs_max {
-                            abs_max = abs;
-                        }
-                        if rel > rel_max {
-                            rel_max = rel;
+                        if let Some((abs, rel)) = entry_error(e, g) {
+                            if abs > abs_max {
+                                abs_max = abs;
+                            }
+                            if rel > rel_max {
+                                rel_max = rel;
+                            }
                         }
                     }
-                    let w = Worst {
-                        index,
-                        lines: s.lines,
-                        location: s.location,
-                        x: s.x.to_vec(),
-                        expected: s.expected.to_vec(),
-                        given: given.to_vec(),
-                        entry,
-                        error: excess.to_f64(),
-                        abs_error: abs_max.to_f64(),
-                        rel_error: rel_max.to_f64(),
-                    };
+                    let w = Worst::new(index, s, given, entry, &excess, &abs_max, &rel_max);
                     self.worst = Some((excess, w));
                 }
             }

@@ -341,6 +341,22 @@ fn thresholds() -> Vec<Rational> {
         .collect()
 }
 
+/// The absolute and relative errors `(|g − e|, |g − e| / |e|)` of a given entry `g`
+/// against the exact `e` (the relative error is the absolute one where `e = 0`); `None`
+/// where `g = e` (both errors are 0).
+pub(crate) fn entry_error(e: &Rational, g: &Rational) -> Option<(Rational, Rational)> {
+    let abs = g.sub(e).abs();
+    if abs.is_zero() {
+        return None;
+    }
+    let rel = if e.is_zero() {
+        abs.clone()
+    } else {
+        abs.div(&e.abs())
+    };
+    Some((abs, rel))
+}
+
 fn bigger(slot: &mut Option<Rational>, v: &Rational) {
     if slot.as_ref().is_none_or(|m| v > m) {
         *slot = Some(v.clone());
@@ -355,14 +371,8 @@ impl Tally {
         let mut judged_max = Rational::zero();
         let mut entry = 0usize;
         for (k, (e, g)) in s.expected.iter().zip(given).enumerate() {
-            let abs = g.sub(e).abs();
-            if abs.is_zero() {
+            let Some((abs, rel)) = entry_error(e, g) else {
                 continue;
-            }
-            let rel = if e.is_zero() {
-                abs.clone()
-            } else {
-                abs.div(&e.abs())
             };
             let judged = if ctx.relative { &rel } else { &abs };
             if *judged > judged_max {
@@ -395,18 +405,15 @@ impl Tally {
             }
         }
         if self.worst_err.as_ref().is_none_or(|w| judged_max > *w) {
-            self.worst = Some(Worst {
+            self.worst = Some(Worst::new(
                 index,
-                lines: s.lines,
-                location: s.location,
-                x: s.x.to_vec(),
-                expected: s.expected.to_vec(),
-                given: given.to_vec(),
+                s,
+                given,
                 entry,
-                error: judged_max.to_f64(),
-                abs_error: abs_max.to_f64(),
-                rel_error: rel_max.to_f64(),
-            });
+                &judged_max,
+                &abs_max,
+                &rel_max,
+            ));
             self.worst_err = Some(judged_max);
         }
     }
@@ -864,6 +871,33 @@ fn text_f64(v: &[Rational]) -> String {
 }
 
 impl Worst {
+    /// The record of point `index` (the sample `s`, with `given` its values as compared),
+    /// whose worst entry `entry` has the judged error `error` and whose largest absolute
+    /// and relative errors are `abs_error` and `rel_error` (exact; kept as the nearest
+    /// `f64`). Both the tolerance verdict and the certified band verdict build theirs here.
+    pub(crate) fn new(
+        index: u64,
+        s: &Sample,
+        given: &[Rational],
+        entry: usize,
+        error: &Rational,
+        abs_error: &Rational,
+        rel_error: &Rational,
+    ) -> Worst {
+        Worst {
+            index,
+            lines: s.lines,
+            location: s.location,
+            x: s.x.to_vec(),
+            expected: s.expected.to_vec(),
+            given: given.to_vec(),
+            entry,
+            error: error.to_f64(),
+            abs_error: abs_error.to_f64(),
+            rel_error: rel_error.to_f64(),
+        }
+    }
+
     fn to_json(&self) -> Value {
         let mut o = json!({
             "index": self.index,
