@@ -27,7 +27,7 @@ import math
 import numbers
 import os
 from fractions import Fraction
-from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Iterable, Iterator, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -37,6 +37,7 @@ __all__ = [
     "Polytope",
     "Cone",
     "Coordinates",
+    "Enclosures",
     "Facet",
     "PolarDual",
     "VectorCoordinates",
@@ -137,6 +138,44 @@ class Coordinates:
     ray_coordinates: Tuple[Fraction, ...]
     gradients: Optional[Tuple[Tuple[Fraction, ...], ...]]
     face: Tuple[int, ...]
+
+
+@dataclasses.dataclass(frozen=True)
+class Enclosures:
+    """Certified enclosures of Wachspress coordinates at ``n`` points (``coords --interval``).
+
+    For point ``k`` and input point row ``i``, ``lo[k, i] ≤ b_i(x_k) ≤ hi[k, i]`` holds for
+    the exact coordinate ``b_i`` at the exact value of ``x_k``; the ``f64`` value that
+    :meth:`Polytope.wachspress_f64` returns at the same point lies in it too. ``lo`` and
+    ``hi`` are ``ndarray[n, m]`` (float64, one column per input point row, a redundant row
+    ``[0, 0]``); an enclosure too wide to mean anything (near a pole of the exterior
+    extension) is ``[-inf, inf]``. ``width[k]`` is the widest enclosure of point ``k``
+    (coordinates and ray coordinates, the CLI's ``"max_width"``; ``inf`` when unbounded);
+    ``exact[k]`` whether the point was evaluated exactly (``exact_fallback``), its
+    enclosures then the tightest around the exact values (the value itself when it is a
+    double). ``location[k]`` is ``"interior"``, ``"boundary"``, ``"vertex"`` or
+    ``"exterior"``, decided exactly.
+
+    ``lo, hi = p.wachspress_interval(points)`` unpacks the two bounds.
+    """
+
+    lo: np.ndarray
+    hi: np.ndarray
+    width: np.ndarray
+    exact: np.ndarray
+    location: Tuple[str, ...]
+
+    def __iter__(self) -> Iterator[np.ndarray]:
+        """``lo``, then ``hi``."""
+        return iter((self.lo, self.hi))
+
+    def contains(self, values: Any) -> np.ndarray:
+        """``ndarray[n, m]`` of bool: where ``lo ≤ values ≤ hi`` (``values`` of shape
+        ``[n, m]``, e.g. another implementation's floats at the same points)."""
+        v = np.asarray(values, dtype=np.float64)
+        if v.shape != self.lo.shape:
+            raise ValueError(f"values: expected shape {self.lo.shape}, got {v.shape}")
+        return (self.lo <= v) & (v <= self.hi)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -265,7 +304,12 @@ def _points_arg(points: Any) -> Any:
     """Float arrays go to the native module as they are (each float is taken exactly there);
     anything else as exact texts."""
     if isinstance(points, np.ndarray) and points.dtype.kind == "f":
-        return np.ascontiguousarray(points, dtype=np.float64).reshape(len(points), -1)
+        a = np.ascontiguousarray(points, dtype=np.float64)
+        if a.ndim == 1:
+            a = a.reshape(-1, 1)  # the points of a segment
+        if a.ndim != 2:
+            raise ValueError(f"points: expected a 2-dimensional array, got shape {a.shape}")
+        return a
     return _rows(points)
 
 
@@ -386,6 +430,35 @@ class Polytope:
         if a.ndim != 2:
             raise ValueError(f"points: expected a 2-dimensional array, got shape {a.shape}")
         return self._n.wachspress_f64(a, extend, threads)
+
+    def wachspress_interval(
+        self,
+        points: Any,
+        *,
+        extend: bool = False,
+        exact_fallback: bool = False,
+        threads: Optional[int] = None,
+    ) -> Enclosures:
+        """Certified enclosures ``[lo, hi]`` of the Wachspress coordinates of ``points``:
+        :class:`Enclosures`, the numbers of ``coords --interval``.
+
+        ``points``: a float array ``[n, d]`` (each float taken at its exact value) or rows
+        of exact numbers (``int``, :class:`~fractions.Fraction`, ``"p/q"``, …). The
+        location and the combinatorics are decided exactly, as for :meth:`wachspress_f64`;
+        the closed form (eq. (3)) is evaluated on intervals with outward-rounded ``f64``
+        bounds, so each enclosure contains the exact coordinate and the ``f64`` one.
+        ``extend``: outside P, the exterior extension instead of an error.
+        ``exact_fallback``: a point whose enclosure is too wide to be useful (near a pole
+        of the exterior extension) is evaluated exactly instead and flagged in
+        ``exact`` (``coords --interval=exact-fallback``). Runs on all cores (``threads``
+        to choose) with the GIL released. Ray coefficients of unbounded polyhedra are not
+        included: use :meth:`wachspress`.
+        """
+        pts = _points_arg(points)
+        lo, hi, width, exact, location = self._n.wachspress_interval(
+            pts, extend, exact_fallback, threads
+        )
+        return Enclosures(lo=lo, hi=hi, width=width, exact=exact, location=tuple(location))
 
     def polar_dual(self, x: Optional[Iterable[Number]] = None) -> PolarDual:
         """The polar dual ``d[P − x]`` (``x`` default 0, which must be interior): its

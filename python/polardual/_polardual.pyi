@@ -35,6 +35,19 @@ class NativePolytope:
         extend: bool = False,
         threads: Optional[int] = None,
     ) -> npt.NDArray[np.float64]: ...
+    def wachspress_interval(
+        self,
+        points: Points,
+        extend: bool = False,
+        exact_fallback: bool = False,
+        threads: Optional[int] = None,
+    ) -> Tuple[
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+        npt.NDArray[np.bool_],
+        List[str],
+    ]: ...
     def polar_dual(
         self, x: List[str]
     ) -> Tuple[TextRows, List[str], TextRows, List[str], TextRows, str]: ...

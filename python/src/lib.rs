@@ -10,10 +10,10 @@
 #![warn(missing_docs)]
 
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2};
 use polardual::cdv::{CdvError, InertiaMethod};
 use polardual::cone::{Cone, ConeError};
-use polardual::coordinates::{Coordinates, Options};
+use polardual::coordinates::{CoordError, Coordinates, Options};
 use polardual::io::{self, InputOrder, Kind, Parsed, Rows};
 use polardual::oracle::golden::{
     golden_point, golden_polytope, read_golden_file, write_golden, Golden, GoldenOptions,
@@ -21,10 +21,11 @@ use polardual::oracle::golden::{
 };
 use polardual::oracle::{self, Judge, Sample};
 use polardual::wachspress::Wachspress;
-use polardual::{Generator, Inequality, Polytope, Rational, Scalar};
+use polardual::{Generator, Inequality, Interval, Polytope, Rational, Scalar};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use rayon::prelude::*;
+use std::ops::Range;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
 use std::sync::OnceLock;
@@ -162,6 +163,40 @@ impl NativePolytope {
         let ids: Vec<Option<usize>> = (0..self.p.vertices().len()).map(Some).collect();
         self.order.by_vertex(&ids, &None)
     }
+
+    /// Evaluates every point of `batch` by `eval_point` (the Wachspress evaluator, the
+    /// point, the options), in chunks of [`CHUNK`] points on `threads` threads; `add`
+    /// appends a point's result to its chunk's record, given the [`Self::vertex_map`]. The
+    /// records in order, or the earliest point's error (named `points[i]`).
+    fn per_point<R: Default + Send, T>(
+        &self,
+        batch: &Batch,
+        extend: bool,
+        threads: Option<usize>,
+        eval_point: impl Fn(&Wachspress<Rational>, &[Rational], &Options) -> Result<T, CoordError>
+            + Sync,
+        add: impl Fn(&mut R, T, &[Option<usize>]) + Sync,
+    ) -> Result<Vec<R>, String> {
+        let eval = self.eval()?;
+        let map = self.vertex_map();
+        let opts = Options {
+            gradient: false,
+            extend,
+        };
+        in_chunks(batch.len(), threads, |rows| {
+            let mut out = R::default();
+            let mut x: Vec<Rational> = Vec::with_capacity(self.p.dim());
+            for i in rows {
+                batch.point(i, &mut x)?;
+                let c = eval_point(eval, &x, &opts).map_err(|e| {
+                    let origin = format!("points[{i}]");
+                    self.parsed.coord_error_message(&origin, &e, &self.order)
+                })?;
+                add(&mut out, c, &map);
+            }
+            Ok(out)
+        })
+    }
 }
 
 /// Rows given by the caller as number texts.
@@ -187,39 +222,130 @@ enum PointsArg<'py> {
 }
 
 impl PointsArg<'_> {
-    /// The points as exact rationals (a NaN or an infinity is an error naming its row).
-    fn exact(&self, d: usize) -> Result<Vec<Vec<Rational>>, String> {
+    /// The points as a [`Batch`]: a float array is copied (its floats are converted per
+    /// point), texts are parsed now.
+    fn batch(&self, d: usize) -> Result<Batch, String> {
         match self {
-            PointsArg::Float(a) => {
-                let a = a.as_array();
-                if a.ncols() != d {
-                    return Err(format!(
-                        "points: the points have {} coordinates, expected {d} (the dimension of the polytope)",
-                        a.ncols()
-                    ));
-                }
-                a.rows()
-                    .into_iter()
-                    .enumerate()
-                    .map(|(i, r)| {
-                        r.iter()
-                            .map(|&v| {
-                                Rational::from_f64(v).ok_or_else(|| {
-                                    format!("points[{i}]: {v} is not a finite number")
-                                })
-                            })
-                            .collect()
-                    })
-                    .collect()
-            }
+            PointsArg::Float(a) => Batch::from_floats(a, d),
             PointsArg::Text(rows) => rows
                 .iter()
                 .enumerate()
                 .map(|(i, r)| parse_point(&format!("points[{i}]"), r, d))
+                .collect::<Result<_, _>>()
+                .map(Batch::Exact),
+        }
+    }
+
+    /// The points as exact rationals (a NaN or an infinity is an error naming its row).
+    fn exact(&self, d: usize) -> Result<Vec<Vec<Rational>>, String> {
+        match self.batch(d)? {
+            Batch::Exact(rows) => Ok(rows),
+            b => (0..b.len())
+                .map(|i| {
+                    let mut x = Vec::with_capacity(d);
+                    b.point(i, &mut x)?;
+                    Ok(x)
+                })
                 .collect(),
         }
     }
 }
+
+/// The points of a batch call, owned, so that the work needs nothing from Python.
+enum Batch {
+    /// A float array, row-major (each float is taken at its exact value when used).
+    Floats { flat: Vec<f64>, d: usize },
+    /// Exact points.
+    Exact(Vec<Vec<Rational>>),
+}
+
+impl Batch {
+    /// A contiguous copy of a float array of points in dimension `d`.
+    fn from_floats(a: &PyReadonlyArray2<'_, f64>, d: usize) -> Result<Batch, String> {
+        let a = a.as_array();
+        if a.ncols() != d {
+            return Err(format!(
+                "points: the points have {} coordinates, expected {d} (the dimension of the polytope)",
+                a.ncols()
+            ));
+        }
+        Ok(Batch::Floats {
+            flat: a.iter().copied().collect(),
+            d,
+        })
+    }
+
+    /// The number of points.
+    fn len(&self) -> usize {
+        match self {
+            Batch::Floats { flat, d } => flat.len() / (*d).max(1),
+            Batch::Exact(rows) => rows.len(),
+        }
+    }
+
+    /// Point `i` into `x`, exactly (a NaN or an infinity is an error naming `points[i]`).
+    fn point(&self, i: usize, x: &mut Vec<Rational>) -> Result<(), String> {
+        x.clear();
+        match self {
+            Batch::Floats { flat, d } => {
+                for &v in &flat[i * d..(i + 1) * d] {
+                    x.push(
+                        Rational::from_f64(v)
+                            .ok_or_else(|| format!("points[{i}]: {v} is not a finite number"))?,
+                    );
+                }
+            }
+            Batch::Exact(rows) => x.extend(rows[i].iter().cloned()),
+        }
+        Ok(())
+    }
+}
+
+/// Runs `chunk` on the consecutive ranges of [`CHUNK`] indices of `0..n` in parallel, on
+/// `threads` threads (`None`: rayon's global pool); the results in order, or the earliest
+/// range's error.
+fn in_chunks<R: Send>(
+    n: usize,
+    threads: Option<usize>,
+    chunk: impl Fn(Range<usize>) -> Result<R, String> + Sync,
+) -> Result<Vec<R>, String> {
+    let run = || -> Result<Vec<R>, String> {
+        let results: Vec<Result<R, String>> = (0..n.div_ceil(CHUNK))
+            .into_par_iter()
+            .map(|k| chunk(k * CHUNK..n.min((k + 1) * CHUNK)))
+            .collect();
+        results.into_iter().collect()
+    };
+    match threads {
+        None => run(),
+        Some(t) => rayon::ThreadPoolBuilder::new()
+            .num_threads(t)
+            .build()
+            .map_err(|e| format!("threads: cannot start {t} threads: {e}"))?
+            .install(run),
+    }
+}
+
+/// One chunk of `wachspress_interval`: per point and reported vertex the bounds, per point
+/// the widest enclosure, whether it was evaluated exactly, and its location.
+#[derive(Default)]
+struct IntervalChunk {
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    width: Vec<f64>,
+    exact: Vec<bool>,
+    location: Vec<&'static str>,
+}
+
+/// The result tuple of `wachspress_interval`: `lo`, `hi` (`[n, m]`), the widest
+/// enclosure and the exact flag per point, the locations.
+type IntervalTuple<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<bool>>,
+    Vec<&'static str>,
+);
 
 #[pymethods]
 impl NativePolytope {
@@ -302,74 +428,87 @@ impl NativePolytope {
         extend: bool,
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let view = points.as_array();
-        let d = self.p.dim();
-        let (n, cols) = view.dim();
-        if cols != d {
-            return Err(PyValueError::new_err(format!(
-                "points: the points have {cols} coordinates, expected {d} (the dimension of the polytope)"
-            )));
-        }
-        // a contiguous copy, so that the work below needs nothing from Python
-        let flat: Vec<f64> = view.iter().copied().collect();
+        let batch = Batch::from_floats(&points, self.p.dim()).map_err(PyValueError::new_err)?;
+        let m = self.order.vertices().len();
         let out = py.allow_threads(|| {
             guard(|| {
-                let eval = self.eval()?;
-                let map = self.vertex_map();
-                let m = map.len();
-                let opts = Options {
-                    gradient: false,
+                let chunks = self.per_point(
+                    &batch,
                     extend,
-                };
-                let mut out = vec![0.0f64; n * m];
-                let work = |(k, (xs, row)): (usize, (&[f64], &mut [f64]))| -> Result<(), String> {
-                    let first = k * CHUNK;
-                    let mut x: Vec<Rational> = Vec::with_capacity(d);
-                    for (i, (p, o)) in xs
-                        .chunks(d.max(1))
-                        .zip(row.chunks_mut(m.max(1)))
-                        .enumerate()
-                    {
-                        let origin = || format!("points[{}]", first + i);
-                        x.clear();
-                        for &v in p {
-                            x.push(Rational::from_f64(v).ok_or_else(|| {
-                                format!("{}: {v} is not a finite number", origin())
-                            })?);
-                        }
-                        let c = eval.coordinates_f64(&x, &opts).map_err(|e| {
-                            self.parsed.coord_error_message(&origin(), &e, &self.order)
-                        })?;
-                        for (slot, vi) in o.iter_mut().zip(&map) {
-                            if let Some(vi) = vi {
-                                *slot = c.coordinates[*vi];
-                            }
-                        }
-                    }
-                    Ok(())
-                };
-                let run = |out: &mut Vec<f64>| -> Result<(), String> {
-                    // the earliest point's error wins (results are kept in input order)
-                    let results: Vec<Result<(), String>> = flat
-                        .par_chunks(CHUNK * d.max(1))
-                        .zip(out.par_chunks_mut(CHUNK * m.max(1)))
-                        .enumerate()
-                        .map(work)
-                        .collect();
-                    results.into_iter().collect()
-                };
-                match threads {
-                    None => run(&mut out)?,
-                    Some(t) => rayon::ThreadPoolBuilder::new()
-                        .num_threads(t)
-                        .build()
-                        .map_err(|e| format!("threads: cannot start {t} threads: {e}"))?
-                        .install(|| run(&mut out))?,
-                }
-                Array2::from_shape_vec((n, m), out).map_err(|e| e.to_string())
+                    threads,
+                    |eval, x, opts| eval.coordinates_f64(x, opts),
+                    |out: &mut Vec<f64>, c, map| {
+                        out.extend(map.iter().map(|vi| vi.map_or(0.0, |vi| c.coordinates[vi])));
+                    },
+                )?;
+                Array2::from_shape_vec((batch.len(), m), chunks.concat()).map_err(|e| e.to_string())
             })
         })?;
         Ok(out.into_pyarray(py))
+    }
+
+    /// Certified enclosures of the Wachspress coordinates of many points (see the Python
+    /// wrapper), in parallel without the GIL: `Wachspress::coordinates_interval`, or with
+    /// `exact_fallback` `coordinates_interval_or_exact` (`coords --interval[=exact-fallback]`).
+    #[pyo3(signature = (points, extend = false, exact_fallback = false, threads = None))]
+    fn wachspress_interval<'py>(
+        &self,
+        py: Python<'py>,
+        points: PointsArg<'py>,
+        extend: bool,
+        exact_fallback: bool,
+        threads: Option<usize>,
+    ) -> PyResult<IntervalTuple<'py>> {
+        let batch = guard(|| points.batch(self.p.dim()))?;
+        let m = self.order.vertices().len();
+        let all = py.allow_threads(|| {
+            guard(|| {
+                let chunks = self.per_point(
+                    &batch,
+                    extend,
+                    threads,
+                    |eval, x, opts| {
+                        if exact_fallback {
+                            eval.coordinates_interval_or_exact(x, opts)
+                        } else {
+                            eval.coordinates_interval(x, opts).map(|c| (c, false))
+                        }
+                    },
+                    |out: &mut IntervalChunk, (c, exact), map| {
+                        for vi in map {
+                            let b = vi.map(|vi| &c.coordinates[vi]);
+                            out.lo.push(b.map_or(0.0, Interval::lo));
+                            out.hi.push(b.map_or(0.0, Interval::hi));
+                        }
+                        out.width.push(c.max_width());
+                        out.exact.push(exact);
+                        out.location.push(c.location.name());
+                    },
+                )?;
+                let mut all = IntervalChunk::default();
+                for c in chunks {
+                    all.lo.extend(c.lo);
+                    all.hi.extend(c.hi);
+                    all.width.extend(c.width);
+                    all.exact.extend(c.exact);
+                    all.location.extend(c.location);
+                }
+                Ok(all)
+            })
+        })?;
+        let n = batch.len();
+        let shape = |v: Vec<f64>| {
+            Array2::from_shape_vec((n, m), v)
+                .map(|a| a.into_pyarray(py))
+                .map_err(|e| PyRuntimeError::new_err(e.to_string()))
+        };
+        Ok((
+            shape(all.lo)?,
+            shape(all.hi)?,
+            all.width.into_pyarray(py),
+            all.exact.into_pyarray(py),
+            all.location,
+        ))
     }
 
     /// The polar dual of `P − x` (see the Python wrapper).
