@@ -39,7 +39,7 @@ use std::sync::OnceLock;
 
 #[path = "wachspress_int.rs"]
 mod int;
-pub use int::ExactRoute;
+pub use int::{ExactRoute, Ratio128};
 
 /// A simplex budget for [`Polytope::try_wachspress`] on user input (the CLI's default for
 /// `coords --max-simplices`): about 5 s and 80 MB of exact work.

@@ -241,6 +241,9 @@ pub(super) struct IntEval<Q: ExactScalar> {
     word: Option<IntTerms<i128>>,
     /// The polygon route's data, for a polygon whose data fit in `i128`.
     polygon: Option<Polygon>,
+    /// The data of [`Wachspress::coordinates_ratios`], for a bounded polytope whose data
+    /// fit (see [`RatioRoute::new`]).
+    ratios: Option<RatioRoute>,
 }
 
 /// A polygon's integer data for [`ExactRoute::Polygon`]: per edge `f` its row
@@ -482,7 +485,13 @@ impl<Q: ExactScalar> IntEval<Q> {
         };
         let word = big.try_map(&|x: &Big<Q>| x.0.to_i128());
         let polygon = word.as_ref().and_then(Polygon::new);
-        Some(IntEval { big, word, polygon })
+        let ratios = word.as_ref().and_then(RatioRoute::new);
+        Some(IntEval {
+            big,
+            word,
+            polygon,
+            ratios,
+        })
     }
 }
 
@@ -756,4 +765,368 @@ fn eval<Q: ExactScalar, W: Word<Q>>(t: &IntTerms<W>, x: &[Q], opts: &Options) ->
         },
         ExactRoute::Generic,
     ))
+}
+
+/// A non-negative rational `numer / denom` of machine integers in lowest terms
+/// (`denom > 0`; `denom = 1` for an integer): one coordinate of
+/// [`Wachspress::coordinates_ratios`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Ratio128 {
+    /// The numerator.
+    pub numer: u128,
+    /// The denominator (positive).
+    pub denom: u128,
+}
+
+impl Ratio128 {
+    /// `0 = 0/1` (the coordinate of a redundant input row).
+    pub const ZERO: Ratio128 = Ratio128 { numer: 0, denom: 1 };
+
+    /// The same number in an exact rational type.
+    pub fn to_exact<Q: ExactScalar>(&self) -> Q {
+        let int = |x: u128| {
+            let hi = Q::Int::from_i128((x >> 64) as i128);
+            let lo = Q::Int::from_i128(i128::from(x as u64));
+            hi.mul(&Q::Int::from_i128(1 << 64)).add(&lo)
+        };
+        Q::from_ints(&int(self.numer), &int(self.denom))
+    }
+}
+
+/// The most facets, vertices and the largest dimension [`Wachspress::coordinates_ratios`]
+/// takes (its per-point data lives on the stack).
+const RATIO_MAX_FACETS: usize = 64;
+const RATIO_MAX_VERTICES: usize = 256;
+const RATIO_MAX_DIM: usize = 16;
+
+/// Slacks below this bound are factored by [`factor_table`]; a larger slack declines the
+/// route. At most 6 distinct primes divide a number below `2^16` (`2·3·5·7·11·13·17 > 2^16`).
+const SLACK_LIMIT: u64 = 1 << 16;
+const MAX_SLACK_PRIMES: usize = 6;
+
+/// The most distinct primes of the slacks at one point the route keeps, and the most of
+/// them that divide `Σ M` (beyond, it declines).
+const MAX_POINT_PRIMES: usize = 96;
+const MAX_SHARED_PRIMES: usize = 16;
+/// The slots of the set of primes seen at one point (more than twice
+/// [`MAX_POINT_PRIMES`], so that probing stays short).
+const PRIME_SLOTS: usize = 256;
+
+/// For `2 ≤ n < SLACK_LIMIT`, the smallest prime factor `p` of `n` in the low 16 bits and
+/// `n / p` in the high 16 bits (a sieve, built on first use: 256 KiB).
+fn factor_table() -> &'static [u32] {
+    static TABLE: std::sync::OnceLock<Vec<u32>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let n = SLACK_LIMIT as usize;
+        let mut spf = vec![0u32; n];
+        for i in 2..n {
+            if spf[i] == 0 {
+                for j in (i..n).step_by(i) {
+                    if spf[j] == 0 {
+                        spf[j] = i as u32;
+                    }
+                }
+            }
+        }
+        spf.iter()
+            .enumerate()
+            .map(|(i, &p)| if i < 2 { 0 } else { p | ((i as u32 / p) << 16) })
+            .collect()
+    })
+}
+
+/// The inverse of the odd `p` modulo `2^128` (Newton's iteration `y ← y (2 − p y)`, which
+/// doubles the correct low bits: `p·p ≡ 1 mod 8` gives 3 of them).
+fn inverse_mod_2_128(p: u64) -> u128 {
+    let mut y = p;
+    for _ in 0..5 {
+        y = y.wrapping_mul(2u64.wrapping_sub(p.wrapping_mul(y)));
+    }
+    let (p, y) = (u128::from(p), u128::from(y));
+    y.wrapping_mul(2u128.wrapping_sub(p.wrapping_mul(y)))
+}
+
+/// The exponent of the prime `p` in `s > 0`. For odd `p`, `t = s · p⁻¹ mod 2^128` is
+/// `s / p` when `p | s`, and otherwise `t · p` overflows (it is `≡ s`, so without overflow
+/// it would equal `s`): one multiplication per test, no division.
+fn valuation(mut s: u128, p: u64) -> u32 {
+    if p == 2 {
+        return s.trailing_zeros();
+    }
+    let inv = inverse_mod_2_128(p);
+    let mut v = 0;
+    loop {
+        let t = s.wrapping_mul(inv);
+        match t.checked_mul(u128::from(p)) {
+            Some(back) if back == s => {
+                s = t;
+                v += 1;
+            }
+            _ => return v,
+        }
+    }
+}
+
+/// The data of [`Wachspress::coordinates_ratios`]: a bounded polytope (no rays) with at
+/// most [`RATIO_MAX_FACETS`] facets and [`RATIO_MAX_VERTICES`] vertices whose integer rows
+/// fit in `i64`.
+///
+/// At an interior point every coefficient `b_i = M_i / Σ_k M_k` with
+/// `M_i = N_i C_i`, `N_i = Σ_S K_S Π_{F_i∖S} L`, `C_i = Π_{f∉F_i} L_f` (multiply
+/// `w_i = q^d N_i / (den D_i)` and `Σ w` by `den Δ / q^d`, `Δ = D_i C_i`), all in `u128`.
+/// Its reduction needs `gcd(M_i, S)`, `S = Σ M`, which is `gcd(C_i, S) · gcd(N_i, S / gcd(C_i, S))`
+/// (for any `a, b, c`: `gcd(ab, c) = gcd(a, c) gcd(b, c / gcd(a, c))`, prime by prime
+/// `min(α + β, γ) = min(α, γ) + min(β, γ − min(α, γ))`). `C_i` is a product of slacks, which
+/// are small: each is factored by a table, the primes dividing `S` are found by one
+/// multiplication per test ([`valuation`]), and `gcd(C_i, S)` is `Π p^min(v_p(C_i), v_p(S))`
+/// over them, with `v_p(C_i) = Σ_f v_p(L_f) − Σ_{f∈F_i} v_p(L_f)`: no 128-bit gcd at all.
+/// `gcd(N_i, ·)` is skipped when `N_i = 1` (a simple vertex with `K_i = 1`, the common
+/// case), else one remainder and a binary gcd of small numbers.
+#[derive(Clone, Debug)]
+struct RatioRoute {
+    dim: usize,
+    /// Per facet, `B_f` then `A_f` (`d + 1` entries each).
+    rows: Vec<i64>,
+    vertices: Vec<RatioVertex>,
+}
+
+/// One vertex of [`RatioRoute`].
+#[derive(Clone, Debug)]
+struct RatioVertex {
+    /// `F_i`.
+    facets: Vec<usize>,
+    /// The facets not in `F_i`.
+    others: Vec<usize>,
+    /// Per simplex `S`: `K_S > 0` and `F_i ∖ S`.
+    simplices: Vec<(u128, Vec<usize>)>,
+}
+
+/// `Π_{f ∈ fs} ell[f]` for slacks below `2^16`: in `u64` while it cannot overflow, then
+/// in `u128`; `None` on overflow.
+fn slack_product(ell: &[u64], fs: &[usize]) -> Option<u128> {
+    let mut wide: u128 = 1;
+    let mut small: u64 = 1;
+    for &f in fs {
+        if small < 1 << 48 {
+            small *= ell[f];
+        } else {
+            wide = wide.checked_mul(u128::from(small))?;
+            small = ell[f];
+        }
+    }
+    wide.checked_mul(u128::from(small))
+}
+
+impl RatioRoute {
+    /// The route's data from the `i128` closed form, or `None` when it does not apply.
+    fn new(t: &IntTerms<i128>) -> Option<RatioRoute> {
+        if !t.rays.is_empty()
+            || t.vertices.is_empty()
+            || t.dim > RATIO_MAX_DIM
+            || t.a.len() > RATIO_MAX_FACETS
+            || t.vertices.len() > RATIO_MAX_VERTICES
+        {
+            return None;
+        }
+        let mut rows = Vec::with_capacity(t.a.len() * (t.dim + 1));
+        for (a, b) in t.a.iter().zip(&t.b) {
+            rows.push(i64::try_from(*b).ok()?);
+            for x in a {
+                rows.push(i64::try_from(*x).ok()?);
+            }
+        }
+        let vertices = t
+            .vertices
+            .iter()
+            .map(|g| {
+                Some(RatioVertex {
+                    facets: g.facets.clone(),
+                    others: g.others.clone(),
+                    simplices: g
+                        .simplices
+                        .iter()
+                        .map(|s| {
+                            let k = u128::try_from(s.coef).ok().filter(|&k| k > 0)?;
+                            Some((k, s.outside.clone()))
+                        })
+                        .collect::<Option<_>>()?,
+                })
+            })
+            .collect::<Option<_>>()?;
+        Some(RatioRoute {
+            dim: t.dim,
+            rows,
+            vertices,
+        })
+    }
+
+    /// The coordinates at `x` in lowest terms, in vertex order; `None` unless `x` is
+    /// interior, its slacks are below [`SLACK_LIMIT`] and every `M_i` and `Σ M` fit in
+    /// `u128`.
+    fn eval<Q: ExactScalar>(&self, x: &[Q]) -> Option<Vec<Ratio128>> {
+        let d = self.dim;
+        if x.len() != d {
+            return None;
+        }
+        // x = X / q, q the least common denominator
+        let mut parts = [(0i128, 1i128); RATIO_MAX_DIM];
+        let mut q: i128 = 1;
+        for (slot, xk) in parts.iter_mut().zip(x) {
+            let (n, dn) = xk.to_i128_ratio()?;
+            if dn != q {
+                let g = crate::scalar::gcd_u128(q.unsigned_abs(), dn.unsigned_abs()) as i128;
+                q = q.checked_mul(dn / g)?;
+            }
+            *slot = (n, dn);
+        }
+        let mut big_x = [0i128; RATIO_MAX_DIM];
+        for (xk, &(n, dn)) in big_x.iter_mut().zip(&parts[..d]) {
+            *xk = if dn == q { n } else { n.checked_mul(q / dn)? };
+        }
+        // the slacks L_f = q B_f − A_f·X, each factored
+        let m = self.rows.len() / (d + 1);
+        let table = factor_table();
+        let mut ell = [0u64; RATIO_MAX_FACETS];
+        let mut factors = [[(0u16, 0u8); MAX_SLACK_PRIMES]; RATIO_MAX_FACETS];
+        let mut primes = [0u16; MAX_POINT_PRIMES];
+        let mut seen = [0u16; PRIME_SLOTS];
+        let mut np = 0;
+        for (f, row) in self.rows.chunks_exact(d + 1).enumerate() {
+            let mut s = q.checked_mul(i128::from(row[0]))?;
+            for (a, xk) in row[1..].iter().zip(&big_x[..d]) {
+                s = s.checked_sub(i128::from(*a).checked_mul(*xk)?)?;
+            }
+            if s <= 0 || s >= i128::from(SLACK_LIMIT) {
+                return None;
+            }
+            ell[f] = s as u64;
+            let mut n = s as usize;
+            let mut len = 0;
+            while n > 1 {
+                let e = table[n];
+                let p = (e & 0xffff) as u16;
+                n = (e >> 16) as usize;
+                if len > 0 && factors[f][len - 1].0 == p {
+                    factors[f][len - 1].1 += 1;
+                } else {
+                    factors[f][len] = (p, 1);
+                    len += 1;
+                    // a small open-addressing set of the primes seen (0 marks a free slot)
+                    let mut h = (usize::from(p).wrapping_mul(0x9e37) >> 4) % PRIME_SLOTS;
+                    loop {
+                        if seen[h] == p {
+                            break;
+                        }
+                        if seen[h] == 0 {
+                            if np == MAX_POINT_PRIMES {
+                                return None;
+                            }
+                            seen[h] = p;
+                            primes[np] = p;
+                            np += 1;
+                            break;
+                        }
+                        h = (h + 1) % PRIME_SLOTS;
+                    }
+                }
+            }
+        }
+        // N_i, M_i = N_i C_i and S = Σ M
+        let nv = self.vertices.len();
+        let mut ns = [0u128; RATIO_MAX_VERTICES];
+        let mut ms = [0u128; RATIO_MAX_VERTICES];
+        let mut total: u128 = 0;
+        for (i, v) in self.vertices.iter().enumerate() {
+            let mut ni: u128 = 0;
+            for (k, outside) in &v.simplices {
+                let t = if outside.is_empty() {
+                    *k
+                } else {
+                    k.checked_mul(slack_product(&ell, outside)?)?
+                };
+                ni = ni.checked_add(t)?;
+            }
+            let mi = ni.checked_mul(slack_product(&ell, &v.others)?)?;
+            total = total.checked_add(mi)?;
+            ns[i] = ni;
+            ms[i] = mi;
+        }
+        // the primes of the slacks that divide S: p, v_p(S), v_p(Δ) and v_p(L_f) per facet
+        let mut shared = [(0u128, 0u32, 0u32); MAX_SHARED_PRIMES];
+        let mut vals = [[0u8; RATIO_MAX_FACETS]; MAX_SHARED_PRIMES];
+        let mut nsh = 0;
+        for &p in &primes[..np] {
+            let vs = valuation(total, u64::from(p));
+            if vs > 0 {
+                if nsh == MAX_SHARED_PRIMES {
+                    return None;
+                }
+                let mut vd = 0;
+                for (f, slot) in vals[nsh][..m].iter_mut().enumerate() {
+                    let e = factors[f].iter().find(|e| e.0 == p).map_or(0, |e| e.1);
+                    *slot = e;
+                    vd += u32::from(e);
+                }
+                shared[nsh] = (u128::from(p), vs, vd);
+                nsh += 1;
+            }
+        }
+        let mut out = Vec::with_capacity(nv);
+        for (v, (&ni, &mi)) in self.vertices.iter().zip(ns.iter().zip(&ms[..nv])) {
+            // g = gcd(C_i, S) from the valuations
+            let mut g: u128 = 1;
+            for (&(p, vs, vd), val) in shared[..nsh].iter().zip(&vals) {
+                let at: u32 = v.facets.iter().map(|&f| u32::from(val[f])).sum();
+                for _ in 0..(vd - at).min(vs) {
+                    g *= p;
+                }
+            }
+            let (mut numer, mut denom) = if g == 1 {
+                (mi, total)
+            } else {
+                (mi / g, total / g)
+            };
+            if ni != 1 {
+                // gcd(N_i, S / g), N_i | numer
+                let h = crate::scalar::gcd_u128(ni, denom % ni);
+                if h != 1 {
+                    numer /= h;
+                    denom /= h;
+                }
+            }
+            out.push(Ratio128 { numer, denom });
+        }
+        Some(out)
+    }
+}
+
+impl<Q: ExactScalar> Wachspress<Q> {
+    /// The Wachspress coordinates `b_i(x)` (eq. (3)) in lowest terms as fractions of
+    /// machine integers, in the polytope's vertex order, for the common case of the exact
+    /// batch: a bounded polytope with small integer data (at most 64 facets and 256
+    /// vertices) and `x` strictly inside with integer slacks `q b_f − a_f·X` below `2^16`
+    /// (`x = X / q`); `None` when that does not hold or a `u128` would overflow (then
+    /// [`Wachspress::coordinates`] evaluates the point). Where it returns, the numbers
+    /// are those of [`Wachspress::coordinates`], without building a rational: each
+    /// coordinate is `M_i / Σ M` in `u128`, reduced through the factored slacks (see
+    /// `RatioRoute` in `src/wachspress_int.rs`), with no 128-bit gcd.
+    ///
+    /// ```
+    /// use polardual::{Polytope, Rational, Scalar};
+    /// let q = |a: i64, b: i64| Rational::from_ratio(a, b);
+    /// // the square [-1, 1]²: b_v(x) = (1 + v_1 x_1)(1 + v_2 x_2) / 4
+    /// let sq: Vec<Vec<Rational>> = [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+    ///     .iter()
+    ///     .map(|v| v.iter().map(|&c| Rational::from_i64(c)).collect())
+    ///     .collect();
+    /// let w = Polytope::from_vertices(&sq).unwrap().wachspress();
+    /// let x = [q(1, 2), q(0, 1)];
+    /// let b = w.coordinates_ratios(&x).unwrap();
+    /// assert_eq!((b[1].numer, b[1].denom), (3, 8)); // (1 + 1/2)(1 + 0) / 4
+    /// let exact: Vec<Rational> = b.iter().map(|r| r.to_exact()).collect();
+    /// assert_eq!(exact, w.at(&x).unwrap().coordinates);
+    /// ```
+    pub fn coordinates_ratios(&self, x: &[Q]) -> Option<Vec<Ratio128>> {
+        self.int.as_ref()?.ratios.as_ref()?.eval(x)
+    }
 }

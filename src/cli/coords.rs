@@ -8,6 +8,7 @@ use polardual::io::interval;
 use polardual::io::points::RawRow;
 use polardual::io::report::{self, CoordsFormat};
 use polardual::io::{InputOrder, Parsed, PointReader, PointsError};
+use polardual::wachspress::Ratio128;
 use polardual::{Interval, Rational};
 use std::io::{BufWriter, IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -126,6 +127,27 @@ pub(crate) fn coords(a: &CoordsArgs) -> ExitCode {
             },
             &|x| eval.coordinates_f64(x, &a.opts),
         )
+    } else if !a.json && !a.opts.gradient && !with_rays {
+        // text: interior points straight from machine integers when they fit
+        // (`Wachspress::coordinates_ratios`), every other point as below (the same text)
+        coords_run(
+            a,
+            &parsed,
+            &order,
+            &report::coords_header::<Rational>(f, parsed.dim, &order),
+            &|x, c: &ExactText| match c {
+                ExactText::Ratios(r) => {
+                    report::coords_ratio_entry(&order.by_vertex(r, &Ratio128::ZERO))
+                }
+                ExactText::Full(c) => {
+                    report::coords_entry(f, x, c.location, &order.report(c), with_rays)
+                }
+            },
+            &|x| match eval.coordinates_ratios(x) {
+                Some(r) => Ok(ExactText::Ratios(r)),
+                None => eval.coordinates(x, &a.opts).map(ExactText::Full),
+            },
+        )
     } else {
         coords_run(
             a,
@@ -138,6 +160,13 @@ pub(crate) fn coords(a: &CoordsArgs) -> ExitCode {
             &|x| eval.coordinates(x, &a.opts),
         )
     }
+}
+
+/// An exact point of `coords` in text form: coordinates of machine integers (interior,
+/// small data) or the full result.
+enum ExactText {
+    Ratios(Vec<Ratio128>),
+    Full(Coordinates<Rational>),
 }
 
 /// The points of `coords`, one at a time (streamed for `--points`): `header` before the

@@ -3,6 +3,7 @@
 //! reads back to the same `f64`.
 
 use crate::scalar::{ExactScalar, Rational, Scalar};
+use crate::wachspress::Ratio128;
 use serde_json::Value;
 
 /// How a number is printed: exact values as `"p/q"` strings, `f64` as JSON numbers.
@@ -32,20 +33,15 @@ impl Print for Rational {
         q.clone()
     }
     /// As [`Print::text`]; numerator and denominator that fit in `u128` are printed by
-    /// `itoa`, larger ones (malachite) by a schoolbook conversion on the stack
+    /// [`write_u128`], larger ones (malachite) by a schoolbook conversion on the stack
     /// (`write_natural` in this module), without building the backend's decimal string.
     fn write_text(&self, out: &mut String) {
         match self.to_u128_parts() {
             Some((negative, n, d)) => {
-                let mut buf = itoa::Buffer::new();
                 if negative {
                     out.push('-');
                 }
-                out.push_str(buf.format(n));
-                if d != 1 {
-                    out.push('/');
-                    out.push_str(buf.format(d));
-                }
+                write_ratio_parts(out, n, d);
             }
             None => write_big(self, out),
         }
@@ -87,17 +83,14 @@ const MAX_WORDS: usize = 64;
 
 /// `10^19`, the largest power of ten below `2^64`; its top bit is set (`10^19 > 2^63`), as
 /// [`div_2by1`] needs.
-#[cfg(feature = "malachite")]
 const TEN19: u64 = 10_000_000_000_000_000_000;
 
 /// `⌊(2^128 − 1) / 10^19⌋ − 2^64`, the reciprocal of [`TEN19`] for [`div_2by1`].
-#[cfg(feature = "malachite")]
 const TEN19_INV: u64 = (u128::MAX / TEN19 as u128 - (1u128 << 64)) as u64;
 
 /// `(hi·2^64 + lo) / 10^19` and the remainder, for `hi < 10^19`: the two-by-one division
 /// by a precomputed reciprocal of Möller and Granlund ("Improved division by invariant
 /// integers", 2011, algorithm 4), two multiplications instead of a 128-bit division.
-#[cfg(feature = "malachite")]
 fn div_2by1(hi: u64, lo: u64) -> (u64, u64) {
     let p = u128::from(TEN19_INV) * u128::from(hi) + ((u128::from(hi) << 64) | u128::from(lo));
     let mut q = ((p >> 64) as u64).wrapping_add(1);
@@ -111,6 +104,58 @@ fn div_2by1(hi: u64, lo: u64) -> (u64, u64) {
         r -= TEN19;
     }
     (q, r)
+}
+
+/// The decimal digits of `n` appended to `out`: by `itoa` below `2^64`, else as two or
+/// three base-`10^19` digits by [`div_2by1`] (`itoa`'s own `u128` conversion divides by
+/// `10^19` with a 128-bit division).
+pub fn write_u128(out: &mut String, n: u128) {
+    let mut buf = itoa::Buffer::new();
+    let (hi, lo) = ((n >> 64) as u64, n as u64);
+    if hi == 0 {
+        out.push_str(buf.format(lo));
+        return;
+    }
+    // n = (t1 2^64 + t0) 10^19 + r0 with t1 = ⌊hi / 10^19⌋ ≤ 1
+    let (t1, r1) = div_2by1(0, hi);
+    let (t0, r0) = div_2by1(r1, lo);
+    let pad = |out: &mut String, buf: &mut itoa::Buffer, r: u64| {
+        let s = buf.format(r);
+        out.push_str(&"0000000000000000000"[s.len()..]);
+        out.push_str(s);
+    };
+    if t1 == 0 {
+        out.push_str(buf.format(t0));
+    } else {
+        // t1 2^64 + t0 = u 10^19 + r, u < 10^19
+        let (u, r) = div_2by1(t1, t0);
+        out.push_str(buf.format(u));
+        pad(out, &mut buf, r);
+    }
+    pad(out, &mut buf, r0);
+}
+
+/// `n/d` (`n` when `d = 1`), each by [`write_u128`], appended to `out`: the text of a
+/// non-negative exact value in lowest terms.
+pub fn write_ratio_parts(out: &mut String, n: u128, d: u128) {
+    write_u128(out, n);
+    if d != 1 {
+        out.push('/');
+        write_u128(out, d);
+    }
+}
+
+/// The text forms of coordinates of machine integers ([`Ratio128`], in lowest terms, as
+/// [`Wachspress::coordinates_ratios`](crate::wachspress::Wachspress::coordinates_ratios)
+/// gives them), joined by `sep`, appended to `out`: the same text as [`write_text_vec`]
+/// of the same values as [`Rational`]s.
+pub fn write_ratio_vec(out: &mut String, v: &[Ratio128], sep: &str) {
+    for (i, x) in v.iter().enumerate() {
+        if i > 0 {
+            out.push_str(sep);
+        }
+        write_ratio_parts(out, x.numer, x.denom);
+    }
 }
 
 /// The decimal digits of `n` appended to `out`, `false` (and nothing appended) when `n`

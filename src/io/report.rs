@@ -6,6 +6,7 @@
 //! Every function returns the text to print; none writes anything itself.
 
 use super::points::{InputOrder, Reported};
+use super::print::write_ratio_vec;
 use super::print::{json_exact_vec, json_mat, json_vec, text_vec, write_text_vec, Print};
 use super::Kind;
 use crate::cone::{Cone, VectorCoordinates};
@@ -13,6 +14,7 @@ use crate::coordinates::Location;
 use crate::dual::PolarDual;
 use crate::polytope::{Generator, Polytope};
 use crate::scalar::Rational;
+use crate::wachspress::Ratio128;
 use serde_json::Value;
 
 /// `hull --out json`: [`super::write_json`] pretty-printed, with a final newline.
@@ -242,6 +244,20 @@ pub fn coords_entry<T: Print>(
         s.push('\n');
         s
     }
+}
+
+/// [`coords_entry`] in text form without rays and gradients for an interior point whose
+/// coordinates are fractions of machine integers ([`Ratio128`], reported in input order,
+/// from [`Wachspress::coordinates_ratios`](crate::wachspress::Wachspress::coordinates_ratios)):
+/// the same line, without building a rational.
+pub fn coords_ratio_entry(coordinates: &[Ratio128]) -> String {
+    // about 40 characters per coordinate of small-integer 3D data: one allocation
+    let mut s = String::with_capacity(16 + 48 * coordinates.len());
+    s.push_str(Location::Interior.name());
+    s.push(' ');
+    write_ratio_vec(&mut s, coordinates, " ");
+    s.push('\n');
+    s
 }
 
 /// The end of a complete `coords` output: JSON closes `points` and the document.
