@@ -153,3 +153,58 @@ fn rational_text_large_is_the_backends_string() {
         .collect();
     assert_eq!(line, expected);
 }
+
+/// `write_u128` and the exact printer of `Rational` against Rust's `Display` of `u128`
+/// and malachite's decimal string (the independent routes), around every boundary of the
+/// base-`10^19` split (`2^64`, `10^19 · 2^64`, `10^38`, `u128::MAX`) and on random values
+/// of every bit length.
+#[test]
+fn u128_and_rational_text_are_the_decimal_strings() {
+    use polardual::io::print::{write_ratio_vec, write_u128};
+    use polardual::wachspress::Ratio128;
+    use polardual::{ExactScalar, Rational, Scalar};
+    let ten19: u128 = 10_000_000_000_000_000_000;
+    let mut ns: Vec<u128> = vec![
+        0,
+        1,
+        9,
+        10,
+        u128::from(u64::MAX),
+        1 << 64,
+        (1 << 64) + 1,
+        ten19 - 1,
+        ten19,
+        ten19 + 1,
+        ten19 * ten19 - 1,
+        ten19 * ten19,
+        ten19 * (1 << 64) - 1,
+        ten19 * (1 << 64),
+        u128::MAX - 1,
+        u128::MAX,
+    ];
+    let mut s: u64 = 7;
+    for k in 0..20_000u32 {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let t = s.wrapping_mul(0x9e3779b97f4a7c15);
+        ns.push(((u128::from(s) << 64) | u128::from(t)) >> (k % 128));
+    }
+    for &n in &ns {
+        let mut out = String::new();
+        write_u128(&mut out, n);
+        assert_eq!(out, n.to_string());
+    }
+    // p/q in lowest terms printed from machine integers and from the rational
+    for w in ns.windows(2) {
+        let (n, d) = (w[0] / 3, w[1].max(1));
+        let q = Ratio128 { numer: n, denom: d }.to_exact::<Rational>();
+        let (_, n, d) = q.to_u128_parts().unwrap();
+        let mut out = String::new();
+        write_ratio_vec(&mut out, &[Ratio128 { numer: n, denom: d }], " ");
+        assert_eq!(out, q.to_exact_string());
+        let mut text = String::new();
+        q.write_text(&mut text);
+        assert_eq!(text, q.to_exact_string());
+    }
+}

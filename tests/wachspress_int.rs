@@ -87,6 +87,9 @@ fn routes_agree(p: &Polytope<Rational>, x: &[Rational]) -> Vec<Option<ExactRoute
             let fast = w.coordinates_route(x, o);
             let generic = w.coordinates_generic(x, o);
             let route = fast.as_ref().ok().map(|(_, r)| *r);
+            if !o.gradient {
+                ratios_agree(&w, x, generic.as_ref().ok());
+            }
             assert_eq!(
                 fast.map(|(c, _)| c),
                 generic,
@@ -95,6 +98,23 @@ fn routes_agree(p: &Polytope<Rational>, x: &[Rational]) -> Vec<Option<ExactRoute
             route
         })
         .collect()
+}
+
+/// `Wachspress::coordinates_ratios` at `x`, when it returns, gives the generic route's
+/// coordinates (`generic`, without gradients); it returns only at interior points.
+fn ratios_agree(
+    w: &polardual::wachspress::Wachspress<Rational>,
+    x: &[Rational],
+    generic: Option<&polardual::wachspress::Coordinates<Rational>>,
+) -> bool {
+    let Some(ratios) = w.coordinates_ratios(x) else {
+        return false;
+    };
+    let c = generic.expect("coordinates_ratios returned where the generic route failed");
+    assert_eq!(c.location, Location::Interior, "{x:?}");
+    let exact: Vec<Rational> = ratios.iter().map(|q| q.to_exact()).collect();
+    assert_eq!(exact, c.coordinates, "coordinates_ratios differs at {x:?}");
+    true
 }
 
 /// A point outside: `c + 3 (v_0 − c)` plus a small rational offset.
@@ -470,4 +490,138 @@ fn zero_weight_outside() {
         .iter()
         .any(|g| *g != Rational::zero()));
     routes_agree(&p, &x);
+}
+
+/// The cube `[-1, 1]^3`, the octahedron `conv(±e_k)` and the truncated octahedron (the
+/// permutations of `(0, ±1, ±2)`), as `benches/filter/gen3d.py` writes them.
+fn small_3d() -> Vec<(&'static str, Polytope<Rational>)> {
+    let cube: Vec<Vec<i64>> = (0..8)
+        .map(|k| {
+            (0..3)
+                .map(|j| if k >> j & 1 == 1 { 1 } else { -1 })
+                .collect()
+        })
+        .collect();
+    let octa: Vec<Vec<i64>> = (0..6)
+        .map(|k| {
+            (0..3)
+                .map(|j| {
+                    if j == k / 2 {
+                        1 - 2 * (k as i64 % 2)
+                    } else {
+                        0
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let mut trunc = Vec::new();
+    for perm in [
+        [0, 1, 2],
+        [0, 2, 1],
+        [1, 0, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [2, 1, 0],
+    ] {
+        for (a, b) in [(1, 2), (1, -2), (-1, 2), (-1, -2)] {
+            let vals = [0, a, b];
+            trunc.push((0..3).map(|j| vals[perm[j]]).collect::<Vec<i64>>());
+        }
+    }
+    let poly = |vs: Vec<Vec<i64>>| {
+        let rows: Vec<Vec<Rational>> = vs
+            .iter()
+            .map(|v| v.iter().map(|&c| r(c, 1)).collect())
+            .collect();
+        Polytope::from_vertices(&rows).unwrap()
+    };
+    vec![
+        ("cube", poly(cube)),
+        ("octahedron", poly(octa)),
+        ("truncated octahedron", poly(trunc)),
+    ]
+}
+
+/// The machine-integer route against the generic route at 300 points `p/64` of each
+/// small 3D polytope (a walk through a box around it: interior points, where it
+/// must return, and boundary and exterior points, where it must decline), and the cube's
+/// trilinear closed form `b_v(x) = Π_k (1 + v_k x_k) / 8` (MATH.md) by hand.
+#[test]
+fn ratios_route_on_small_3d_polytopes() {
+    for ((name, p), radius) in small_3d().into_iter().zip([96i64, 64, 192]) {
+        let w = p.wachspress();
+        let (mut inside, mut declined) = (0, 0);
+        for k in 0..300i64 {
+            // a deterministic walk over the lattice (1/64) Z^3 in a box 1.5, 1 and 1.5 times
+            // the polytope's
+            let x: Vec<Rational> = (0..3)
+                .map(|j| {
+                    r(
+                        (k * [37, 91, 53][j] + 11 * j as i64) % (2 * radius + 1) - radius,
+                        64,
+                    )
+                })
+                .collect();
+            let generic = w.coordinates_generic(&x, &Options::default()).ok();
+            let interior = generic
+                .as_ref()
+                .is_some_and(|c| c.location == Location::Interior);
+            if ratios_agree(&w, &x, generic.as_ref()) {
+                inside += 1;
+            } else {
+                assert!(!interior, "{name}: declined at the interior point {x:?}");
+                declined += 1;
+            }
+        }
+        assert!(
+            inside > 20 && declined > 20,
+            "{name}: {inside} / {declined}"
+        );
+    }
+    let (_, cube) = &small_3d()[0];
+    let x = [r(1, 2), r(-1, 4), r(3, 64)];
+    let b = cube.wachspress().coordinates_ratios(&x).unwrap();
+    for (v, bv) in cube.vertices().iter().zip(&b) {
+        let expect = v
+            .iter()
+            .zip(&x)
+            .fold(r(1, 8), |acc, (vk, xk)| acc.mul(&r(1, 1).add(&vk.mul(xk))));
+        assert_eq!(bv.to_exact::<Rational>(), expect);
+    }
+    // vertex (1, -1, 1): (3/2)(5/4)(67/64)/8 = 1005/4096, numerator and denominator as
+    // integers in lowest terms
+    let i = cube
+        .vertices()
+        .iter()
+        .position(|v| *v == [r(1, 1), r(-1, 1), r(1, 1)])
+        .unwrap();
+    assert_eq!((b[i].numer, b[i].denom), (1005, 4096));
+}
+
+/// Where the machine-integer route declines: slacks of `2^16` or more (a point `p/2^20`),
+/// and a polytope with rays; the coordinates are then the other routes' (checked by
+/// `routes_agree` everywhere above).
+#[test]
+fn ratios_route_declines_beyond_its_words() {
+    let (_, cube) = &small_3d()[0];
+    let w = cube.wachspress();
+    // slacks 2^20 ± X: beyond the factor table
+    assert!(w
+        .coordinates_ratios(&[r(1, 1 << 20), r(0, 1), r(0, 1)])
+        .is_none());
+    // 2^15 ± X stays below 2^16
+    assert!(w
+        .coordinates_ratios(&[r(1, 1 << 15), r(0, 1), r(0, 1)])
+        .is_some());
+    let quadrant = Polytope::from_generators(&[
+        Generator::Point(vec![r(0, 1), r(0, 1)]),
+        Generator::Ray(vec![r(1, 1), r(0, 1)]),
+        Generator::Ray(vec![r(0, 1), r(1, 1)]),
+    ])
+    .unwrap();
+    assert!(quadrant
+        .wachspress()
+        .coordinates_ratios(&[r(1, 2), r(1, 3)])
+        .is_none());
 }
