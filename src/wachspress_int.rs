@@ -794,7 +794,7 @@ impl Ratio128 {
 }
 
 /// The most facets, vertices and the largest dimension [`Wachspress::coordinates_ratios`]
-/// takes (its per-point data lives on the stack).
+/// takes (its per-point data but the result lives on the stack).
 const RATIO_MAX_FACETS: usize = 64;
 const RATIO_MAX_VERTICES: usize = 256;
 const RATIO_MAX_DIM: usize = 16;
@@ -849,11 +849,15 @@ fn inverse_mod_2_128(p: u64) -> u128 {
 /// The exponent of the prime `p` in `s > 0`. For odd `p`, `t = s · p⁻¹ mod 2^128` is
 /// `s / p` when `p | s`, and otherwise `t · p` overflows (it is `≡ s`, so without overflow
 /// it would equal `s`): one multiplication per test, no division.
-fn valuation(mut s: u128, p: u64) -> u32 {
+/// Also returns `p⁻¹ mod 2^128` (1 for `p = 2`); for odd `p < 2^12` from a table.
+fn valuation(mut s: u128, p: u16) -> (u32, u128) {
     if p == 2 {
-        return s.trailing_zeros();
+        return (s.trailing_zeros(), 1);
     }
-    let inv = inverse_mod_2_128(p);
+    let inv = inverse_table()
+        .get(usize::from(p) >> 1)
+        .copied()
+        .unwrap_or_else(|| inverse_mod_2_128(u64::from(p)));
     let mut v = 0;
     loop {
         let t = s.wrapping_mul(inv);
@@ -862,9 +866,20 @@ fn valuation(mut s: u128, p: u64) -> u32 {
                 s = t;
                 v += 1;
             }
-            _ => return v,
+            _ => return (v, inv),
         }
     }
+}
+
+/// `n⁻¹ mod 2^128` for the odd `n < 2^12`, at index `n >> 1` (32 KiB, built on first
+/// use).
+fn inverse_table() -> &'static [u128] {
+    static TABLE: std::sync::OnceLock<Vec<u128>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        (0..1u64 << 11)
+            .map(|i| inverse_mod_2_128(2 * i + 1))
+            .collect()
+    })
 }
 
 /// The data of [`Wachspress::coordinates_ratios`]: a bounded polytope (no rays) with at
@@ -1032,11 +1047,10 @@ impl RatioRoute {
             }
         }
         // N_i, M_i = N_i C_i and S = Σ M
-        let nv = self.vertices.len();
-        let mut ns = [0u128; RATIO_MAX_VERTICES];
-        let mut ms = [0u128; RATIO_MAX_VERTICES];
+        // N_i and M_i = N_i C_i (kept in `out` until reduced) and S = Σ M
+        let mut out = Vec::with_capacity(self.vertices.len());
         let mut total: u128 = 0;
-        for (i, v) in self.vertices.iter().enumerate() {
+        for v in &self.vertices {
             let mut ni: u128 = 0;
             for (k, outside) in &v.simplices {
                 let t = if outside.is_empty() {
@@ -1048,15 +1062,18 @@ impl RatioRoute {
             }
             let mi = ni.checked_mul(slack_product(&ell, &v.others)?)?;
             total = total.checked_add(mi)?;
-            ns[i] = ni;
-            ms[i] = mi;
+            out.push(Ratio128 {
+                numer: mi,
+                denom: ni,
+            });
         }
-        // the primes of the slacks that divide S: p, v_p(S), v_p(Δ) and v_p(L_f) per facet
-        let mut shared = [(0u128, 0u32, 0u32); MAX_SHARED_PRIMES];
+        // the primes of the slacks that divide S: p, p⁻¹ mod 2^128 (1 for p = 2), v_p(S),
+        // v_p(Δ) and v_p(L_f) per facet
+        let mut shared = [(0u16, 0u128, 0u32, 0u32); MAX_SHARED_PRIMES];
         let mut vals = [[0u8; RATIO_MAX_FACETS]; MAX_SHARED_PRIMES];
         let mut nsh = 0;
         for &p in &primes[..np] {
-            let vs = valuation(total, u64::from(p));
+            let (vs, inv) = valuation(total, p);
             if vs > 0 {
                 if nsh == MAX_SHARED_PRIMES {
                     return None;
@@ -1067,25 +1084,29 @@ impl RatioRoute {
                     *slot = e;
                     vd += u32::from(e);
                 }
-                shared[nsh] = (u128::from(p), vs, vd);
+                shared[nsh] = (p, inv, vs, vd);
                 nsh += 1;
             }
         }
-        let mut out = Vec::with_capacity(nv);
-        for (v, (&ni, &mi)) in self.vertices.iter().zip(ns.iter().zip(&ms[..nv])) {
-            // g = gcd(C_i, S) from the valuations
-            let mut g: u128 = 1;
-            for (&(p, vs, vd), val) in shared[..nsh].iter().zip(&vals) {
+        for (v, r) in self.vertices.iter().zip(out.iter_mut()) {
+            let (mi, ni) = (r.numer, r.denom);
+            // g = gcd(C_i, S) = 2^t o from the valuations; dividing by it is a shift and a
+            // multiplication by o⁻¹ mod 2^128 (exact: g divides both)
+            let mut t = 0;
+            let mut o_inv: u128 = 1;
+            for (&(p, inv, vs, vd), val) in shared[..nsh].iter().zip(&vals) {
                 let at: u32 = v.facets.iter().map(|&f| u32::from(val[f])).sum();
-                for _ in 0..(vd - at).min(vs) {
-                    g *= p;
+                let k = (vd - at).min(vs);
+                if p == 2 {
+                    t = k;
+                } else {
+                    for _ in 0..k {
+                        o_inv = o_inv.wrapping_mul(inv);
+                    }
                 }
             }
-            let (mut numer, mut denom) = if g == 1 {
-                (mi, total)
-            } else {
-                (mi / g, total / g)
-            };
+            let mut numer = (mi >> t).wrapping_mul(o_inv);
+            let mut denom = (total >> t).wrapping_mul(o_inv);
             if ni != 1 {
                 // gcd(N_i, S / g), N_i | numer
                 let h = crate::scalar::gcd_u128(ni, denom % ni);
@@ -1094,7 +1115,7 @@ impl RatioRoute {
                     denom /= h;
                 }
             }
-            out.push(Ratio128 { numer, denom });
+            *r = Ratio128 { numer, denom };
         }
         Some(out)
     }
