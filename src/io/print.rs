@@ -119,20 +119,48 @@ pub fn write_u128(out: &mut String, n: u128) {
     // n = (t1 2^64 + t0) 10^19 + r0 with t1 = ⌊hi / 10^19⌋ ≤ 1
     let (t1, r1) = div_2by1(0, hi);
     let (t0, r0) = div_2by1(r1, lo);
-    let pad = |out: &mut String, buf: &mut itoa::Buffer, r: u64| {
-        let s = buf.format(r);
-        out.push_str(&"0000000000000000000"[s.len()..]);
-        out.push_str(s);
-    };
     if t1 == 0 {
         out.push_str(buf.format(t0));
     } else {
         // t1 2^64 + t0 = u 10^19 + r, u < 10^19
         let (u, r) = div_2by1(t1, t0);
         out.push_str(buf.format(u));
-        pad(out, &mut buf, r);
+        push_19_digits(out, r);
     }
-    pad(out, &mut buf, r0);
+    push_19_digits(out, r0);
+}
+
+/// The decimal digits `00`, `01`, …, `99`.
+const DIGIT_PAIRS: &[u8; 200] = b"0001020304050607080910111213141516171819\
+2021222324252627282930313233343536373839\
+4041424344454647484950515253545556575859\
+6061626364656667686970717273747576777879\
+8081828384858687888990919293949596979899";
+
+/// `r < 10^19` as exactly 19 decimal digits (with leading zeros), appended to `out`: the
+/// lower base-`10^19` digits of [`write_u128`], by pairs of digits (divisions by
+/// constants only).
+fn push_19_digits(out: &mut String, r: u64) {
+    let mut buf = [b'0'; 19];
+    // r = a 10^16 + b 10^8 + c, a < 1000, b, c < 10^8
+    let a = (r / 10_000_000_000_000_000) as u32;
+    let rest = r % 10_000_000_000_000_000;
+    let (b, c) = ((rest / 100_000_000) as u32, (rest % 100_000_000) as u32);
+    let pair = |buf: &mut [u8; 19], at: usize, v: u32| {
+        let k = 2 * v as usize;
+        buf[at] = DIGIT_PAIRS[k];
+        buf[at + 1] = DIGIT_PAIRS[k + 1];
+    };
+    buf[0] = b'0' + (a / 100) as u8;
+    pair(&mut buf, 1, a % 100);
+    for (at, v) in [(3, b), (11, c)] {
+        let (hi, lo) = (v / 10_000, v % 10_000);
+        pair(&mut buf, at, hi / 100);
+        pair(&mut buf, at + 2, hi % 100);
+        pair(&mut buf, at + 4, lo / 100);
+        pair(&mut buf, at + 6, lo % 100);
+    }
+    out.push_str(std::str::from_utf8(&buf).expect("ASCII digits"));
 }
 
 /// `n/d` (`n` when `d = 1`), each by [`write_u128`], appended to `out`: the text of a
