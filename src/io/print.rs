@@ -107,8 +107,8 @@ fn div_2by1(hi: u64, lo: u64) -> (u64, u64) {
 }
 
 /// The decimal digits of `n` appended to `out`: by `itoa` below `2^64`, else as two or
-/// three base-`10^19` digits by [`div_2by1`] (`itoa`'s own `u128` conversion divides by
-/// `10^19` with a 128-bit division).
+/// three base-`10^19` digits, each split off by a two-by-one division by a reciprocal
+/// (`itoa`'s own `u128` conversion divides by `10^19` with a 128-bit division).
 pub fn write_u128(out: &mut String, n: u128) {
     let mut buf = itoa::Buffer::new();
     let (hi, lo) = ((n >> 64) as u64, n as u64);
