@@ -49,7 +49,7 @@ use crate::linalg::{cofactor_vector_int, det_int, dot, rank, rank_int_of};
 use crate::polytope::triangulation::{pulling_triangulation_within, Pull, PullingCounter};
 use crate::polytope::{EdgeEnd, Inequality, Polytope, PolytopeError, RowRole};
 use crate::progress::Progress;
-use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Scalar};
+use crate::scalar::{primitive_integer_vector, ExactInt, ExactScalar, Interval, Scalar};
 use std::cmp::Ordering;
 use std::collections::HashMap;
 
@@ -1119,6 +1119,570 @@ pub fn polar_dual_with<Q: ExactScalar>(
         ray_weights,
         volume,
     })
+}
+
+/// The largest dimension that [`DualPlan`] evaluates: its determinants are expanded over
+/// column subsets (`2^(d+1)` minors per simplex), which is cheap up to here.
+pub const MAX_PLAN_DIM: usize = 12;
+
+/// One simplex of a [`DualPlan`]: its labels (dual vertices `p_f` by facet index `f`, the
+/// origin by `#facets(P)`) and the signs decided exactly once, at the reference point.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct PlanSimplex {
+    labels: Vec<usize>,
+    /// The generalized cross product of the simplex points the cofactors give points
+    /// inward (so it is negated to be the outward area vector); for a `d`-simplex of the
+    /// whole dual, the determinant is negative.
+    flip_area: bool,
+    /// The cofactor `C_0` (`det(q_0, …, q_{d−1})` up to a positive factor) is negative, so
+    /// the pyramid weight is `−C_0 / den` (vertex facets only).
+    flip_weight: bool,
+}
+
+/// The per-polytope plan of the polar dual's evaluation in any [`crate::Field`]: the
+/// combinatorics of `d[P − x]` read off `P`'s face lattice, the pulling triangulations of
+/// its facets and of the whole dual, and the orientation of every simplex, all decided
+/// **exactly, once**. None of it depends on the interior point `x`
+/// (proofs/interval-inclusion.md, "The polar dual and the cone"): so
+/// [`DualPlan::evaluate`] takes the slacks `ℓ_f(x)` and only adds, subtracts, multiplies
+/// and divides — no comparison, no equality test, no absolute value — and runs unchanged on
+/// exact rationals, on `f64` and on [`Interval`].
+///
+/// Route: with the homogeneous rows `h_f = (ℓ_f, a_f) = ℓ_f (1, p_f)` (no division), each
+/// `(d − 1)`-simplex has the cofactors `C` of its `d × (d + 1)` matrix (expanded over
+/// column subsets, [`cofactors`]): area vector `±(C_1, …, C_d) / (Π ℓ · (d − 1)!)`, pyramid
+/// weight `±C_0 / (Π ℓ · (d − 1)!)`; each `d`-simplex of the dual the volume
+/// `±det / (Π ℓ · d!)`; the signs are the plan's. These are the formulas of
+/// [`polar_dual_with`], on rows that differ from its primitive integer rows by positive
+/// factors, which cancel.
+///
+/// ```
+/// use polardual::{Interval, Polytope, Rational, Scalar};
+/// use polardual::dual::{polar_dual, DualPlan};
+/// let q = |v: &[i64]| v.iter().map(|&c| Rational::from_i64(c)).collect::<Vec<_>>();
+/// let sq: Vec<Vec<Rational>> = [[-1, -1], [1, -1], [1, 1], [-1, 1]].iter().map(|v| q(v)).collect();
+/// let p = Polytope::from_vertices(&sq).unwrap();
+/// let plan = DualPlan::new(&p).unwrap();
+/// let x = vec![Rational::from_ratio(1, 3), Rational::from_ratio(-1, 5)];
+/// let exact = polar_dual(&p, &x).unwrap();
+/// // the generic code on rationals is the exact route
+/// assert_eq!(plan.evaluate_exact(&x).unwrap().pyramid_weights, exact.pyramid_weights);
+/// // on intervals, every enclosure contains the exact value
+/// let iv = plan.evaluate_interval(&x).unwrap();
+/// assert!(iv.volume.contains_exact(&exact.volume));
+/// ```
+#[derive(Clone, Debug)]
+pub struct DualPlan<Q> {
+    dim: usize,
+    /// The facets of `P` (for the exact slacks).
+    facets: Vec<Inequality<Q>>,
+    /// The rays of `P`, and `r_j · r_j`.
+    rays: Vec<Vec<Q>>,
+    ray_norms: Vec<Q>,
+    /// Whether the origin is a dual vertex (label `#facets(P)`).
+    origin: bool,
+    vertex: Vec<Vec<PlanSimplex>>,
+    ray: Vec<Vec<PlanSimplex>>,
+    whole: Vec<PlanSimplex>,
+    /// Per label, the mask of its structurally non-zero homogeneous columns (the slack or
+    /// the origin's 1 in column 0, the non-zero entries of `a_f` after it), known exactly.
+    nonzero: Vec<u32>,
+    /// The column subsets by size (`levels[k]`: the masks with `k` bits of `d + 1`).
+    levels: Vec<Vec<u32>>,
+    /// The exact constants enclosed, built on the first [`DualPlan::evaluate_interval`].
+    interval: std::sync::OnceLock<PlanConstants<Interval>>,
+}
+
+/// The constants of a [`DualPlan`] in a field `F`: the facet normals `a_f`, the rays
+/// `r_j`, `r_j·r_j`, `(d − 1)!` and `d!`.
+#[derive(Clone, Debug)]
+pub struct PlanConstants<F> {
+    normals: Vec<Vec<F>>,
+    rays: Vec<Vec<F>>,
+    ray_norms: Vec<F>,
+    facet_scale: F,
+    whole_scale: F,
+}
+
+/// The numbers of a polar dual evaluated by [`DualPlan::evaluate`] in a field `F`, with the
+/// meanings (and indices) of the fields of [`PolarDual`] of the same names.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DualValues<F> {
+    /// The dual vertices `p_f = a_f / ℓ_f`, in facet order.
+    pub dual_vertices: Vec<Vec<F>>,
+    /// The outward area vectors `A_i` of the dual facets `F*_i`.
+    pub area_vectors: Vec<Vec<F>>,
+    /// The outward area vectors `B_j` of the dual facets `R*_j`.
+    pub ray_area_vectors: Vec<Vec<F>>,
+    /// The dual-pyramid weights `w_i` (eq. (2)).
+    pub pyramid_weights: Vec<F>,
+    /// The ray weights `μ_j = B_j·r_j / |r_j|²`.
+    pub ray_weights: Vec<F>,
+    /// `vol(d[P − x])`.
+    pub volume: F,
+}
+
+impl<F: crate::scalar::Field> DualValues<F> {
+    /// The Wachspress coordinates `w_i / Σ_k w_k` (eq. (3)), as [`PolarDual::coordinates`].
+    pub fn coordinates(&self) -> Vec<F> {
+        let total = self.pyramid_weights.iter().fold(F::zero(), |s, w| s.add(w));
+        self.pyramid_weights.iter().map(|w| w.div(&total)).collect()
+    }
+}
+
+/// The cofactor expansion of the first `m` rows of `rows` (each of `n = levels.len() − 1`
+/// columns) over column subsets: `minor[S]` for every mask `S` of `k ≤ m` columns is the
+/// determinant of the first `k` rows on the columns `S`, expanded along row `k − 1` (no
+/// pivot, hence no decision on a value). Terms on a structurally zero entry
+/// (`nonzero[row]`) are skipped: a decision on exact data, not on the values.
+/// `O(Σ_k C(n, k) · k)` products.
+fn minors<F: crate::scalar::Field>(
+    rows: &[&[F]],
+    nonzero: &[u32],
+    levels: &[Vec<u32>],
+    minor: &mut [F],
+) {
+    minor[0] = F::one();
+    for (k, (row, &nz)) in rows.iter().zip(nonzero).enumerate() {
+        for &mask in &levels[k + 1] {
+            let mut acc = F::zero();
+            let mut bits = mask & nz;
+            while bits != 0 {
+                let j = bits.trailing_zeros();
+                bits &= bits - 1;
+                // the position of column j in the subset decides the sign of its cofactor
+                let t = (mask & ((1u32 << j) - 1)).count_ones() as usize;
+                let term = row[j as usize].mul(&minor[(mask ^ (1u32 << j)) as usize]);
+                if (k + t) % 2 == 0 {
+                    acc.add_assign(&term);
+                } else {
+                    acc.sub_assign(&term);
+                }
+            }
+            minor[mask as usize] = acc;
+        }
+    }
+}
+
+/// The cofactors `C_j = (−1)^j det(H without column j)` of the `d × (d + 1)` matrix `H`
+/// whose minors [`minors`] left in `minor`: `(C_1, …, C_d)` is the generalized cross
+/// product of the rows' differences, `C_0` the determinant of their last `d` columns.
+fn cofactors<F: crate::scalar::Field>(n: usize, minor: &[F]) -> Vec<F> {
+    let full = (1u32 << n) - 1;
+    (0..n)
+        .map(|j| {
+            let m = &minor[(full ^ (1u32 << j)) as usize];
+            if j % 2 == 0 {
+                m.clone()
+            } else {
+                m.neg()
+            }
+        })
+        .collect()
+}
+
+impl<Q: ExactScalar> DualPlan<Q> {
+    /// The plan of `P` with the default simplex budget ([`MAX_DUAL_SIMPLICES`]).
+    ///
+    /// Errors as [`DualPlan::new_within`].
+    pub fn new(p: &Polytope<Q>) -> Result<Self, DualError> {
+        Self::new_within(p, MAX_DUAL_SIMPLICES)
+    }
+
+    /// The plan of `P`: [`polar_dual`]'s combinatorics and triangulations (within
+    /// `max_simplices`, [`DualError::TooLarge`] beyond, counted before any arithmetic), and
+    /// the orientation of each simplex, decided exactly at the reference point
+    /// [`DualPlan::reference_point`]. [`DualError::TooLarge`] also above
+    /// [`MAX_PLAN_DIM`] dimensions (`part_dim` says the dimension); [`DualError::Internal`]
+    /// if a simplex is degenerate there (a bug: it cannot be, see the type's documentation).
+    ///
+    /// Cost: that of the triangulations plus one exact evaluation.
+    pub fn new_within(p: &Polytope<Q>, max_simplices: usize) -> Result<Self, DualError> {
+        let d = p.dim();
+        if d > MAX_PLAN_DIM || d == 0 {
+            return Err(DualError::TooLarge {
+                limit: MAX_PLAN_DIM,
+                part: DualPart::Whole,
+                part_vertices: p.facets().len(),
+                part_dim: d,
+            });
+        }
+        let comb = Combinatorics::of(p);
+        let tri = comb.triangulate(p, max_simplices, &Progress::none())?;
+        let n = d + 1;
+        let mut levels = vec![Vec::new(); n + 1];
+        for mask in 0u32..(1 << n) {
+            levels[mask.count_ones() as usize].push(mask);
+        }
+        let nz_of = |a: &[Q]| {
+            a.iter()
+                .enumerate()
+                .filter(|(_, c)| !c.is_zero())
+                .fold(1u32, |m, (k, _)| m | (1 << (k + 1)))
+        };
+        let mut nonzero: Vec<u32> = p.facets().iter().map(|f| nz_of(&f.a)).collect();
+        if comb.origin.is_some() {
+            nonzero.push(1);
+        }
+        let simplex = |labels: Vec<usize>| PlanSimplex {
+            labels,
+            flip_area: false,
+            flip_weight: false,
+        };
+        let mut plan = DualPlan {
+            dim: d,
+            facets: p.facets().to_vec(),
+            rays: p.rays().to_vec(),
+            ray_norms: p.rays().iter().map(|r| dot(r, r)).collect(),
+            origin: comb.origin.is_some(),
+            vertex: tri
+                .vertex
+                .into_iter()
+                .map(|t| t.into_iter().map(simplex).collect())
+                .collect(),
+            ray: tri
+                .ray
+                .into_iter()
+                .map(|t| t.into_iter().map(simplex).collect())
+                .collect(),
+            whole: tri.whole.into_iter().map(simplex).collect(),
+            nonzero,
+            levels,
+            interval: std::sync::OnceLock::new(),
+        };
+        let cells = plan
+            .vertex
+            .iter()
+            .chain(&plan.ray)
+            .flatten()
+            .map(|s| (s, d));
+        for (s, want) in cells.chain(plan.whole.iter().map(|s| (s, d + 1))) {
+            if s.labels.len() != want {
+                return Err(DualError::Internal(format!(
+                    "a cell {:?} of a triangulation of the dual is not a simplex",
+                    s.labels
+                )));
+            }
+        }
+        let x0 = plan.reference_point(p);
+        let signs = plan.orientations(&x0)?;
+        let mut it = signs.into_iter();
+        for s in plan
+            .vertex
+            .iter_mut()
+            .chain(plan.ray.iter_mut())
+            .flatten()
+            .chain(plan.whole.iter_mut())
+        {
+            let (a, w) = it
+                .next()
+                .ok_or_else(|| DualError::Internal("orientation count".into()))?;
+            s.flip_area = a;
+            s.flip_weight = w;
+        }
+        Ok(plan)
+    }
+
+    /// The reference point where the orientations are decided: the vertex centroid of `P`
+    /// plus the sum of its rays, strictly inside `P` (a facet holding it with equality
+    /// would hold every vertex and every ray, so `P` would lie in its hyperplane).
+    pub fn reference_point(&self, p: &Polytope<Q>) -> Vec<Q> {
+        let d = self.dim;
+        let nv = Q::from_i64(p.vertices().len() as i64);
+        let mut c = vec![Q::zero(); d];
+        for v in p.vertices() {
+            for (ck, vk) in c.iter_mut().zip(v) {
+                ck.add_assign(vk);
+            }
+        }
+        let mut c: Vec<Q> = c.iter().map(|ck| ck.div(&nv)).collect();
+        for r in p.rays() {
+            for (ck, rk) in c.iter_mut().zip(r) {
+                ck.add_assign(rk);
+            }
+        }
+        c
+    }
+
+    /// The dimension `d`.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// The number of simplices in the plan's triangulations.
+    pub fn simplex_count(&self) -> usize {
+        self.vertex
+            .iter()
+            .chain(&self.ray)
+            .map(Vec::len)
+            .sum::<usize>()
+            + self.whole.len()
+    }
+
+    /// The exact slacks `ℓ_f(x) = b_f − a_f·x`, all `> 0`, or the error of
+    /// [`polar_dual`] ([`DualError::WrongDimension`], [`DualError::NotInterior`]): the
+    /// interior test stays exact.
+    pub fn slacks(&self, x: &[Q]) -> Result<Vec<Q>, DualError> {
+        if x.len() != self.dim {
+            return Err(DualError::WrongDimension {
+                expected: self.dim,
+                got: x.len(),
+            });
+        }
+        let mut slacks = Vec::with_capacity(self.facets.len());
+        for (f, facet) in self.facets.iter().enumerate() {
+            let s = facet.b.sub(&dot(&facet.a, x));
+            if s.sign() != Ordering::Greater {
+                return Err(DualError::NotInterior {
+                    facet: f,
+                    inequality: fmt_ineq(&facet.a, &facet.b),
+                });
+            }
+            slacks.push(s);
+        }
+        Ok(slacks)
+    }
+
+    /// The orientation of every simplex at the interior point `x`, decided exactly, in plan
+    /// order (vertex facets, ray facets, the whole dual): `(flip_area, flip_weight)`.
+    /// [`DualError::Internal`] if one is degenerate (zero).
+    fn orientations(&self, x: &[Q]) -> Result<Vec<(bool, bool)>, DualError> {
+        let slacks = self.slacks(x)?;
+        let k = self.constants(&|q: &Q| q.clone());
+        let rows = self.rows(&k, &slacks);
+        let n = self.dim + 1;
+        let mut minor = vec![Q::zero(); 1 << n];
+        let mut out = Vec::with_capacity(self.simplex_count());
+        let sign = |q: &Q| match q.sign() {
+            Ordering::Equal => Err(degenerate()),
+            o => Ok(o == Ordering::Less),
+        };
+        for (facet, simplices) in self.vertex.iter().chain(&self.ray).enumerate() {
+            // the outward normal of the dual facet: v_i − x, or r_j
+            let nv = self.vertex.len();
+            for s in simplices {
+                let r: Vec<&[Q]> = s.labels.iter().map(|&l| &rows[l][..]).collect();
+                let nz: Vec<u32> = s.labels.iter().map(|&l| self.nonzero[l]).collect();
+                minors(&r, &nz, &self.levels, &mut minor);
+                let c = cofactors(n, &minor);
+                // C' = (C_1, …, C_d) = λ n for the outward normal n of the facet; the sign
+                // of λ is the orientation
+                let normal_dot = if facet < nv {
+                    // n = v_i − x with n·q = 1 on F*_i, so C'·q_0 = λ; q_0 = a_f / ℓ_f with
+                    // ℓ_f > 0 (the origin is on no F*_i): sign λ = sign C'·a_f
+                    dot(&c[1..], &rows[s.labels[0]][1..])
+                } else {
+                    dot(&c[1..], &self.rays[facet - nv])
+                };
+                let w = if facet < nv { sign(&c[0])? } else { false };
+                out.push((sign(&normal_dot)?, w));
+            }
+        }
+        for s in &self.whole {
+            let r: Vec<&[Q]> = s.labels.iter().map(|&l| &rows[l][..]).collect();
+            let nz: Vec<u32> = s.labels.iter().map(|&l| self.nonzero[l]).collect();
+            minors(&r, &nz, &self.levels, &mut minor);
+            out.push((sign(&minor[(1usize << n) - 1])?, false));
+        }
+        Ok(out)
+    }
+
+    /// Checks the plan's claim at the interior point `x`: the exact orientation of every
+    /// simplex there is the one decided at the reference point. `Ok(())` if so; the first
+    /// disagreement otherwise. The errors of [`DualPlan::slacks`] for a point not inside.
+    pub fn check_orientations(&self, x: &[Q]) -> Result<Result<(), String>, DualError> {
+        let at = self.orientations(x)?;
+        let planned = self
+            .vertex
+            .iter()
+            .chain(&self.ray)
+            .flatten()
+            .chain(&self.whole);
+        for (k, (s, o)) in planned.zip(at).enumerate() {
+            let is_whole = s.labels.len() == self.dim + 1;
+            if s.flip_area != o.0 || (!is_whole && s.flip_weight != o.1) {
+                return Ok(Err(format!(
+                    "simplex {k} {:?}: planned (flip area {}, flip weight {}), at x ({}, {})",
+                    s.labels, s.flip_area, s.flip_weight, o.0, o.1
+                )));
+            }
+        }
+        Ok(Ok(()))
+    }
+
+    /// The constants of the plan in `F`, each exact value converted by `conv` (the exact
+    /// value itself, its rounding to nearest, its tightest enclosure).
+    pub fn constants<F: crate::scalar::Field>(&self, conv: &dyn Fn(&Q) -> F) -> PlanConstants<F> {
+        PlanConstants {
+            normals: self
+                .facets
+                .iter()
+                .map(|f| f.a.iter().map(conv).collect())
+                .collect(),
+            rays: self
+                .rays
+                .iter()
+                .map(|r| r.iter().map(conv).collect())
+                .collect(),
+            ray_norms: self.ray_norms.iter().map(conv).collect(),
+            facet_scale: conv(&factorial::<Q>(self.dim - 1)),
+            whole_scale: conv(&factorial::<Q>(self.dim)),
+        }
+    }
+
+    /// The homogeneous rows `(ℓ_f, a_f)` and, for the origin, `(1, 0, …, 0)`.
+    fn rows<F: crate::scalar::Field>(&self, k: &PlanConstants<F>, slacks: &[F]) -> Vec<Vec<F>> {
+        let mut rows: Vec<Vec<F>> = k
+            .normals
+            .iter()
+            .zip(slacks)
+            .map(|(a, l)| {
+                std::iter::once(l.clone())
+                    .chain(a.iter().cloned())
+                    .collect()
+            })
+            .collect();
+        if self.origin {
+            let mut o = vec![F::zero(); self.dim + 1];
+            o[0] = F::one();
+            rows.push(o);
+        }
+        rows
+    }
+
+    /// The polar dual's numbers from the slacks `ℓ_f(x)` (in facet order) in the field `F`,
+    /// with the constants `k` of [`DualPlan::constants`]: additions, subtractions,
+    /// products and divisions only, in an order that depends on the plan alone (so the
+    /// `f64` run and the [`Interval`] run perform the same sequence). The divisors are the
+    /// products of slacks times `(d − 1)!` or `d!`, the sum-free `r_j·r_j` and the slacks.
+    ///
+    /// # Panics
+    /// If `slacks` or `k` do not belong to this plan (lengths).
+    pub fn evaluate<F: crate::scalar::Field>(
+        &self,
+        k: &PlanConstants<F>,
+        slacks: &[F],
+    ) -> DualValues<F> {
+        assert_eq!(slacks.len(), self.facets.len(), "one slack per facet");
+        let d = self.dim;
+        let n = d + 1;
+        let rows = self.rows(k, slacks);
+        let mut minor = vec![F::zero(); 1 << n];
+        let mut r: Vec<&[F]> = Vec::with_capacity(n);
+        let mut nz: Vec<u32> = Vec::with_capacity(n);
+        let mut facet_terms = |simplices: &[PlanSimplex], want_weight: bool| {
+            let mut area = vec![F::zero(); d];
+            let mut weight = F::zero();
+            for s in simplices {
+                r.clear();
+                nz.clear();
+                r.extend(s.labels.iter().map(|&l| &rows[l][..]));
+                nz.extend(s.labels.iter().map(|&l| self.nonzero[l]));
+                minors(&r, &nz, &self.levels, &mut minor);
+                let c = cofactors(n, &minor);
+                let den = s
+                    .labels
+                    .iter()
+                    .fold(k.facet_scale.clone(), |acc, &l| acc.mul(&rows[l][0]));
+                let inv = F::one().div(&den);
+                for (ak, ck) in area.iter_mut().zip(&c[1..]) {
+                    let t = ck.mul(&inv);
+                    if s.flip_area {
+                        ak.sub_assign(&t);
+                    } else {
+                        ak.add_assign(&t);
+                    }
+                }
+                if want_weight {
+                    let t = c[0].mul(&inv);
+                    if s.flip_weight {
+                        weight.sub_assign(&t);
+                    } else {
+                        weight.add_assign(&t);
+                    }
+                }
+            }
+            (area, weight)
+        };
+        let mut area_vectors = Vec::with_capacity(self.vertex.len());
+        let mut pyramid_weights = Vec::with_capacity(self.vertex.len());
+        for t in &self.vertex {
+            let (a, w) = facet_terms(t, true);
+            area_vectors.push(a);
+            pyramid_weights.push(w);
+        }
+        let mut ray_area_vectors = Vec::with_capacity(self.ray.len());
+        let mut ray_weights = Vec::with_capacity(self.ray.len());
+        for (j, t) in self.ray.iter().enumerate() {
+            let (b, _) = facet_terms(t, false);
+            let mut bd = F::zero();
+            for (bk, rk) in b.iter().zip(&k.rays[j]) {
+                bd.add_mul_assign(bk, rk);
+            }
+            ray_weights.push(bd.div(&k.ray_norms[j]));
+            ray_area_vectors.push(b);
+        }
+        let mut volume = F::zero();
+        let full = (1usize << n) - 1;
+        for s in &self.whole {
+            r.clear();
+            nz.clear();
+            r.extend(s.labels.iter().map(|&l| &rows[l][..]));
+            nz.extend(s.labels.iter().map(|&l| self.nonzero[l]));
+            minors(&r, &nz, &self.levels, &mut minor);
+            let den = s
+                .labels
+                .iter()
+                .fold(k.whole_scale.clone(), |acc, &l| acc.mul(&rows[l][0]));
+            let t = minor[full].div(&den);
+            if s.flip_area {
+                volume.sub_assign(&t);
+            } else {
+                volume.add_assign(&t);
+            }
+        }
+        let dual_vertices = k
+            .normals
+            .iter()
+            .zip(slacks)
+            .map(|(a, l)| a.iter().map(|ak| ak.div(l)).collect())
+            .collect();
+        DualValues {
+            dual_vertices,
+            area_vectors,
+            ray_area_vectors,
+            pyramid_weights,
+            ray_weights,
+            volume,
+        }
+    }
+
+    /// [`DualPlan::evaluate`] on the exact rationals: the numbers of [`polar_dual`] at `x`
+    /// by the generic code (its test oracle is the integer route).
+    pub fn evaluate_exact(&self, x: &[Q]) -> Result<DualValues<Q>, DualError> {
+        let slacks = self.slacks(x)?;
+        Ok(self.evaluate(&self.constants(&|q: &Q| q.clone()), &slacks))
+    }
+
+    /// [`DualPlan::evaluate`] on `f64`: the slacks computed exactly and rounded to nearest,
+    /// the constants likewise; every result lies in the enclosure of
+    /// [`DualPlan::evaluate_interval`] (same operation sequence).
+    pub fn evaluate_f64(&self, x: &[Q]) -> Result<DualValues<f64>, DualError> {
+        let slacks: Vec<f64> = self.slacks(x)?.iter().map(Q::to_f64).collect();
+        Ok(self.evaluate(&self.constants(&|q: &Q| q.to_f64()), &slacks))
+    }
+
+    /// [`DualPlan::evaluate`] on [`Interval`]: the slacks computed exactly (the interior test
+    /// stays exact) and each enclosed tightly ([`Interval::enclose`]), the constants
+    /// likewise; every enclosure contains the exact value of [`polar_dual`] and the `f64`
+    /// value of [`DualPlan::evaluate_f64`] (proofs/interval-inclusion.md).
+    pub fn evaluate_interval(&self, x: &[Q]) -> Result<DualValues<Interval>, DualError> {
+        let slacks: Vec<Interval> = self.slacks(x)?.iter().map(Interval::enclose).collect();
+        let k = self
+            .interval
+            .get_or_init(|| self.constants(&|q: &Q| Interval::enclose(q)));
+        Ok(self.evaluate(k, &slacks))
+    }
 }
 
 /// Stokes' theorem on the dual polytope, eq. (1): `Σ_i A_i + Σ_j B_j = 0` exactly. On

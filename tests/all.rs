@@ -69,6 +69,8 @@ mod inertia;
 mod interval;
 #[path = "interval_cli.rs"]
 mod interval_cli;
+#[path = "interval_dual.rs"]
+mod interval_dual;
 #[path = "io.rs"]
 mod io;
 #[path = "io_number_fast.rs"]

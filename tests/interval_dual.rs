@@ -1,0 +1,274 @@
+//! The polar dual and the cone's vector coordinates through the generic [`DualPlan`]
+//! (issue 13, item 1 for the dual and the cone): on exact rationals it is the integer route
+//! of `polar_dual` (`==` on every number), on [`Interval`] every enclosure contains the exact
+//! value, and the `f64` run of the same operation sequence lies in every enclosure; the
+//! orientations the plan decides once at its reference point are those at other interior
+//! points (proofs/interval-inclusion.md, "The polar dual and the cone").
+//!
+//! Provenance of every expected value: `polar_dual` (the fraction-free integer route, pinned
+//! against the naive rational elimination in src/dual.rs and against Warren's closed form by
+//! `verify`) and `Cone::vector_coordinates` (pinned against the closed forms of MATH.md in
+//! tests/cone.rs); the `f64` values are those of `DualPlan::evaluate_f64`, the code whose
+//! results the enclosures must contain. Containment is decided exactly
+//! (`Interval::contains_exact` compares rationals, `contains` compares doubles).
+
+use polardual::check::sample_points;
+use polardual::corpus::{corpus, CaseInput};
+use polardual::dual::{polar_dual, DualError, DualPlan, DualValues};
+use polardual::{Interval, Polytope, Rational, Scalar};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, TestRunner};
+
+#[cfg(not(feature = "proptest"))]
+#[allow(dead_code)]
+#[path = "../src/strategies.rs"]
+mod strategies;
+#[cfg(feature = "proptest")]
+use polardual::strategies;
+#[cfg(not(feature = "proptest"))]
+use polardual::{linalg, Generator};
+use strategies::polytope_with_interior_point;
+
+fn q(p: i64, d: i64) -> Rational {
+    Rational::from_ratio(p, d)
+}
+
+/// A fixed pseudo-random sequence in `1..=m`.
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self, m: u64) -> i64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((self.0 >> 33) % m + 1) as i64
+    }
+}
+
+/// `Σ λ_i v_i / Σ λ_i + Σ μ_j r_j` with every `λ_i`, `μ_j > 0`: strictly inside `P` (a
+/// facet through it would hold every vertex and every ray).
+fn interior_point(p: &Polytope<Rational>, rng: &mut Lcg) -> Vec<Rational> {
+    let d = p.dim();
+    let lam: Vec<Rational> = p.vertices().iter().map(|_| q(rng.next(50), 1)).collect();
+    let tot = lam.iter().fold(Rational::zero(), |s, l| s.add(l));
+    let mut x: Vec<Rational> = (0..d)
+        .map(|k| {
+            p.vertices()
+                .iter()
+                .zip(&lam)
+                .fold(Rational::zero(), |s, (v, l)| s.add(&v[k].mul(l)))
+                .div(&tot)
+        })
+        .collect();
+    for r in p.rays() {
+        let mu = q(rng.next(9), rng.next(7));
+        for (xk, rk) in x.iter_mut().zip(r) {
+            *xk = xk.add(&rk.mul(&mu));
+        }
+    }
+    x
+}
+
+fn enclosed_vec(iv: &[Interval], e: &[Rational], f: &[f64], what: &str) {
+    assert_eq!(iv.len(), e.len(), "{what}");
+    for (k, ((b, e), f)) in iv.iter().zip(e).zip(f).enumerate() {
+        assert!(
+            b.contains_exact(e),
+            "{what} [{k}]: exact {} outside {b}",
+            e.to_exact_string()
+        );
+        assert!(b.contains(*f), "{what} [{k}]: f64 {f:e} outside {b}");
+    }
+}
+
+fn enclosed_mat(iv: &[Vec<Interval>], e: &[Vec<Rational>], f: &[Vec<f64>], what: &str) {
+    assert_eq!(iv.len(), e.len(), "{what}");
+    for (k, ((b, e), f)) in iv.iter().zip(e).zip(f).enumerate() {
+        enclosed_vec(b, e, f, &format!("{what} {k}"));
+    }
+}
+
+/// The plan at `x`: rationals `==` the integer route, enclosures containing the exact and
+/// the `f64` values, the orientations at `x` those of the plan. `false` if `x` is not
+/// interior (then all three refuse it alike).
+fn compare_at(
+    p: &Polytope<Rational>,
+    plan: &DualPlan<Rational>,
+    x: &[Rational],
+    what: &str,
+) -> bool {
+    let exact = match polar_dual(p, x) {
+        Ok(e) => e,
+        Err(e) => {
+            assert!(matches!(e, DualError::NotInterior { .. }), "{what}: {e}");
+            assert_eq!(plan.evaluate_exact(x).err(), Some(e.clone()), "{what}");
+            assert_eq!(plan.evaluate_interval(x).err(), Some(e), "{what}");
+            return false;
+        }
+    };
+    let g: DualValues<Rational> = plan.evaluate_exact(x).unwrap();
+    assert_eq!(
+        g.pyramid_weights, exact.pyramid_weights,
+        "{what}: pyramid weights"
+    );
+    assert_eq!(g.area_vectors, exact.area_vectors, "{what}: area vectors");
+    assert_eq!(
+        g.ray_area_vectors, exact.ray_area_vectors,
+        "{what}: ray area vectors"
+    );
+    assert_eq!(g.ray_weights, exact.ray_weights, "{what}: ray weights");
+    assert_eq!(g.volume, exact.volume, "{what}: volume");
+    assert_eq!(
+        g.dual_vertices, exact.dual_vertices,
+        "{what}: dual vertices"
+    );
+    assert_eq!(g.coordinates(), exact.coordinates(), "{what}: coordinates");
+    let iv = plan.evaluate_interval(x).unwrap();
+    let f = plan.evaluate_f64(x).unwrap();
+    enclosed_vec(
+        &iv.pyramid_weights,
+        &exact.pyramid_weights,
+        &f.pyramid_weights,
+        &format!("{what}: w"),
+    );
+    enclosed_mat(
+        &iv.area_vectors,
+        &exact.area_vectors,
+        &f.area_vectors,
+        &format!("{what}: A"),
+    );
+    enclosed_mat(
+        &iv.ray_area_vectors,
+        &exact.ray_area_vectors,
+        &f.ray_area_vectors,
+        &format!("{what}: B"),
+    );
+    enclosed_vec(
+        &iv.ray_weights,
+        &exact.ray_weights,
+        &f.ray_weights,
+        &format!("{what}: mu"),
+    );
+    enclosed_vec(
+        &[iv.volume],
+        &[exact.volume.clone()],
+        &[f.volume],
+        &format!("{what}: volume"),
+    );
+    enclosed_mat(
+        &iv.dual_vertices,
+        &exact.dual_vertices,
+        &f.dual_vertices,
+        &format!("{what}: p_f"),
+    );
+    enclosed_vec(
+        &iv.coordinates(),
+        &exact.coordinates(),
+        &f.coordinates(),
+        &format!("{what}: b"),
+    );
+    assert_eq!(
+        plan.check_orientations(x),
+        Ok(Ok(())),
+        "{what}: orientations"
+    );
+    true
+}
+
+#[test]
+fn corpus_plan_is_the_exact_route_and_encloses_it() {
+    // every corpus polyhedron up to 5D (bounded and unbounded) at its interior samples and
+    // at three pseudo-random interior points; boundary samples are refused like polar_dual
+    let mut rng = Lcg(13);
+    let (mut points, mut unbounded) = (0, 0);
+    for case in corpus() {
+        let built = match &case.input {
+            CaseInput::Generators(r) => Polytope::from_generators(r),
+            CaseInput::Inequalities(r) => Polytope::from_inequalities(r),
+        };
+        let Ok(p) = built else { continue };
+        if p.dim() > 5 || p.facets().len() > 40 {
+            continue;
+        }
+        let Ok(plan) = DualPlan::new_within(&p, 20_000) else {
+            continue;
+        };
+        for (kind, x) in sample_points(&p) {
+            let what = format!("{} {}", case.name, kind.label());
+            let inside = compare_at(&p, &plan, &x, &what);
+            assert_eq!(inside, kind.is_interior(), "{what}");
+            points += usize::from(inside);
+        }
+        for k in 0..3 {
+            let x = interior_point(&p, &mut rng);
+            assert!(compare_at(
+                &p,
+                &plan,
+                &x,
+                &format!("{} random {k}", case.name)
+            ));
+            points += 1;
+        }
+        unbounded += usize::from(!p.is_bounded());
+    }
+    assert!(
+        points > 150 && unbounded >= 3,
+        "{points} points, {unbounded} unbounded"
+    );
+}
+
+#[test]
+fn random_polytopes_2_to_5d() {
+    // random integer polytopes (the crate's strategy) at their centroid and at two
+    // pseudo-random interior points
+    for dim in 2..=5 {
+        let cases = if dim <= 3 { 16 } else { 6 };
+        let mut runner = TestRunner::new(Config {
+            cases,
+            failure_persistence: None,
+            ..Config::default()
+        });
+        runner
+            .run(&polytope_with_interior_point(dim), |(pts, x)| {
+                let p = Polytope::from_vertices(&pts).unwrap();
+                let Ok(plan) = DualPlan::new_within(&p, 20_000) else {
+                    return Ok(());
+                };
+                prop_assert!(compare_at(&p, &plan, &x, "centroid"));
+                let mut rng = Lcg(2026 + pts.len() as u64);
+                for _ in 0..2 {
+                    let y = interior_point(&p, &mut rng);
+                    prop_assert!(compare_at(&p, &plan, &y, "random"));
+                }
+                Ok(())
+            })
+            .unwrap();
+    }
+}
+
+#[test]
+fn plan_refuses_what_polar_dual_refuses() {
+    // the unit square: a point on a facet and a point outside, and a wrong dimension
+    let sq: Vec<Vec<Rational>> = [[0, 0], [1, 0], [1, 1], [0, 1]]
+        .iter()
+        .map(|v| v.iter().map(|&c| q(c, 1)).collect())
+        .collect();
+    let p = Polytope::from_vertices(&sq).unwrap();
+    let plan = DualPlan::new(&p).unwrap();
+    for x in [
+        vec![q(1, 2), q(0, 1)],
+        vec![q(2, 1), q(1, 2)],
+        vec![q(1, 2)],
+    ] {
+        let e = polar_dual(&p, &x).unwrap_err();
+        assert_eq!(plan.evaluate_interval(&x).unwrap_err(), e);
+        assert_eq!(plan.check_orientations(&x).unwrap_err(), e);
+    }
+    // the square's dual at its centre (1/2, 1/2): the diamond with vertices ±2e_k, four
+    // pyramids of weight 2 · area(conv(0, 2e_1, 2e_2)) = 4 each, volume 8 (by hand)
+    let c = [q(1, 2), q(1, 2)];
+    let g = plan.evaluate_exact(&c).unwrap();
+    assert_eq!(g.pyramid_weights, vec![q(4, 1); 4]);
+    assert_eq!(g.volume, q(8, 1));
+}
