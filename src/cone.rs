@@ -30,10 +30,10 @@
 //! coefficients differing by a factor 2), so `Σ μ_j r_j = ω v` holds for [`Cone::rays`].
 
 use crate::coordinates::{Location, Options};
-use crate::dual::{polar_dual, DualError, DualPart};
+use crate::dual::{polar_dual, DualError, DualPart, DualPlan, DualValues};
 use crate::linalg::{det, dot, independent_columns};
 use crate::polytope::{Generator, Inequality, Polytope, PolytopeError, RowRole};
-use crate::scalar::{ExactScalar, Scalar};
+use crate::scalar::{ExactScalar, Interval, Scalar};
 use crate::wachspress::Wachspress;
 use std::cmp::Ordering;
 
@@ -110,6 +110,15 @@ pub enum ConeError {
         /// The face of the polar dual where the count passed the limit.
         part: DualPart,
     },
+    /// The interval evaluation ([`Cone::vector_coordinates_interval`]) is limited to
+    /// dimension [`crate::dual::MAX_PLAN_DIM`].
+    #[error("the interval evaluation of vector coordinates is limited to dimension {limit} (the cone has dimension {dim}); use the exact route")]
+    IntervalDimension {
+        /// The dimension of the cone.
+        dim: usize,
+        /// [`crate::dual::MAX_PLAN_DIM`].
+        limit: usize,
+    },
     /// An internal inconsistency (please report).
     #[error("internal error: {0}")]
     Internal(String),
@@ -120,6 +129,7 @@ pub enum ConeError {
 fn from_dual(e: DualError) -> ConeError {
     match e {
         DualError::TooLarge { limit, part, .. } => ConeError::TooManySimplices { limit, part },
+        DualError::PlanDimension { dim, limit } => ConeError::IntervalDimension { dim, limit },
         e => ConeError::Internal(e.to_string()),
     }
 }
@@ -155,6 +165,9 @@ pub struct Cone<Q: ExactScalar> {
     /// Warren's closed form of the cone, built on first use by
     /// [`Cone::vector_coordinates_warren`].
     warren: std::sync::OnceLock<Wachspress<Q>>,
+    /// The plan of the polar duals `d[C − v]` ([`DualPlan`]), built on first use by
+    /// [`Cone::vector_coordinates_interval`].
+    plan: std::sync::OnceLock<Result<DualPlan<Q>, DualError>>,
 }
 
 /// Vector coordinates `Σ_j μ_j r_j = ω v` of one vector (eq. (4)).
@@ -285,6 +298,7 @@ impl<Q: ExactScalar> Cone<Q> {
             extreme,
             scale,
             warren: std::sync::OnceLock::new(),
+            plan: std::sync::OnceLock::new(),
         })
     }
 
@@ -417,6 +431,121 @@ impl<Q: ExactScalar> Cone<Q> {
             vc.omega
         };
         Ok(self.to_input(&mu_prim, omega, Location::Boundary, &face))
+    }
+
+    /// [`Cone::vector_coordinates`] in the field `F` by the cone's [`DualPlan`] (evaluated by
+    /// `eval`, exact values converted by `conv`): the location, the smallest face and its
+    /// chart are decided exactly, as on the exact route, and only the numbers are `F`'s.
+    fn vector_coordinates_in<F: crate::scalar::Field>(
+        &self,
+        v: &[Q],
+        eval: &dyn Fn(&DualPlan<Q>, &[Q]) -> Result<DualValues<F>, DualError>,
+        conv: &dyn Fn(&Q) -> F,
+    ) -> Result<VectorCoordinates<F>, ConeError> {
+        let on = self.locate(v)?;
+        if on.is_empty() {
+            let plan = self
+                .plan
+                .get_or_init(|| DualPlan::new(&self.p))
+                .as_ref()
+                .map_err(|e| from_dual(e.clone()))?;
+            let dv = eval(plan, v).map_err(from_dual)?;
+            let omega = dv.pyramid_weights[self.apex].clone();
+            let all: Vec<usize> = (0..self.p.rays().len()).collect();
+            return Ok(self.to_input_in(&dv.ray_weights, omega, Location::Interior, &all, conv));
+        }
+        let face = self.face_of(&on);
+        let prim: Vec<Vec<Q>> = face.iter().map(|&r| self.p.rays()[r].clone()).collect();
+        let cols = independent_columns(&prim);
+        let proj = |u: &[Q]| cols.iter().map(|&c| u[c].clone()).collect::<Vec<Q>>();
+        let mut mu_prim: Vec<F> = vec![F::zero(); self.p.rays().len()];
+        let omega = if cols.len() == 1 {
+            // v = t r on a ray: ω = 1, μ = t (the division exact, then converted)
+            let c = cols[0];
+            mu_prim[face[0]] = conv(&v[c].div(&prim[0][c]));
+            F::one()
+        } else {
+            let sub = Cone::from_rays(&prim.iter().map(|r| proj(r)).collect::<Vec<_>>())?;
+            let vc = sub.vector_coordinates_in(&proj(v), eval, conv)?;
+            if vc.location != Location::Interior {
+                return Err(ConeError::Internal(
+                    "the vector is not interior to its smallest face".into(),
+                ));
+            }
+            for (k, &r) in face.iter().enumerate() {
+                mu_prim[r] = vc.mu[k].clone();
+            }
+            vc.omega
+        };
+        Ok(self.to_input_in(&mu_prim, omega, Location::Boundary, &face, conv))
+    }
+
+    /// [`Cone::to_input`] in the field `F`: the scales are exact, converted by `conv`.
+    fn to_input_in<F: crate::scalar::Field>(
+        &self,
+        mu_prim: &[F],
+        omega: F,
+        location: Location,
+        face_prim: &[usize],
+        conv: &dyn Fn(&Q) -> F,
+    ) -> VectorCoordinates<F> {
+        let mu = self
+            .extreme
+            .iter()
+            .zip(&self.scale)
+            .map(|(e, s)| match e {
+                Some(j) => mu_prim[*j].div(&conv(s)),
+                None => F::zero(),
+            })
+            .collect();
+        let face = (0..self.rays.len())
+            .filter(|&k| self.extreme[k].is_some_and(|j| face_prim.contains(&j)))
+            .collect();
+        VectorCoordinates {
+            location,
+            mu,
+            omega,
+            face,
+        }
+    }
+
+    /// Certified enclosures of [`Cone::vector_coordinates`]: each `μ_j` and `ω` is an
+    /// [`Interval`] containing the exact value, computed by the cone's [`DualPlan`] (built on
+    /// the first call) from the exact slacks, each enclosed; the location, the smallest face
+    /// through `v` and the chart of its span are decided exactly (on the boundary the
+    /// recursion into the face's sub-cone runs on that sub-cone's plan).
+    ///
+    /// Errors: those of [`Cone::vector_coordinates`], and [`ConeError::IntervalDimension`]
+    /// above [`crate::dual::MAX_PLAN_DIM`].
+    ///
+    /// ```
+    /// use polardual::cone::Cone;
+    /// use polardual::{Rational, Scalar};
+    /// let q = |v: [i64; 2]| v.iter().map(|&c| Rational::from_i64(c)).collect::<Vec<_>>();
+    /// let c = Cone::from_rays(&[q([1, 0]), q([1, 3])]).unwrap();
+    /// let v = q([2, 1]);
+    /// let (e, i) = (c.vector_coordinates(&v).unwrap(), c.vector_coordinates_interval(&v).unwrap());
+    /// assert!(i.omega.contains_exact(&e.omega));
+    /// assert!(i.mu.iter().zip(&e.mu).all(|(b, m)| b.contains_exact(m)));
+    /// ```
+    pub fn vector_coordinates_interval(
+        &self,
+        v: &[Q],
+    ) -> Result<VectorCoordinates<Interval>, ConeError> {
+        self.vector_coordinates_in(v, &|p, x| p.evaluate_interval(x), &Interval::enclose)
+    }
+
+    /// [`Cone::vector_coordinates_interval`]'s operation sequence on `f64` (slacks and
+    /// constants computed exactly, then rounded to nearest): every result lies in the
+    /// corresponding enclosure.
+    pub fn vector_coordinates_f64(&self, v: &[Q]) -> Result<VectorCoordinates<f64>, ConeError> {
+        self.vector_coordinates_in(v, &|p, x| p.evaluate_f64(x), &|q: &Q| q.to_f64())
+    }
+
+    /// [`Cone::vector_coordinates_interval`]'s code on the exact rationals (its test
+    /// oracle is [`Cone::vector_coordinates`], which it equals).
+    pub fn vector_coordinates_plan(&self, v: &[Q]) -> Result<VectorCoordinates<Q>, ConeError> {
+        self.vector_coordinates_in(v, &|p, x| p.evaluate_exact(x), &|q: &Q| q.clone())
     }
 
     /// The same coordinates from Warren's closed form with ray terms (route (b),

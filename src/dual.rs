@@ -82,6 +82,15 @@ pub enum DualError {
     /// error; please report).
     #[error("internal error: {0}")]
     Internal(String),
+    /// The dimension is above [`MAX_PLAN_DIM`], the largest that [`DualPlan`] (the
+    /// interval evaluation) expands its determinants in.
+    #[error("the interval evaluation of the polar dual is limited to dimension {limit} (the polytope has dimension {dim}); use the exact route")]
+    PlanDimension {
+        /// The dimension of the polytope.
+        dim: usize,
+        /// [`MAX_PLAN_DIM`].
+        limit: usize,
+    },
     /// The triangulations of the dual facets and of the dual need more simplices than
     /// allowed ([`polar_dual_within`], [`DualOptions::max_simplices`]). Decided from `P`'s
     /// face lattice before any hull or exact arithmetic; a dual facet that is a `k`-cube
@@ -1292,19 +1301,17 @@ impl<Q: ExactScalar> DualPlan<Q> {
     /// The plan of `P`: [`polar_dual`]'s combinatorics and triangulations (within
     /// `max_simplices`, [`DualError::TooLarge`] beyond, counted before any arithmetic), and
     /// the orientation of each simplex, decided exactly at the reference point
-    /// [`DualPlan::reference_point`]. [`DualError::TooLarge`] also above
-    /// [`MAX_PLAN_DIM`] dimensions (`part_dim` says the dimension); [`DualError::Internal`]
+    /// [`DualPlan::reference_point`]. [`DualError::PlanDimension`] above
+    /// [`MAX_PLAN_DIM`] dimensions; [`DualError::Internal`]
     /// if a simplex is degenerate there (a bug: it cannot be, see the type's documentation).
     ///
     /// Cost: that of the triangulations plus one exact evaluation.
     pub fn new_within(p: &Polytope<Q>, max_simplices: usize) -> Result<Self, DualError> {
         let d = p.dim();
         if d > MAX_PLAN_DIM || d == 0 {
-            return Err(DualError::TooLarge {
+            return Err(DualError::PlanDimension {
+                dim: d,
                 limit: MAX_PLAN_DIM,
-                part: DualPart::Whole,
-                part_vertices: p.facets().len(),
-                part_dim: d,
             });
         }
         let comb = Combinatorics::of(p);

@@ -13,6 +13,8 @@
 //! (`Interval::contains_exact` compares rationals, `contains` compares doubles).
 
 use polardual::check::sample_points;
+use polardual::cone::Cone;
+use polardual::coordinates::Location;
 use polardual::corpus::{corpus, CaseInput};
 use polardual::dual::{polar_dual, DualError, DualPlan, DualValues};
 use polardual::{Interval, Polytope, Rational, Scalar};
@@ -27,7 +29,7 @@ mod strategies;
 use polardual::strategies;
 #[cfg(not(feature = "proptest"))]
 use polardual::{linalg, Generator};
-use strategies::polytope_with_interior_point;
+use strategies::{pointed_cone, polytope_with_interior_point};
 
 fn q(p: i64, d: i64) -> Rational {
     Rational::from_ratio(p, d)
@@ -271,4 +273,91 @@ fn plan_refuses_what_polar_dual_refuses() {
     let g = plan.evaluate_exact(&c).unwrap();
     assert_eq!(g.pyramid_weights, vec![q(4, 1); 4]);
     assert_eq!(g.volume, q(8, 1));
+}
+
+/// The cone's three plan routes at `v` against the exact route: rationals `==`, the
+/// enclosures containing the exact and the `f64` values; the exact location and face.
+fn compare_cone_at(cone: &Cone<Rational>, v: &[Rational], what: &str) {
+    let exact = cone.vector_coordinates(v).unwrap();
+    assert_eq!(cone.vector_coordinates_plan(v).unwrap(), exact, "{what}");
+    let iv = cone.vector_coordinates_interval(v).unwrap();
+    let f = cone.vector_coordinates_f64(v).unwrap();
+    assert_eq!(
+        (iv.location, &iv.face),
+        (exact.location, &exact.face),
+        "{what}"
+    );
+    assert_eq!(
+        (f.location, &f.face),
+        (exact.location, &exact.face),
+        "{what}"
+    );
+    enclosed_vec(&iv.mu, &exact.mu, &f.mu, &format!("{what}: mu"));
+    enclosed_vec(
+        &[iv.omega],
+        &[exact.omega],
+        &[f.omega],
+        &format!("{what}: omega"),
+    );
+}
+
+#[test]
+fn cone_interval_inside_and_on_faces() {
+    // by hand: the quadrant cone(e_1, e_2) at v = (1, 1) has μ = (1, 1), ω = 1 (MATH.md,
+    // d = 2: μ_1 = 1/Det[r_1, v], μ_2 = 1/Det[v, r_2], ω = Det[r_1, r_2]/(Det[r_1,v] Det[v,r_2]));
+    // with r_1 = (2, 0) the coefficient on the input row halves (the scale)
+    let qv = |v: &[i64]| v.iter().map(|&c| q(c, 1)).collect::<Vec<_>>();
+    let c = Cone::from_rays(&[qv(&[2, 0]), qv(&[0, 1])]).unwrap();
+    let iv = c.vector_coordinates_interval(&qv(&[1, 1])).unwrap();
+    assert!(iv.mu[0].contains_exact(&q(1, 2)) && iv.mu[1].contains_exact(&q(1, 1)));
+    assert!(iv.omega.contains_exact(&q(1, 1)));
+    // the orthant at (1, 1, 0) (boundary: the facet cone(e_1, e_2), the quadrant again) and
+    // at (0, 0, 3) on the ray e_3 (ω = 1, μ_3 = 3, the documented convention)
+    let o = Cone::from_rays(&[qv(&[1, 0, 0]), qv(&[0, 1, 0]), qv(&[0, 0, 1])]).unwrap();
+    let b = o.vector_coordinates_interval(&qv(&[1, 1, 0])).unwrap();
+    assert_eq!(b.location, Location::Boundary);
+    assert!(b
+        .mu
+        .iter()
+        .zip(qv(&[1, 1, 0]))
+        .all(|(i, e)| i.contains_exact(&e)));
+    let r = o.vector_coordinates_interval(&qv(&[0, 0, 3])).unwrap();
+    assert!(r.mu[2].contains_exact(&q(3, 1)) && r.omega.contains_exact(&q(1, 1)));
+    assert_eq!(
+        o.vector_coordinates_interval(&qv(&[1, -1, 0])).unwrap_err(),
+        o.vector_coordinates(&qv(&[1, -1, 0])).unwrap_err()
+    );
+    // random pointed cones in 2..5D: an interior vector (a combination of all rays with
+    // positive weights), a vector inside facet 0 and one on ray 0
+    for dim in 2..=5usize {
+        let cases = if dim <= 3 { 12 } else { 4 };
+        let mut runner = TestRunner::new(Config {
+            cases,
+            failure_persistence: None,
+            ..Config::default()
+        });
+        runner
+            .run(&pointed_cone(dim), |rows| {
+                let cone = Cone::from_generators(&rows).unwrap();
+                let p = cone.polyhedron();
+                let mut rng = Lcg(7 + rows.len() as u64);
+                let comb = |rays: &[usize], rng: &mut Lcg| -> Vec<Rational> {
+                    let lam: Vec<Rational> =
+                        rays.iter().map(|_| q(rng.next(9), rng.next(4))).collect();
+                    (0..dim)
+                        .map(|k| {
+                            rays.iter()
+                                .zip(&lam)
+                                .fold(Rational::zero(), |s, (&r, l)| s.add(&p.rays()[r][k].mul(l)))
+                        })
+                        .collect()
+                };
+                let all: Vec<usize> = (0..p.rays().len()).collect();
+                compare_cone_at(&cone, &comb(&all, &mut rng), "interior");
+                compare_cone_at(&cone, &comb(&p.facet_rays()[0], &mut rng), "facet 0");
+                compare_cone_at(&cone, &comb(&[0], &mut rng), "ray 0");
+                Ok(())
+            })
+            .unwrap();
+    }
 }
