@@ -1130,6 +1130,38 @@ pub fn polar_dual_with<Q: ExactScalar>(
     })
 }
 
+/// The exact slacks `ℓ_f(x) = b_f − a_f·x` of `P` at `x`, all `> 0`, or the error of
+/// [`polar_dual`] for a point that is not strictly inside ([`DualError::WrongDimension`],
+/// [`DualError::NotInterior`] naming the first facet with `ℓ_f(x) ≤ 0`).
+pub fn interior_slacks<Q: ExactScalar>(p: &Polytope<Q>, x: &[Q]) -> Result<Vec<Q>, DualError> {
+    slacks_of(p.dim(), p.facets(), x)
+}
+
+fn slacks_of<Q: ExactScalar>(
+    d: usize,
+    facets: &[Inequality<Q>],
+    x: &[Q],
+) -> Result<Vec<Q>, DualError> {
+    if x.len() != d {
+        return Err(DualError::WrongDimension {
+            expected: d,
+            got: x.len(),
+        });
+    }
+    let mut slacks = Vec::with_capacity(facets.len());
+    for (f, facet) in facets.iter().enumerate() {
+        let s = facet.b.sub(&dot(&facet.a, x));
+        if s.sign() != Ordering::Greater {
+            return Err(DualError::NotInterior {
+                facet: f,
+                inequality: fmt_ineq(&facet.a, &facet.b),
+            });
+        }
+        slacks.push(s);
+    }
+    Ok(slacks)
+}
+
 /// The largest dimension that [`DualPlan`] evaluates: its determinants are expanded over
 /// column subsets (`2^(d+1)` minors per simplex), which is cheap up to here.
 pub const MAX_PLAN_DIM: usize = 12;
@@ -1229,6 +1261,9 @@ pub struct DualValues<F> {
     pub ray_weights: Vec<F>,
     /// `vol(d[P − x])`.
     pub volume: F,
+    /// Whether the origin is a vertex of the dual (only for unbounded `P`, when its rays
+    /// span `R^d`), as [`PolarDual::origin_vertex`]`.is_some()`.
+    pub origin_is_dual_vertex: bool,
 }
 
 impl<F: crate::scalar::Field> DualValues<F> {
@@ -1430,24 +1465,7 @@ impl<Q: ExactScalar> DualPlan<Q> {
     /// [`polar_dual`] ([`DualError::WrongDimension`], [`DualError::NotInterior`]): the
     /// interior test stays exact.
     pub fn slacks(&self, x: &[Q]) -> Result<Vec<Q>, DualError> {
-        if x.len() != self.dim {
-            return Err(DualError::WrongDimension {
-                expected: self.dim,
-                got: x.len(),
-            });
-        }
-        let mut slacks = Vec::with_capacity(self.facets.len());
-        for (f, facet) in self.facets.iter().enumerate() {
-            let s = facet.b.sub(&dot(&facet.a, x));
-            if s.sign() != Ordering::Greater {
-                return Err(DualError::NotInterior {
-                    facet: f,
-                    inequality: fmt_ineq(&facet.a, &facet.b),
-                });
-            }
-            slacks.push(s);
-        }
-        Ok(slacks)
+        slacks_of(self.dim, &self.facets, x)
     }
 
     /// The orientation of every simplex at the interior point `x`, decided exactly, in plan
@@ -1661,6 +1679,7 @@ impl<Q: ExactScalar> DualPlan<Q> {
             pyramid_weights,
             ray_weights,
             volume,
+            origin_is_dual_vertex: self.origin,
         }
     }
 

@@ -90,7 +90,8 @@ fn main() -> ExitCode {
             at,
             out,
             max_simplices,
-        } => cli::dual::dual(&file, at.as_deref(), out, max_simplices),
+            interval,
+        } => cli::dual::dual(&file, at.as_deref(), out, max_simplices, interval),
         Command::Coords {
             file,
             at,
@@ -131,7 +132,12 @@ fn main() -> ExitCode {
             notes,
             max_simplices,
         }),
-        Command::Cone { file, vector, json } => cli::cone::cone(&file, &vector, json),
+        Command::Cone {
+            file,
+            vector,
+            json,
+            interval,
+        } => cli::cone::cone(&file, &vector, json, interval),
         Command::Cdv {
             file,
             json,

@@ -126,6 +126,11 @@ fn compare_at(
         "{what}: dual vertices"
     );
     assert_eq!(g.coordinates(), exact.coordinates(), "{what}: coordinates");
+    assert_eq!(
+        g.origin_is_dual_vertex,
+        exact.origin_vertex.is_some(),
+        "{what}"
+    );
     let iv = plan.evaluate_interval(x).unwrap();
     let f = plan.evaluate_f64(x).unwrap();
     enclosed_vec(
@@ -360,4 +365,151 @@ fn cone_interval_inside_and_on_faces() {
             })
             .unwrap();
     }
+}
+
+/// One `[lo,hi]` token of a text output, parsed by Rust's correctly rounded `f64` parser.
+fn pair(t: &str) -> (Rational, Rational) {
+    let (lo, hi) = t
+        .strip_prefix('[')
+        .and_then(|t| t.strip_suffix(']'))
+        .and_then(|t| t.split_once(','))
+        .unwrap_or_else(|| panic!("not an interval: {t}"));
+    let r = |x: &str| Rational::from_f64(x.parse().unwrap()).unwrap();
+    (r(lo), r(hi))
+}
+
+fn inside(t: &str, e: &Rational) -> bool {
+    let (lo, hi) = pair(t);
+    lo <= *e && *e <= hi
+}
+
+fn run(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_polardual"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn dual_and_cone_interval_from_the_command_line() {
+    let dir = std::env::temp_dir().join(format!("polardual-interval-dual-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let rect = dir.join("rect.ext");
+    std::fs::write(
+        &rect,
+        "V-representation\nbegin\n4 3 integer\n1 0 0\n1 2 0\n1 2 1\n1 0 1\nend\n",
+    )
+    .unwrap();
+    let rect = rect.to_str().unwrap();
+    let out = run(&["dual", rect, "--at", "1/2,1/3", "--interval"]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).unwrap();
+    // the rectangle [0,2]×[0,1] at (1/2, 1/3): Wachspress coordinates are bilinear (by
+    // hand): (1 − x/2)(1 − y) = 1/2, (x/2)(1 − y) = 1/6, (x/2) y = 1/12, (1 − x/2) y = 1/4;
+    // the pyramid weights and the volume are the exact route's (`dual --out json`)
+    let json: serde_json::Value =
+        serde_json::from_slice(&run(&["dual", rect, "--at", "1/2,1/3", "--out", "json"]).stdout)
+            .unwrap();
+    let exact = |v: &serde_json::Value| {
+        let s = v.as_str().unwrap();
+        polardual::io::parse_number::<Rational>(s).unwrap()
+    };
+    let b = [q(1, 2), q(1, 6), q(1, 12), q(1, 4)];
+    let vertex_lines: Vec<&str> = text.lines().filter(|l| l.starts_with("vertex ")).collect();
+    assert_eq!(vertex_lines.len(), 4, "{text}");
+    for (i, line) in vertex_lines.iter().enumerate() {
+        let t: Vec<&str> = line.split(' ').collect();
+        assert_eq!(
+            (t[2], t[4], t[6]),
+            ("weight", "coordinate", "area"),
+            "{line}"
+        );
+        assert!(inside(t[3], &exact(&json["pyramid_weights"][i])), "{line}");
+        assert!(inside(t[5], &b[i]), "{line}");
+        for k in 0..2 {
+            assert!(
+                inside(t[7 + k], &exact(&json["area_vectors"][i][k])),
+                "{line}"
+            );
+        }
+    }
+    let volume = text
+        .lines()
+        .find_map(|l| l.strip_prefix("volume "))
+        .unwrap();
+    assert!(inside(volume, &exact(&json["volume"])));
+    // JSON: the exact combinatorial fields as in the exact output, the enclosures added
+    let ji: serde_json::Value = serde_json::from_slice(
+        &run(&[
+            "dual",
+            rect,
+            "--at",
+            "1/2,1/3",
+            "--out",
+            "json",
+            "--interval",
+        ])
+        .stdout,
+    )
+    .unwrap();
+    for key in [
+        "dimension",
+        "x",
+        "vertices",
+        "rays",
+        "origin_is_dual_vertex",
+    ] {
+        assert_eq!(ji[key], json[key], "{key}");
+    }
+    assert_eq!(ji["pyramid_weight_intervals"].as_array().unwrap().len(), 4);
+    assert!(ji["max_width"].as_f64().unwrap() < 1e-12);
+    // unusable flags and bad points: one error line, exit 2
+    for args in [
+        vec![
+            "dual",
+            rect,
+            "--out",
+            "ext",
+            "--interval",
+            "--at",
+            "1/2,1/3",
+        ],
+        vec!["dual", rect, "--at", "2,1/3", "--interval"],
+    ] {
+        let out = run(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert!(
+            err.starts_with("error: ") && err.lines().count() == 1,
+            "{err}"
+        );
+    }
+    // the cone: the orthant at (1, 2, 3) (interior) and (1, 2, 0) (on the facet y_3 = 0),
+    // against the exact command's own numbers
+    let orth = dir.join("orth.ext");
+    std::fs::write(
+        &orth,
+        "V-representation\nbegin\n3 4 integer\n0 1 0 0\n0 0 1 0\n0 0 0 1\nend\n",
+    )
+    .unwrap();
+    let orth = orth.to_str().unwrap();
+    for v in ["1,2,3", "1,2,0"] {
+        let e = String::from_utf8(run(&["cone", orth, "--vector", v]).stdout).unwrap();
+        let i =
+            String::from_utf8(run(&["cone", orth, "--vector", v, "--interval"]).stdout).unwrap();
+        let field = |s: &str, k: &str| -> Vec<String> {
+            let line = s.lines().find(|l| l.starts_with(k)).unwrap();
+            line.split(' ').skip(1).map(str::to_string).collect()
+        };
+        assert_eq!(field(&e, "location"), field(&i, "location"));
+        for k in ["omega ", "mu "] {
+            let (ev, iv) = (field(&e, k), field(&i, k));
+            assert_eq!(ev.len(), iv.len());
+            for (a, b) in ev.iter().zip(&iv) {
+                let a = polardual::io::parse_number::<Rational>(a).unwrap();
+                assert!(inside(b, &a), "{v} {k}: {a:?} outside {b}");
+            }
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }

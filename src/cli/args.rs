@@ -114,6 +114,11 @@ pub(crate) enum Command {
         /// (exit 2): about 5 s and 100 MB per 250 000.
         #[arg(long, value_name = "N", default_value_t = polardual::dual::MAX_DUAL_SIMPLICES)]
         max_simplices: usize,
+        /// Certified enclosures [lo, hi] (lo <= exact <= hi) of the dual vertices, pyramid
+        /// weights, area vectors, coordinates and volume, as text or with --out json
+        /// (fields "..._intervals", "max_width"); not with --out ext.
+        #[arg(long)]
+        interval: bool,
     },
     /// Wachspress coordinates at a point or at many points.
     #[command(group(ArgGroup::new("where").required(true).args(["at", "points"])))]
@@ -193,6 +198,10 @@ pub(crate) enum Command {
         /// JSON output.
         #[arg(long)]
         json: bool,
+        /// Certified enclosures [lo, hi] (lo <= exact <= hi) of mu and omega (JSON
+        /// "mu_intervals", "omega_interval", "max_width").
+        #[arg(long)]
+        interval: bool,
     },
     /// The Colin de Verdière matrix by the cone construction, with exact inertia.
     Cdv {

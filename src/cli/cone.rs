@@ -1,4 +1,4 @@
-//! `cone FILE --vector V [--json]`: vector coordinates in a pointed cone.
+//! `cone FILE --vector V [--json] [--interval]`: vector coordinates in a pointed cone.
 
 use super::common::*;
 use polardual::cone::{Cone, ConeError};
@@ -8,8 +8,9 @@ use std::process::ExitCode;
 
 /// `cone FILE --vector V [--json]`: vector coordinates `Σ mu_j r_j = omega · v` (eqs. (4)–(6))
 /// in the cone given by ray rows (apex 0; the point row 0 is allowed) or by inequalities
-/// `a·y ≤ 0`; one `mu` per input ray row (or per extreme ray of an H-representation).
-pub(crate) fn cone(file: &Path, vector: &str, json: bool) -> ExitCode {
+/// `a·y ≤ 0`; one `mu` per input ray row (or per extreme ray of an H-representation). With
+/// `interval`, enclosures of `mu` and `omega` ([`Cone::vector_coordinates_interval`]).
+pub(crate) fn cone(file: &Path, vector: &str, json: bool, interval: bool) -> ExitCode {
     let parsed = match read_input(file) {
         Ok(p) => p,
         Err(code) => return code,
@@ -35,6 +36,18 @@ pub(crate) fn cone(file: &Path, vector: &str, json: bool) -> ExitCode {
         Ok(v) => v,
         Err(code) => return code,
     };
+    if interval {
+        let vc = match cone.vector_coordinates_interval(&v) {
+            Ok(vc) => vc,
+            Err(e) => return usage_error(&format!("{}: --vector: {e}", parsed.file)),
+        };
+        emit(&if json {
+            io::interval::cone_interval_json(&cone, &v, &vc)
+        } else {
+            io::interval::cone_interval_text(parsed.kind(), &cone, &vc)
+        });
+        return ExitCode::SUCCESS;
+    }
     let vc = match cone.vector_coordinates(&v) {
         Ok(vc) => vc,
         Err(e) => return usage_error(&format!("{}: --vector: {e}", parsed.file)),

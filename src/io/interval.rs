@@ -1,4 +1,5 @@
-//! The writers of `coords --interval`: certified enclosures `[lo, hi]` per number.
+//! The writers of `coords --interval`, `dual --interval` and `cone --interval`: certified
+//! enclosures `[lo, hi]` per number (the last two at the end of the file).
 //!
 //! JSON: each point is the `--f64` object of [`crate::io::report::coords_entry`] with the
 //! midpoints of the enclosures as its numbers (`weights`, `coordinates`, …), followed by
@@ -13,8 +14,13 @@
 
 use super::points::Reported;
 use super::print::Print;
+use super::print::{json_mat, json_vec, text_vec};
 use super::report::{self, CoordsFormat};
+use super::Kind;
+use crate::cone::{Cone, VectorCoordinates};
 use crate::coordinates::Location;
+use crate::dual::DualValues;
+use crate::polytope::Polytope;
 use crate::scalar::{Interval, Rational};
 use serde_json::Value;
 
@@ -139,4 +145,151 @@ pub fn coords_interval_entry(
         s.push('\n');
         s
     }
+}
+
+/// The widest of the enclosures (`0` for none; `+∞` when one is unbounded).
+fn widest<'a>(v: impl IntoIterator<Item = &'a Interval>) -> f64 {
+    v.into_iter().map(Interval::width).fold(0.0, f64::max)
+}
+
+fn json_interval_mat(m: &[Vec<Interval>]) -> Value {
+    Value::Array(m.iter().map(|v| json_intervals(v)).collect())
+}
+
+fn json_mids(v: &[Interval]) -> Value {
+    Value::Array(v.iter().map(|i| json_bound(i.mid())).collect())
+}
+
+fn json_mid_mat(m: &[Vec<Interval>]) -> Value {
+    Value::Array(m.iter().map(|v| json_mids(v)).collect())
+}
+
+/// `dual --interval` as text: a `#` header, then `dual_vertex f [lo,hi]…` (one per facet of
+/// `P`), `vertex i weight [lo,hi] coordinate [lo,hi] area [lo,hi]…` (one per vertex),
+/// `ray j weight [lo,hi] area [lo,hi]…` (one per ray), `volume [lo,hi]` and `width W` (the
+/// widest coordinate enclosure), numbers as `--f64` prints them (`inf` when unbounded).
+pub fn dual_interval_text(
+    p: &Polytope<Rational>,
+    x: &[Rational],
+    dv: &DualValues<Interval>,
+) -> String {
+    let mut s = format!(
+        "# polardual dual --interval: dimension {}, x = {}; the polar dual of P - x, every number an enclosure [lo,hi] with lo <= exact <= hi; `width` is the widest coordinate enclosure\n",
+        p.dim(),
+        text_vec(x, ",")
+    );
+    for (f, q) in dv.dual_vertices.iter().enumerate() {
+        s.push_str(&format!("dual_vertex {f} "));
+        write_intervals(&mut s, q, " ");
+        s.push('\n');
+    }
+    let b = dv.coordinates();
+    for (i, ((w, a), c)) in dv
+        .pyramid_weights
+        .iter()
+        .zip(&dv.area_vectors)
+        .zip(&b)
+        .enumerate()
+    {
+        s.push_str(&format!("vertex {i} weight "));
+        write_interval(&mut s, w);
+        s.push_str(" coordinate ");
+        write_interval(&mut s, c);
+        s.push_str(" area ");
+        write_intervals(&mut s, a, " ");
+        s.push('\n');
+    }
+    for (j, (mu, a)) in dv.ray_weights.iter().zip(&dv.ray_area_vectors).enumerate() {
+        s.push_str(&format!("ray {j} weight "));
+        write_interval(&mut s, mu);
+        s.push_str(" area ");
+        write_intervals(&mut s, a, " ");
+        s.push('\n');
+    }
+    s.push_str("volume ");
+    write_interval(&mut s, &dv.volume);
+    s.push_str("\nwidth ");
+    widest(&b).write_text(&mut s);
+    s.push('\n');
+    s
+}
+
+/// `dual --out json --interval`: the fields of [`report::dual_json`], the exact ones
+/// (`dimension`, `x`, `vertices`, `rays`, `origin_is_dual_vertex`) unchanged and the
+/// numbers (`dual_vertices`, `pyramid_weights`, `area_vectors`, `ray_weights`,
+/// `ray_area_vectors`, `volume`) as the midpoints of their enclosures, followed by the
+/// enclosures `"dual_vertex_intervals"`, `"pyramid_weight_intervals"`,
+/// `"area_vector_intervals"`, `"ray_weight_intervals"`, `"ray_area_vector_intervals"`,
+/// `"volume_interval"`, `"coordinate_intervals"` and `"max_width"` (the widest coordinate
+/// enclosure); each `[lo, hi]` with JSON numbers, `null` for an unbounded side.
+pub fn dual_interval_json(
+    p: &Polytope<Rational>,
+    x: &[Rational],
+    dv: &DualValues<Interval>,
+) -> String {
+    let b = dv.coordinates();
+    let json = serde_json::json!({
+        "dimension": p.dim(),
+        "x": json_vec(x),
+        "vertices": json_mat(p.vertices()),
+        "rays": json_mat(p.rays()),
+        "dual_vertices": json_mid_mat(&dv.dual_vertices),
+        "origin_is_dual_vertex": dv.origin_is_dual_vertex,
+        "pyramid_weights": json_mids(&dv.pyramid_weights),
+        "area_vectors": json_mid_mat(&dv.area_vectors),
+        "ray_weights": json_mids(&dv.ray_weights),
+        "ray_area_vectors": json_mid_mat(&dv.ray_area_vectors),
+        "volume": json_bound(dv.volume.mid()),
+        "dual_vertex_intervals": json_interval_mat(&dv.dual_vertices),
+        "pyramid_weight_intervals": json_intervals(&dv.pyramid_weights),
+        "area_vector_intervals": json_interval_mat(&dv.area_vectors),
+        "ray_weight_intervals": json_intervals(&dv.ray_weights),
+        "ray_area_vector_intervals": json_interval_mat(&dv.ray_area_vectors),
+        "volume_interval": json_interval(&dv.volume),
+        "coordinate_intervals": json_intervals(&b),
+        "max_width": json_bound(widest(&b)),
+    });
+    format!("{json:#}\n")
+}
+
+/// `cone --interval` as text: the lines of [`report::cone_text`] with `omega [lo,hi]` and
+/// `mu [lo,hi]…`, then `width W` (the widest enclosure of `mu` and `omega`).
+pub fn cone_interval_text(
+    kind: Kind,
+    cone: &Cone<Rational>,
+    vc: &VectorCoordinates<Interval>,
+) -> String {
+    let mut s = report::cone_text_header(kind, cone);
+    s.push_str("# --interval: every number is an enclosure [lo,hi] with lo <= exact <= hi; `width` is the widest of them\n");
+    s.push_str(&format!("location {}\nomega ", vc.location.name()));
+    write_interval(&mut s, &vc.omega);
+    s.push_str("\nmu ");
+    write_intervals(&mut s, &vc.mu, " ");
+    s.push_str("\nwidth ");
+    widest(vc.mu.iter().chain([&vc.omega])).write_text(&mut s);
+    s.push('\n');
+    s
+}
+
+/// `cone --json --interval`: the fields of [`report::cone_json`] (`mu` and `omega` as
+/// midpoints), followed by `"mu_intervals"`, `"omega_interval"` and `"max_width"` (the
+/// widest enclosure of `mu` and `omega`).
+pub fn cone_interval_json(
+    cone: &Cone<Rational>,
+    v: &[Rational],
+    vc: &VectorCoordinates<Interval>,
+) -> String {
+    let out = serde_json::json!({
+        "dimension": cone.dim(),
+        "rays": json_mat(cone.rays()),
+        "vector": json_vec(v),
+        "location": vc.location.name(),
+        "mu": json_mids(&vc.mu),
+        "omega": json_bound(vc.omega.mid()),
+        "redundant": cone.redundant(),
+        "mu_intervals": json_intervals(&vc.mu),
+        "omega_interval": json_interval(&vc.omega),
+        "max_width": json_bound(widest(vc.mu.iter().chain([&vc.omega]))),
+    });
+    format!("{out:#}\n")
 }

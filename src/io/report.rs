@@ -77,6 +77,18 @@ pub fn cone_json(
 /// or per extreme ray for an H-input; the rays that are not extreme), one `ray j r…` line
 /// per ray, then `location`, `omega` and `mu` lines.
 pub fn cone_text(kind: Kind, cone: &Cone<Rational>, vc: &VectorCoordinates<Rational>) -> String {
+    let mut s = cone_text_header(kind, cone);
+    s.push_str(&format!(
+        "location {}\nomega {}\nmu {}\n",
+        vc.location.name(),
+        vc.omega.text(),
+        text_vec(&vc.mu, " ")
+    ));
+    s
+}
+
+/// The lines of [`cone_text`] before `location`: the `#` header and the `ray` lines.
+pub fn cone_text_header(kind: Kind, cone: &Cone<Rational>) -> String {
     let mut s = format!(
         "# polardual cone: dimension {}; sum of mu_j r_j = omega v, one mu per {}\n",
         cone.dim(),
@@ -95,12 +107,6 @@ pub fn cone_text(kind: Kind, cone: &Cone<Rational>, vc: &VectorCoordinates<Ratio
     for (j, r) in cone.rays().iter().enumerate() {
         s.push_str(&format!("ray {j} {}\n", text_vec(r, " ")));
     }
-    s.push_str(&format!(
-        "location {}\nomega {}\nmu {}\n",
-        vc.location.name(),
-        vc.omega.text(),
-        text_vec(&vc.mu, " ")
-    ));
     s
 }
 
