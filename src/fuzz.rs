@@ -1697,6 +1697,9 @@ pub fn interval(data: &[u8]) {
         floats.push(("f64 (wide route)", c));
     }
     assert_enclosed(&iv, &exact, &floats, &what);
+    if exact.location == Location::Interior {
+        dual_and_cone_enclosed(&p, &x, &what);
+    }
     // the bands of check --tol certified
     if matches!(exact.location, Location::Interior | Location::Exterior) {
         let (Ok(fi), Ok(ff)) = (
@@ -1735,6 +1738,102 @@ pub fn interval(data: &[u8]) {
                 "oracle band: its own f64 run b_{i} = {f:e} outside {b} on {}",
                 what()
             );
+        }
+    }
+}
+
+/// The polar dual and the cone's vector coordinates of [`interval`] at an interior `x`:
+/// [`crate::dual::DualPlan`] on rationals `==` [`crate::dual::polar_dual`], its enclosures
+/// containing the exact and the `f64` values, its orientations those at `x`; then the
+/// tangent cone of `P` at vertex 0 (rays: its edge directions) at `x − v_0` (interior) and
+/// at the sum of two edge directions (a 2-face: boundary from 3D on), by
+/// [`crate::cone::Cone::vector_coordinates_interval`] against the exact route.
+fn dual_and_cone_enclosed(p: &Polytope<Rational>, x: &[Rational], what: &dyn Fn() -> String) {
+    use crate::cone::Cone;
+    use crate::dual::{polar_dual_within, DualPlan};
+    use crate::polytope::EdgeEnd;
+    const BUDGET: usize = 2_000;
+    let in_box = |b: &crate::Interval, e: &Rational, f: f64, name: &str| {
+        assert!(
+            b.contains_exact(e) && b.contains(f),
+            "{name}: exact {} or f64 {f:e} outside {b} on {}",
+            e.to_exact_string(),
+            what()
+        );
+    };
+    let (Ok(plan), Ok(exact)) = (
+        DualPlan::new_within(p, BUDGET),
+        polar_dual_within(p, x, BUDGET),
+    ) else {
+        return; // over the budget: refused alike (the budget is counted the same way)
+    };
+    let g = plan.evaluate_exact(x).expect("x is interior");
+    assert_eq!(g.pyramid_weights, exact.pyramid_weights, "w on {}", what());
+    assert_eq!(g.area_vectors, exact.area_vectors, "A on {}", what());
+    assert_eq!(g.volume, exact.volume, "volume on {}", what());
+    assert_eq!(
+        plan.check_orientations(x),
+        Ok(Ok(())),
+        "orientations on {}",
+        what()
+    );
+    let iv = plan.evaluate_interval(x).expect("x is interior");
+    let f = plan.evaluate_f64(x).expect("x is interior");
+    for (i, e) in exact.pyramid_weights.iter().enumerate() {
+        in_box(&iv.pyramid_weights[i], e, f.pyramid_weights[i], "w");
+        for (k, a) in exact.area_vectors[i].iter().enumerate() {
+            in_box(&iv.area_vectors[i][k], a, f.area_vectors[i][k], "A");
+        }
+    }
+    for (i, e) in exact.coordinates().iter().enumerate() {
+        in_box(&iv.coordinates()[i], e, f.coordinates()[i], "b");
+    }
+    in_box(&iv.volume, &exact.volume, f.volume, "volume");
+    // the tangent cone at vertex 0
+    let v0 = &p.vertices()[0];
+    let dirs: Vec<Vec<Rational>> = p.vertex_neighbours()[0]
+        .iter()
+        .map(|e| match *e {
+            EdgeEnd::Vertex(j) => p.vertices()[j]
+                .iter()
+                .zip(v0)
+                .map(|(a, b)| a.sub(b))
+                .collect(),
+            EdgeEnd::Ray(r) => p.rays()[r].clone(),
+        })
+        .collect();
+    let Ok(cone) = Cone::from_rays(&dirs) else {
+        return;
+    };
+    let sum2: Vec<Rational> = dirs[0]
+        .iter()
+        .zip(&dirs[1])
+        .map(|(a, b)| a.add(b))
+        .collect();
+    for v in [x.iter().zip(v0).map(|(a, b)| a.sub(b)).collect(), sum2] {
+        let (Ok(e), Ok(i), Ok(f)) = (
+            cone.vector_coordinates(&v),
+            cone.vector_coordinates_interval(&v),
+            cone.vector_coordinates_f64(&v),
+        ) else {
+            // both edges on one 2-face or not: every route refuses or accepts alike
+            assert_eq!(
+                cone.vector_coordinates(&v).err(),
+                cone.vector_coordinates_interval(&v).err(),
+                "cone refusal on {}",
+                what()
+            );
+            continue;
+        };
+        assert_eq!(
+            (i.location, &i.face),
+            (e.location, &e.face),
+            "cone on {}",
+            what()
+        );
+        in_box(&i.omega, &e.omega, f.omega, "omega");
+        for (k, m) in e.mu.iter().enumerate() {
+            in_box(&i.mu[k], m, f.mu[k], "mu");
         }
     }
 }
