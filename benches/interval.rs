@@ -10,6 +10,9 @@
 //! the largest relative width `(hi − lo) / |mid|` over all coordinates, and the largest
 //! absolute width.
 //!
+//! The `dual` group times the polar dual of the 24-cell: exact `polar_dual` against the
+//! evaluation of its `DualPlan` (issue 13, the dual and the cone).
+//!
 //! Run with `nice cargo bench --bench interval`; send the ratios of the same run.
 
 #[path = "common/cases.rs"]
@@ -17,6 +20,7 @@ mod cases;
 use cases::{r, Case};
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use polardual::dual::{polar_dual, DualPlan};
 use polardual::wachspress::Options;
 use polardual::{Polytope, Rational, Scalar};
 use std::hint::black_box;
@@ -105,5 +109,34 @@ fn per_point(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, per_point);
+/// The `dual` group: the polar dual of the 24-cell at its interior point, exact
+/// (`polar_dual`, the integer route: triangulations from the face lattice and fraction-free
+/// determinants per call) against the evaluation of its [`DualPlan`] (combinatorics,
+/// triangulations and orientations once, outside the timing) on intervals and on `f64`.
+fn dual(c: &mut Criterion) {
+    let mut g = c.benchmark_group("dual");
+    g.sample_size(20)
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(2));
+    for (name, v, x) in cases().into_iter().filter(|(n, _, _)| *n == "cell24") {
+        let p = Polytope::from_vertices(&v).unwrap();
+        let plan = DualPlan::new(&p).unwrap();
+        plan.evaluate_interval(&x).unwrap(); // the enclosed constants, built once
+        g.bench_function(format!("{name}/exact"), |b| {
+            b.iter(|| polar_dual(&p, black_box(&x)).unwrap())
+        });
+        g.bench_function(format!("{name}/plan-exact"), |b| {
+            b.iter(|| plan.evaluate_exact(black_box(&x)).unwrap())
+        });
+        g.bench_function(format!("{name}/plan-f64"), |b| {
+            b.iter(|| plan.evaluate_f64(black_box(&x)).unwrap())
+        });
+        g.bench_function(format!("{name}/plan-interval"), |b| {
+            b.iter(|| plan.evaluate_interval(black_box(&x)).unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, per_point, dual);
 criterion_main!(benches);
