@@ -134,6 +134,9 @@ fn from_dual(e: DualError) -> ConeError {
     }
 }
 
+/// How [`Cone::vector_coordinates_in`] evaluates a [`DualPlan`] at a point, in `F`.
+type PlanEval<Q, F> = dyn Fn(&DualPlan<Q>, &[Q]) -> Result<DualValues<F>, DualError>;
+
 /// The largest number of facets of a cone that [`Cone`] accepts (same bound as
 /// [`crate::cdv::MAX_FACETS_AT_A_VERTEX`]).
 pub const MAX_CONE_FACETS: usize = 128;
@@ -439,7 +442,7 @@ impl<Q: ExactScalar> Cone<Q> {
     fn vector_coordinates_in<F: crate::scalar::Field>(
         &self,
         v: &[Q],
-        eval: &dyn Fn(&DualPlan<Q>, &[Q]) -> Result<DualValues<F>, DualError>,
+        eval: &PlanEval<Q, F>,
         conv: &dyn Fn(&Q) -> F,
     ) -> Result<VectorCoordinates<F>, ConeError> {
         let on = self.locate(v)?;

@@ -1297,7 +1297,7 @@ fn minors<F: crate::scalar::Field>(
                 // the position of column j in the subset decides the sign of its cofactor
                 let t = (mask & ((1u32 << j) - 1)).count_ones() as usize;
                 let term = row[j as usize].mul(&minor[(mask ^ (1u32 << j)) as usize]);
-                if (k + t) % 2 == 0 {
+                if (k + t).is_multiple_of(2) {
                     acc.add_assign(&term);
                 } else {
                     acc.sub_assign(&term);
@@ -1316,7 +1316,7 @@ fn cofactors<F: crate::scalar::Field>(n: usize, minor: &[F]) -> Vec<F> {
     (0..n)
         .map(|j| {
             let m = &minor[(full ^ (1u32 << j)) as usize];
-            if j % 2 == 0 {
+            if j.is_multiple_of(2) {
                 m.clone()
             } else {
                 m.neg()

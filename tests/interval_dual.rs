@@ -159,7 +159,7 @@ fn compare_at(
     );
     enclosed_vec(
         &[iv.volume],
-        &[exact.volume.clone()],
+        std::slice::from_ref(&exact.volume),
         &[f.volume],
         &format!("{what}: volume"),
     );
