@@ -1191,7 +1191,7 @@ struct PlanSimplex {
 ///
 /// Route: with the homogeneous rows `h_f = (ℓ_f, a_f) = ℓ_f (1, p_f)` (no division), each
 /// `(d − 1)`-simplex has the cofactors `C` of its `d × (d + 1)` matrix (expanded over
-/// column subsets, [`cofactors`]): area vector `±(C_1, …, C_d) / (Π ℓ · (d − 1)!)`, pyramid
+/// column subsets): area vector `±(C_1, …, C_d) / (Π ℓ · (d − 1)!)`, pyramid
 /// weight `±C_0 / (Π ℓ · (d − 1)!)`; each `d`-simplex of the dual the volume
 /// `±det / (Π ℓ · d!)`; the signs are the plan's. These are the formulas of
 /// [`polar_dual_with`], on rows that differ from its primitive integer rows by positive
