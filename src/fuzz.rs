@@ -1011,7 +1011,9 @@ fn face_chart(p: &Polytope<Rational>, face: &[usize], mix: u8) -> Vec<Vec<i128>>
 /// - on the boundary, the coordinates equal those of the face as a polytope of its own,
 ///   in a chart chosen here (`face_chart`; Wachspress coordinates are affine invariant);
 /// - inside and outside, `Σ ∇b_i = 0` and `Σ v_i ∇b_iᵀ = I`;
-/// - without the extension, a point outside is refused naming its first violated facet.
+/// - without the extension, a point outside is refused naming its first violated facet;
+/// - where [`crate::wachspress::Wachspress::coordinates_ratios`] answers (interior points
+///   only), its machine-integer fractions are the exact coordinates in lowest terms.
 ///
 /// # Panics
 /// On any violated identity.
@@ -1062,6 +1064,26 @@ pub fn wachspress(data: &[u8]) {
     let c = got.unwrap_or_else(|e| panic!("{e} inside {verts:?} at {x:?}"));
     let c0 = plain.unwrap_or_else(|e| panic!("{e} inside {verts:?} at {x:?}"));
     assert_eq!(c.coordinates, c0.coordinates, "options change b at {x:?}");
+    // the machine-integer route of the exact batch (`coords` text): where it answers, the
+    // same numbers, each already in lowest terms (it is printed as is)
+    if let Some(r) = w.coordinates_ratios(&x) {
+        assert!(
+            on.is_empty(),
+            "coordinates_ratios answered off the interior at {x:?}"
+        );
+        assert_eq!(r.len(), c0.coordinates.len());
+        for (k, (q, b)) in r.iter().zip(&c0.coordinates).enumerate() {
+            assert!(q.denom > 0, "b_{k}: denominator 0 at {x:?}");
+            assert_eq!(
+                crate::scalar::gcd_u128(q.numer, q.denom),
+                1,
+                "b_{k} = {}/{} not in lowest terms on {verts:?} at {x:?}",
+                q.numer,
+                q.denom
+            );
+            assert_eq!(&q.to_exact::<Rational>(), b, "b_{k} on {verts:?} at {x:?}");
+        }
+    }
     assert_reproduces(&p, &c, &x);
     let face = face_of(&p, &on);
     assert_eq!(c.face, face, "smallest face on {verts:?} at {x:?}");
