@@ -82,9 +82,9 @@ pub enum DualError {
     /// error; please report).
     #[error("internal error: {0}")]
     Internal(String),
-    /// The dimension is above [`MAX_PLAN_DIM`], the largest that [`DualPlan`] (the
+    /// The dimension is 0 or above [`MAX_PLAN_DIM`], the largest that [`DualPlan`] (the
     /// interval evaluation) expands its determinants in.
-    #[error("the interval evaluation of the polar dual is limited to dimension {limit} (the polytope has dimension {dim}); use the exact route")]
+    #[error("the interval evaluation of the polar dual works in dimensions 1 to {limit} (the polytope has dimension {dim}); use the exact route")]
     PlanDimension {
         /// The dimension of the polytope.
         dim: usize,

@@ -1046,7 +1046,6 @@ impl RatioRoute {
                 }
             }
         }
-        // N_i, M_i = N_i C_i and S = Σ M
         // N_i and M_i = N_i C_i (kept in `out` until reduced) and S = Σ M
         let mut out = Vec::with_capacity(self.vertices.len());
         let mut total: u128 = 0;
