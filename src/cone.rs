@@ -374,24 +374,7 @@ impl<Q: ExactScalar> Cone<Q> {
         location: Location,
         face_prim: &[usize],
     ) -> VectorCoordinates<Q> {
-        let mu = self
-            .extreme
-            .iter()
-            .zip(&self.scale)
-            .map(|(e, s)| match e {
-                Some(j) => mu_prim[*j].div(s),
-                None => Q::zero(),
-            })
-            .collect();
-        let face = (0..self.rays.len())
-            .filter(|&k| self.extreme[k].is_some_and(|j| face_prim.contains(&j)))
-            .collect();
-        VectorCoordinates {
-            location,
-            mu,
-            omega,
-            face,
-        }
+        self.to_input_in(mu_prim, omega, location, face_prim, &Q::clone)
     }
 
     /// Vector coordinates of `v` (eqs. (4)–(6)) from the area vectors of the polar dual

@@ -945,24 +945,8 @@ pub fn polar_dual_with<Q: ExactScalar>(
     progress: &Progress,
 ) -> Result<PolarDual<Q>, DualError> {
     let d = p.dim();
-    if x.len() != d {
-        return Err(DualError::WrongDimension {
-            expected: d,
-            got: x.len(),
-        });
-    }
     // slacks and dual vertices
-    let mut slacks = Vec::with_capacity(p.facets().len());
-    for (f, facet) in p.facets().iter().enumerate() {
-        let s = facet.b.sub(&dot(&facet.a, x));
-        if s.sign() != Ordering::Greater {
-            return Err(DualError::NotInterior {
-                facet: f,
-                inequality: fmt_ineq(&facet.a, &facet.b),
-            });
-        }
-        slacks.push(s);
-    }
+    let slacks = slacks_of(d, p.facets(), x)?;
     // the budget, from P's face lattice alone, before anything exact
     let comb = Combinatorics::of(p);
     let tri = comb.triangulate(p, opts.max_simplices, progress)?;
