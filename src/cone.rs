@@ -137,6 +137,10 @@ fn from_dual(e: DualError) -> ConeError {
 /// How [`Cone::vector_coordinates_in`] evaluates a [`DualPlan`] at a point, in `F`.
 type PlanEval<Q, F> = dyn Fn(&DualPlan<Q>, &[Q]) -> Result<DualValues<F>, DualError>;
 
+/// How [`Cone::vector_coordinates_by`] evaluates a cone at an interior vector: the
+/// coefficients on the cone's primitive extreme rays and `ω`.
+type Interior<'a, Q, F> = dyn Fn(&Cone<Q>, &[Q]) -> Result<(Vec<F>, F), ConeError> + 'a;
+
 /// The largest number of facets of a cone that [`Cone`] accepts (same bound as
 /// [`crate::cdv::MAX_FACETS_AT_A_VERTEX`]).
 pub const MAX_CONE_FACETS: usize = 128;
@@ -386,37 +390,15 @@ impl<Q: ExactScalar> Cone<Q> {
     /// triangulations of the polar dual (read off the cone's face lattice, within
     /// [`crate::dual::MAX_DUAL_SIMPLICES`]) with `d + 1` integer determinants per simplex.
     pub fn vector_coordinates(&self, v: &[Q]) -> Result<VectorCoordinates<Q>, ConeError> {
-        let on = self.locate(v)?;
-        if on.is_empty() {
-            let pd = polar_dual(&self.p, v).map_err(from_dual)?;
-            let omega = pd.pyramid_weights[self.apex].clone();
-            let all: Vec<usize> = (0..self.p.rays().len()).collect();
-            return Ok(self.to_input(&pd.ray_weights, omega, Location::Interior, &all));
-        }
-        let face = self.face_of(&on);
-        let prim: Vec<Vec<Q>> = face.iter().map(|&r| self.p.rays()[r].clone()).collect();
-        let cols = independent_columns(&prim);
-        let proj = |u: &[Q]| cols.iter().map(|&c| u[c].clone()).collect::<Vec<Q>>();
-        let mut mu_prim = vec![Q::zero(); self.p.rays().len()];
-        let omega = if cols.len() == 1 {
-            // v = t r on a ray: ω = 1, μ = t
-            let c = cols[0];
-            mu_prim[face[0]] = v[c].div(&prim[0][c]);
-            Q::one()
-        } else {
-            let sub = Cone::from_rays(&prim.iter().map(|r| proj(r)).collect::<Vec<_>>())?;
-            let vc = sub.vector_coordinates(&proj(v))?;
-            if vc.location != Location::Interior {
-                return Err(ConeError::Internal(
-                    "the vector is not interior to its smallest face".into(),
-                ));
-            }
-            for (k, &r) in face.iter().enumerate() {
-                mu_prim[r] = vc.mu[k].clone();
-            }
-            vc.omega
-        };
-        Ok(self.to_input(&mu_prim, omega, Location::Boundary, &face))
+        self.vector_coordinates_by(
+            v,
+            &|cone, x| {
+                let pd = polar_dual(&cone.p, x).map_err(from_dual)?;
+                let omega = pd.pyramid_weights[cone.apex].clone();
+                Ok((pd.ray_weights, omega))
+            },
+            &Q::clone,
+        )
     }
 
     /// [`Cone::vector_coordinates`] in the field `F` by the cone's [`DualPlan`] (evaluated by
@@ -428,17 +410,37 @@ impl<Q: ExactScalar> Cone<Q> {
         eval: &PlanEval<Q, F>,
         conv: &dyn Fn(&Q) -> F,
     ) -> Result<VectorCoordinates<F>, ConeError> {
+        self.vector_coordinates_by(
+            v,
+            &|cone, x| {
+                let plan = cone
+                    .plan
+                    .get_or_init(|| DualPlan::new(&cone.p))
+                    .as_ref()
+                    .map_err(|e| from_dual(e.clone()))?;
+                let dv = eval(plan, x).map_err(from_dual)?;
+                let omega = dv.pyramid_weights[cone.apex].clone();
+                Ok((dv.ray_weights, omega))
+            },
+            conv,
+        )
+    }
+
+    /// The one recursion of [`Cone::vector_coordinates`] and [`Cone::vector_coordinates_in`]:
+    /// the location, the smallest face through `v` and its chart decided exactly; inside a
+    /// cone (this one, or a face's sub-cone) the coefficients on its primitive rays and `ω`
+    /// come from `interior`, on a ray they are the exact quotient, converted by `conv`.
+    fn vector_coordinates_by<F: crate::scalar::Field>(
+        &self,
+        v: &[Q],
+        interior: &Interior<'_, Q, F>,
+        conv: &dyn Fn(&Q) -> F,
+    ) -> Result<VectorCoordinates<F>, ConeError> {
         let on = self.locate(v)?;
         if on.is_empty() {
-            let plan = self
-                .plan
-                .get_or_init(|| DualPlan::new(&self.p))
-                .as_ref()
-                .map_err(|e| from_dual(e.clone()))?;
-            let dv = eval(plan, v).map_err(from_dual)?;
-            let omega = dv.pyramid_weights[self.apex].clone();
+            let (mu, omega) = interior(self, v)?;
             let all: Vec<usize> = (0..self.p.rays().len()).collect();
-            return Ok(self.to_input_in(&dv.ray_weights, omega, Location::Interior, &all, conv));
+            return Ok(self.to_input_in(&mu, omega, Location::Interior, &all, conv));
         }
         let face = self.face_of(&on);
         let prim: Vec<Vec<Q>> = face.iter().map(|&r| self.p.rays()[r].clone()).collect();
@@ -452,7 +454,7 @@ impl<Q: ExactScalar> Cone<Q> {
             F::one()
         } else {
             let sub = Cone::from_rays(&prim.iter().map(|r| proj(r)).collect::<Vec<_>>())?;
-            let vc = sub.vector_coordinates_in(&proj(v), eval, conv)?;
+            let vc = sub.vector_coordinates_by(&proj(v), interior, conv)?;
             if vc.location != Location::Interior {
                 return Err(ConeError::Internal(
                     "the vector is not interior to its smallest face".into(),
