@@ -13,8 +13,8 @@
 //! [lo,hi],…] width W [exact]`, numbers as `--f64` prints them (`inf` when unbounded).
 
 use super::points::Reported;
+use super::print::text_vec;
 use super::print::Print;
-use super::print::{json_mat, json_vec, text_vec};
 use super::report::{self, CoordsFormat};
 use super::Kind;
 use crate::cone::{Cone, VectorCoordinates};
@@ -228,28 +228,36 @@ pub fn dual_interval_json(
     dv: &DualValues<Interval>,
 ) -> String {
     let b = dv.coordinates();
-    let json = serde_json::json!({
-        "dimension": p.dim(),
-        "x": json_vec(x),
-        "vertices": json_mat(p.vertices()),
-        "rays": json_mat(p.rays()),
-        "dual_vertices": json_mid_mat(&dv.dual_vertices),
-        "origin_is_dual_vertex": dv.origin_is_dual_vertex,
-        "pyramid_weights": json_mids(&dv.pyramid_weights),
-        "area_vectors": json_mid_mat(&dv.area_vectors),
-        "ray_weights": json_mids(&dv.ray_weights),
-        "ray_area_vectors": json_mid_mat(&dv.ray_area_vectors),
-        "volume": json_bound(dv.volume.mid()),
-        "dual_vertex_intervals": json_interval_mat(&dv.dual_vertices),
-        "pyramid_weight_intervals": json_intervals(&dv.pyramid_weights),
-        "area_vector_intervals": json_interval_mat(&dv.area_vectors),
-        "ray_weight_intervals": json_intervals(&dv.ray_weights),
-        "ray_area_vector_intervals": json_interval_mat(&dv.ray_area_vectors),
-        "volume_interval": json_interval(&dv.volume),
-        "coordinate_intervals": json_intervals(&b),
-        "max_width": json_bound(widest(&b)),
-    });
-    format!("{json:#}\n")
+    let mut json = report::dual_json_common(p, x, dv.origin_is_dual_vertex);
+    json.extend(
+        [
+            ("dual_vertices", json_mid_mat(&dv.dual_vertices)),
+            ("pyramid_weights", json_mids(&dv.pyramid_weights)),
+            ("area_vectors", json_mid_mat(&dv.area_vectors)),
+            ("ray_weights", json_mids(&dv.ray_weights)),
+            ("ray_area_vectors", json_mid_mat(&dv.ray_area_vectors)),
+            ("volume", json_bound(dv.volume.mid())),
+            (
+                "dual_vertex_intervals",
+                json_interval_mat(&dv.dual_vertices),
+            ),
+            (
+                "pyramid_weight_intervals",
+                json_intervals(&dv.pyramid_weights),
+            ),
+            ("area_vector_intervals", json_interval_mat(&dv.area_vectors)),
+            ("ray_weight_intervals", json_intervals(&dv.ray_weights)),
+            (
+                "ray_area_vector_intervals",
+                json_interval_mat(&dv.ray_area_vectors),
+            ),
+            ("volume_interval", json_interval(&dv.volume)),
+            ("coordinate_intervals", json_intervals(&b)),
+            ("max_width", json_bound(widest(&b))),
+        ]
+        .map(|(k, v)| (k.to_string(), v)),
+    );
+    format!("{:#}\n", Value::Object(json))
 }
 
 /// `cone --interval` as text: the lines of [`report::cone_text`] with `omega [lo,hi]` and
@@ -279,17 +287,19 @@ pub fn cone_interval_json(
     v: &[Rational],
     vc: &VectorCoordinates<Interval>,
 ) -> String {
-    let out = serde_json::json!({
-        "dimension": cone.dim(),
-        "rays": json_mat(cone.rays()),
-        "vector": json_vec(v),
-        "location": vc.location.name(),
-        "mu": json_mids(&vc.mu),
-        "omega": json_bound(vc.omega.mid()),
-        "redundant": cone.redundant(),
-        "mu_intervals": json_intervals(&vc.mu),
-        "omega_interval": json_interval(&vc.omega),
-        "max_width": json_bound(widest(vc.mu.iter().chain([&vc.omega]))),
-    });
-    format!("{out:#}\n")
+    let mut out = report::cone_json_common(cone, v, vc.location);
+    out.extend(
+        [
+            ("mu", json_mids(&vc.mu)),
+            ("omega", json_bound(vc.omega.mid())),
+            ("mu_intervals", json_intervals(&vc.mu)),
+            ("omega_interval", json_interval(&vc.omega)),
+            (
+                "max_width",
+                json_bound(widest(vc.mu.iter().chain([&vc.omega]))),
+            ),
+        ]
+        .map(|(k, v)| (k.to_string(), v)),
+    );
+    format!("{:#}\n", Value::Object(out))
 }

@@ -40,20 +40,39 @@ pub fn dual_ext(pd: &PolarDual<Rational>) -> String {
 /// weights and area vectors (one per vertex), the ray weights and ray area vectors (one
 /// per ray) and the dual volume; pretty-printed, keys sorted, with a final newline.
 pub fn dual_json(p: &Polytope<Rational>, x: &[Rational], pd: &PolarDual<Rational>) -> String {
-    let json = serde_json::json!({
-        "dimension": p.dim(),
-        "x": json_vec(x),
-        "vertices": json_mat(p.vertices()),
-        "rays": json_mat(p.rays()),
-        "dual_vertices": json_mat(&pd.dual_vertices),
-        "origin_is_dual_vertex": pd.origin_vertex.is_some(),
-        "pyramid_weights": json_vec(&pd.pyramid_weights),
-        "area_vectors": json_mat(&pd.area_vectors),
-        "ray_weights": json_vec(&pd.ray_weights),
-        "ray_area_vectors": json_mat(&pd.ray_area_vectors),
-        "volume": pd.volume.json(),
-    });
-    format!("{json:#}\n")
+    let mut json = dual_json_common(p, x, pd.origin_vertex.is_some());
+    json.extend(
+        [
+            ("dual_vertices", json_mat(&pd.dual_vertices)),
+            ("pyramid_weights", json_vec(&pd.pyramid_weights)),
+            ("area_vectors", json_mat(&pd.area_vectors)),
+            ("ray_weights", json_vec(&pd.ray_weights)),
+            ("ray_area_vectors", json_mat(&pd.ray_area_vectors)),
+            ("volume", pd.volume.json()),
+        ]
+        .map(|(k, v)| (k.to_string(), v)),
+    );
+    format!("{:#}\n", serde_json::Value::Object(json))
+}
+
+/// The fields of [`dual_json`] that are exact in every output of `dual` (also
+/// `dual --out json --interval`): `dimension`, `x`, `vertices`, `rays`,
+/// `origin_is_dual_vertex`.
+pub(super) fn dual_json_common(
+    p: &Polytope<Rational>,
+    x: &[Rational],
+    origin_is_dual_vertex: bool,
+) -> serde_json::Map<String, serde_json::Value> {
+    [
+        ("dimension", serde_json::json!(p.dim())),
+        ("x", json_vec(x)),
+        ("vertices", json_mat(p.vertices())),
+        ("rays", json_mat(p.rays())),
+        ("origin_is_dual_vertex", origin_is_dual_vertex.into()),
+    ]
+    .map(|(k, v)| (k.to_string(), v))
+    .into_iter()
+    .collect()
 }
 
 /// `cone --json`: `{"dimension", "rays", "vector", "location", "mu", "omega",
@@ -63,16 +82,29 @@ pub fn cone_json(
     v: &[Rational],
     vc: &VectorCoordinates<Rational>,
 ) -> String {
-    let out = serde_json::json!({
-        "dimension": cone.dim(),
-        "rays": json_mat(cone.rays()),
-        "vector": json_vec(v),
-        "location": vc.location.name(),
-        "mu": json_vec(&vc.mu),
-        "omega": vc.omega.json(),
-        "redundant": cone.redundant(),
-    });
-    format!("{out:#}\n")
+    let mut out = cone_json_common(cone, v, vc.location);
+    out.insert("mu".into(), json_vec(&vc.mu));
+    out.insert("omega".into(), vc.omega.json());
+    format!("{:#}\n", serde_json::Value::Object(out))
+}
+
+/// The fields of [`cone_json`] that are exact in every output of `cone` (also
+/// `cone --json --interval`): `dimension`, `rays`, `vector`, `location`, `redundant`.
+pub(super) fn cone_json_common(
+    cone: &Cone<Rational>,
+    v: &[Rational],
+    location: crate::coordinates::Location,
+) -> serde_json::Map<String, serde_json::Value> {
+    [
+        ("dimension", serde_json::json!(cone.dim())),
+        ("rays", json_mat(cone.rays())),
+        ("vector", json_vec(v)),
+        ("location", location.name().into()),
+        ("redundant", serde_json::json!(cone.redundant())),
+    ]
+    .map(|(k, v)| (k.to_string(), v))
+    .into_iter()
+    .collect()
 }
 
 /// `cone` as text: a `#` header (what the `mu` are, per input ray row for a V-input `kind`
