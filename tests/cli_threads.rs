@@ -411,6 +411,28 @@ fn verify_is_identical_for_every_thread_count_and_shards_cover_the_corpus() {
     assert_eq!(cat, all);
 }
 
+#[test]
+fn verify_cases_are_the_reports_of_check_case_in_corpus_order() {
+    // provenance: `check_case` checks one case on its own (its hull, then its groups of
+    // checks in their fixed order), with no schedule across cases; `verify_cases` orders
+    // the groups of all cases by an estimate of their cost and must give the same reports
+    let cases = polardual::corpus::corpus();
+    // simplex_5 .. cross_3: the estimate puts cube_6 first, ahead of earlier cases
+    let range = 3..12;
+    let want: Vec<_> = cases[range.clone()]
+        .iter()
+        .map(polardual::check::check_case)
+        .collect();
+    for threads in [1, 3] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool");
+        let got = pool.install(|| polardual::check::verify_cases(range.clone()));
+        assert_eq!(got, want, "{threads} threads");
+    }
+}
+
 /// Writes `bytes` to a fresh file named `name`; returns its path.
 fn write_bytes(name: &str, bytes: &[u8]) -> String {
     let p = common::temp_dir().join(name);

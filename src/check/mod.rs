@@ -165,54 +165,98 @@ pub const COORDINATE_CHECKS_MAX_DIM: usize = 5;
 
 /// Builds the hull of one case and runs every check on it.
 pub fn check_case<Q: ExactScalar>(case: &Case<Q>) -> CaseReport {
-    let dim = case.input.dim().unwrap_or(0);
-    let built = match &case.input {
-        CaseInput::Generators(rows) => Polytope::from_generators(rows),
-        CaseInput::Inequalities(rows) => Polytope::from_inequalities(rows),
-    };
-    match built {
-        Ok(p) => {
-            let h = HullView::of(&p);
-            let mut checks = vec![Check::pass(HULL_BUILDS)];
+    match build_case(case) {
+        Ok((p, h)) => {
             // the groups of checks are independent: on the threads of the current pool
             // (one case can be a large share of the corpus), reported in this fixed order
-            let low = h.dim <= COORDINATE_CHECKS_MAX_DIM;
-            let group = |k: usize| match k {
-                0 => view_checks(&case.input, &h),
-                1 if low => coordinate_checks(&p),
-                2 if low => cone_checks(&p),
-                3 if low && p.is_bounded() => cdv_checks(&case.name, &p),
-                _ => Vec::new(),
-            };
             let groups: Vec<Vec<Check>> = {
                 use rayon::prelude::*;
-                (0..4usize)
+                (0..CHECK_GROUPS)
                     .into_par_iter()
                     .with_max_len(1)
-                    .map(group)
+                    .map(|k| group_checks(case, &p, &h, k))
                     .collect()
             };
-            checks.extend(groups.into_iter().flatten());
-            CaseReport {
-                name: case.name.clone(),
-                dimension: h.dim,
-                vertices: h.vertices.len(),
-                rays: h.rays.len(),
-                facets: h.facets.len(),
-                f_vector: h.f_vector.clone(),
-                checks,
-            }
+            built_report(case, &h, groups)
         }
-        Err(e) => CaseReport {
-            name: case.name.clone(),
-            dimension: dim,
-            vertices: 0,
-            rays: 0,
-            facets: 0,
-            f_vector: Vec::new(),
-            checks: vec![Check::fail(HULL_BUILDS, e.to_string())],
-        },
+        Err(e) => failed_report(case, &e),
     }
+}
+
+/// The number of independent groups of checks of a case ([`group_checks`]).
+const CHECK_GROUPS: usize = 4;
+
+/// The exact hull of a case and its [`HullView`].
+fn build_case<Q: ExactScalar>(
+    case: &Case<Q>,
+) -> Result<(Polytope<Q>, HullView<Q>), crate::polytope::PolytopeError> {
+    let p = match &case.input {
+        CaseInput::Generators(rows) => Polytope::from_generators(rows),
+        CaseInput::Inequalities(rows) => Polytope::from_inequalities(rows),
+    }?;
+    let h = HullView::of(&p);
+    Ok((p, h))
+}
+
+/// Group `k` (`0 ≤ k <` [`CHECK_GROUPS`]) of the checks of a case whose hull built: the
+/// hull identities, the coordinate identities, the cone identities, the Colin de Verdière
+/// identities (the last three up to [`COORDINATE_CHECKS_MAX_DIM`], the last on bounded
+/// polytopes only; empty otherwise).
+fn group_checks<Q: ExactScalar>(
+    case: &Case<Q>,
+    p: &Polytope<Q>,
+    h: &HullView<Q>,
+    k: usize,
+) -> Vec<Check> {
+    let low = h.dim <= COORDINATE_CHECKS_MAX_DIM;
+    match k {
+        0 => view_checks(&case.input, h),
+        1 if low => coordinate_checks(p),
+        2 if low => cone_checks(p),
+        3 if low && p.is_bounded() => cdv_checks(&case.name, p),
+        _ => Vec::new(),
+    }
+}
+
+/// The report of a case whose hull built, from its groups of checks in order.
+fn built_report<Q: ExactScalar>(
+    case: &Case<Q>,
+    h: &HullView<Q>,
+    groups: Vec<Vec<Check>>,
+) -> CaseReport {
+    let mut checks = vec![Check::pass(HULL_BUILDS)];
+    checks.extend(groups.into_iter().flatten());
+    CaseReport {
+        name: case.name.clone(),
+        dimension: h.dim,
+        vertices: h.vertices.len(),
+        rays: h.rays.len(),
+        facets: h.facets.len(),
+        f_vector: h.f_vector.clone(),
+        checks,
+    }
+}
+
+/// The report of a case whose hull failed.
+fn failed_report<Q: ExactScalar>(case: &Case<Q>, e: &crate::polytope::PolytopeError) -> CaseReport {
+    CaseReport {
+        name: case.name.clone(),
+        dimension: case.input.dim().unwrap_or(0),
+        vertices: 0,
+        rays: 0,
+        facets: 0,
+        f_vector: Vec::new(),
+        checks: vec![Check::fail(HULL_BUILDS, e.to_string())],
+    }
+}
+
+/// A rough relative cost of the groups of checks of a case after its hull: `v · f · 2^d`
+/// (vertices, facets, dimension; the cones, triangulations and sample points grow with
+/// each). Only the order in which [`verify_cases`] starts the groups depends on it.
+fn cost_estimate<Q>(h: &HullView<Q>) -> u64 {
+    let n = (h.vertices.len() + h.rays.len()) as u64;
+    let f = h.facets.len() as u64;
+    n.saturating_mul(f).saturating_mul(1u64 << h.dim.min(32))
 }
 
 /// Runs every hull identity on every case of the built-in corpus ([`crate::corpus`]).
@@ -224,15 +268,62 @@ pub fn verify_corpus() -> Vec<CaseReport> {
 /// to the corpus), the cases checked in parallel on the threads of the current `rayon`
 /// pool. The reports come back in corpus order and each is the one [`check_case`] gives,
 /// so the result does not depend on the number of threads.
+///
+/// The hulls are built first (in parallel; each is a small share of its case), then the
+/// groups of checks of all cases form one list, the most expensive first by a rough
+/// estimate (`v · f · 2^d`), that the pool's threads take in turn: a large group no longer
+/// starts last, when the other threads have nothing left to do.
 pub fn verify_cases(range: std::ops::Range<usize>) -> Vec<CaseReport> {
     use rayon::prelude::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::Mutex;
     let cases = corpus();
     let end = range.end.min(cases.len());
     let start = range.start.min(end);
-    cases[start..end]
+    let cases = &cases[start..end];
+    let built: Vec<_> = cases
         .par_iter()
         .with_max_len(1)
-        .map(check_case::<Rational>)
+        .map(build_case::<Rational>)
+        .collect();
+    // (estimate, case, group), largest estimate first, then in corpus order
+    let mut tasks: Vec<(u64, usize, usize)> = built
+        .iter()
+        .enumerate()
+        .filter_map(|(c, b)| b.as_ref().ok().map(|(_, h)| (c, cost_estimate(h))))
+        .flat_map(|(c, e)| (0..CHECK_GROUPS).map(move |k| (e, c, k)))
+        .collect();
+    tasks.sort_by_key(|&(e, c, k)| (std::cmp::Reverse(e), c, k));
+    let results: Vec<Mutex<Vec<Vec<Check>>>> = (0..cases.len())
+        .map(|_| Mutex::new(vec![Vec::new(); CHECK_GROUPS]))
+        .collect();
+    let next = AtomicUsize::new(0);
+    let run = || {
+        while let Some(&(_, c, k)) = tasks.get(next.fetch_add(1, Ordering::Relaxed)) {
+            if let Ok((p, h)) = &built[c] {
+                let checks = group_checks(&cases[c], p, h, k);
+                if let Ok(mut r) = results[c].lock() {
+                    r[k] = checks;
+                }
+            }
+        }
+    };
+    rayon::scope(|s| {
+        for _ in 0..rayon::current_num_threads() {
+            s.spawn(|_| run());
+        }
+    });
+    cases
+        .iter()
+        .zip(built)
+        .zip(results)
+        .map(|((case, b), r)| match b {
+            Ok((_, h)) => {
+                let groups = r.into_inner().unwrap_or_else(|e| e.into_inner());
+                built_report(case, &h, groups)
+            }
+            Err(e) => failed_report(case, &e),
+        })
         .collect()
 }
 
