@@ -6,7 +6,9 @@
 # --threads 1 and --threads 2 in the same run, each REPEATS times (default 3; the minimum
 # is kept). Prints the wall ratio t(1 thread) / t(2 threads) for each command, the CPU time
 # (user + system) of each, and checks that both outputs are byte-identical; `check --golden`
-# (judging against a golden file of the first GOLDEN points) and `verify` too. Each line shows the 1-minute load
+# (judging against a golden file of the first GOLDEN points) and `verify` too; and, for the
+# best run of each, the voluntary / involuntary context switches (threads that block on
+# each other / are preempted) and the peak RSS. Each line shows the 1-minute load
 # average after its runs (/proc/loadavg), so a ratio measured on a loaded machine shows it. With BASELINE=path/to/an/older/polardual (one without
 # --threads) its sequential time is measured too, for the cost of the pipeline itself.
 #
@@ -33,15 +35,19 @@ awk -v n="$POINTS" 'BEGIN { s = 12345; for (i = 0; i < n; i++) {
 echo "machine: $(nproc) cores, $(uname -sr); $(date -u '+%Y-%m-%d %H:%M UTC'); $POINTS points, best of $REPEATS"
 
 # best wall time of REPEATS runs of "$@" (stdout to $dir/out), in seconds; the CPU time
-# (user + system) of that run goes to $dir/cpu
+# (user + system) of that run goes to $dir/cpu, its voluntary / involuntary context
+# switches (a thread that blocks / a thread that is preempted) and peak RSS to $dir/ctx
 best() {
-  local b="" c="" t
+  local b="" c="" x="" t u s w i m
   for _ in $(seq "$REPEATS"); do
-    /usr/bin/time -f '%e %U %S' -o "$dir/time" "$@" > "$dir/out" || [ $? -eq 1 ]
-    read -r t u s < "$dir/time"
-    if [ -z "$b" ] || [ "$(echo "$t < $b" | bc -l)" = 1 ]; then b=$t; c=$(echo "$u + $s" | bc -l); fi
+    /usr/bin/time -f '%e %U %S %w %c %M' -o "$dir/time" "$@" > "$dir/out" || [ $? -eq 1 ]
+    read -r t u s w i m < "$dir/time"
+    if [ -z "$b" ] || [ "$(echo "$t < $b" | bc -l)" = 1 ]; then
+      b=$t; c=$(echo "$u + $s" | bc -l); x="$w/$i $((m / 1024))MB"
+    fi
   done
   echo "$c" > "$dir/cpu"
+  echo "$x" > "$dir/ctx"
   echo "$b"
 }
 
@@ -51,9 +57,11 @@ run_case() {
   local t1 t2 c1 c2 base="-"
   t1=$(best "$BIN" "$@" --threads 1)
   c1=$(cat "$dir/cpu")
+  x1=$(cat "$dir/ctx")
   cp "$dir/out" "$dir/out1"
   t2=$(best "$BIN" "$@" --threads 2)
   c2=$(cat "$dir/cpu")
+  x2=$(cat "$dir/ctx")
   cmp -s "$dir/out1" "$dir/out" || { echo "$name: outputs differ between 1 and 2 threads" >&2; exit 1; }
   if [ -n "$BASELINE" ]; then
     base=$(best "$BASELINE" "$@")
@@ -62,8 +70,8 @@ run_case() {
   fi
   # wall ratio t1/t2; CPU ratio c2/c1 (the parallel overhead); 2·c1/c2 is the speed-up two
   # idle cores would give at that overhead
-  printf '%-14s load %-5s baseline %6s s | 1 thread %6.2f s (cpu %6.2f) | 2 threads %6.2f s (cpu %6.2f) | wall 1/2 = %.2fx, cpu 2/1 = %.2f, 2·cpu1/cpu2 = %.2fx\n' \
-    "$name" "$(cut -d' ' -f1 /proc/loadavg)" "$base" "$t1" "$c1" "$t2" "$c2" "$(echo "$t1 / $t2" | bc -l)" "$(echo "$c2 / $c1" | bc -l)" "$(echo "2 * $c1 / $c2" | bc -l)"
+  printf '%-14s load %-5s baseline %6s s | 1 thread %6.2f s (cpu %6.2f) | 2 threads %6.2f s (cpu %6.2f) | wall 1/2 = %.2fx, cpu 2/1 = %.2f, 2·cpu1/cpu2 = %.2fx | switches vol/invol, peak RSS: %s, %s\n' \
+    "$name" "$(cut -d' ' -f1 /proc/loadavg)" "$base" "$t1" "$c1" "$t2" "$c2" "$(echo "$t1 / $t2" | bc -l)" "$(echo "$c2 / $c1" | bc -l)" "$(echo "2 * $c1 / $c2" | bc -l)" "$x1" "$x2"
 }
 
 run_case "coords exact" coords "$dir/p.ext" --points "$dir/pts.txt"

@@ -55,9 +55,16 @@ pub(crate) struct Sink {
 }
 
 impl Sink {
+    /// Bytes below which a piece of output is gathered in the buffer: the header, the
+    /// footer, a single point. A chunk of the batch (longer) goes to standard output in
+    /// one write, without a copy into the buffer first: that copy is the whole output
+    /// once more (91 MB for 1 000 000 pentagon points; `memmove` 4.7 % → 4.2 % of a
+    /// one-thread `perf` profile), made under the pipeline's writing lock.
+    const GATHER: usize = 1 << 13;
+
     fn new() -> Self {
         Sink {
-            out: BufWriter::with_capacity(1 << 16, std::io::stdout()),
+            out: BufWriter::with_capacity(Self::GATHER, std::io::stdout()),
             error: None,
         }
     }
