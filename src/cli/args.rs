@@ -69,7 +69,10 @@ pub(crate) enum DualOut {
     Json,
 }
 
+// `defer`: a command's flags are built only when that command runs or its help is shown,
+// not at every start for all nine (clap's `Command::defer`).
 #[derive(Debug, Subcommand)]
+#[command(defer = true)]
 pub(crate) enum Command {
     /// Check every identity on the built-in corpus (exit 1 if one fails).
     Verify {
