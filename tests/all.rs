@@ -39,6 +39,8 @@ mod cli_hostile;
 mod cli_limits;
 #[path = "cli_safety.rs"]
 mod cli_safety;
+#[path = "cli_startup.rs"]
+mod cli_startup;
 #[path = "cli_threads.rs"]
 mod cli_threads;
 #[path = "cone.rs"]
