@@ -19,8 +19,9 @@
 //!   archive (`INPUT(/…/libc.a)`; `gcc_s`, the unwinder, into `libgcc_eh.a`, the unwinder
 //!   rustc links with `crt-static`). The alternative, `-C target-feature=+crt-static`, is a
 //!   compiler flag of every crate, proc-macros included (which cannot be built with it).
-//!   If an archive is missing (`cc -print-file-name` does not find it), the executable is
-//!   linked dynamically, without `-pie` (a `cargo:warning` says so).
+//!   If an archive is missing (`cc -print-file-name` does not find it), or when
+//!   cross-compiling (`cc` would name the host's archives), the executable is linked
+//!   dynamically, without `-pie` (a `cargo:warning` says so).
 
 use std::path::{Path, PathBuf};
 
@@ -46,6 +47,10 @@ fn main() {
     let Some(out) = std::env::var_os("OUT_DIR").map(PathBuf::from) else {
         return;
     };
+    if std::env::var("HOST").ok() != std::env::var("TARGET").ok() {
+        println!("cargo:warning=polardual is linked dynamically: cross-compiling");
+        return;
+    }
     match static_scripts(&out) {
         Ok(dir) => {
             println!("cargo:rustc-link-arg-bins=-static");
