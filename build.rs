@@ -49,14 +49,19 @@ fn main() {
     };
     if std::env::var("HOST").ok() != std::env::var("TARGET").ok() {
         println!("cargo:warning=polardual is linked dynamically: cross-compiling");
+        println!("cargo:rustc-env=POLARDUAL_EXE_LINK=dynamic");
         return;
     }
     match static_scripts(&out) {
         Ok(dir) => {
             println!("cargo:rustc-link-arg-bins=-static");
             println!("cargo:rustc-link-arg-bins=-L{}", dir.display());
+            println!("cargo:rustc-env=POLARDUAL_EXE_LINK=static");
         }
-        Err(why) => println!("cargo:warning=polardual is linked dynamically: {why}"),
+        Err(why) => {
+            println!("cargo:warning=polardual is linked dynamically: {why}");
+            println!("cargo:rustc-env=POLARDUAL_EXE_LINK=dynamic");
+        }
     }
 }
 

@@ -32,6 +32,10 @@ fn elf_types(bytes: &[u8]) -> (usize, Vec<u32>) {
     (e_type, types)
 }
 
+/// Static, and fixed-address, where build.rs found the static archives (on Debian, in
+/// `libc6-dev` and `libgcc-*-dev`, which any C toolchain that links Rust programs has); where
+/// it did not (it says so in a `cargo:warning` and in `POLARDUAL_EXE_LINK`), at least
+/// fixed-address, with the dynamic loader.
 #[cfg(all(target_os = "linux", target_env = "gnu"))]
 #[test]
 fn the_executable_is_static_and_not_position_independent() {
@@ -43,13 +47,18 @@ fn the_executable_is_static_and_not_position_independent() {
         "{path}: ELF type {e_type}, not ET_EXEC (2): linked with -pie?"
     );
     assert!(!types.is_empty(), "{path}: no program headers");
-    assert!(
+    let linked_static = env!("POLARDUAL_EXE_LINK") == "static";
+    assert_eq!(
         !types.contains(&3),
-        "{path}: has PT_INTERP, a dynamic loader runs at start (build.rs warned that an archive is missing?)"
+        linked_static,
+        "{path}: PT_INTERP (a dynamic loader runs at start) contradicts build.rs's `{}`",
+        env!("POLARDUAL_EXE_LINK")
     );
-    assert!(
+    assert_eq!(
         !types.contains(&2),
-        "{path}: has PT_DYNAMIC (shared libraries)"
+        linked_static,
+        "{path}: PT_DYNAMIC (shared libraries) contradicts build.rs's `{}`",
+        env!("POLARDUAL_EXE_LINK")
     );
     // PT_LOAD (1) segments: what the kernel maps
     assert!(types.contains(&1), "{path}: no PT_LOAD segment");
