@@ -228,11 +228,51 @@ fn det_i128(a: &mut [Vec<i128>]) -> Option<i128> {
     Some(if negate { d.checked_neg()? } else { d })
 }
 
+/// The most columns [`cofactor_minors`] takes (its table has `2^n` entries).
+const MINORS_MAX_COLS: usize = 10;
+
 /// The primitive cofactor vector of `D − 1` rows of length `D` in `i128` (`None` on
-/// overflow).
-fn cofactor_i128(rows: &[&[i128]]) -> Option<Vec<i128>> {
-    let mut out = if rows.len() == 3 {
+/// overflow), up to sign: a nonzero multiple of the hyperplane through the rows when they
+/// are independent, `0` otherwise. `scratch` is reused between calls.
+///
+/// When every row has the same first entry `t > 0` (points with a common denominator:
+/// every integer input), the hyperplane is that of the affine points `y_i / t`: with `a`
+/// the cofactor vector of the `d − 1` differences `y_i − y_0` (of length `d`, orthogonal
+/// to each), `(−a·y_0, t·a)` is orthogonal to every row `(t, y_i)` — one dimension less,
+/// and smaller entries, than the homogeneous rows. Otherwise the rows themselves.
+fn cofactor_i128(rows: &[&[i128]], scratch: &mut Vec<i128>) -> Option<Vec<i128>> {
+    let dd = rows.len() + 1;
+    let d = dd - 1;
+    let t = rows[0][0];
+    let mut out = if t > 0 && d <= MINORS_MAX_COLS && rows.iter().all(|r| r[0] == t) {
+        let y0 = &rows[0][1..];
+        scratch.clear();
+        for r in &rows[1..] {
+            for (x, x0) in r[1..].iter().zip(y0) {
+                scratch.push(x.checked_sub(*x0)?);
+            }
+        }
+        let at = scratch.len();
+        let a = cofactor_minors(scratch, at, d)?;
+        let mut h = Vec::with_capacity(dd);
+        let mut b: i128 = 0;
+        for (x, y) in a.iter().zip(y0) {
+            b = b.checked_sub(x.checked_mul(*y)?)?;
+        }
+        h.push(b);
+        for x in a {
+            h.push(x.checked_mul(t)?);
+        }
+        h
+    } else if rows.len() == 3 {
         cofactor4(rows[0], rows[1], rows[2])?
+    } else if dd <= MINORS_MAX_COLS {
+        scratch.clear();
+        for r in rows {
+            scratch.extend_from_slice(r);
+        }
+        let at = scratch.len();
+        cofactor_minors(scratch, at, dd)?
     } else {
         cofactor_any(rows)?
     };
@@ -246,6 +286,54 @@ fn cofactor_i128(rows: &[&[i128]]) -> Option<Vec<i128>> {
         }
     }
     Some(out)
+}
+
+/// The cofactor vector `c_j = (−1)^j det(rows without column j)` of the `n − 1` rows of
+/// length `n` stored in `buf[..at]` (row-major), by expanding every minor along its last
+/// row: the `k × k` minor of the first `k` rows on the column set `S` is
+/// `Σ_{j ∈ S} ± row_{k−1}[j] · minor_{k−1}(S ∖ {j})`, so every minor on the first rows is
+/// computed once (`n·2^(n−1)` products in all, no division), in a table indexed by the
+/// column set kept in `buf[at..]`. `None` on overflow.
+fn cofactor_minors(buf: &mut Vec<i128>, at: usize, n: usize) -> Option<Vec<i128>> {
+    debug_assert!(n >= 1 && n <= MINORS_MAX_COLS && at == (n - 1) * n);
+    let full = (1usize << n) - 1;
+    if buf.len() < at + full {
+        buf.resize(at + full, 0);
+    }
+    let (rows, table) = buf.split_at_mut(at);
+    table[0] = 1;
+    for mask in 1..full {
+        let k = mask.count_ones() as usize;
+        let r = &rows[(k - 1) * n..k * n];
+        let mut bits = mask;
+        let mut odd = (k - 1) % 2 == 1;
+        let mut s: i128 = 0;
+        while bits != 0 {
+            let j = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let x = r[j];
+            if x != 0 {
+                let term = x.checked_mul(table[mask & !(1 << j)])?;
+                s = if odd {
+                    s.checked_sub(term)?
+                } else {
+                    s.checked_add(term)?
+                };
+            }
+            odd = !odd;
+        }
+        table[mask] = s;
+    }
+    (0..n)
+        .map(|j| {
+            let v = table[full & !(1 << j)];
+            if j % 2 == 0 {
+                Some(v)
+            } else {
+                v.checked_neg()
+            }
+        })
+        .collect()
 }
 
 /// The cofactor vector of three rows of length 4 (the 3D case), with the sign
@@ -461,6 +549,8 @@ struct Hull<'a, I> {
     gen_limbs: u64,
     /// The number of insertions so far (marks the simplices tested by the current one).
     epoch: u32,
+    /// Reused by [`cofactor_i128`].
+    scratch: Vec<i128>,
 }
 
 impl<I: ExactInt> Hull<'_, I> {
@@ -490,7 +580,7 @@ impl<I: ExactInt> Hull<'_, I> {
             .iter()
             .map(|&v| self.gens[v as usize].small.as_deref())
             .collect();
-        let mut h = match small.and_then(|rows| cofactor_i128(&rows)) {
+        let mut h = match small.and_then(|rows| cofactor_i128(&rows, &mut self.scratch)) {
             Some(s) => Row::from_small(s),
             None => {
                 let rows: Vec<&[I]> = verts.iter().map(|&v| self.gens[v as usize].big()).collect();
@@ -743,6 +833,7 @@ pub(crate) fn facets<I: ExactInt>(
         budget,
         gen_limbs,
         epoch: 0,
+        scratch: Vec::new(),
     };
     for j in 0..dd {
         let verts: Vec<u32> = (0..dd)
@@ -892,4 +983,74 @@ fn collect<I: ExactInt>(hull: &mut Hull<'_, I>) -> Result<FacetData<I>, Polytope
             (r, t)
         })
         .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scalar::Int;
+
+    /// `v` primitive with its first nonzero entry positive (the hyperplane up to sign).
+    fn canon(mut v: Vec<i128>) -> Vec<i128> {
+        let g = v
+            .iter()
+            .fold(0u128, |g, x| crate::scalar::gcd_u128(g, x.unsigned_abs()));
+        if g > 1 {
+            v.iter_mut().for_each(|x| *x /= g as i128);
+        }
+        if v.iter().find(|x| **x != 0).is_some_and(|x| *x < 0) {
+            v.iter_mut().for_each(|x| *x = -*x);
+        }
+        v
+    }
+
+    #[test]
+    fn cofactor_of_the_standard_simplex_facet() {
+        // hand derivation: the points e_1, e_2, e_3 of R^3 span the plane x + y + z = 1,
+        // i.e. h = (b, −a) = (1, −1, −1, −1) up to sign, for both the affine route (t = 1)
+        // and the homogeneous one (the same points with t = 2: (2, 2e_i))
+        let one: [&[i128]; 3] = [&[1, 1, 0, 0], &[1, 0, 1, 0], &[1, 0, 0, 1]];
+        let two: [&[i128]; 3] = [&[2, 2, 0, 0], &[2, 0, 2, 0], &[2, 0, 0, 2]];
+        for rows in [one, two] {
+            let h = cofactor_i128(&rows, &mut Vec::new()).unwrap();
+            assert_eq!(canon(h), vec![1, -1, -1, -1]);
+        }
+    }
+
+    #[test]
+    fn cofactor_routes_agree_with_big_integer_determinants() {
+        // independent route: `linalg::cofactor_vector_int` (fraction-free determinants in
+        // big integers), made primitive; rows from a fixed LCG, in D = 3..=12 (the affine
+        // table, the homogeneous table, cofactor4 and the elimination past 10 columns),
+        // with a common first entry (affine) and with mixed ones (homogeneous)
+        let mut s: u64 = 7;
+        let mut next = |m: u64| {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((s >> 33) % m) as i128
+        };
+        for dd in 3..=12usize {
+            for case in 0..40 {
+                let rows: Vec<Vec<i128>> = (0..dd - 1)
+                    .map(|_| {
+                        let t = if case % 2 == 0 { 1 } else { 1 + next(3) };
+                        let mut r = vec![t];
+                        r.extend((1..dd).map(|_| next(41) - 20));
+                        r
+                    })
+                    .collect();
+                let refs: Vec<&[i128]> = rows.iter().map(Vec::as_slice).collect();
+                let big: Vec<Vec<Int>> = rows
+                    .iter()
+                    .map(|r| r.iter().map(|&x| Int::from_i128(x)).collect())
+                    .collect();
+                let mut want = cofactor_vector_int(&big);
+                make_primitive(&mut want);
+                let want: Vec<i128> = want.iter().map(|x| x.to_i128().unwrap()).collect();
+                let got = cofactor_i128(&refs, &mut Vec::new()).unwrap();
+                assert_eq!(canon(got), canon(want), "D = {dd}, case {case}");
+            }
+        }
+    }
 }
