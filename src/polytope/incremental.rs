@@ -64,17 +64,8 @@ struct Row<I> {
 }
 
 fn i128_to_int<I: ExactInt>(v: i128) -> I {
-    // v = hi·2^62 + lo with 0 ≤ lo < 2^62 and |hi| < 2^66 split once more
-    let two31 = I::from_i64(1 << 31);
-    let two62 = two31.mul(&two31);
-    let lo = (v & ((1 << 62) - 1)) as i64;
-    let hi = v >> 62;
-    let hi_lo = (hi & ((1 << 62) - 1)) as i64;
-    let hi_hi = (hi >> 62) as i64;
-    let mut r = I::from_i64(hi_hi).mul(&two62);
-    r = r.add(&I::from_i64(hi_lo));
-    r = r.mul(&two62);
-    r.add(&I::from_i64(lo))
+    // every backend converts an i128 natively
+    I::from_i128(v)
 }
 
 fn int_to_i128<I: ExactInt>(x: &I) -> Option<i128> {
@@ -276,16 +267,60 @@ fn cofactor_i128(rows: &[&[i128]], scratch: &mut Vec<i128>) -> Option<Vec<i128>>
     } else {
         cofactor_any(rows)?
     };
-    let g = out
-        .iter()
-        .fold(0u128, |g, x| crate::scalar::gcd_u128(g, x.unsigned_abs()));
-    if g > 1 {
-        let g = g as i128;
-        for x in &mut out {
-            *x /= g;
+    make_primitive_i128(&mut out);
+    Some(out)
+}
+
+/// Divides `v` by the gcd of its entries (in 64 bits while they fit, stopping at 1).
+fn make_primitive_i128(v: &mut [i128]) {
+    let mut g: u128 = 0;
+    for x in v.iter() {
+        let a = x.unsigned_abs();
+        g = match (u64::try_from(g), u64::try_from(a)) {
+            (Ok(g), Ok(a)) => u128::from(gcd_u64(g, a)),
+            _ => crate::scalar::gcd_u128(g, a),
+        };
+        if g == 1 {
+            return;
         }
     }
-    Some(out)
+    if g > 1 {
+        match i64::try_from(g) {
+            Ok(g64) if v.iter().all(|x| i64::try_from(*x).is_ok()) => {
+                for x in v.iter_mut() {
+                    *x = i128::from(*x as i64 / g64);
+                }
+            }
+            _ => {
+                let g = g as i128;
+                for x in v.iter_mut() {
+                    *x /= g;
+                }
+            }
+        }
+    }
+}
+
+/// The gcd of two `u64` by the binary algorithm (`gcd(0, b) = b`).
+fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    if a == 0 {
+        return b;
+    }
+    if b == 0 {
+        return a;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
 }
 
 /// The cofactor vector `c_j = (−1)^j det(rows without column j)` of the `n − 1` rows of
@@ -952,7 +987,11 @@ fn collect<I: ExactInt>(hull: &mut Hull<'_, I>) -> Result<FacetData<I>, Polytope
         a.dedup();
     }
     // a coplanar point is on its facet and on the facets around it that hold it
-    let facet_rows: Vec<Row<I>> = rows.iter().map(|r| Row::from_big(r.clone())).collect();
+    let facet_rows: Vec<Row<I>> = if coplanar.is_empty() {
+        Vec::new()
+    } else {
+        rows.iter().map(|r| Row::from_big(r.clone())).collect()
+    };
     let mut stamp = vec![NONE; nf];
     for (q, f) in coplanar {
         let mut stack = vec![f];
