@@ -20,7 +20,7 @@ use super::incremental;
 use super::{Generator, HullAlgorithm, Inequality, Limits, Polytope, PolytopeError, RowRole};
 use crate::linalg::{cofactor_vector_int, null_space_int, rank_int, rank_int_of};
 use crate::progress::Progress;
-use crate::scalar::{gcd_u128, make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
+use crate::scalar::{make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
 use std::cmp::Ordering;
 use std::collections::HashMap;
 
@@ -160,6 +160,15 @@ fn dot_i128<I: ExactInt>(a: &[i128], b: &[I]) -> Option<i128> {
     Some(s)
 }
 
+/// `a · b` in `i128` with overflow checks (`None` on overflow).
+fn dot_small(a: &[i128], b: &[i128]) -> Option<i128> {
+    let mut s: i128 = 0;
+    for (x, y) in a.iter().zip(b) {
+        s = s.checked_add(x.checked_mul(*y)?)?;
+    }
+    Some(s)
+}
+
 /// The extreme rays of the pointed cone `{x ∈ R^D : a_i · x ≥ 0 for every row i}`, as
 /// primitive integer vectors, in no particular order. Rows are inserted in the order
 /// `order` (which must list every row index once).
@@ -214,35 +223,48 @@ fn charge(spent: &mut u64, cost: u64, limits: &Limits) -> Result<(), PolytopeErr
 /// after the budget's charge; past it the pairs are screened a second time instead.
 const CACHED_PAIRS: usize = 1 << 21;
 
+/// [`combine_with`] finding the rays' `i128` entries itself (the form the tests call).
+#[cfg(test)]
+fn combine<I: ExactInt>(vp: &I, vn: &I, rn: &[I], rp: &[I]) -> Vec<I> {
+    let (sn, sp) = (small_row(rn), small_row(rp));
+    combine_with(vp, vn, rn, rp, sn.as_deref(), sp.as_deref()).0
+}
+
+/// The entries of `r` as `i128`, when every one fits.
+fn small_row<I: ExactInt>(r: &[I]) -> Option<Vec<i128>> {
+    r.iter().map(ExactInt::to_i128).collect()
+}
+
 /// The primitive integer vector of `vp·xn − vn·xp` (entrywise, `xn ∈ rn`, `xp ∈ rp`): the
 /// combination of two rays of the double description that is tight on the inserted row.
 /// In `i128` when every input is below `2^63` in magnitude (each entry is then below
-/// `2^127`; gcd by the binary algorithm), else in big integers.
-fn combine<I: ExactInt>(vp: &I, vn: &I, rn: &[I], rp: &[I]) -> Vec<I> {
+/// `2^127`; gcd in 64 bits while the entries fit, else by the binary algorithm in 128),
+/// else in big integers. `sn`, `sp` are [`small_row`] of `rn`, `rp` (kept with the rays);
+/// returns the combination with its entries as `i128` when they all fit.
+fn combine_with<I: ExactInt>(
+    vp: &I,
+    vn: &I,
+    rn: &[I],
+    rp: &[I],
+    sn: Option<&[i128]>,
+    sp: Option<&[i128]>,
+) -> (Vec<I>, Option<Vec<i128>>) {
     const SMALL: u128 = 1 << 63;
     let small = |x: &I| x.to_i128().filter(|v| v.unsigned_abs() < SMALL);
-    if let (Some(a), Some(b)) = (small(vp), small(vn)) {
-        let mut out: Vec<i128> = Vec::with_capacity(rn.len());
-        let fits = rn
-            .iter()
-            .zip(rp)
-            .all(|(xn, xp)| match (small(xn), small(xp)) {
-                (Some(xn), Some(xp)) => {
-                    out.push(a * xn - b * xp);
-                    true
-                }
-                _ => false,
-            });
-        if fits {
-            let g = out.iter().fold(0u128, |g, x| gcd_u128(g, x.unsigned_abs()));
-            if g > 1 {
-                // g divides every entry, and |x| / g ≤ |x| < 2^127
-                let g = g as i128;
-                for x in &mut out {
-                    *x /= g;
-                }
+    if let (Some(a), Some(b), Some(sn), Some(sp)) = (small(vp), small(vn), sn, sp) {
+        let mut out: Vec<i128> = Vec::with_capacity(sn.len());
+        let fits = sn.iter().zip(sp).all(|(&xn, &xp)| {
+            if xn.unsigned_abs() < SMALL && xp.unsigned_abs() < SMALL {
+                out.push(a * xn - b * xp);
+                true
+            } else {
+                false
             }
-            return out.into_iter().map(I::from_i128).collect();
+        });
+        if fits {
+            // g divides every entry, and |x| / g ≤ |x| < 2^127
+            incremental::make_primitive_i128(&mut out);
+            return (out.iter().map(|&x| I::from_i128(x)).collect(), Some(out));
         }
     }
     let neg_vn = vn.neg();
@@ -256,7 +278,8 @@ fn combine<I: ExactInt>(vp: &I, vn: &I, rn: &[I], rp: &[I]) -> Vec<I> {
         })
         .collect();
     make_primitive(&mut r);
-    r
+    let s = small_row(&r);
+    (r, s)
 }
 
 /// [`extreme_rays`] together with, for each ray, the set of rows it is tight on (exact:
@@ -289,6 +312,9 @@ fn extreme_rays_with_incidence<I: ExactInt>(
     }
     // initial simplicial cone: ray j is tight on every basis row but j
     let mut rays: Vec<Vec<I>> = Vec::with_capacity(dd);
+    // each ray's entries as i128 when they all fit (the dot products and combinations in
+    // machine words without converting big integers each time)
+    let mut small: Vec<Option<Vec<i128>>> = Vec::with_capacity(dd);
     let mut zeros: Vec<BitSet> = Vec::with_capacity(dd);
     for j in 0..dd {
         let others: Vec<&Vec<I>> = (0..dd).filter(|&k| k != j).map(|k| &a[basis[k]]).collect();
@@ -297,6 +323,7 @@ fn extreme_rays_with_incidence<I: ExactInt>(
             r = r.iter().map(ExactInt::neg).collect();
         }
         make_primitive(&mut r);
+        small.push(small_row(&r));
         rays.push(r);
         zeros.push(BitSet::from_indices(
             m,
@@ -331,10 +358,14 @@ fn extreme_rays_with_incidence<I: ExactInt>(
         let row_small: Option<Vec<i128>> = row.iter().map(ExactInt::to_i128).collect();
         let vals: Vec<I> = rays
             .iter()
-            .map(|r| {
+            .zip(&small)
+            .map(|(r, rsm)| {
                 row_small
                     .as_deref()
-                    .and_then(|rs| dot_i128(rs, r))
+                    .and_then(|rs| match rsm {
+                        Some(x) => dot_small(rs, x),
+                        None => dot_i128(rs, r),
+                    })
                     .map_or_else(|| dot(row, r), I::from_i128)
             })
             .collect();
@@ -421,6 +452,7 @@ fn extreme_rays_with_incidence<I: ExactInt>(
         }
         charge(&mut spent, pair_work, limits)?;
         let mut new_rays = Vec::new();
+        let mut new_small = Vec::new();
         let mut new_zeros = Vec::new();
         let mut scratch = Vec::new();
         let mut visit = |p: usize, n: usize, c: u64| -> Result<(), PolytopeError> {
@@ -438,7 +470,16 @@ fn extreme_rays_with_incidence<I: ExactInt>(
                 return Ok(());
             }
             // (a·p) n − (a·n) p is tight on row i and a positive combination
-            new_rays.push(combine(&vals[p], &vals[n], &rays[n], &rays[p]));
+            let (r, rs) = combine_with(
+                &vals[p],
+                &vals[n],
+                &rays[n],
+                &rays[p],
+                small[n].as_deref(),
+                small[p].as_deref(),
+            );
+            new_rays.push(r);
+            new_small.push(rs);
             let mut z = zeros[p].and(&zeros[n]);
             z.insert(i);
             new_zeros.push(z);
@@ -470,22 +511,27 @@ fn extreme_rays_with_incidence<I: ExactInt>(
             });
         }
         let mut next_rays = Vec::with_capacity(kept);
+        let mut next_small = Vec::with_capacity(kept);
         let mut next_zeros = Vec::with_capacity(kept);
         let mut old_rays: Vec<Option<Vec<I>>> = rays.into_iter().map(Some).collect();
         let mut old_zeros: Vec<Option<BitSet>> = zeros.into_iter().map(Some).collect();
         for &k in &pos {
             next_rays.extend(old_rays[k].take());
+            next_small.push(small[k].take());
             next_zeros.extend(old_zeros[k].take());
         }
         for &k in &zer {
             next_rays.extend(old_rays[k].take());
+            next_small.push(small[k].take());
             let mut z = old_zeros[k].take().unwrap_or_else(|| BitSet::new(m));
             z.insert(i);
             next_zeros.push(z);
         }
         next_rays.extend(new_rays);
+        next_small.extend(new_small);
         next_zeros.extend(new_zeros);
         rays = next_rays;
+        small = next_small;
         zeros = next_zeros;
     }
     progress.report(DD_STAGE, m as u64, m as u64);
@@ -1114,7 +1160,7 @@ impl<Q: ExactScalar> Polytope<Q> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scalar::{Int, Rational, Scalar};
+    use crate::scalar::{gcd_u128, Int, Rational, Scalar};
 
     fn q(n: i64) -> Rational {
         Rational::from_i64(n)

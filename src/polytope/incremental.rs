@@ -272,7 +272,7 @@ fn cofactor_i128(rows: &[&[i128]], scratch: &mut Vec<i128>) -> Option<Vec<i128>>
 }
 
 /// Divides `v` by the gcd of its entries (in 64 bits while they fit, stopping at 1).
-fn make_primitive_i128(v: &mut [i128]) {
+pub(crate) fn make_primitive_i128(v: &mut [i128]) {
     let mut g: u128 = 0;
     for x in v.iter() {
         let a = x.unsigned_abs();
