@@ -456,15 +456,25 @@ fn extreme_rays_with_incidence<I: ExactInt>(
         let mut new_zeros = Vec::new();
         let mut scratch = Vec::new();
         let mut visit = |p: usize, n: usize, c: u64| -> Result<(), PolytopeError> {
-            let adjacent = if by_rank(c) {
-                // rank mod p ≤ rank ≤ D − 2 (p and n span a plane of the common
-                // rows' kernel): D − 2 mod p proves it, otherwise the exact rank decides
-                a_mod.as_ref().is_some_and(|am| {
-                    rank_mod_p_in(am, zeros[p].and_iter(&zeros[n]), dd, &mut scratch) + 2 == dd
-                }) || rank_int_of(a, zeros[p].and_iter(&zeros[n])) + 2 == dd
-            } else {
+            let by_incidence = || {
                 (0..rays.len())
                     .all(|k| k == p || k == n || !zeros[p].and_is_subset(&zeros[n], &zeros[k]))
+            };
+            let adjacent = if by_rank(c) {
+                // rank mod p ≤ rank ≤ D − 2 (p and n span a plane of the common
+                // rows' kernel): D − 2 mod p proves it; otherwise the exact rank decides,
+                // or the equivalent combinatorial test when its pass over the rays'
+                // words costs less than the rank's charge (a big-integer elimination,
+                // most of the time on the non-adjacent pairs of neighbourly polytopes)
+                a_mod.as_ref().is_some_and(|am| {
+                    rank_mod_p_in(am, zeros[p].and_iter(&zeros[n]), dd, &mut scratch) + 2 == dd
+                }) || if (rays.len() as u64).saturating_mul(words) <= by_rank_cost(c) {
+                    by_incidence()
+                } else {
+                    rank_int_of(a, zeros[p].and_iter(&zeros[n])) + 2 == dd
+                }
+            } else {
+                by_incidence()
             };
             if !adjacent {
                 return Ok(());
