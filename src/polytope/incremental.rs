@@ -330,7 +330,7 @@ fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
 /// computed once (`n·2^(n−1)` products in all, no division), in a table indexed by the
 /// column set kept in `buf[at..]`. `None` on overflow.
 fn cofactor_minors(buf: &mut Vec<i128>, at: usize, n: usize) -> Option<Vec<i128>> {
-    debug_assert!(n >= 1 && n <= MINORS_MAX_COLS && at == (n - 1) * n);
+    debug_assert!((1..=MINORS_MAX_COLS).contains(&n) && at == (n - 1) * n);
     let full = (1usize << n) - 1;
     if buf.len() < at + full {
         buf.resize(at + full, 0);
