@@ -16,7 +16,9 @@
 # --peers-only: the peers only (no polardual build or run).
 # Environment: POLARDUAL (default target/release/polardual, built if missing), OUT
 # (default target/compare; this script uses OUT/hull), PD_ARGS (extra polardual flags),
-# REPS (default 3), TIMEOUT (s per run, default 1800), REPEAT_BELOW (default 20).
+# REPS (default 3), TIMEOUT (s per run, default 1800), REPEAT_BELOW (default 20), CPU=1
+# (times are then median CPU seconds, user + system, of CPU_RUNS runs, default 30: the
+# measure for files that take a few milliseconds, where wall times are start-up noise).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 peers_only=0
@@ -181,7 +183,11 @@ for f in "${files[@]}"; do
   done
 done
 
-echo "(times in s, best of $reps; pd/best: polardual over the fastest peer, < 1: polardual faster)"
+if [ "${CPU:-0}" = 1 ]; then
+  echo "(times: median CPU s, user + system, of ${CPU_RUNS:-30} runs (3 above 0.5 s); pd/best: polardual over the fastest peer, < 1: polardual faster)"
+else
+  echo "(times in s, best of $reps; pd/best: polardual over the fastest peer, < 1: polardual faster)"
+fi
 if [ ${#failed[@]} -eq 0 ]; then
   echo "all ${#files[@]} files: AGREE (tools: cdd lrs normaliz${pd:+ polardual}); outputs in $out"
 else

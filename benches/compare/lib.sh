@@ -9,7 +9,9 @@
 #                       the best wall time in $t (seconds), $ok=1 if every run exited 0;
 #                       runs after the first only while the best is under $REPEAT_BELOW s
 #                       (default 20), and within $TIMEOUT s each (default 1800: $ok=0,
-#                       $timed_out=1)
+#                       $timed_out=1); with CPU=1, $t is then the median CPU time
+#                       (user + system, microseconds resolution) of CPU_RUNS runs
+#                       (default 30; 3 for runs over 0.5 s) by cputime.py
 #   ratio A B           A/B to two decimals
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -75,12 +77,15 @@ timed() {
     if [ -z "$t" ] || awk -v a="$dt" -v b="$t" 'BEGIN { exit !(a < b) }'; then t=$dt; fi
     [ $ok = 1 ] || break
   done
+  if [ "${CPU:-0}" = 1 ] && [ $ok = 1 ]; then
+    t=$(python3 "$here/cputime.py" "${CPU_RUNS:-30}" "$out" "$@") || ok=0
+  fi
 }
 
 ratio() {  # a lower bound ">t" (timeout) gives a lower bound ">r"
   local a=${1#>} pre=""
   [ "$a" = "$1" ] || pre=">"
-  awk -v a="$a" -v b="$2" -v p="$pre" 'BEGIN { if (a == "-" || b == "-" || a == "" || b == "") { print "-"; exit } if (b < 0.001) b = 0.001; printf "%s%.2f", p, a / b }'
+  awk -v a="$a" -v b="$2" -v p="$pre" 'BEGIN { if (a == "-" || b == "-" || a == "" || b == "") { print "-"; exit } if (b < 0.000001) b = 0.000001; printf "%s%.2f", p, a / b }'
 }
 
 # growth exponent log(t2/t1)/log(n2/n1); t2 = ">t" (timed out) gives a lower bound ">e",
