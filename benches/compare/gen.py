@@ -331,6 +331,11 @@ def hullnd(outdir, quick=False):
 
 def cli():
     a = sys.argv[1:]
+    if a and a[0] in ("-h", "--help"):
+        print(__doc__)
+        return
+    if a and a[0].startswith("-"):
+        sys.exit(f"error: gen.py: unknown option {a[0]} (see gen.py --help)")
     if not a or a[0] not in ("polygon", "points2d", "sphere3", "cube3", "hullnd"):
         return main()
     cmd = a[0]
