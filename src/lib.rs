@@ -29,6 +29,7 @@ pub mod scalar;
 #[cfg(feature = "proptest")]
 pub mod strategies;
 pub mod wachspress;
+pub mod wide;
 
 pub use polytope::{Generator, Inequality, Polytope, PolytopeError};
 pub use scalar::{ExactInt, ExactScalar, Int, Rational, Scalar};

@@ -38,6 +38,7 @@
 use super::{Terms, Wachspress};
 use crate::coordinates::{Coordinates, Location, Options};
 use crate::scalar::{ExactInt, ExactScalar};
+use crate::wide::{gcd_u64, Wide, WideRatios};
 use std::cmp::Ordering;
 
 /// Which route [`Wachspress::coordinates`](super::Wachspress::coordinates) took at a
@@ -244,6 +245,8 @@ pub(super) struct IntEval<Q: ExactScalar> {
     /// The data of [`Wachspress::coordinates_ratios`], for a bounded polytope whose data
     /// fit (see [`RatioRoute::new`]).
     ratios: Option<RatioRoute>,
+    /// The data of [`Wachspress::coordinates_fixed`] (see [`WideRoute::new`]).
+    wide: Option<WideRoute>,
 }
 
 /// A polygon's integer data for [`ExactRoute::Polygon`]: per edge `f` its row
@@ -486,11 +489,13 @@ impl<Q: ExactScalar> IntEval<Q> {
         let word = big.try_map(&|x: &Big<Q>| x.0.to_i128());
         let polygon = word.as_ref().and_then(Polygon::new);
         let ratios = word.as_ref().and_then(RatioRoute::new);
+        let wide = word.as_ref().and_then(WideRoute::new);
         Some(IntEval {
             big,
             word,
             polygon,
             ratios,
+            wide,
         })
     }
 }
@@ -1148,5 +1153,469 @@ impl<Q: ExactScalar> Wachspress<Q> {
     /// ```
     pub fn coordinates_ratios(&self, x: &[Q]) -> Option<Vec<Ratio128>> {
         self.int.as_ref()?.ratios.as_ref()?.eval(x)
+    }
+}
+
+/// The widths (in 64-bit limbs) of the wide ratio route: the least one that holds a
+/// point's bit bound is used; beyond the last the route declines (4096 bits, the
+/// printer's stack limit as well).
+const WIDE_WIDTHS: [usize; 11] = [2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64];
+
+/// The most facets [`Wachspress::coordinates_fixed`] takes (its per-point data live on
+/// the stack).
+const WIDE_MAX_FACETS: usize = 128;
+
+/// The most distinct primes of `gcd(L_f, Σ M)` over the facets at one point the wide route
+/// keeps (beyond, it declines).
+const WIDE_SHARED_PRIMES: usize = 32;
+
+/// The data of [`Wachspress::coordinates_fixed`]: as [`RatioRoute`] (a bounded polytope of
+/// at most [`WIDE_MAX_FACETS`] facets and [`RATIO_MAX_VERTICES`] vertices, integer rows in
+/// `i64`), with every `K_S` in `u64`.
+///
+/// At an interior point `b_i = M_i / S`, `S = Σ_k M_k`, `M_i = N_i C_i`, evaluated in
+/// fixed-width integers ([`crate::wide::Wide`]) of the least width that holds the bound
+/// `max_S (bits K_S + Σ_{f ∈ (F_i∖S) ∪ others} bits L_f) + ⌈log2 T⌉` (`T` terms in all),
+/// computed from the slacks before any product. The reduction is `RatioRoute`'s
+/// (`gcd(M_i, S) = gcd(C_i, S) · gcd(N_i, S / gcd(C_i, S))`, the first from the
+/// valuations of the primes shared by the slacks and `S`), but the slacks are not factored:
+/// only `g_f = gcd(L_f, S)` is, one Hensel pass over `S` per facet
+/// ([`crate::wide::Wide::residue_odd`]: `gcd(L, S) = gcd(L, c)` for odd `L`), and
+/// `g_f = 1` for almost every facet. A `g_f` below `2^16` is factored by the sieve table,
+/// a larger one by trial division by the primes below `2^16` (a cofactor left above `2^32`
+/// declines). So the slacks only need to fit in `u64`.
+#[derive(Clone, Debug)]
+struct WideRoute {
+    dim: usize,
+    /// Per facet, `B_f` then `A_f` (`d + 1` entries each).
+    rows: Vec<i64>,
+    vertices: Vec<WideVertex>,
+    /// The number of terms `K_S Π L` of `S` (for the bit bound).
+    terms: usize,
+}
+
+/// One vertex of [`WideRoute`].
+#[derive(Clone, Debug)]
+struct WideVertex {
+    /// `F_i`.
+    facets: Vec<usize>,
+    simplices: Vec<WideSimplex>,
+}
+
+/// One simplex `S` of a [`WideVertex`].
+#[derive(Clone, Debug)]
+struct WideSimplex {
+    /// `K_S > 0`.
+    k: u64,
+    /// `F_i ∖ S`.
+    outside: Vec<usize>,
+    /// `(F_i ∖ S) ∪ others`: the slacks of its term of `M_i`.
+    all: Vec<usize>,
+    /// `S` itself.
+    own: Vec<usize>,
+}
+
+/// The bits of `x` (`0` for 0).
+fn bits(x: u64) -> u32 {
+    64 - x.leading_zeros()
+}
+
+impl WideRoute {
+    /// The route's data from the `i128` closed form, or `None` when it does not apply.
+    fn new(t: &IntTerms<i128>) -> Option<WideRoute> {
+        if !t.rays.is_empty()
+            || t.vertices.is_empty()
+            || t.dim > RATIO_MAX_DIM
+            || t.a.len() > WIDE_MAX_FACETS
+            || t.vertices.len() > RATIO_MAX_VERTICES
+        {
+            return None;
+        }
+        let mut rows = Vec::with_capacity(t.a.len() * (t.dim + 1));
+        for (a, b) in t.a.iter().zip(&t.b) {
+            rows.push(i64::try_from(*b).ok()?);
+            for x in a {
+                rows.push(i64::try_from(*x).ok()?);
+            }
+        }
+        let mut terms = 0;
+        let vertices = t
+            .vertices
+            .iter()
+            .map(|g| {
+                Some(WideVertex {
+                    facets: g.facets.clone(),
+                    simplices: g
+                        .simplices
+                        .iter()
+                        .map(|s| {
+                            terms += 1;
+                            let k = u64::try_from(s.coef).ok().filter(|&k| k > 0)?;
+                            let mut all = s.outside.clone();
+                            all.extend_from_slice(&g.others);
+                            Some(WideSimplex {
+                                k,
+                                outside: s.outside.clone(),
+                                all,
+                                own: s.facets.clone(),
+                            })
+                        })
+                        .collect::<Option<_>>()?,
+                })
+            })
+            .collect::<Option<_>>()?;
+        Some(WideRoute {
+            dim: t.dim,
+            rows,
+            vertices,
+            terms,
+        })
+    }
+
+    /// The coordinates at `x` in lowest terms, in vertex order; `None` unless `x` is
+    /// interior with slacks in `u64` and the bound fits the widest width.
+    fn eval<Q: ExactScalar>(&self, x: &[Q]) -> Option<WideRatios> {
+        let d = self.dim;
+        if x.len() != d {
+            return None;
+        }
+        let mut parts = [(0i128, 1i128); RATIO_MAX_DIM];
+        let mut q: i128 = 1;
+        for (slot, xk) in parts.iter_mut().zip(x) {
+            let (n, dn) = xk.to_i128_ratio()?;
+            if dn != q {
+                let g = crate::scalar::gcd_u128(q.unsigned_abs(), dn.unsigned_abs()) as i128;
+                q = q.checked_mul(dn / g)?;
+            }
+            *slot = (n, dn);
+        }
+        let mut big_x = [0i128; RATIO_MAX_DIM];
+        for (xk, &(n, dn)) in big_x.iter_mut().zip(&parts[..d]) {
+            *xk = if dn == q { n } else { n.checked_mul(q / dn)? };
+        }
+        let m = self.rows.len() / (d + 1);
+        let mut ell = [0u64; WIDE_MAX_FACETS];
+        let mut lbits = [0u32; WIDE_MAX_FACETS];
+        for (f, row) in self.rows.chunks_exact(d + 1).enumerate() {
+            let mut s = q.checked_mul(i128::from(row[0]))?;
+            for (a, xk) in row[1..].iter().zip(&big_x[..d]) {
+                s = s.checked_sub(i128::from(*a).checked_mul(*xk)?)?;
+            }
+            if s <= 0 {
+                return None;
+            }
+            ell[f] = u64::try_from(s).ok()?;
+            lbits[f] = bits(ell[f]);
+        }
+        let ell = &ell[..m];
+        // the bit bound of S: each term below 2^(bits K + Σ bits L), T terms
+        // (and of Δ = Π L, from which the terms are divided)
+        let mut top: u32 = lbits[..m].iter().sum();
+        for v in &self.vertices {
+            for WideSimplex { k, all, .. } in &v.simplices {
+                let b: u32 = bits(*k) + all.iter().map(|&f| lbits[f]).sum::<u32>();
+                top = top.max(b);
+            }
+        }
+        let bound = top + usize::BITS - (self.terms.max(1) - 1).leading_zeros();
+        let limbs = (bound as usize).div_ceil(64);
+        match WIDE_WIDTHS.iter().find(|&&w| w >= limbs)? {
+            2 => self.eval_n::<2>(ell),
+            3 => self.eval_n::<3>(ell),
+            4 => self.eval_n::<4>(ell),
+            6 => self.eval_n::<6>(ell),
+            8 => self.eval_n::<8>(ell),
+            12 => self.eval_n::<12>(ell),
+            16 => self.eval_n::<16>(ell),
+            24 => self.eval_n::<24>(ell),
+            32 => self.eval_n::<32>(ell),
+            48 => self.eval_n::<48>(ell),
+            _ => self.eval_n::<64>(ell),
+        }
+    }
+
+    /// [`WideRoute::eval`] once the slacks `ell` are known, in `N` limbs.
+    fn eval_n<const N: usize>(&self, ell: &[u64]) -> Option<WideRatios> {
+        // Δ = Π_f L_f, the slacks multiplied in u64 while they fit
+        let mut delta = Wide::<N>::from_u64(1);
+        let mut acc: u64 = 1;
+        for &l in ell {
+            match acc.checked_mul(l) {
+                Some(a) => acc = a,
+                None => {
+                    if !delta.mul_u64(acc) {
+                        return None;
+                    }
+                    acc = l;
+                }
+            }
+        }
+        if !delta.mul_u64(acc) {
+            return None;
+        }
+        // M_i (and N_i in u64) and S: each term K_S Π_{f ∉ S} L_f, as Δ / Π_{f∈S} L_f
+        // (a few exact divisions) when S has fewer facets than its complement, else as a
+        // product
+        let nv = self.vertices.len();
+        let mut ms: Vec<Wide<N>> = Vec::with_capacity(nv);
+        let mut ns: Vec<u64> = Vec::with_capacity(nv);
+        let mut total = Wide::<N>::from_u64(0);
+        for v in &self.vertices {
+            let mut mi = Wide::<N>::from_u64(0);
+            let mut ni: u64 = 0;
+            for WideSimplex {
+                k,
+                outside,
+                all,
+                own,
+            } in &v.simplices
+            {
+                let mut t = if own.len() < all.len() {
+                    divide_slacks(&delta, own, ell)?
+                } else {
+                    let mut t = Wide::<N>::from_u64(1);
+                    for &f in all {
+                        if !t.mul_u64(ell[f]) {
+                            return None;
+                        }
+                    }
+                    t
+                };
+                if !t.mul_u64(*k) || !mi.add_assign(&t) {
+                    return None;
+                }
+                let mut nt = *k;
+                for &f in outside {
+                    nt = nt.checked_mul(ell[f])?;
+                }
+                ni = ni.checked_add(nt)?;
+            }
+            if !total.add_assign(&mi) {
+                return None;
+            }
+            ms.push(mi);
+            ns.push(ni);
+        }
+        // the primes shared by S and the slacks: those of g_f = gcd(L_f, S)
+        let s_twos = total.trailing_zeros();
+        let mut primes = [0u64; WIDE_SHARED_PRIMES];
+        let mut np = 0;
+        let mut add_prime = |p: u64| -> bool {
+            if primes[..np].contains(&p) {
+                return true;
+            }
+            if np == WIDE_SHARED_PRIMES {
+                return false;
+            }
+            primes[np] = p;
+            np += 1;
+            true
+        };
+        for &l in ell {
+            if l == 1 {
+                continue;
+            }
+            let tz = l.trailing_zeros();
+            if tz > 0 && s_twos > 0 && !add_prime(2) {
+                return None;
+            }
+            let odd = l >> tz;
+            if odd == 1 {
+                continue;
+            }
+            let c = total.residue_odd(odd, crate::wide::inverse_u64(odd));
+            let g = if c == 0 { odd } else { gcd_u64(odd, c) };
+            if g > 1 && !factor_into(g, &mut add_prime) {
+                return None;
+            }
+        }
+        // per shared prime: p, v_p(S), v_p(Δ) = Σ_f v_p(L_f), and v_p(L_f) per facet
+        let mut shared = [(0u64, 0u32, 0u32); WIDE_SHARED_PRIMES];
+        let mut vals = [[0u8; WIDE_MAX_FACETS]; WIDE_SHARED_PRIMES];
+        for (j, &p) in primes[..np].iter().enumerate() {
+            let inv = if p == 2 {
+                1
+            } else {
+                crate::wide::inverse_u64(p)
+            };
+            let vs = if p == 2 {
+                s_twos
+            } else {
+                let mut s = total;
+                let mut v = 0;
+                while let Some(t) = s.div_exact_odd(p, inv) {
+                    s = t;
+                    v += 1;
+                }
+                v
+            };
+            let mut vd = 0;
+            for (slot, &l) in vals[j].iter_mut().zip(ell) {
+                let mut l = l;
+                let mut e = 0u8;
+                while l.is_multiple_of(p) {
+                    l /= p;
+                    e += 1;
+                }
+                *slot = e;
+                vd += u32::from(e);
+            }
+            shared[j] = (p, vs, vd);
+        }
+        let mut out = WideRatios::with_capacity(N, nv);
+        for ((v, mi), &ni) in self.vertices.iter().zip(&ms).zip(&ns) {
+            let mut numer = *mi;
+            let mut denom = total;
+            // g = gcd(C_i, S) = 2^t o, o odd, from the valuations: o in u64 chunks
+            let mut chunk: u64 = 1;
+            for (&(p, vs, vd), val) in shared[..np].iter().zip(&vals) {
+                let at: u32 = v.facets.iter().map(|&f| u32::from(val[f])).sum();
+                let k = (vd - at).min(vs);
+                if p == 2 {
+                    if k > 0 {
+                        numer.shr_assign(k);
+                        denom.shr_assign(k);
+                    }
+                    continue;
+                }
+                for _ in 0..k {
+                    match chunk.checked_mul(p) {
+                        Some(c) => chunk = c,
+                        None => {
+                            let ci = crate::wide::inverse_u64(chunk);
+                            numer = numer.div_exact_odd(chunk, ci)?;
+                            denom = denom.div_exact_odd(chunk, ci)?;
+                            chunk = p;
+                        }
+                    }
+                }
+            }
+            if chunk != 1 {
+                let ci = crate::wide::inverse_u64(chunk);
+                numer = numer.div_exact_odd(chunk, ci)?;
+                denom = denom.div_exact_odd(chunk, ci)?;
+            }
+            if ni != 1 {
+                // h = gcd(N_i, S / g) (N_i divides numer): its power of 2 and odd part
+                let t = ni.trailing_zeros().min(denom.trailing_zeros());
+                if t > 0 {
+                    numer.shr_assign(t);
+                    denom.shr_assign(t);
+                }
+                let odd = ni >> ni.trailing_zeros();
+                if odd != 1 {
+                    let oi = crate::wide::inverse_u64(odd);
+                    let c = denom.residue_odd(odd, oi);
+                    let h = if c == 0 { odd } else { gcd_u64(odd, c) };
+                    if h != 1 {
+                        let hi = crate::wide::inverse_u64(h);
+                        numer = numer.div_exact_odd(h, hi)?;
+                        denom = denom.div_exact_odd(h, hi)?;
+                    }
+                }
+            }
+            out.push(&numer, &denom);
+        }
+        Some(out)
+    }
+}
+
+/// `Δ / Π_{f ∈ fs} L_f` (a divisor of `Δ`): the odd parts of the slacks divided out in
+/// `u64` chunks ([`Wide::div_exact_odd`]), their powers of 2 by one shift; `None` if a
+/// division is not exact (never, for a divisor).
+fn divide_slacks<const N: usize>(delta: &Wide<N>, fs: &[usize], ell: &[u64]) -> Option<Wide<N>> {
+    let mut t = *delta;
+    let mut twos = 0;
+    let mut acc: u64 = 1;
+    for &f in fs {
+        let l = ell[f];
+        let tz = l.trailing_zeros();
+        twos += tz;
+        let odd = l >> tz;
+        match acc.checked_mul(odd) {
+            Some(a) => acc = a,
+            None => {
+                t = t.div_exact_odd(acc, crate::wide::inverse_u64(acc))?;
+                acc = odd;
+            }
+        }
+    }
+    if acc != 1 {
+        t = t.div_exact_odd(acc, crate::wide::inverse_u64(acc))?;
+    }
+    if twos > 0 {
+        if twos >= 64 * N as u32 || t.trailing_zeros() < twos {
+            return None;
+        }
+        t.shr_assign(twos);
+    }
+    Some(t)
+}
+
+/// Adds the prime factors of `2 ≤ g` (odd) by `add`: by the sieve table below `2^16`,
+/// else by trial division by the primes below `2^16`; `false` when `add` refuses or a
+/// cofactor above `2^32` is left (it might not be prime).
+fn factor_into(mut g: u64, add: &mut impl FnMut(u64) -> bool) -> bool {
+    let table = factor_table();
+    if g >= SLACK_LIMIT {
+        let mut p: u64 = 3;
+        while p < SLACK_LIMIT && p * p <= g {
+            if table[p as usize] & 0xffff == p as u32 && g.is_multiple_of(p) {
+                if !add(p) {
+                    return false;
+                }
+                while g.is_multiple_of(p) {
+                    g /= p;
+                }
+                if g < SLACK_LIMIT {
+                    break;
+                }
+            }
+            p += 2;
+        }
+        if g >= SLACK_LIMIT {
+            // no prime factor below min(2^16, √g): g is prime when g < 2^32
+            return g < 1 << 32 && add(g);
+        }
+    }
+    let mut n = g as usize;
+    while n > 1 {
+        let e = table[n];
+        let p = u64::from(e & 0xffff);
+        if !add(p) {
+            return false;
+        }
+        n = (e >> 16) as usize;
+    }
+    true
+}
+
+impl<Q: ExactScalar> Wachspress<Q> {
+    /// The Wachspress coordinates `b_i(x)` in lowest terms as fractions of fixed-width
+    /// integers (up to 4096 bits), in the polytope's vertex order: the wide sibling of
+    /// [`Wachspress::coordinates_ratios`] for a bounded polytope with small integer data
+    /// (at most 128 facets and 256 vertices, integer rows in `i64`, closed-form
+    /// coefficients in `u64`) and `x` strictly inside with integer slacks in `u64`;
+    /// `None` otherwise (then [`Wachspress::coordinates`] evaluates the point). Where it
+    /// returns, the numbers are those of [`Wachspress::coordinates`], without building a
+    /// rational and without a big gcd (see `WideRoute` in `src/wachspress_int.rs`).
+    ///
+    /// ```
+    /// use polardual::{Polytope, Rational, Scalar};
+    /// let q = |a: i64, b: i64| Rational::from_ratio(a, b);
+    /// let sq: Vec<Vec<Rational>> = [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+    ///     .iter()
+    ///     .map(|v| v.iter().map(|&c| Rational::from_i64(c)).collect())
+    ///     .collect();
+    /// let w = Polytope::from_vertices(&sq).unwrap().wachspress();
+    /// let x = [q(1, 2), q(0, 1)];
+    /// let b = w.coordinates_fixed(&x).unwrap();
+    /// // (1 + 1/2)(1 + 0) / 4 = 3/8
+    /// assert_eq!((b.numer(1), b.denom(1)), (&[3u64][..], &[8u64][..]));
+    /// let exact: Vec<Rational> = (0..b.len()).map(|i| b.to_exact(i)).collect();
+    /// assert_eq!(exact, w.at(&x).unwrap().coordinates);
+    /// ```
+    pub fn coordinates_fixed(&self, x: &[Q]) -> Option<WideRatios> {
+        self.int.as_ref()?.wide.as_ref()?.eval(x)
     }
 }

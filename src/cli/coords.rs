@@ -129,7 +129,12 @@ pub(crate) fn coords(a: &CoordsArgs) -> ExitCode {
         )
     } else if !a.json && !a.opts.gradient && !with_rays {
         // text: interior points straight from machine integers when they fit
-        // (`Wachspress::coordinates_ratios`), every other point as below (the same text)
+        // (`Wachspress::coordinates_ratios`, then the fixed-width `coordinates_fixed`),
+        // every other point as below (the same text)
+        let slots = order.by_vertex(
+            &(0..order.vertices().len()).map(Some).collect::<Vec<_>>(),
+            &None,
+        );
         coords_run(
             a,
             &parsed,
@@ -139,13 +144,17 @@ pub(crate) fn coords(a: &CoordsArgs) -> ExitCode {
                 ExactText::Ratios(r) => {
                     report::coords_ratio_entry(&order.by_vertex(r, &Ratio128::ZERO))
                 }
+                ExactText::Fixed(r) => polardual::io::print::coords_fixed_entry(r, &slots),
                 ExactText::Full(c) => {
                     report::coords_entry(f, x, c.location, &order.report(c), with_rays)
                 }
             },
             &|x| match eval.coordinates_ratios(x) {
                 Some(r) => Ok(ExactText::Ratios(r)),
-                None => eval.coordinates(x, &a.opts).map(ExactText::Full),
+                None => match eval.coordinates_fixed(x) {
+                    Some(r) => Ok(ExactText::Fixed(r)),
+                    None => eval.coordinates(x, &a.opts).map(ExactText::Full),
+                },
             },
         )
     } else {
@@ -166,6 +175,7 @@ pub(crate) fn coords(a: &CoordsArgs) -> ExitCode {
 /// small data) or the full result.
 enum ExactText {
     Ratios(Vec<Ratio128>),
+    Fixed(polardual::wide::WideRatios),
     Full(Coordinates<Rational>),
 }
 

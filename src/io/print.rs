@@ -4,6 +4,7 @@
 
 use crate::scalar::{ExactScalar, Rational, Scalar};
 use crate::wachspress::Ratio128;
+use crate::wide::WideRatios;
 use serde_json::Value;
 
 /// How a number is printed: exact values as `"p/q"` strings, `f64` as JSON numbers.
@@ -220,12 +221,32 @@ fn write_natural(n: &malachite_nz::natural::Natural, out: &mut String) -> bool {
             half = true;
         }
     }
+    write_words(&mut words[..len], out);
+    true
+}
+
+/// The most limbs [`write_limbs`] takes (numbers below `2^4096`, the widest
+/// [`WideRatios`] part).
+const MAX_LIMBS: usize = 64;
+
+/// The decimal digits of `words` (little-endian 64-bit limbs, at most [`MAX_LIMBS`] of
+/// them once leading zero limbs are dropped), consumed: divided by `10^19` limb by limb
+/// ([`div_2by1`]) until zero; the remainders are the base-`10^19` digits, printed with
+/// zero padding after the first.
+fn write_words(words: &mut [u64], out: &mut String) {
+    let mut len = words.len();
     while len > 0 && words[len - 1] == 0 {
         len -= 1;
     }
+    if len <= 2 {
+        let lo = words.first().copied().unwrap_or(0);
+        let hi = if len == 2 { words[1] } else { 0 };
+        write_u128(out, (u128::from(hi) << 64) | u128::from(lo));
+        return;
+    }
     // base-10^19 digits, least significant first: 4096 bits are at most 1 234 decimal
     // digits, 65 of them
-    let mut chunks = [0u64; MAX_WORDS * 64 / 63 + 2];
+    let mut chunks = [0u64; MAX_LIMBS * 64 / 63 + 2];
     let mut k = 0;
     while len > 0 {
         let mut rem: u64 = 0;
@@ -240,18 +261,51 @@ fn write_natural(n: &malachite_nz::natural::Natural, out: &mut String) -> bool {
             len -= 1;
         }
     }
-    if k == 0 {
-        out.push('0');
-        return true;
-    }
     let mut buf = itoa::Buffer::new();
     out.push_str(buf.format(chunks[k - 1]));
     for &c in chunks[..k - 1].iter().rev() {
-        let s = buf.format(c);
-        out.push_str(&"0000000000000000000"[s.len()..]);
-        out.push_str(s);
+        push_19_digits(out, c);
     }
-    true
+}
+
+/// The decimal digits of the integer of the little-endian 64-bit `limbs` (leading zero
+/// limbs allowed; at most [`MAX_LIMBS`] significant ones) appended to `out`.
+pub fn write_limbs(out: &mut String, limbs: &[u64]) {
+    let mut len = limbs.len();
+    while len > 0 && limbs[len - 1] == 0 {
+        len -= 1;
+    }
+    assert!(len <= MAX_LIMBS, "write_limbs: more than {MAX_LIMBS} limbs");
+    let mut words = [0u64; MAX_LIMBS];
+    words[..len].copy_from_slice(&limbs[..len]);
+    write_words(&mut words[..len], out);
+}
+
+/// One interior point's text line of `coords` (`interior b_1 … b_n` and a newline) from
+/// the wide ratio route's coordinates ([`WideRatios`], in lowest terms, as
+/// [`Wachspress::coordinates_fixed`](crate::wachspress::Wachspress::coordinates_fixed)
+/// gives them): `slots` lists per reported coordinate the route's coordinate (`None`: a
+/// redundant input row, printed `0`). The same text as the exact coordinates printed by
+/// [`Print::write_text`].
+pub fn coords_fixed_entry(c: &WideRatios, slots: &[Option<usize>]) -> String {
+    let mut s = String::with_capacity(16 + 24 * c.width() * slots.len());
+    s.push_str(crate::coordinates::Location::Interior.name());
+    for slot in slots {
+        s.push(' ');
+        match slot {
+            None => s.push('0'),
+            Some(i) => {
+                write_limbs(&mut s, c.numer(*i));
+                let d = c.denom(*i);
+                if d != [1] {
+                    s.push('/');
+                    write_limbs(&mut s, d);
+                }
+            }
+        }
+    }
+    s.push('\n');
+    s
 }
 
 impl Print for f64 {
