@@ -1012,6 +1012,8 @@ fn face_chart(p: &Polytope<Rational>, face: &[usize], mix: u8) -> Vec<Vec<i128>>
 ///   in a chart chosen here (`face_chart`; Wachspress coordinates are affine invariant);
 /// - inside and outside, `Σ ∇b_i = 0` and `Σ v_i ∇b_iᵀ = I`;
 /// - without the extension, a point outside is refused naming its first violated facet;
+/// - where [`crate::wachspress::Wachspress::coordinates_fixed`] answers (interior points
+///   only), numerator and denominator of every coordinate equal the exact coordinates';
 /// - where [`crate::wachspress::Wachspress::coordinates_ratios`] answers (interior points
 ///   only), its machine-integer fractions are the exact coordinates in lowest terms.
 ///
@@ -1082,6 +1084,26 @@ pub fn wachspress(data: &[u8]) {
                 q.denom
             );
             assert_eq!(&q.to_exact::<Rational>(), b, "b_{k} on {verts:?} at {x:?}");
+        }
+    }
+    // the fixed-width route (`coords` text beyond u128): the same numbers, numerator and
+    // denominator those of the exact coordinates (so in lowest terms)
+    if let Some(f) = w.coordinates_fixed(&x) {
+        use crate::wide::limbs_to_int;
+        assert!(
+            on.is_empty(),
+            "coordinates_fixed answered off the interior at {x:?}"
+        );
+        assert_eq!(f.len(), c0.coordinates.len());
+        for (k, b) in c0.coordinates.iter().enumerate() {
+            assert_eq!(
+                (
+                    limbs_to_int::<crate::Int>(f.numer(k)),
+                    limbs_to_int::<crate::Int>(f.denom(k))
+                ),
+                (b.numer(), b.denom()),
+                "fixed b_{k} on {verts:?} at {x:?}"
+            );
         }
     }
     assert_reproduces(&p, &c, &x);

@@ -1552,9 +1552,38 @@ fn divide_slacks<const N: usize>(delta: &Wide<N>, fs: &[usize], ell: &[u64]) -> 
     Some(t)
 }
 
+/// `true` when the odd `n > 2^32` is prime: the Miller–Rabin test to the first twelve
+/// prime bases, which is deterministic for every `n < 2^64` (Jiang and Deng, 2014:
+/// the least strong pseudoprime to them all exceeds `3.1 · 10^23`).
+fn is_prime_u64(n: u64) -> bool {
+    let mul = |a: u64, b: u64| (u128::from(a) * u128::from(b) % u128::from(n)) as u64;
+    let s = (n - 1).trailing_zeros();
+    let d = (n - 1) >> s;
+    [2u64, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37]
+        .iter()
+        .all(|&a| {
+            let (mut x, mut e, mut base) = (1u64, d, a % n);
+            while e > 0 {
+                if e & 1 == 1 {
+                    x = mul(x, base);
+                }
+                base = mul(base, base);
+                e >>= 1;
+            }
+            if x == 1 || x == n - 1 {
+                return true;
+            }
+            (1..s).any(|_| {
+                x = mul(x, x);
+                x == n - 1
+            })
+        })
+}
+
 /// Adds the prime factors of `2 ≤ g` (odd) by `add`: by the sieve table below `2^16`,
-/// else by trial division by the primes below `2^16`; `false` when `add` refuses or a
-/// cofactor above `2^32` is left (it might not be prime).
+/// else by trial division by the primes below `2^16` and a primality test of the
+/// cofactor; `false` when `add` refuses or the cofactor above `2^32` is not prime (a
+/// product of two primes above `2^16`, not split here).
 fn factor_into(mut g: u64, add: &mut impl FnMut(u64) -> bool) -> bool {
     let table = factor_table();
     if g >= SLACK_LIMIT {
@@ -1574,8 +1603,9 @@ fn factor_into(mut g: u64, add: &mut impl FnMut(u64) -> bool) -> bool {
             p += 2;
         }
         if g >= SLACK_LIMIT {
-            // no prime factor below min(2^16, √g): g is prime when g < 2^32
-            return g < 1 << 32 && add(g);
+            // no prime factor below min(2^16, √g): g is prime when g < 2^32, else when the
+            // deterministic Miller–Rabin test says so (two large primes: declined)
+            return (g < 1 << 32 || is_prime_u64(g)) && add(g);
         }
     }
     let mut n = g as usize;
@@ -1617,5 +1647,32 @@ impl<Q: ExactScalar> Wachspress<Q> {
     /// ```
     pub fn coordinates_fixed(&self, x: &[Q]) -> Option<WideRatios> {
         self.int.as_ref()?.wide.as_ref()?.eval(x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::is_prime_u64;
+
+    /// The Miller–Rabin test against trial division (the independent route) on the odd
+    /// numbers just above `2^32`, and on known values: the strong pseudoprime
+    /// 3 215 031 751 = 151 · 751 · 28 351 (to the bases 2, 3, 5, 7), 65 537 · 65 539,
+    /// the Mersenne prime `2^61 − 1` and `2^64 − 59`, the largest prime below `2^64`.
+    #[test]
+    fn miller_rabin_equals_trial_division() {
+        let trial = |n: u64| {
+            (3..)
+                .step_by(2)
+                .take_while(|p| p * p <= n)
+                .all(|p| !n.is_multiple_of(p))
+        };
+        for n in ((1u64 << 32) + 1..(1 << 32) + 4000).step_by(2) {
+            assert_eq!(is_prime_u64(n), trial(n), "{n}");
+        }
+        assert!(!is_prime_u64(3_215_031_751));
+        assert!(!is_prime_u64(65_537 * 65_539));
+        assert!(is_prime_u64((1 << 61) - 1));
+        assert!(is_prime_u64(u64::MAX - 58));
+        assert!(!is_prime_u64(((1u64 << 31) - 1) * ((1 << 31) + 11)));
     }
 }

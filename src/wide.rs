@@ -226,3 +226,68 @@ impl WideRatios {
         )
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The two limbs as a `u128` (the independent route: Rust's `u128` arithmetic).
+    fn v(w: &Wide<2>) -> u128 {
+        (u128::from(w.0[1]) << 64) | u128::from(w.0[0])
+    }
+
+    fn w(x: u128) -> Wide<2> {
+        Wide([x as u64, (x >> 64) as u64])
+    }
+
+    #[test]
+    fn two_limbs_equal_u128_arithmetic() {
+        let mut s: u64 = 7;
+        let mut next = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            s
+        };
+        for round in 0..20_000 {
+            let a = (u128::from(next()) << 64 | u128::from(next())) >> (round % 128);
+            let b = (u128::from(next()) << 64 | u128::from(next())) >> (round % 97);
+            let m = next() >> (round % 64);
+            let mut x = w(a);
+            assert_eq!(x.mul_u64(m), a.checked_mul(u128::from(m)).is_some());
+            if let Some(p) = a.checked_mul(u128::from(m)) {
+                assert_eq!(v(&x), p);
+            }
+            let mut x = w(a);
+            assert_eq!(x.add_assign(&w(b)), a.checked_add(b).is_some());
+            if let Some(p) = a.checked_add(b) {
+                assert_eq!(v(&x), p);
+            }
+            let k = (next() % 128) as u32;
+            let mut x = w(a);
+            x.shr_assign(k);
+            assert_eq!(v(&x), a >> k);
+            assert_eq!(w(a).trailing_zeros(), a.trailing_zeros());
+            // odd divisors: divisibility, the exact quotient, and gcd(d, a) = gcd(d, c)
+            let d = (next() >> (round % 60)) | 1;
+            let inv = inverse_u64(d);
+            assert_eq!(d.wrapping_mul(inv), 1);
+            let c = w(a).residue_odd(d, inv);
+            assert_eq!(c == 0, a % u128::from(d) == 0);
+            assert_eq!(
+                u128::from(gcd_u64(d, c)),
+                crate::scalar::gcd_u128(u128::from(d), a)
+            );
+            let prod = (a >> 64).wrapping_mul(u128::from(d));
+            assert_eq!(
+                w(prod).div_exact_odd(d, inv).map(|q| v(&q)),
+                Some(prod / u128::from(d))
+            );
+            assert_eq!(w(a).div_exact_odd(d, inv).is_some(), a % u128::from(d) == 0);
+            assert_eq!(
+                u128::from(gcd_u64(m, d)),
+                crate::scalar::gcd_u128(u128::from(m), u128::from(d))
+            );
+        }
+    }
+}

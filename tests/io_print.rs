@@ -208,3 +208,117 @@ fn u128_and_rational_text_are_the_decimal_strings() {
         assert_eq!(text, q.to_exact_string());
     }
 }
+
+/// `write_limbs` (the fixed-width route's decimal printer: base `10^19` digits by a
+/// reciprocal, two digits at a time) against the exact integer type's own decimal string
+/// (the independent route), on numbers of 0 to 64 limbs: random limbs, all ones, powers of
+/// ten and their neighbours (the digit-group boundaries), and leading zero limbs.
+#[test]
+fn write_limbs_is_the_integers_decimal_string() {
+    use polardual::wide::limbs_to_int;
+    use polardual::Int;
+    let mut s: u64 = 3;
+    let mut next = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        s
+    };
+    let mut cases: Vec<Vec<u64>> = vec![vec![], vec![0], vec![0, 0, 0], vec![u64::MAX; 64]];
+    for len in 0..=64usize {
+        cases.push((0..len).map(|_| next()).collect());
+        let mut v: Vec<u64> = (0..len).map(|_| next() >> (next() % 64)).collect();
+        v.push(0); // a leading zero limb
+        cases.push(v);
+    }
+    // 10^k − 1, 10^k, 10^k + 1 for k up to 1 200 (below 2^4096), by schoolbook
+    // multiplication by 10 and ±1 with carries
+    let mut p: Vec<u64> = vec![1];
+    for _ in 0..1200 {
+        let mut carry = 0u128;
+        for l in p.iter_mut() {
+            let t = u128::from(*l) * 10 + carry;
+            *l = t as u64;
+            carry = t >> 64;
+        }
+        if carry > 0 {
+            p.push(carry as u64);
+        }
+        let mut minus = p.clone();
+        for l in minus.iter_mut() {
+            let (d, borrow) = l.overflowing_sub(1);
+            *l = d;
+            if !borrow {
+                break;
+            }
+        }
+        let mut plus = p.clone();
+        for l in plus.iter_mut() {
+            let (d, c) = l.overflowing_add(1);
+            *l = d;
+            if !c {
+                break;
+            }
+        }
+        cases.extend([minus, p.clone(), plus]);
+    }
+    for limbs in cases {
+        let mut out = String::from("x");
+        polardual::io::print::write_limbs(&mut out, &limbs);
+        assert_eq!(
+            out[1..],
+            limbs_to_int::<Int>(&limbs).to_string(),
+            "{limbs:?}"
+        );
+    }
+}
+
+/// A `coords` text line of the fixed-width route (`coords_fixed_entry`) against the same
+/// coordinates as exact rationals printed by `Print::write_text` (the exact route's
+/// printer), on a lattice 20-gon at a point where the values exceed `2^128`, with a `0`
+/// slot for a redundant input row.
+#[test]
+fn fixed_entry_is_the_exact_text() {
+    use polardual::{Polytope, Rational, Scalar};
+    let q = |a: i64, b: i64| Rational::from_ratio(a, b);
+    // a 20-gon: partial sums of 20 directions sorted by angle
+    let dirs = [
+        (1, 0),
+        (3, 1),
+        (2, 1),
+        (3, 2),
+        (1, 1),
+        (2, 3),
+        (1, 2),
+        (1, 3),
+        (0, 1),
+        (-1, 3),
+    ];
+    let mut all: Vec<(i64, i64)> = dirs.to_vec();
+    all.extend(dirs.iter().map(|&(a, b)| (-a, -b)));
+    let (mut x, mut y) = (0, 0);
+    let vs: Vec<Vec<Rational>> = all
+        .iter()
+        .map(|&(a, b)| {
+            x += a;
+            y += b;
+            vec![q(x, 1), q(y, 1)]
+        })
+        .collect();
+    let p = Polytope::from_vertices(&vs).unwrap();
+    assert_eq!(p.vertices().len(), 20);
+    let w = p.wachspress();
+    let pt = [q(417, 64), q(545, 64)];
+    let c = w.coordinates_fixed(&pt).expect("inside, small data");
+    assert!(w.coordinates_ratios(&pt).is_none(), "beyond u128");
+    let exact = w.at(&pt).unwrap().coordinates;
+    let slots: Vec<Option<usize>> = (0..20).map(Some).chain([None]).rev().collect();
+    let line = polardual::io::print::coords_fixed_entry(&c, &slots);
+    let mut expect = String::from("interior 0");
+    for b in exact.iter().rev() {
+        expect.push(' ');
+        b.write_text(&mut expect);
+    }
+    expect.push('\n');
+    assert_eq!(line, expect);
+}

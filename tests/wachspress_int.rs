@@ -89,6 +89,7 @@ fn routes_agree(p: &Polytope<Rational>, x: &[Rational]) -> Vec<Option<ExactRoute
             let route = fast.as_ref().ok().map(|(_, r)| *r);
             if !o.gradient {
                 ratios_agree(&w, x, generic.as_ref().ok());
+                fixed_agree(&w, x, generic.as_ref().ok());
             }
             assert_eq!(
                 fast.map(|(c, _)| c),
@@ -624,4 +625,177 @@ fn ratios_route_declines_beyond_its_words() {
         .wachspress()
         .coordinates_ratios(&[r(1, 2), r(1, 3)])
         .is_none());
+}
+
+/// `Wachspress::coordinates_fixed` at `x`, when it returns: every coordinate's numerator
+/// and denominator (as integers from the route's limbs) `==` those of `expected` (the
+/// exact rational route's, which keeps lowest terms), so the route's fractions are the
+/// same numbers and already in lowest terms; it returns only at interior points.
+fn fixed_agree(
+    w: &polardual::wachspress::Wachspress<Rational>,
+    x: &[Rational],
+    expected: Option<&polardual::wachspress::Coordinates<Rational>>,
+) -> bool {
+    use polardual::wide::limbs_to_int;
+    use polardual::ExactScalar;
+    let Some(f) = w.coordinates_fixed(x) else {
+        return false;
+    };
+    let c = expected.expect("coordinates_fixed returned where the exact route failed");
+    assert_eq!(c.location, Location::Interior, "{x:?}");
+    assert_eq!(f.len(), c.coordinates.len());
+    for (i, b) in c.coordinates.iter().enumerate() {
+        assert_eq!(
+            (
+                limbs_to_int::<polardual::Int>(f.numer(i)),
+                limbs_to_int::<polardual::Int>(f.denom(i))
+            ),
+            (b.numer(), b.denom()),
+            "coordinates_fixed b_{i} differs (or is not in lowest terms) at {x:?}"
+        );
+    }
+    true
+}
+
+/// A strictly convex lattice polygon of `n` (even) vertices: the `n / 2` shortest
+/// primitive integer directions of the upper half-plane with their negatives, sorted by
+/// angle and summed (distinct directions: every partial sum is a vertex).
+fn lattice_polygon(n: usize) -> Polytope<Rational> {
+    let mut dirs: Vec<(i64, i64)> = Vec::new();
+    for a in -20i64..=20 {
+        for b in 0i64..=20 {
+            let g = (1..=a.abs().max(b))
+                .filter(|d| a % d == 0 && b % d == 0)
+                .max();
+            if g == Some(1) && (b > 0 || a > 0) {
+                dirs.push((a, b));
+            }
+        }
+    }
+    dirs.sort_by_key(|&(a, b)| (a * a + b * b, a, b));
+    dirs.truncate(n / 2);
+    let neg: Vec<(i64, i64)> = dirs.iter().map(|&(a, b)| (-a, -b)).collect();
+    dirs.extend(neg);
+    dirs.sort_by(|p, q| {
+        (p.1 as f64)
+            .atan2(p.0 as f64)
+            .total_cmp(&(q.1 as f64).atan2(q.0 as f64))
+    });
+    let (mut x, mut y) = (0i64, 0i64);
+    let vs: Vec<Vec<Rational>> = dirs
+        .iter()
+        .map(|&(a, b)| {
+            x += a;
+            y += b;
+            vec![r(x, 1), r(y, 1)]
+        })
+        .collect();
+    let p = Polytope::from_vertices(&vs).unwrap();
+    assert_eq!(p.vertices().len(), n);
+    p
+}
+
+/// The fixed-width route on the lattice 20-gon and 100-gon (their values exceed `2^128`:
+/// the `u128` route declines) at interior points `c + t (v − c)`, `t = k/m`, between the
+/// centroid and a vertex, with denominators `m · 64`: it answers at each and gives the
+/// exact route's fractions; a point whose slacks make the bound exceed 4096 bits
+/// (denominator `2^40` on the 100-gon: 98 slacks of about 48 bits) declines.
+#[test]
+fn fixed_route_on_lattice_polygons() {
+    for (n, points) in [(20usize, 120i64), (100, 12)] {
+        let p = lattice_polygon(n);
+        let w = p.wachspress();
+        let c = centroid(p.vertices());
+        let mut wide = 0;
+        for k in 0..points {
+            let v = &p.vertices()[(k as usize * 7) % n];
+            let t = r(k % 61 + 1, 64 * (k % 5 + 1) + 1);
+            let x: Vec<Rational> = c
+                .iter()
+                .zip(v)
+                .map(|(a, b)| a.add(&t.mul(&b.sub(a))))
+                .collect();
+            let exact = w.coordinates(&x, &Options::default()).unwrap();
+            assert!(
+                fixed_agree(&w, &x, Some(&exact)),
+                "{n}-gon declined at {x:?}"
+            );
+            if w.coordinates_ratios(&x).is_none() {
+                wide += 1;
+            }
+        }
+        assert!(wide > points / 2, "{n}-gon: only {wide} beyond u128");
+    }
+    let p = lattice_polygon(100);
+    let w = p.wachspress();
+    let x = [r(1, 1 << 40), r(3, 1 << 40)];
+    assert!(w.coordinates_fixed(&x).is_none());
+}
+
+/// The fixed-width route on the small 3D polytopes with points of denominator `10^6`
+/// (slacks beyond `2^16`, where the `u128` route declines): it answers at every interior
+/// point with the exact route's fractions, and declines on the boundary and outside. And
+/// at points of denominators `2^k ± 1`, `k = 1 … 61`, whose bit bound
+/// `Σ bits L_f + ⌈log2 T⌉` sweeps the widths 2, 3, 4 and 6 limbs (and more) across their
+/// boundaries: where it answers the fractions are the exact route's, and it answers at
+/// nearly all of them (it declines when a `gcd(L_f, S)` above `2^32` has two prime
+/// factors above `2^16`, which these structured points can have).
+#[test]
+fn fixed_route_on_small_3d_polytopes() {
+    for (name, p) in small_3d() {
+        let w = p.wachspress();
+        let (mut inside, mut declined) = (0, 0);
+        let mut xs: Vec<Vec<Rational>> = (0..60i64)
+            .map(|k| {
+                (0..3)
+                    .map(|j| {
+                        r(
+                            (k * [337, 911, 533][j] * 1009 + 7 * j as i64) % 1_400_001 - 700_000,
+                            1_000_000,
+                        )
+                    })
+                    .collect()
+            })
+            .collect();
+        // the boundary and outside: declines
+        xs.push(vec![r(1, 1), r(0, 1), r(0, 1)]);
+        xs.push(vec![r(2, 1), r(0, 1), r(0, 1)]);
+        xs.push(vec![r(5, 1), r(1, 1_000_000), r(0, 1)]);
+        for x in &xs {
+            let exact = w.coordinates(x, &Options::default()).ok();
+            let interior = exact
+                .as_ref()
+                .is_some_and(|c| c.location == Location::Interior);
+            if fixed_agree(&w, x, exact.as_ref()) {
+                inside += 1;
+            } else {
+                assert!(!interior, "{name}: declined at the interior point {x:?}");
+                declined += 1;
+            }
+        }
+        assert!(
+            inside > 20 && declined >= 2,
+            "{name}: {inside} / {declined}"
+        );
+        let (mut answered, mut widths) = (0, std::collections::BTreeSet::new());
+        for k in 1..62u32 {
+            for q in [(1i64 << k) - 1, (1i64 << k) + 1] {
+                let a = q / 3;
+                let x = vec![r(a, q), r(-a / 2, q), r(a / 5, q)];
+                let exact = w.coordinates(&x, &Options::default()).unwrap();
+                assert_eq!(exact.location, Location::Interior);
+                if fixed_agree(&w, &x, Some(&exact)) {
+                    answered += 1;
+                    widths.insert(w.coordinates_fixed(&x).unwrap().width());
+                }
+            }
+        }
+        assert!(answered >= 110, "{name}: answered {answered} of 122");
+        for n in [2, 3, 4, 6] {
+            assert!(
+                widths.contains(&n),
+                "{name}: width {n} not reached: {widths:?}"
+            );
+        }
+    }
 }

@@ -281,15 +281,25 @@ pub fn write_limbs(out: &mut String, limbs: &[u64]) {
     write_words(&mut words[..len], out);
 }
 
+/// The distinct denominators [`coords_fixed_entry`] keeps the text of.
+const DENOM_CACHE: usize = 4;
+
 /// One interior point's text line of `coords` (`interior b_1 … b_n` and a newline) from
 /// the wide ratio route's coordinates ([`WideRatios`], in lowest terms, as
 /// [`Wachspress::coordinates_fixed`](crate::wachspress::Wachspress::coordinates_fixed)
 /// gives them): `slots` lists per reported coordinate the route's coordinate (`None`: a
 /// redundant input row, printed `0`). The same text as the exact coordinates printed by
 /// [`Print::write_text`].
+///
+/// The coordinates of a point share few distinct denominators (`S / gcd(M_i, S)` is often
+/// `S` itself): the text of the last [`DENOM_CACHE`] distinct ones is copied instead of
+/// converted again.
 pub fn coords_fixed_entry(c: &WideRatios, slots: &[Option<usize>]) -> String {
     let mut s = String::with_capacity(16 + 24 * c.width() * slots.len());
     s.push_str(crate::coordinates::Location::Interior.name());
+    // recently printed denominators: their limbs and where their text is in `s`
+    let mut cache: [(&[u64], usize, usize); DENOM_CACHE] = [(&[], 0, 0); DENOM_CACHE];
+    let mut next = 0;
     for slot in slots {
         s.push(' ');
         match slot {
@@ -299,7 +309,15 @@ pub fn coords_fixed_entry(c: &WideRatios, slots: &[Option<usize>]) -> String {
                 let d = c.denom(*i);
                 if d != [1] {
                     s.push('/');
-                    write_limbs(&mut s, d);
+                    match cache.iter().find(|e| e.2 > e.1 && e.0 == d) {
+                        Some(&(_, from, to)) => s.extend_from_within(from..to),
+                        None => {
+                            let from = s.len();
+                            write_limbs(&mut s, d);
+                            cache[next] = (d, from, s.len());
+                            next = (next + 1) % DENOM_CACHE;
+                        }
+                    }
                 }
             }
         }
