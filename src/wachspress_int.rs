@@ -1003,7 +1003,7 @@ impl RatioRoute {
         for (xk, &(n, dn)) in big_x.iter_mut().zip(&parts[..d]) {
             *xk = if dn == q { n } else { n.checked_mul(q / dn)? };
         }
-        // the slacks L_f = q B_f − A_f·X, each factored
+        // the slacks L_f = q B_f − A_f·X (factored below)
         let m = self.rows.len() / (d + 1);
         let table = factor_table();
         let mut ell = [0u64; RATIO_MAX_FACETS];
@@ -1020,7 +1020,31 @@ impl RatioRoute {
                 return None;
             }
             ell[f] = s as u64;
-            let mut n = s as usize;
+        }
+        // N_i and M_i = N_i C_i (kept in `out` until reduced) and S = Σ M
+        let mut out = Vec::with_capacity(self.vertices.len());
+        let mut total: u128 = 0;
+        for v in &self.vertices {
+            let mut ni: u128 = 0;
+            for (k, outside) in &v.simplices {
+                let t = if outside.is_empty() {
+                    *k
+                } else {
+                    k.checked_mul(slack_product(&ell, outside)?)?
+                };
+                ni = ni.checked_add(t)?;
+            }
+            let mi = ni.checked_mul(slack_product(&ell, &v.others)?)?;
+            total = total.checked_add(mi)?;
+            out.push(Ratio128 {
+                numer: mi,
+                denom: ni,
+            });
+        }
+        // the slacks factored (after the products: a point whose products overflow
+        // declines before this work)
+        for (f, &l) in ell[..m].iter().enumerate() {
+            let mut n = l as usize;
             let mut len = 0;
             while n > 1 {
                 let e = table[n];
@@ -1050,26 +1074,6 @@ impl RatioRoute {
                     }
                 }
             }
-        }
-        // N_i and M_i = N_i C_i (kept in `out` until reduced) and S = Σ M
-        let mut out = Vec::with_capacity(self.vertices.len());
-        let mut total: u128 = 0;
-        for v in &self.vertices {
-            let mut ni: u128 = 0;
-            for (k, outside) in &v.simplices {
-                let t = if outside.is_empty() {
-                    *k
-                } else {
-                    k.checked_mul(slack_product(&ell, outside)?)?
-                };
-                ni = ni.checked_add(t)?;
-            }
-            let mi = ni.checked_mul(slack_product(&ell, &v.others)?)?;
-            total = total.checked_add(mi)?;
-            out.push(Ratio128 {
-                numer: mi,
-                denom: ni,
-            });
         }
         // the primes of the slacks that divide S: p, p⁻¹ mod 2^128 (1 for p = 2), v_p(S),
         // v_p(Δ) and v_p(L_f) per facet
