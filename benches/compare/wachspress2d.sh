@@ -16,7 +16,9 @@
 # the 100-gon, default 2000: its exact coordinates take ~520 characters each, 52 MB of
 # output per 1 000 points), POLICY (CGAL policy: fast = FAST_WITH_EDGE_CASES, the default;
 # precise = PRECISE_WITH_EDGE_CASES), PD_ARGS (extra flags for both coords commands, e.g.
-# "--threads 1" once coords is parallel, for a one-thread comparison), TIMEOUT, REPEAT_BELOW.
+# "--threads 1" once coords is parallel, for a one-thread comparison), TIMEOUT, REPEAT_BELOW,
+# MODES (default "exact f64"; "exact" skips the f64 rows and their slow exact judging),
+# SIZES (default "5 20 100"), CPU=1 (CPU time instead of wall time, lib.sh).
 # --quick: pentagon and 20-gon, 2 000 points, one run each.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -36,7 +38,7 @@ cgal=$bin
 policy=${POLICY:-fast}
 npts=${POINTS:-100000}
 read -r -a pd_args <<<"${PD_ARGS:-}"
-sizes=(5 20 100)
+read -r -a sizes <<<"${SIZES:-5 20 100}"
 reps=3
 if [ $quick = 1 ]; then npts=2000; sizes=(5 20); reps=1; fi
 w="$cmp_out/wachspress2d"
@@ -50,7 +52,7 @@ failed=0
 for n in "${sizes[@]}"; do
   P="$cmp_out/inputs/polygon$n.ext"
   gen "$P" polygon "$n"
-  for mode in exact f64; do
+  for mode in ${MODES:-exact f64}; do
     m=$npts
     if [ $mode = exact ] && [ "$n" = 100 ]; then m=${POINTS_EXACT_100:-2000}; fi
     [ "$m" -le "$npts" ] || m=$npts
