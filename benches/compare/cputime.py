@@ -13,7 +13,10 @@ import sys
 
 def one(cmd, out):
     with open(out, "wb") as o, open(out + ".log", "wb") as e:
-        p = subprocess.Popen(cmd, stdout=o, stderr=e, preexec_fn=lambda: os.nice(10))
+        # no preexec_fn: CPython then starts the child by vfork + exec, so the child's
+        # accounted time is the command's (a Python function run in the forked child
+        # would add ~1-2 ms to every run); the niceness is inherited from this process
+        p = subprocess.Popen(cmd, stdout=o, stderr=e)
         _, status, ru = os.wait4(p.pid, 0)
     if os.waitstatus_to_exitcode(status) != 0:
         sys.exit(1)
@@ -22,6 +25,7 @@ def one(cmd, out):
 
 def main():
     runs, out, cmd = int(sys.argv[1]), sys.argv[2], sys.argv[3:]
+    os.nice(10)
     times = [one(cmd, out)]
     while len(times) < (runs if times[0] < 0.5 else min(runs, 3)):
         times.append(one(cmd, out))
