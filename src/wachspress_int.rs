@@ -1415,6 +1415,8 @@ impl WideRoute {
             np += 1;
             true
         };
+        let mut factored = [0u64; 8];
+        let mut nf = 0;
         for &l in ell {
             if l == 1 {
                 continue;
@@ -1429,8 +1431,13 @@ impl WideRoute {
             }
             let c = total.residue_odd(odd, crate::wide::inverse_u64(odd));
             let g = if c == 0 { odd } else { gcd_u64(odd, c) };
-            if g > 1 && !factor_into(g, &mut add_prime) {
-                return None;
+            // the same gcd recurs on the facets of a symmetric point: factored once
+            if g > 1 && !factored.contains(&g) {
+                if !factor_into(g, &mut add_prime) {
+                    return None;
+                }
+                factored[nf % factored.len()] = g;
+                nf += 1;
             }
         }
         // per shared prime: p, v_p(S), v_p(Δ) = Σ_f v_p(L_f), and v_p(L_f) per facet
@@ -1584,15 +1591,21 @@ fn is_prime_u64(n: u64) -> bool {
         })
 }
 
+/// Trial division in [`factor_into`] stops below this bound (a point's work stays small
+/// however its slacks' gcds factor; beyond, a primality test decides or the route declines).
+const TRIAL_LIMIT: u64 = 1 << 12;
+
 /// Adds the prime factors of `2 ≤ g` (odd) by `add`: by the sieve table below `2^16`,
-/// else by trial division by the primes below `2^16` and a primality test of the
-/// cofactor; `false` when `add` refuses or the cofactor above `2^32` is not prime (a
-/// product of two primes above `2^16`, not split here).
+/// else by trial division by the primes below `2^12` and then the cofactor, by the table
+/// when it is below `2^16`, as a prime when it is below `2^24` (no factor below its square
+/// root) or the deterministic Miller–Rabin test says so; `false` when `add` refuses or the
+/// cofactor is composite with every prime factor above `2^12` (not split here: the route
+/// declines).
 fn factor_into(mut g: u64, add: &mut impl FnMut(u64) -> bool) -> bool {
     let table = factor_table();
     if g >= SLACK_LIMIT {
         let mut p: u64 = 3;
-        while p < SLACK_LIMIT && p * p <= g {
+        while p < TRIAL_LIMIT && p * p <= g {
             if table[p as usize] & 0xffff == p as u32 && g.is_multiple_of(p) {
                 if !add(p) {
                     return false;
@@ -1607,9 +1620,9 @@ fn factor_into(mut g: u64, add: &mut impl FnMut(u64) -> bool) -> bool {
             p += 2;
         }
         if g >= SLACK_LIMIT {
-            // no prime factor below min(2^16, √g): g is prime when g < 2^32, else when the
-            // deterministic Miller–Rabin test says so (two large primes: declined)
-            return (g < 1 << 32 || is_prime_u64(g)) && add(g);
+            // no prime factor below min(2^12, √g): g is prime when g < 2^24, else when the
+            // deterministic Miller–Rabin test says so (else declined)
+            return (g < 1 << 24 || is_prime_u64(g)) && add(g);
         }
     }
     let mut n = g as usize;
@@ -1656,7 +1669,7 @@ impl<Q: ExactScalar> Wachspress<Q> {
 
 #[cfg(test)]
 mod tests {
-    use super::is_prime_u64;
+    use super::{factor_into, is_prime_u64};
 
     /// The Miller–Rabin test against trial division (the independent route) on the odd
     /// numbers just above `2^32`, and on known values: the strong pseudoprime
@@ -1678,5 +1691,67 @@ mod tests {
         assert!(is_prime_u64((1 << 61) - 1));
         assert!(is_prime_u64(u64::MAX - 58));
         assert!(!is_prime_u64(((1u64 << 31) - 1) * ((1 << 31) + 11)));
+    }
+
+    /// `factor_into` adds exactly the distinct prime factors of `g` (checked against trial
+    /// division, the independent route), or refuses — only when the cofactor left after
+    /// the primes below `2^12` is a composite of at least `2^24` (every factor above
+    /// `2^12`), which the route declines: odd `g` around `2^16`, `2^24` and `2^32`, products
+    /// with primes just above `2^12` and `2^16`, and large primes (with cofactors).
+    #[test]
+    fn factor_into_gives_the_distinct_primes_or_declines() {
+        let primes_of = |mut n: u64| {
+            let mut v = Vec::new();
+            let mut p = 3;
+            while p * p <= n {
+                if n.is_multiple_of(p) {
+                    v.push(p);
+                    while n.is_multiple_of(p) {
+                        n /= p;
+                    }
+                }
+                p += 2;
+            }
+            if n > 1 {
+                v.push(n);
+            }
+            v
+        };
+        let mut cases: Vec<u64> = Vec::new();
+        for base in [1u64 << 16, 1 << 24, 1 << 32] {
+            cases.extend((base - 301..base + 301).step_by(2));
+        }
+        // 4099, 4111 and 65537, 65539 are primes just above 2^12 and 2^16
+        cases.extend([
+            4099 * 4111,
+            3 * 4099 * 4111,
+            4099 * 65537,
+            9 * 65537,
+            65537 * 65539,
+        ]);
+        cases.extend([1_000_000_007, 3 * ((1 << 31) - 1), 4_294_967_291]);
+        let mut declined = 0;
+        for g in cases {
+            let mut got = Vec::new();
+            let ok = factor_into(g, &mut |p| {
+                got.push(p);
+                true
+            });
+            let want = primes_of(g);
+            if ok {
+                got.sort_unstable();
+                got.dedup();
+                assert_eq!(got, want, "{g}");
+            } else {
+                // refused: what is left after the primes below 2^12 is composite, >= 2^24
+                let rest = want.iter().filter(|&&p| p >= 1 << 12).product::<u64>();
+                assert!(rest >= 1 << 24 && !is_prime_u64(rest), "{g} refused");
+                declined += 1;
+            }
+        }
+        assert!(
+            declined >= 3,
+            "the products of two primes above 2^12 are declined"
+        );
     }
 }
