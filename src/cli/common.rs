@@ -275,8 +275,9 @@ fn keep_small_blocks() {
 }
 
 /// Rows per chunk of the batch pipeline ([`pipeline`]): the unit of work of one thread.
-/// At most [`IN_FLIGHT_PER_THREAD`] chunks per thread are alive, so memory is
-/// `O(CHUNK · threads)` rows, never `O(file)`.
+/// At most [`IN_FLIGHT_PER_THREAD`] chunks per thread are alive (at most
+/// [`MAX_IN_FLIGHT`], or one per thread beyond), so memory is `O(CHUNK · threads)` rows,
+/// never `O(file)`.
 pub(crate) const CHUNK: usize = 512;
 
 /// Bytes of row text after which a chunk of cut rows is full even with fewer than
@@ -301,8 +302,15 @@ impl<I: Send> Chunk for Vec<I> {
 /// while it holds the next chunk to write: with 4, two threads of `coords --points --f64`
 /// on a loaded machine waited for room 180–290 times per 1 000 000 points (voluntary
 /// context switches, `perf record -e context-switches`: the wait in [`pipeline`]), with
-/// 16 8–22 times, for 0.3–1.3 MB more peak RSS (9.2 → 9.4–10.5 MB).
+/// 16 8–22 times, for 0.3–1.3 MB more peak RSS (9.2 → 9.4–10.5 MB). The total is capped
+/// at [`MAX_IN_FLIGHT`].
 pub(crate) const IN_FLIGHT_PER_THREAD: usize = 16;
+
+/// The most chunks read ahead of the one being written, whatever the number of threads:
+/// a chunk's result can be large (512 rows of exact coordinates of a 256-vertex polytope,
+/// each of up to thousands of digits), so memory must not grow with 16 × the cores of a
+/// big machine; from 8 threads on, this is at most the old bound of 4 per thread.
+pub(crate) const MAX_IN_FLIGHT: usize = 32;
 
 /// The bounded pipeline of the batch commands: `read` fills a chunk of at most [`CHUNK`]
 /// items (returning whether more may follow), `work` turns one chunk into its result, and
@@ -366,7 +374,7 @@ pub(crate) fn pipeline<C: Chunk, O: Send>(
     let written = AtomicU64::new(0);
     let room = Condvar::new();
     let stop = AtomicBool::new(false);
-    let ahead = (threads * IN_FLIGHT_PER_THREAD) as u64;
+    let ahead = (threads * IN_FLIGHT_PER_THREAD).clamp(1, MAX_IN_FLIGHT.max(threads)) as u64;
     let worker = || loop {
         if stop.load(Ordering::Relaxed) {
             return;
