@@ -37,8 +37,9 @@
 
 use super::{Terms, Wachspress};
 use crate::coordinates::{Coordinates, Location, Options};
+use crate::scalar::gcd_u64;
 use crate::scalar::{ExactInt, ExactScalar};
-use crate::wide::{gcd_u64, Wide, WideRatios};
+use crate::wide::{Wide, WideRatios};
 use std::cmp::Ordering;
 
 /// Which route [`Wachspress::coordinates`](super::Wachspress::coordinates) took at a
@@ -817,6 +818,30 @@ const MAX_SHARED_PRIMES: usize = 16;
 /// [`MAX_POINT_PRIMES`], so that probing stays short).
 const PRIME_SLOTS: usize = 256;
 
+/// `x = X / q` with `q > 0` the least common denominator of `x`'s coordinates (at most
+/// [`RATIO_MAX_DIM`] of them) and `X` integer, in `i128`; `None` on overflow or in a
+/// higher dimension.
+fn integer_point<Q: ExactScalar>(x: &[Q]) -> Option<([i128; RATIO_MAX_DIM], i128)> {
+    if x.len() > RATIO_MAX_DIM {
+        return None;
+    }
+    let mut parts = [(0i128, 1i128); RATIO_MAX_DIM];
+    let mut q: i128 = 1;
+    for (slot, xk) in parts.iter_mut().zip(x) {
+        let (n, dn) = xk.to_i128_ratio()?;
+        if dn != q {
+            let g = crate::scalar::gcd_u128(q.unsigned_abs(), dn.unsigned_abs()) as i128;
+            q = q.checked_mul(dn / g)?;
+        }
+        *slot = (n, dn);
+    }
+    let mut big_x = [0i128; RATIO_MAX_DIM];
+    for (xk, &(n, dn)) in big_x.iter_mut().zip(&parts[..x.len()]) {
+        *xk = if dn == q { n } else { n.checked_mul(q / dn)? };
+    }
+    Some((big_x, q))
+}
+
 /// For `2 ≤ n < SLACK_LIMIT`, the smallest prime factor `p` of `n` in the low 16 bits and
 /// `n / p` in the high 16 bits (a sieve, built on first use: 256 KiB).
 fn factor_table() -> &'static [u32] {
@@ -989,20 +1014,7 @@ impl RatioRoute {
             return None;
         }
         // x = X / q, q the least common denominator
-        let mut parts = [(0i128, 1i128); RATIO_MAX_DIM];
-        let mut q: i128 = 1;
-        for (slot, xk) in parts.iter_mut().zip(x) {
-            let (n, dn) = xk.to_i128_ratio()?;
-            if dn != q {
-                let g = crate::scalar::gcd_u128(q.unsigned_abs(), dn.unsigned_abs()) as i128;
-                q = q.checked_mul(dn / g)?;
-            }
-            *slot = (n, dn);
-        }
-        let mut big_x = [0i128; RATIO_MAX_DIM];
-        for (xk, &(n, dn)) in big_x.iter_mut().zip(&parts[..d]) {
-            *xk = if dn == q { n } else { n.checked_mul(q / dn)? };
-        }
+        let (big_x, q) = integer_point(x)?;
         // the slacks L_f = q B_f − A_f·X (factored below)
         let m = self.rows.len() / (d + 1);
         let table = factor_table();
@@ -1283,20 +1295,7 @@ impl WideRoute {
         if x.len() != d {
             return None;
         }
-        let mut parts = [(0i128, 1i128); RATIO_MAX_DIM];
-        let mut q: i128 = 1;
-        for (slot, xk) in parts.iter_mut().zip(x) {
-            let (n, dn) = xk.to_i128_ratio()?;
-            if dn != q {
-                let g = crate::scalar::gcd_u128(q.unsigned_abs(), dn.unsigned_abs()) as i128;
-                q = q.checked_mul(dn / g)?;
-            }
-            *slot = (n, dn);
-        }
-        let mut big_x = [0i128; RATIO_MAX_DIM];
-        for (xk, &(n, dn)) in big_x.iter_mut().zip(&parts[..d]) {
-            *xk = if dn == q { n } else { n.checked_mul(q / dn)? };
-        }
+        let (big_x, q) = integer_point(x)?;
         let m = self.rows.len() / (d + 1);
         let mut ell = [0u64; WIDE_MAX_FACETS];
         let mut lbits = [0u32; WIDE_MAX_FACETS];

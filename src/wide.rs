@@ -25,28 +25,6 @@ pub fn inverse_u64(d: u64) -> u64 {
     y
 }
 
-/// The binary gcd of two `u64` (`gcd(0, b) = b`).
-pub fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
-    if a == 0 {
-        return b;
-    }
-    if b == 0 {
-        return a;
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    loop {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-        if b == 0 {
-            return a << shift;
-        }
-    }
-}
-
 impl<const N: usize> Wide<N> {
     /// The value `x`.
     pub fn from_u64(x: u64) -> Self {
@@ -230,6 +208,7 @@ impl WideRatios {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scalar::gcd_u64;
 
     /// The two limbs as a `u128` (the independent route: Rust's `u128` arithmetic).
     fn v(w: &Wide<2>) -> u128 {

@@ -269,7 +269,12 @@ fn write_words(words: &mut [u64], out: &mut String) {
 }
 
 /// The decimal digits of the integer of the little-endian 64-bit `limbs` (leading zero
-/// limbs allowed; at most [`MAX_LIMBS`] significant ones) appended to `out`.
+/// limbs allowed) appended to `out`.
+///
+/// # Panics
+///
+/// With more than 64 significant limbs (numbers of `2^4096` and more; the widest `Wide` is
+/// 64 limbs).
 pub fn write_limbs(out: &mut String, limbs: &[u64]) {
     let mut len = limbs.len();
     while len > 0 && limbs[len - 1] == 0 {
@@ -292,7 +297,7 @@ const DENOM_CACHE: usize = 4;
 /// [`Print::write_text`].
 ///
 /// The coordinates of a point share few distinct denominators (`S / gcd(M_i, S)` is often
-/// `S` itself): the text of the last [`DENOM_CACHE`] distinct ones is copied instead of
+/// `S` itself): the text of the last few distinct ones is copied instead of
 /// converted again.
 pub fn coords_fixed_entry(c: &WideRatios, slots: &[Option<usize>]) -> String {
     let mut s = String::with_capacity(16 + 24 * c.width() * slots.len());

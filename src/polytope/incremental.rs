@@ -40,7 +40,7 @@
 use super::{Limits, PolytopeError};
 use crate::linalg::{cofactor_vector_int, rank_int_of};
 use crate::progress::Progress;
-use crate::scalar::{make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
+use crate::scalar::{gcd_u64, make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
 use std::cell::OnceCell;
 use std::cmp::Ordering;
 
@@ -297,28 +297,6 @@ pub(crate) fn make_primitive_i128(v: &mut [i128]) {
                     *x /= g;
                 }
             }
-        }
-    }
-}
-
-/// The gcd of two `u64` by the binary algorithm (`gcd(0, b) = b`).
-fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
-    if a == 0 {
-        return b;
-    }
-    if b == 0 {
-        return a;
-    }
-    let shift = (a | b).trailing_zeros();
-    a >>= a.trailing_zeros();
-    loop {
-        b >>= b.trailing_zeros();
-        if a > b {
-            std::mem::swap(&mut a, &mut b);
-        }
-        b -= a;
-        if b == 0 {
-            return a << shift;
         }
     }
 }

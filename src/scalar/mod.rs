@@ -45,6 +45,28 @@ pub type Rational = num_rational::BigRational;
 /// The big-integer type that goes with the default [`Rational`].
 pub type Int = <Rational as ExactScalar>::Int;
 
+/// The greatest common divisor of two `u64` (binary algorithm); `gcd(0, b) = b`.
+pub(crate) fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    if a == 0 {
+        return b;
+    }
+    if b == 0 {
+        return a;
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
+        }
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
+}
+
 /// The greatest common divisor of `a` and `b` (binary algorithm: shifts and subtractions,
 /// no 128-bit division); `gcd(0, b) = b`.
 pub(crate) fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
