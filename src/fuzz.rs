@@ -1101,7 +1101,7 @@ pub fn wachspress(data: &[u8]) {
                     limbs_to_int::<crate::Int>(f.numer(k)),
                     limbs_to_int::<crate::Int>(f.denom(k))
                 ),
-                (b.numer(), b.denom()),
+                (ExactScalar::numer(b), ExactScalar::denom(b)),
                 "fixed b_{k} on {verts:?} at {x:?}"
             );
         }
