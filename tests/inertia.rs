@@ -714,7 +714,11 @@ fn max_digits(c: &InertiaCertificate<Rational>) -> usize {
 
 /// The largest numerator or denominator bit length among the entries of a certificate.
 fn max_bits(c: &InertiaCertificate<Rational>) -> u64 {
-    let bits = |x: &Rational| x.numer().bit_length().max(x.denom().bit_length());
+    let bits = |x: &Rational| {
+        ExactScalar::numer(x)
+            .bit_length()
+            .max(ExactScalar::denom(x).bit_length())
+    };
     let l = c.l.iter().flatten().map(|(_, v)| bits(v));
     let d = c.blocks.iter().flat_map(|(_, p)| match p {
         Pivot::One(d) => vec![bits(d)],

@@ -650,7 +650,7 @@ fn fixed_agree(
                 limbs_to_int::<polardual::Int>(f.numer(i)),
                 limbs_to_int::<polardual::Int>(f.denom(i))
             ),
-            (b.numer(), b.denom()),
+            (ExactScalar::numer(b), ExactScalar::denom(b)),
             "coordinates_fixed b_{i} differs (or is not in lowest terms) at {x:?}"
         );
     }
