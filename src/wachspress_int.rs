@@ -933,6 +933,9 @@ struct RatioRoute {
     /// Per facet, `B_f` then `A_f` (`d + 1` entries each).
     rows: Vec<i64>,
     vertices: Vec<RatioVertex>,
+    /// The bits of the largest `K_S` and the number of terms `T` (for the bit bound).
+    k_bits: u32,
+    terms: usize,
 }
 
 /// One vertex of [`RatioRoute`].
@@ -962,25 +965,34 @@ fn slack_product(ell: &[u64], fs: &[usize]) -> Option<u128> {
     wide.checked_mul(u128::from(small))
 }
 
+/// The guard and the rows of [`RatioRoute::new`] and [`WideRoute::new`]: for a bounded
+/// polytope (no rays, some vertex) of dimension at most [`RATIO_MAX_DIM`], at most
+/// `max_facets` facets and [`RATIO_MAX_VERTICES`] vertices whose integer rows fit in `i64`,
+/// per facet `B_f` then `A_f` (`d + 1` entries each); else `None`.
+fn i64_rows(t: &IntTerms<i128>, max_facets: usize) -> Option<Vec<i64>> {
+    if !t.rays.is_empty()
+        || t.vertices.is_empty()
+        || t.dim > RATIO_MAX_DIM
+        || t.a.len() > max_facets
+        || t.vertices.len() > RATIO_MAX_VERTICES
+    {
+        return None;
+    }
+    let mut rows = Vec::with_capacity(t.a.len() * (t.dim + 1));
+    for (a, b) in t.a.iter().zip(&t.b) {
+        rows.push(i64::try_from(*b).ok()?);
+        for x in a {
+            rows.push(i64::try_from(*x).ok()?);
+        }
+    }
+    Some(rows)
+}
+
 impl RatioRoute {
     /// The route's data from the `i128` closed form, or `None` when it does not apply.
     fn new(t: &IntTerms<i128>) -> Option<RatioRoute> {
-        if !t.rays.is_empty()
-            || t.vertices.is_empty()
-            || t.dim > RATIO_MAX_DIM
-            || t.a.len() > RATIO_MAX_FACETS
-            || t.vertices.len() > RATIO_MAX_VERTICES
-        {
-            return None;
-        }
-        let mut rows = Vec::with_capacity(t.a.len() * (t.dim + 1));
-        for (a, b) in t.a.iter().zip(&t.b) {
-            rows.push(i64::try_from(*b).ok()?);
-            for x in a {
-                rows.push(i64::try_from(*x).ok()?);
-            }
-        }
-        let vertices = t
+        let rows = i64_rows(t, RATIO_MAX_FACETS)?;
+        let vertices: Vec<RatioVertex> = t
             .vertices
             .iter()
             .map(|g| {
@@ -998,10 +1010,15 @@ impl RatioRoute {
                 })
             })
             .collect::<Option<_>>()?;
+        let simplices = || vertices.iter().flat_map(|v: &RatioVertex| &v.simplices);
+        let k_bits = simplices().map(|(k, _)| 128 - k.leading_zeros()).max()?;
+        let terms = simplices().count();
         Some(RatioRoute {
             dim: t.dim,
             rows,
             vertices,
+            k_bits,
+            terms,
         })
     }
 
@@ -1017,12 +1034,7 @@ impl RatioRoute {
         let (big_x, q) = integer_point(x)?;
         // the slacks L_f = q B_f − A_f·X (factored below)
         let m = self.rows.len() / (d + 1);
-        let table = factor_table();
         let mut ell = [0u64; RATIO_MAX_FACETS];
-        let mut factors = [[(0u16, 0u8); MAX_SLACK_PRIMES]; RATIO_MAX_FACETS];
-        let mut primes = [0u16; MAX_POINT_PRIMES];
-        let mut seen = [0u16; PRIME_SLOTS];
-        let mut np = 0;
         for (f, row) in self.rows.chunks_exact(d + 1).enumerate() {
             let mut s = q.checked_mul(i128::from(row[0]))?;
             for (a, xk) in row[1..].iter().zip(&big_x[..d]) {
@@ -1032,6 +1044,27 @@ impl RatioRoute {
                 return None;
             }
             ell[f] = s as u64;
+        }
+        // decided from bits before any product: when Σ_f bits L_f + max bits K_S + ⌈log2 T⌉
+        // ≤ 128 every M_i and S fit; else a term K_S Π_{f ∉ S} L_f of M_i is at least
+        // 2^(bits K_S − 1 + Σ_{f ∉ S} (bits L_f − 1)), and when that reaches 2^128, M_i does
+        // not fit: declined at once (in between, the checked products decide)
+        let mut low = [0u32; RATIO_MAX_FACETS];
+        let mut all_low = 0;
+        for (slot, &l) in low.iter_mut().zip(&ell[..m]) {
+            *slot = bits(l) - 1;
+            all_low += *slot;
+        }
+        if all_low + m as u32 + self.k_bits + ceil_log2(self.terms) > 128 {
+            for v in &self.vertices {
+                let others = all_low - v.facets.iter().map(|&f| low[f]).sum::<u32>();
+                for (k, outside) in &v.simplices {
+                    let k_low = 127 - k.leading_zeros();
+                    if k_low + others + outside.iter().map(|&f| low[f]).sum::<u32>() >= 128 {
+                        return None;
+                    }
+                }
+            }
         }
         // N_i and M_i = N_i C_i (kept in `out` until reduced) and S = Σ M
         let mut out = Vec::with_capacity(self.vertices.len());
@@ -1055,6 +1088,11 @@ impl RatioRoute {
         }
         // the slacks factored (after the products: a point whose products overflow
         // declines before this work)
+        let table = factor_table();
+        let mut factors = [[(0u16, 0u8); MAX_SLACK_PRIMES]; RATIO_MAX_FACETS];
+        let mut primes = [0u16; MAX_POINT_PRIMES];
+        let mut seen = [0u16; PRIME_SLOTS];
+        let mut np = 0;
         for (f, &l) in ell[..m].iter().enumerate() {
             let mut n = l as usize;
             let mut len = 0;
@@ -1191,15 +1229,22 @@ const WIDE_SHARED_PRIMES: usize = 32;
 ///
 /// At an interior point `b_i = M_i / S`, `S = Σ_k M_k`, `M_i = N_i C_i`, evaluated in
 /// fixed-width integers ([`crate::wide::Wide`]) of the least width that holds the bound
-/// `max_S (bits K_S + Σ_{f ∈ (F_i∖S) ∪ others} bits L_f) + ⌈log2 T⌉` (`T` terms in all),
-/// computed from the slacks before any product. The reduction is `RatioRoute`'s
-/// (`gcd(M_i, S) = gcd(C_i, S) · gcd(N_i, S / gcd(C_i, S))`, the first from the
-/// valuations of the primes shared by the slacks and `S`), but the slacks are not factored:
-/// only `g_f = gcd(L_f, S)` is, one Hensel pass over `S` per facet
-/// ([`crate::wide::Wide::residue_odd`]: `gcd(L, S) = gcd(L, c)` for odd `L`), and
-/// `g_f = 1` for almost every facet. A `g_f` below `2^16` is factored by the sieve table,
-/// a larger one by trial division by the primes below `2^16` (a cofactor left above `2^32`
-/// declines). So the slacks only need to fit in `u64`.
+/// `max_S (bits K_S + Σ_{f ∉ S} bits L_f) + ⌈log2 T⌉` (`T` terms in all; `f ∉ S` are
+/// `(F_i∖S) ∪ others`, so the sum is `Σ_f bits L_f − Σ_{f∈S} bits L_f`), computed from the
+/// slacks before any product. Each term is the product of its slacks, packed in `u64`
+/// words; it is `Δ / Π_{f∈S} L_f` (`Δ = Π_f L_f`, a few exact divisions) instead when `S`
+/// has fewer than half as many facets as its complement and `Δ` fits the same width
+/// (polygons with many vertices), so `Δ` never widens the numbers. The reduction is
+/// `RatioRoute`'s (`gcd(M_i, S) = gcd(C_i, S) · gcd(N_i, S / gcd(C_i, S))`, the first from
+/// the valuations of the primes shared by the slacks and `S`), but the slacks are not
+/// factored: only `g_f = gcd(L_f, S)` is, one Hensel pass over `S` per facet
+/// ([`crate::wide::Wide::residue_odd`]: `gcd(L, S) = gcd(L, c)` for odd `L`) with the
+/// inverse of `L_f`'s odd part mod `2^64` computed once per point, and a prime `p` of them
+/// divides `L_f` only if it divides `g_f` (divisibility by a multiplication with
+/// `p⁻¹ mod 2^64`, no division). A `g_f` below `2^16` is factored by the sieve table, a
+/// larger one by trial division by the primes below `2^12` (a composite cofactor above
+/// `2^24` declines). Vertices with the same `gcd(C_i, S)` share one quotient `S / gcd`.
+/// So the slacks only need to fit in `u64`.
 #[derive(Clone, Debug)]
 struct WideRoute {
     dim: usize,
@@ -1208,6 +1253,8 @@ struct WideRoute {
     vertices: Vec<WideVertex>,
     /// The number of terms `K_S Π L` of `S` (for the bit bound).
     terms: usize,
+    /// `true` when some simplex prefers the division of `Δ` ([`WideSimplex::divide`]).
+    divides: bool,
 }
 
 /// One vertex of [`WideRoute`].
@@ -1225,10 +1272,13 @@ struct WideSimplex {
     k: u64,
     /// `F_i ∖ S`.
     outside: Vec<usize>,
-    /// `(F_i ∖ S) ∪ others`: the slacks of its term of `M_i`.
+    /// `(F_i ∖ S) ∪ others` (the facets not in `S`): the slacks of its term of `M_i`.
     all: Vec<usize>,
     /// `S` itself.
     own: Vec<usize>,
+    /// `true` when `S` has fewer than half as many facets as its complement: its term is
+    /// `K_S Δ / Π_{f∈S} L_f` where `Δ` fits (one division pass costs about two products).
+    divide: bool,
 }
 
 /// The bits of `x` (`0` for 0).
@@ -1236,25 +1286,17 @@ fn bits(x: u64) -> u32 {
     64 - x.leading_zeros()
 }
 
+/// `⌈log2 n⌉` for `n ≥ 1` (`0` for 1).
+fn ceil_log2(n: usize) -> u32 {
+    usize::BITS - (n.max(1) - 1).leading_zeros()
+}
+
 impl WideRoute {
     /// The route's data from the `i128` closed form, or `None` when it does not apply.
     fn new(t: &IntTerms<i128>) -> Option<WideRoute> {
-        if !t.rays.is_empty()
-            || t.vertices.is_empty()
-            || t.dim > RATIO_MAX_DIM
-            || t.a.len() > WIDE_MAX_FACETS
-            || t.vertices.len() > RATIO_MAX_VERTICES
-        {
-            return None;
-        }
-        let mut rows = Vec::with_capacity(t.a.len() * (t.dim + 1));
-        for (a, b) in t.a.iter().zip(&t.b) {
-            rows.push(i64::try_from(*b).ok()?);
-            for x in a {
-                rows.push(i64::try_from(*x).ok()?);
-            }
-        }
+        let rows = i64_rows(t, WIDE_MAX_FACETS)?;
         let mut terms = 0;
+        let mut divides = false;
         let vertices = t
             .vertices
             .iter()
@@ -1269,11 +1311,14 @@ impl WideRoute {
                             let k = u64::try_from(s.coef).ok().filter(|&k| k > 0)?;
                             let mut all = s.outside.clone();
                             all.extend_from_slice(&g.others);
+                            let divide = 2 * s.facets.len() < all.len();
+                            divides |= divide;
                             Some(WideSimplex {
                                 k,
                                 outside: s.outside.clone(),
                                 all,
                                 own: s.facets.clone(),
+                                divide,
                             })
                         })
                         .collect::<Option<_>>()?,
@@ -1285,6 +1330,7 @@ impl WideRoute {
             rows,
             vertices,
             terms,
+            divides,
         })
     }
 
@@ -1311,95 +1357,97 @@ impl WideRoute {
             lbits[f] = bits(ell[f]);
         }
         let ell = &ell[..m];
-        // the bit bound of S: each term below 2^(bits K + Σ bits L), T terms
-        // (and of Δ = Π L, from which the terms are divided)
-        let mut top: u32 = lbits[..m].iter().sum();
+        // the bit bound of S: each term below 2^(bits K + Σ_{f ∉ S} bits L), T terms
+        let all_bits: u32 = lbits[..m].iter().sum();
+        let mut top: u32 = 0;
         for v in &self.vertices {
-            for WideSimplex { k, all, .. } in &v.simplices {
-                let b: u32 = bits(*k) + all.iter().map(|&f| lbits[f]).sum::<u32>();
+            for WideSimplex { k, own, .. } in &v.simplices {
+                let b: u32 = bits(*k) + all_bits - own.iter().map(|&f| lbits[f]).sum::<u32>();
                 top = top.max(b);
             }
         }
-        let bound = top + usize::BITS - (self.terms.max(1) - 1).leading_zeros();
+        let bound = top + ceil_log2(self.terms);
         let limbs = (bound as usize).div_ceil(64);
+        // Δ < 2^(Σ bits L), for the terms that divide it, when it fits the same width
+        let fits = |n: usize| self.divides && all_bits as usize <= 64 * n;
         match WIDE_WIDTHS.iter().find(|&&w| w >= limbs)? {
-            2 => self.eval_n::<2>(ell),
-            3 => self.eval_n::<3>(ell),
-            4 => self.eval_n::<4>(ell),
-            6 => self.eval_n::<6>(ell),
-            8 => self.eval_n::<8>(ell),
-            12 => self.eval_n::<12>(ell),
-            16 => self.eval_n::<16>(ell),
-            24 => self.eval_n::<24>(ell),
-            32 => self.eval_n::<32>(ell),
-            48 => self.eval_n::<48>(ell),
-            _ => self.eval_n::<64>(ell),
+            2 => self.eval_n::<2>(ell, fits(2)),
+            3 => self.eval_n::<3>(ell, fits(3)),
+            4 => self.eval_n::<4>(ell, fits(4)),
+            6 => self.eval_n::<6>(ell, fits(6)),
+            8 => self.eval_n::<8>(ell, fits(8)),
+            12 => self.eval_n::<12>(ell, fits(12)),
+            16 => self.eval_n::<16>(ell, fits(16)),
+            24 => self.eval_n::<24>(ell, fits(24)),
+            32 => self.eval_n::<32>(ell, fits(32)),
+            48 => self.eval_n::<48>(ell, fits(48)),
+            _ => self.eval_n::<64>(ell, fits(64)),
         }
     }
 
-    /// [`WideRoute::eval`] once the slacks `ell` are known, in `N` limbs.
-    fn eval_n<const N: usize>(&self, ell: &[u64]) -> Option<WideRatios> {
-        // Δ = Π_f L_f, the slacks multiplied in u64 while they fit
-        let mut delta = Wide::<N>::from_u64(1);
-        let mut acc: u64 = 1;
-        for &l in ell {
-            match acc.checked_mul(l) {
-                Some(a) => acc = a,
-                None => {
-                    if !delta.mul_u64(acc) {
-                        return None;
-                    }
-                    acc = l;
-                }
-            }
-        }
-        if !delta.mul_u64(acc) {
-            return None;
-        }
-        // M_i (and N_i in u64) and S: each term K_S Π_{f ∉ S} L_f, as Δ / Π_{f∈S} L_f
-        // (a few exact divisions) when S has fewer facets than its complement, else as a
-        // product
+    /// [`WideRoute::eval`] once the slacks `ell` are known, in `N` limbs; `with_delta`:
+    /// the simplices that prefer it divide `Δ` (which fits).
+    fn eval_n<const N: usize>(&self, ell: &[u64], with_delta: bool) -> Option<WideRatios> {
+        let m = ell.len();
         let nv = self.vertices.len();
-        let mut ms: Vec<Wide<N>> = Vec::with_capacity(nv);
-        let mut ns: Vec<u64> = Vec::with_capacity(nv);
+        // per facet: L_f = 2^twos · odd, odd⁻¹ mod 2^64 (once per point) and later the odd
+        // part of g_f = gcd(L_f, S); per vertex N_i. One allocation, nothing larger zeroed.
+        let mut scratch = vec![0u64; 4 * m + nv];
+        let (odd, rest) = scratch.split_at_mut(m);
+        let (inv, rest) = rest.split_at_mut(m);
+        let (twos, rest) = rest.split_at_mut(m);
+        let (gs, ns) = rest.split_at_mut(m);
+        for (f, &l) in ell.iter().enumerate() {
+            let tz = l.trailing_zeros();
+            twos[f] = u64::from(tz);
+            odd[f] = l >> tz;
+            inv[f] = crate::wide::inverse_u64(odd[f]);
+        }
+        let slacks = Slacks {
+            ell,
+            odd,
+            inv,
+            twos,
+        };
+        let delta = if with_delta {
+            Some(slacks.product::<N>(1, 0..m)?)
+        } else {
+            None
+        };
+        // M_i (and N_i in u64) and S; M_i is kept in the numerator slots of `out`
+        let mut out = WideRatios::with_capacity(N, nv);
         let mut total = Wide::<N>::from_u64(0);
-        for v in &self.vertices {
+        let zero = Wide::<N>::from_u64(0);
+        for (v, ni) in self.vertices.iter().zip(ns.iter_mut()) {
             let mut mi = Wide::<N>::from_u64(0);
-            let mut ni: u64 = 0;
-            for WideSimplex {
-                k,
-                outside,
-                all,
-                own,
-            } in &v.simplices
-            {
-                let mut t = if own.len() < all.len() {
-                    divide_slacks(&delta, own, ell)?
-                } else {
-                    let mut t = Wide::<N>::from_u64(1);
-                    for &f in all {
-                        if !t.mul_u64(ell[f]) {
+            for (j, s) in v.simplices.iter().enumerate() {
+                let t = match &delta {
+                    Some(delta) if s.divide => {
+                        let mut t = slacks.divide(delta, &s.own)?;
+                        if !t.mul_u64(s.k) {
                             return None;
                         }
+                        t
                     }
-                    t
+                    _ => slacks.product::<N>(s.k, s.all.iter().copied())?,
                 };
-                if !t.mul_u64(*k) || !mi.add_assign(&t) {
+                if j == 0 {
+                    mi = t;
+                } else if !mi.add_assign(&t) {
                     return None;
                 }
-                let mut nt = *k;
-                for &f in outside {
+                let mut nt = s.k;
+                for &f in &s.outside {
                     nt = nt.checked_mul(ell[f])?;
                 }
-                ni = ni.checked_add(nt)?;
+                *ni = ni.checked_add(nt)?;
             }
             if !total.add_assign(&mi) {
                 return None;
             }
-            ms.push(mi);
-            ns.push(ni);
+            out.push(&mi, &zero);
         }
-        // the primes shared by S and the slacks: those of g_f = gcd(L_f, S)
+        // the primes shared by S and the slacks: those of g_f = gcd(L_f, S) (odd parts)
         let s_twos = total.trailing_zeros();
         let mut primes = [0u64; WIDE_SHARED_PRIMES];
         let mut np = 0;
@@ -1416,20 +1464,17 @@ impl WideRoute {
         };
         let mut factored = [0u64; 8];
         let mut nf = 0;
-        for &l in ell {
-            if l == 1 {
-                continue;
-            }
-            let tz = l.trailing_zeros();
+        for (((slot, &tz), &o), &oi) in gs.iter_mut().zip(&*twos).zip(&*odd).zip(&*inv) {
+            *slot = 1;
             if tz > 0 && s_twos > 0 && !add_prime(2) {
                 return None;
             }
-            let odd = l >> tz;
-            if odd == 1 {
+            if o == 1 {
                 continue;
             }
-            let c = total.residue_odd(odd, crate::wide::inverse_u64(odd));
-            let g = if c == 0 { odd } else { gcd_u64(odd, c) };
+            let c = total.residue_odd(o, oi);
+            let g = if c == 0 { o } else { gcd_u64(o, c) };
+            *slot = g;
             // the same gcd recurs on the facets of a symmetric point: factored once
             if g > 1 && !factored.contains(&g) {
                 if !factor_into(g, &mut add_prime) {
@@ -1439,72 +1484,82 @@ impl WideRoute {
                 nf += 1;
             }
         }
-        // per shared prime: p, v_p(S), v_p(Δ) = Σ_f v_p(L_f), and v_p(L_f) per facet
-        let mut shared = [(0u64, 0u32, 0u32); WIDE_SHARED_PRIMES];
-        let mut vals = [[0u8; WIDE_MAX_FACETS]; WIDE_SHARED_PRIMES];
-        for (j, &p) in primes[..np].iter().enumerate() {
-            let inv = if p == 2 {
-                1
-            } else {
-                crate::wide::inverse_u64(p)
-            };
-            let vs = if p == 2 {
-                s_twos
-            } else {
-                let mut s = total;
-                let mut v = 0;
-                while let Some(t) = s.div_exact_odd(p, inv) {
-                    s = t;
-                    v += 1;
-                }
-                v
-            };
+        // per shared prime: p, p⁻¹ mod 2^64 (1 for 2), v_p(S), v_p(Δ) = Σ_f v_p(L_f), and
+        // v_p(L_f) per facet at `vals[j * m + f]` (non-zero only where p divides g_f)
+        let mut shared = [(0u64, 0u64, 0u32, 0u32); WIDE_SHARED_PRIMES];
+        let mut vals = vec![0u8; np * m];
+        for ((&p, sh), val) in primes[..np]
+            .iter()
+            .zip(shared.iter_mut())
+            .zip(vals.chunks_exact_mut(m.max(1)))
+        {
             let mut vd = 0;
-            for (slot, &l) in vals[j].iter_mut().zip(ell) {
-                let mut l = l;
-                let mut e = 0u8;
-                while l.is_multiple_of(p) {
-                    l /= p;
-                    e += 1;
+            if p == 2 {
+                for (slot, &tz) in val.iter_mut().zip(&*twos) {
+                    *slot = tz as u8;
+                    vd += tz as u32;
                 }
-                *slot = e;
-                vd += u32::from(e);
+                *sh = (2, 1, s_twos, vd);
+                continue;
             }
-            shared[j] = (p, vs, vd);
-        }
-        let mut out = WideRatios::with_capacity(N, nv);
-        for ((v, mi), &ni) in self.vertices.iter().zip(&ms).zip(&ns) {
-            let mut numer = *mi;
-            let mut denom = total;
-            // g = gcd(C_i, S) = 2^t o, o odd, from the valuations: o in u64 chunks
-            let mut chunk: u64 = 1;
-            for (&(p, vs, vd), val) in shared[..np].iter().zip(&vals) {
-                let at: u32 = v.facets.iter().map(|&f| u32::from(val[f])).sum();
-                let k = (vd - at).min(vs);
-                if p == 2 {
-                    if k > 0 {
-                        numer.shr_assign(k);
-                        denom.shr_assign(k);
+            let pinv = crate::wide::inverse_u64(p);
+            // x ≡ 0 mod p exactly when x p⁻¹ mod 2^64 ≤ (2^64 − 1) / p (then it is x / p)
+            let lim = u64::MAX / p;
+            let mut s = total;
+            let mut vs = 0;
+            while let Some(t) = s.div_exact_odd(p, pinv) {
+                s = t;
+                vs += 1;
+            }
+            for ((slot, &g), &o) in val.iter_mut().zip(&*gs).zip(&*odd) {
+                if g.wrapping_mul(pinv) <= lim {
+                    let mut l = o;
+                    let mut e = 0u8;
+                    while l.wrapping_mul(pinv) <= lim {
+                        l = l.wrapping_mul(pinv);
+                        e += 1;
                     }
-                    continue;
+                    *slot = e;
+                    vd += u32::from(e);
                 }
-                for _ in 0..k {
-                    match chunk.checked_mul(p) {
-                        Some(c) => chunk = c,
+            }
+            *sh = (p, pinv, vs, vd);
+        }
+        let shared = &shared[..np];
+        // the quotients S / gcd(C_i, S) already made, by their divisor (a few: the vertices
+        // of a symmetric point repeat them)
+        let mut made = [(Divisor::ONE, zero); 4];
+        let mut nmade = 0;
+        for (i, (v, &ni)) in self.vertices.iter().zip(&*ns).enumerate() {
+            // g = gcd(C_i, S) = Π p^k, k = min(v_p(C_i), v_p(S)),
+            // v_p(C_i) = v_p(Δ) − Σ_{f∈F_i} v_p(L_f)
+            let at = |j: usize| v.facets.iter().map(|&f| u32::from(vals[j * m + f])).sum();
+            let mut numer: Wide<N> = out.part(2 * i);
+            let mut denom = match Divisor::new(shared, at) {
+                Some(g) => {
+                    g.divide(&mut numer)?;
+                    match made[..nmade.min(made.len())]
+                        .iter()
+                        .find(|(key, _)| *key == g)
+                    {
+                        Some((_, s)) => *s,
                         None => {
-                            let ci = crate::wide::inverse_u64(chunk);
-                            numer = numer.div_exact_odd(chunk, ci)?;
-                            denom = denom.div_exact_odd(chunk, ci)?;
-                            chunk = p;
+                            let mut s = total;
+                            g.divide(&mut s)?;
+                            made[nmade % made.len()] = (g, s);
+                            nmade += 1;
+                            s
                         }
                     }
                 }
-            }
-            if chunk != 1 {
-                let ci = crate::wide::inverse_u64(chunk);
-                numer = numer.div_exact_odd(chunk, ci)?;
-                denom = denom.div_exact_odd(chunk, ci)?;
-            }
+                None => {
+                    // more chunks than a Divisor holds: divided as they come
+                    let mut s = total;
+                    Divisor::divide_each(&mut numer, shared, at)?;
+                    Divisor::divide_each(&mut s, shared, at)?;
+                    s
+                }
+            };
             if ni != 1 {
                 // h = gcd(N_i, S / g) (N_i divides numer): its power of 2 and odd part
                 let t = ni.trailing_zeros().min(denom.trailing_zeros());
@@ -1512,11 +1567,11 @@ impl WideRoute {
                     numer.shr_assign(t);
                     denom.shr_assign(t);
                 }
-                let odd = ni >> ni.trailing_zeros();
-                if odd != 1 {
-                    let oi = crate::wide::inverse_u64(odd);
-                    let c = denom.residue_odd(odd, oi);
-                    let h = if c == 0 { odd } else { gcd_u64(odd, c) };
+                let o = ni >> ni.trailing_zeros();
+                if o != 1 {
+                    let oi = crate::wide::inverse_u64(o);
+                    let c = denom.residue_odd(o, oi);
+                    let h = if c == 0 { o } else { gcd_u64(o, c) };
                     if h != 1 {
                         let hi = crate::wide::inverse_u64(h);
                         numer = numer.div_exact_odd(h, hi)?;
@@ -1524,42 +1579,196 @@ impl WideRoute {
                     }
                 }
             }
-            out.push(&numer, &denom);
+            out.set(i, &numer, &denom);
         }
         Some(out)
     }
 }
 
-/// `Δ / Π_{f ∈ fs} L_f` (a divisor of `Δ`): the odd parts of the slacks divided out in
-/// `u64` chunks ([`Wide::div_exact_odd`]), their powers of 2 by one shift; `None` if a
-/// division is not exact (never, for a divisor).
-fn divide_slacks<const N: usize>(delta: &Wide<N>, fs: &[usize], ell: &[u64]) -> Option<Wide<N>> {
-    let mut t = *delta;
-    let mut twos = 0;
-    let mut acc: u64 = 1;
-    for &f in fs {
-        let l = ell[f];
-        let tz = l.trailing_zeros();
-        twos += tz;
-        let odd = l >> tz;
-        match acc.checked_mul(odd) {
-            Some(a) => acc = a,
-            None => {
-                t = t.div_exact_odd(acc, crate::wide::inverse_u64(acc))?;
-                acc = odd;
+/// The most `u64` chunks of one [`Divisor`] (beyond, about 64 bits of odd primes,
+/// [`Divisor::divide_each`] divides without keeping them: the common divisors are smaller,
+/// and a small `Divisor` is cheap to copy and compare).
+const DIVISOR_CHUNKS: usize = 2;
+
+/// A divisor `2^twos · Π chunks` of the wide route (`gcd(C_i, S)`), its odd part in `u64`
+/// chunks with their inverses mod `2^64`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Divisor {
+    twos: u32,
+    len: usize,
+    chunks: [(u64, u64); DIVISOR_CHUNKS],
+}
+
+impl Divisor {
+    /// `1`.
+    const ONE: Divisor = Divisor {
+        twos: 0,
+        len: 0,
+        chunks: [(1, 1); DIVISOR_CHUNKS],
+    };
+
+    /// `Π p^min(v_p(Δ) − at(j), v_p(S))` over the shared primes `(p, p⁻¹, v_p(S), v_p(Δ))`
+    /// (`j` their index); `None` beyond [`DIVISOR_CHUNKS`] chunks (then
+    /// [`Divisor::divide_each`]).
+    fn new(shared: &[(u64, u64, u32, u32)], at: impl Fn(usize) -> u32) -> Option<Divisor> {
+        let mut d = Divisor::ONE;
+        let (mut chunk, mut chunk_inv) = (1u64, 1u64);
+        for (j, &(p, pinv, vs, vd)) in shared.iter().enumerate() {
+            let k = (vd - at(j)).min(vs);
+            if p == 2 {
+                d.twos = k;
+                continue;
+            }
+            for _ in 0..k {
+                match chunk.checked_mul(p) {
+                    Some(c) => {
+                        chunk = c;
+                        chunk_inv = chunk_inv.wrapping_mul(pinv);
+                    }
+                    None => {
+                        *d.chunks.get_mut(d.len)? = (chunk, chunk_inv);
+                        d.len += 1;
+                        (chunk, chunk_inv) = (p, pinv);
+                    }
+                }
             }
         }
-    }
-    if acc != 1 {
-        t = t.div_exact_odd(acc, crate::wide::inverse_u64(acc))?;
-    }
-    if twos > 0 {
-        if twos >= 64 * N as u32 || t.trailing_zeros() < twos {
-            return None;
+        if chunk != 1 {
+            *d.chunks.get_mut(d.len)? = (chunk, chunk_inv);
+            d.len += 1;
         }
-        t.shr_assign(twos);
+        Some(d)
     }
-    Some(t)
+
+    /// `x / Π p^k` as [`Divisor::new`] would make it, dividing by each chunk as it is
+    /// made (any number of them).
+    fn divide_each<const N: usize>(
+        x: &mut Wide<N>,
+        shared: &[(u64, u64, u32, u32)],
+        at: impl Fn(usize) -> u32,
+    ) -> Option<()> {
+        let (mut chunk, mut chunk_inv) = (1u64, 1u64);
+        for (j, &(p, pinv, vs, vd)) in shared.iter().enumerate() {
+            let k = (vd - at(j)).min(vs);
+            if p == 2 {
+                if k >= 64 * N as u32 || x.trailing_zeros() < k {
+                    return None;
+                }
+                x.shr_assign(k);
+                continue;
+            }
+            for _ in 0..k {
+                match chunk.checked_mul(p) {
+                    Some(c) => {
+                        chunk = c;
+                        chunk_inv = chunk_inv.wrapping_mul(pinv);
+                    }
+                    None => {
+                        *x = x.div_exact_odd(chunk, chunk_inv)?;
+                        (chunk, chunk_inv) = (p, pinv);
+                    }
+                }
+            }
+        }
+        if chunk != 1 {
+            *x = x.div_exact_odd(chunk, chunk_inv)?;
+        }
+        Some(())
+    }
+
+    /// `x / self` (`self` divides `x`): one shift, one exact division
+    /// ([`Wide::div_exact_odd`]) per chunk; `None` if a division is not exact (never, for
+    /// a divisor).
+    fn divide<const N: usize>(&self, x: &mut Wide<N>) -> Option<()> {
+        if self.twos > 0 {
+            if self.twos >= 64 * N as u32 || x.trailing_zeros() < self.twos {
+                return None;
+            }
+            x.shr_assign(self.twos);
+        }
+        for &(c, ci) in &self.chunks[..self.len] {
+            *x = x.div_exact_odd(c, ci)?;
+        }
+        Some(())
+    }
+}
+
+/// The slacks of one point for [`WideRoute::eval_n`]: `L_f`, its odd part, that part's
+/// inverse mod `2^64` and its power of 2.
+struct Slacks<'a> {
+    ell: &'a [u64],
+    odd: &'a [u64],
+    inv: &'a [u64],
+    twos: &'a [u64],
+}
+
+impl Slacks<'_> {
+    /// `k Π_{f ∈ fs} L_f`, the factors packed in `u64` words while they fit (one pass of
+    /// [`Wide::mul_u64`] per word); `None` on overflow of `N` limbs.
+    fn product<const N: usize>(
+        &self,
+        k: u64,
+        fs: impl IntoIterator<Item = usize>,
+    ) -> Option<Wide<N>> {
+        let mut t: Option<Wide<N>> = None;
+        let mut acc = k;
+        for f in fs {
+            let l = self.ell[f];
+            match acc.checked_mul(l) {
+                Some(a) => acc = a,
+                None => {
+                    match &mut t {
+                        Some(t) => {
+                            if !t.mul_u64(acc) {
+                                return None;
+                            }
+                        }
+                        None => t = Some(Wide::from_u64(acc)),
+                    }
+                    acc = l;
+                }
+            }
+        }
+        match t {
+            Some(mut t) => t.mul_u64(acc).then_some(t),
+            None => Some(Wide::from_u64(acc)),
+        }
+    }
+
+    /// `Δ / Π_{f ∈ fs} L_f` (a divisor of `Δ`): the odd parts divided out in `u64` chunks
+    /// ([`Wide::div_exact_odd`], a chunk's inverse the product of its slacks'), the powers
+    /// of 2 by one shift; `None` if a division is not exact (never, for a divisor).
+    fn divide<const N: usize>(&self, delta: &Wide<N>, fs: &[usize]) -> Option<Wide<N>> {
+        let mut t = *delta;
+        let mut twos = 0;
+        let mut acc: u64 = 1;
+        let mut acc_inv: u64 = 1;
+        for &f in fs {
+            twos += self.twos[f] as u32;
+            let o = self.odd[f];
+            match acc.checked_mul(o) {
+                Some(a) => {
+                    acc = a;
+                    acc_inv = acc_inv.wrapping_mul(self.inv[f]);
+                }
+                None => {
+                    t = t.div_exact_odd(acc, acc_inv)?;
+                    acc = o;
+                    acc_inv = self.inv[f];
+                }
+            }
+        }
+        if acc != 1 {
+            t = t.div_exact_odd(acc, acc_inv)?;
+        }
+        if twos > 0 {
+            if twos >= 64 * N as u32 || t.trailing_zeros() < twos {
+                return None;
+            }
+            t.shr_assign(twos);
+        }
+        Some(t)
+    }
 }
 
 /// `true` when the odd `n > 2^32` is prime: the Miller–Rabin test to the first twelve

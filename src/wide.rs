@@ -168,6 +168,22 @@ impl WideRatios {
         self.data.extend_from_slice(&denom.0);
     }
 
+    /// Part `j` (the numerator of coordinate `j / 2` for even `j`, else its
+    /// denominator) as a [`Wide`] of this width.
+    pub(crate) fn part<const N: usize>(&self, j: usize) -> Wide<N> {
+        debug_assert_eq!(N, self.limbs);
+        let mut l = [0u64; N];
+        l.copy_from_slice(&self.data[N * j..N * (j + 1)]);
+        Wide(l)
+    }
+
+    /// Replaces coordinate `i` by `numer / denom`.
+    pub(crate) fn set<const N: usize>(&mut self, i: usize, numer: &Wide<N>, denom: &Wide<N>) {
+        debug_assert_eq!(N, self.limbs);
+        self.data[2 * N * i..2 * N * i + N].copy_from_slice(&numer.0);
+        self.data[2 * N * i + N..2 * N * (i + 1)].copy_from_slice(&denom.0);
+    }
+
     /// The number of coordinates.
     pub fn len(&self) -> usize {
         self.data.len() / (2 * self.limbs).max(1)

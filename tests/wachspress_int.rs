@@ -615,6 +615,15 @@ fn ratios_route_declines_beyond_its_words() {
     assert!(w
         .coordinates_ratios(&[r(1, 1 << 15), r(0, 1), r(0, 1)])
         .is_some());
+    // the truncated octahedron at x = (1/q, 0, 0), q = 16381: slacks 2q ∓ 1 and 3q ∓ 1,
+    // all below 2^16, but each M_i has 11 of them (at least 2^(11·14) > 2^128): declined
+    // before any product (by the bit bound), and the fixed-width route answers
+    let (_, trunc) = &small_3d()[2];
+    let w = trunc.wachspress();
+    let x = [r(1, 16381), r(0, 1), r(0, 1)];
+    assert!(w.coordinates_ratios(&x).is_none());
+    let exact = w.coordinates(&x, &Options::default()).unwrap();
+    assert!(fixed_agree(&w, &x, Some(&exact)));
     let quadrant = Polytope::from_generators(&[
         Generator::Point(vec![r(0, 1), r(0, 1)]),
         Generator::Ray(vec![r(1, 1), r(0, 1)]),
@@ -736,8 +745,8 @@ fn fixed_route_on_lattice_polygons() {
 /// (slacks beyond `2^16`, where the `u128` route declines): it answers at every interior
 /// point with the exact route's fractions, and declines on the boundary and outside. And
 /// at points of denominators `2^k ± 1`, `k = 1 … 61`, whose bit bound
-/// `Σ bits L_f + ⌈log2 T⌉` sweeps the widths 2, 3, 4 and 6 limbs (and more) across their
-/// boundaries: where it answers the fractions are the exact route's, and it answers at
+/// `max_S (bits K_S + Σ_{f ∉ S} bits L_f) + ⌈log2 T⌉` sweeps the widths 2, 3, 4 and 6 limbs
+/// (2 and 3 on the cube, whose terms have 3 slacks) across their boundaries: where it answers the fractions are the exact route's, and it answers at
 /// nearly all of them (it declines when a `gcd(L_f, S)` above `2^32` has two prime
 /// factors above `2^16`, which these structured points can have).
 #[test]
@@ -791,7 +800,14 @@ fn fixed_route_on_small_3d_polytopes() {
             }
         }
         assert!(answered >= 110, "{name}: answered {answered} of 122");
-        for n in [2, 3, 4, 6] {
+        // the cube's terms have 3 slacks of at most 63 bits (at most 4 limbs), the
+        // octahedron's 5 and the truncated octahedron's 11
+        let reached: &[usize] = if name == "cube" {
+            &[2, 3]
+        } else {
+            &[2, 3, 4, 6]
+        };
+        for &n in reached {
             assert!(
                 widths.contains(&n),
                 "{name}: width {n} not reached: {widths:?}"
