@@ -332,7 +332,7 @@ pub(crate) fn pipeline<C: Chunk, O: Send>(
     work: impl Fn(C) -> O + Sync,
     write: impl FnMut(O) -> bool + Send,
 ) {
-    use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+    use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
     use std::sync::{Condvar, Mutex, PoisonError};
     let (mut read, mut write) = (read, write);
     let threads = pool.current_num_threads();
@@ -373,6 +373,9 @@ pub(crate) fn pipeline<C: Chunk, O: Send>(
     let ready = Mutex::new(std::collections::BTreeMap::<u64, O>::new());
     let written = AtomicU64::new(0);
     let room = Condvar::new();
+    // threads waiting for room: a writer wakes them only if there are any (a `notify_all`
+    // is a system call even with no one waiting, once per chunk written)
+    let waiting = AtomicUsize::new(0);
     let stop = AtomicBool::new(false);
     let ahead = (threads * IN_FLIGHT_PER_THREAD).clamp(1, MAX_IN_FLIGHT.max(threads)) as u64;
     let worker = || loop {
@@ -386,10 +389,12 @@ pub(crate) fn pipeline<C: Chunk, O: Send>(
                 && !stop.load(Ordering::Relaxed)
             {
                 // the timeout makes a missed wake-up cost at most a millisecond
+                waiting.fetch_add(1, Ordering::SeqCst);
                 src = room
                     .wait_timeout(src, std::time::Duration::from_millis(1))
                     .unwrap_or_else(PoisonError::into_inner)
                     .0;
+                waiting.fetch_sub(1, Ordering::SeqCst);
             }
             if !src.more || stop.load(Ordering::Relaxed) {
                 return;
@@ -431,7 +436,7 @@ pub(crate) fn pipeline<C: Chunk, O: Send>(
                     break;
                 };
                 out.next += 1;
-                written.store(out.next, Ordering::Release);
+                written.store(out.next, Ordering::SeqCst);
                 wrote = true;
                 if !(out.write)(o) {
                     stop.store(true, Ordering::Relaxed);
@@ -451,7 +456,7 @@ pub(crate) fn pipeline<C: Chunk, O: Send>(
                 break;
             }
         }
-        if wrote || stop.load(Ordering::Relaxed) {
+        if (wrote || stop.load(Ordering::Relaxed)) && waiting.load(Ordering::SeqCst) > 0 {
             room.notify_all();
         }
     };

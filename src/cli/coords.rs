@@ -264,9 +264,9 @@ pub(crate) fn coords_run<R>(
     // buffers handed back after use (a chunk's cut rows by its worker, its printed text
     // by the writer) and reused by later chunks: no buffer grows again or is freed on
     // another thread than the one that made it while the batch runs
-    let spare = Spare::default();
+    let spare = Spare::new(pool.current_num_threads());
     let read = |chunk: &mut Cut| {
-        if let Some((text, rows)) = spare.take(&spare.cuts) {
+        if let Some((text, rows)) = spare.take(|l| &l.cuts, spare.me()) {
             (chunk.text, chunk.rows) = (text, rows);
         }
         while chunk.rows.len() < CHUNK && chunk.text.len() < CHUNK_BYTES && index < hi {
@@ -293,9 +293,11 @@ pub(crate) fn coords_run<R>(
     // work: a chunk's rows parsed, evaluated and printed into one text (chunks run in
     // parallel); the header goes before row 0 of PTS
     let work = |chunk: Cut| -> Printed {
+        let me = spare.me();
         let mut out = Printed {
             first: false,
-            text: spare.take(&spare.texts).unwrap_or_default(),
+            text: spare.take(|l| &l.texts, me).unwrap_or_default(),
+            owner: me,
             rows: 0,
             stop: None,
         };
@@ -334,7 +336,7 @@ pub(crate) fn coords_run<R>(
             out.stop = Some((e.line, e.to_string()));
         }
         text.clear();
-        spare.give(&spare.cuts, (text, rows));
+        spare.give(|l| &l.cuts, me, (text, rows));
         out
     };
     // write: in input order; the first error (of the earliest point) ends the output
@@ -348,7 +350,7 @@ pub(crate) fn coords_run<R>(
             return false;
         }
         p.text.clear();
-        spare.give(&spare.texts, std::mem::take(&mut p.text));
+        spare.give(|l| &l.texts, p.owner, std::mem::take(&mut p.text));
         written += p.rows;
         if let Some((line, msg)) = p.stop {
             if started {
@@ -389,24 +391,57 @@ impl Chunk for Cut {
 type CutBuffers = (Vec<u8>, Vec<(u64, RawRow<Rational>)>);
 
 /// The buffers of the `coords --points` pipeline kept for reuse: the cut rows' text and
-/// row list of a chunk, and a chunk's printed text (each list at most [`Spare::KEEP`]).
-#[derive(Default)]
+/// row list of a chunk, and a chunk's printed text, in one list per thread of the pool
+/// (each list at most [`Spare::KEEP`]).
+///
+/// A thread takes only from its own lists, and a buffer goes back to the list of the
+/// thread that filled it (a printed text written by another thread too), so a buffer's
+/// memory stays in the cache of the core that reuses it: with one shared list, two
+/// threads took each other's buffers, and every chunk's 82 KB of buffers (the output
+/// text, the cut rows and their text) moved between the cores once more.
 struct Spare {
+    threads: Vec<SpareLists>,
+}
+
+/// The spare buffers of one thread ([`Spare`]).
+#[derive(Default)]
+struct SpareLists {
     cuts: std::sync::Mutex<Vec<CutBuffers>>,
     texts: std::sync::Mutex<Vec<String>>,
 }
 
 impl Spare {
-    /// Buffers kept per list: more than the chunks alive at once with few threads; with
-    /// more threads the rest are freed as before.
+    /// Buffers kept per list: more than the chunks a thread has alive at once.
     const KEEP: usize = 4 * IN_FLIGHT_PER_THREAD;
 
-    fn take<T>(&self, list: &std::sync::Mutex<Vec<T>>) -> Option<T> {
-        list.lock().ok()?.pop()
+    /// Lists for the `threads` threads of a pool.
+    fn new(threads: usize) -> Self {
+        Spare {
+            threads: (0..threads.max(1)).map(|_| SpareLists::default()).collect(),
+        }
     }
 
-    fn give<T>(&self, list: &std::sync::Mutex<Vec<T>>, item: T) {
-        if let Ok(mut l) = list.lock() {
+    /// The calling thread's place: its index in the pool (0 for the calling thread of a
+    /// one-thread pipeline, which runs outside the pool).
+    fn me(&self) -> usize {
+        rayon::current_thread_index().map_or(0, |i| i % self.threads.len())
+    }
+
+    fn take<T>(
+        &self,
+        list: impl Fn(&SpareLists) -> &std::sync::Mutex<Vec<T>>,
+        thread: usize,
+    ) -> Option<T> {
+        list(&self.threads[thread]).lock().ok()?.pop()
+    }
+
+    fn give<T>(
+        &self,
+        list: impl Fn(&SpareLists) -> &std::sync::Mutex<Vec<T>>,
+        thread: usize,
+        item: T,
+    ) {
+        if let Ok(mut l) = list(&self.threads[thread]).lock() {
             if l.len() < Self::KEEP {
                 l.push(item);
             }
@@ -420,6 +455,8 @@ struct Printed {
     first: bool,
     /// Its points printed, each with the separator before it.
     text: String,
+    /// The thread that printed it ([`Spare::me`]), whose list its buffer goes back to.
+    owner: usize,
     /// The number of points in `text`.
     rows: u64,
     /// An unreadable row or a point that cannot be evaluated after them: the output stops
