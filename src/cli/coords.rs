@@ -394,11 +394,13 @@ type CutBuffers = (Vec<u8>, Vec<(u64, RawRow<Rational>)>);
 /// row list of a chunk, and a chunk's printed text, in one list per thread of the pool
 /// (each list at most [`Spare::KEEP`]).
 ///
-/// A thread takes only from its own lists, and a buffer goes back to the list of the
-/// thread that filled it (a printed text written by another thread too), so a buffer's
-/// memory stays in the cache of the core that reuses it: with one shared list, two
-/// threads took each other's buffers, and every chunk's 82 KB of buffers (the output
-/// text, the cut rows and their text) moved between the cores once more.
+/// A thread takes from its own lists first, and a buffer goes back to the list of the
+/// thread that filled it (a printed text written by another thread too), so that a
+/// buffer's memory is mostly reused by the core that has it in its cache; with one shared
+/// list, a thread could take the buffers that the other had just filled (a chunk's output
+/// text, cut rows and their text: about 80 KB for 512 pentagon points). Only when its own
+/// list is empty does a thread take another's, so a buffer is still made only when every
+/// buffer made so far is in use: as many as the chunks in flight at most, as with one list.
 struct Spare {
     threads: Vec<SpareLists>,
 }
@@ -432,7 +434,8 @@ impl Spare {
         list: impl Fn(&SpareLists) -> &std::sync::Mutex<Vec<T>>,
         thread: usize,
     ) -> Option<T> {
-        list(&self.threads[thread]).lock().ok()?.pop()
+        let n = self.threads.len();
+        (0..n).find_map(|k| list(&self.threads[(thread + k) % n]).lock().ok()?.pop())
     }
 
     fn give<T>(
