@@ -17,6 +17,7 @@
 use super::bitset::BitSet;
 use super::hull2d;
 use super::incremental;
+use super::small_rank;
 use super::{Generator, HullAlgorithm, Inequality, Limits, Polytope, PolytopeError, RowRole};
 use crate::linalg::{cofactor_vector_int, null_space_int, rank_int, rank_int_of};
 use crate::progress::Progress;
@@ -112,16 +113,7 @@ pub(crate) fn crowded<Q: ExactScalar>(
         }
     }
     // the hyperplanes of a simplex: a greedy basis in `order`
-    let mut basis: Vec<usize> = Vec::with_capacity(dd);
-    for &i in order {
-        if basis.len() == dd {
-            break;
-        }
-        basis.push(i);
-        if rank_int_of(gens, basis.iter().copied()) < basis.len() {
-            basis.pop();
-        }
-    }
+    let basis = greedy_basis(gens, order, dd);
     if basis.len() < dd {
         return true;
     }
@@ -235,6 +227,33 @@ fn small_row<I: ExactInt>(r: &[I]) -> Option<Vec<i128>> {
     r.iter().map(ExactInt::to_i128).collect()
 }
 
+/// A greedy basis of the rows `a` in `order`: each row is kept when it is independent of
+/// the rows kept before it, until `dd` are kept. Decided exactly in `i128`
+/// ([`small_rank::Echelon`]) while the entries fit, by big-integer ranks otherwise.
+fn greedy_basis<I: ExactInt>(a: &[Vec<I>], order: &[usize], dd: usize) -> Vec<usize> {
+    let mut basis: Vec<usize> = Vec::with_capacity(dd);
+    let mut echelon = Some(small_rank::Echelon::new());
+    for &i in order {
+        if basis.len() == dd {
+            break;
+        }
+        let independent = match echelon.as_mut().and_then(|e| e.insert(&a[i])) {
+            Some(b) => b,
+            None => {
+                echelon = None;
+                basis.push(i);
+                let ok = rank_int_of(a, basis.iter().copied()) == basis.len();
+                basis.pop();
+                ok
+            }
+        };
+        if independent {
+            basis.push(i);
+        }
+    }
+    basis
+}
+
 /// The primitive integer vector of `vp·xn − vn·xp` (entrywise, `xn ∈ rn`, `xp ∈ rp`): the
 /// combination of two rays of the double description that is tight on the inserted row.
 /// In `i128` when every input is below `2^63` in magnitude (each entry is then below
@@ -294,16 +313,7 @@ fn extreme_rays_with_incidence<I: ExactInt>(
     let m = a.len();
     let dd = a.first().map_or(0, Vec::len);
     // a greedy basis in insertion order
-    let mut basis: Vec<usize> = Vec::with_capacity(dd);
-    for &i in order {
-        if basis.len() == dd {
-            break;
-        }
-        basis.push(i);
-        if rank_int_of(a, basis.iter().copied()) < basis.len() {
-            basis.pop();
-        }
-    }
+    let basis = greedy_basis(a, order, dd);
     if basis.len() < dd {
         return Err(PolytopeError::NotFullDimensional {
             dim: dd,
@@ -316,13 +326,25 @@ fn extreme_rays_with_incidence<I: ExactInt>(
     // machine words without converting big integers each time)
     let mut small: Vec<Option<Vec<i128>>> = Vec::with_capacity(dd);
     let mut zeros: Vec<BitSet> = Vec::with_capacity(dd);
+    // in i128 when the basis rows fit (one elimination for all rays), else each ray by
+    // big-integer cofactors
+    let basis_small: Option<Vec<Vec<i128>>> = basis.iter().map(|&k| small_row(&a[k])).collect();
+    let rays_small = basis_small.and_then(|b| {
+        let rows: Vec<&[i128]> = b.iter().map(Vec::as_slice).collect();
+        small_rank::simplex_rays(&rows)
+    });
     for j in 0..dd {
-        let others: Vec<&Vec<I>> = (0..dd).filter(|&k| k != j).map(|k| &a[basis[k]]).collect();
-        let mut r = cofactor_vector_int(&others);
-        if dot(&a[basis[j]], &r).sign() == Ordering::Less {
-            r = r.iter().map(ExactInt::neg).collect();
-        }
-        make_primitive(&mut r);
+        let r = if let Some(rs) = &rays_small {
+            rs[j].iter().map(|&x| I::from_i128(x)).collect()
+        } else {
+            let others: Vec<&Vec<I>> = (0..dd).filter(|&k| k != j).map(|k| &a[basis[k]]).collect();
+            let mut r = cofactor_vector_int(&others);
+            if dot(&a[basis[j]], &r).sign() == Ordering::Less {
+                r = r.iter().map(ExactInt::neg).collect();
+            }
+            make_primitive(&mut r);
+            r
+        };
         small.push(small_row(&r));
         rays.push(r);
         zeros.push(BitSet::from_indices(
@@ -785,7 +807,7 @@ fn build<Q: ExactScalar>(
     let rank = if incremental || tried.is_some() {
         d + 1
     } else {
-        rank_int(&h.gens)
+        small_rank::rank_small(&h.gens, 0..ng, d + 1).unwrap_or_else(|| rank_int(&h.gens))
     };
     if rank < d + 1 {
         return Err(PolytopeError::NotFullDimensional {
@@ -851,7 +873,9 @@ fn build<Q: ExactScalar>(
                 return false;
             }
             if t.len() <= 2 * (d + 1) {
-                return rank_int_of(&normals, t.iter().copied()) == need;
+                let rank = small_rank::rank_small(&normals, t.iter().copied(), need)
+                    .unwrap_or_else(|| rank_int_of(&normals, t.iter().copied()));
+                return rank == need;
             }
             for &f in t {
                 for &o in &facet_gens[f] {

@@ -18,6 +18,7 @@ mod faces;
 mod hull2d;
 pub mod incremental;
 mod input;
+mod small_rank;
 pub mod triangulation;
 
 pub use faces::FaceLattice;
