@@ -20,14 +20,30 @@ fn numtype<'a, Q: ExactScalar + 'a>(mut xs: impl Iterator<Item = &'a Q>) -> &'st
     }
 }
 
-fn push_row<'a, Q: Scalar + 'a>(out: &mut String, entries: impl Iterator<Item = &'a Q>) {
+/// One cdd row: the entries `x` (negated when their flag is set) separated by spaces, as
+/// [`Scalar::to_exact_string`] prints them (`p/q`, `p` when `q = 1`); values whose
+/// numerator and denominator fit in `u128` by [`super::print::write_ratio_parts`], without
+/// a `String` per number.
+fn push_row<'a, Q: ExactScalar + 'a>(
+    out: &mut String,
+    entries: impl Iterator<Item = (&'a Q, bool)>,
+) {
     let mut first = true;
-    for x in entries {
+    for (x, negate) in entries {
         if !first {
             out.push(' ');
         }
         first = false;
-        out.push_str(&x.to_exact_string());
+        match x.to_u128_parts() {
+            Some((negative, n, d)) => {
+                if n != 0 && negative != negate {
+                    out.push('-');
+                }
+                super::print::write_ratio_parts(out, n, d);
+            }
+            None if negate => out.push_str(&x.neg().to_exact_string()),
+            None => out.push_str(&x.to_exact_string()),
+        }
     }
     out.push('\n');
 }
@@ -58,8 +74,10 @@ pub fn write_ine_rows<Q: ExactScalar>(dim: usize, rows: &[Inequality<Q>]) -> Str
     );
     let _ = writeln!(out, "{} {} {nt}", rows.len(), dim + 1);
     for r in rows {
-        let neg: Vec<Q> = r.a.iter().map(|x| x.neg()).collect();
-        push_row(&mut out, std::iter::once(&r.b).chain(neg.iter()));
+        push_row(
+            &mut out,
+            std::iter::once((&r.b, false)).chain(r.a.iter().map(|x| (x, true))),
+        );
     }
     out.push_str("end\n");
     out
@@ -83,7 +101,12 @@ pub fn write_ext_rows<Q: ExactScalar>(dim: usize, rows: &[Generator<Q>]) -> Stri
     let zero = Q::zero();
     for g in rows {
         let lead = if g.is_ray() { &zero } else { &one };
-        push_row(&mut out, std::iter::once(lead).chain(g.coords().iter()));
+        push_row(
+            &mut out,
+            std::iter::once(lead)
+                .chain(g.coords().iter())
+                .map(|x| (x, false)),
+        );
     }
     out.push_str("end\n");
     out

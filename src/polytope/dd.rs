@@ -678,6 +678,9 @@ struct Homogeneous<Q: ExactScalar> {
     /// The number of leading generators that are input rows (the rest are synthetic: the
     /// apex 0 of a cone given by rays only).
     n_input: usize,
+    /// Distinct homogeneous rows `(b, −a)` among which every facet is (the inequalities of
+    /// an H-representation these generators were computed from), or `None`.
+    facet_candidates: Option<Vec<Vec<Q::Int>>>,
 }
 
 fn check_dim(d: usize, limits: &Limits) -> Result<(), PolytopeError> {
@@ -713,6 +716,7 @@ pub(crate) fn from_generators<Q: ExactScalar>(
         coords: Vec::with_capacity(rows.len()),
         is_ray: Vec::with_capacity(rows.len()),
         n_input: rows.len(),
+        facet_candidates: None,
     };
     for (row, g) in rows.iter().enumerate() {
         let c = g.coords();
@@ -766,7 +770,7 @@ pub(crate) fn from_generators<Q: ExactScalar>(
 /// extreme generators, incidences and edges. Returns the polytope and the homogeneous
 /// facet rows `(b, −a)` in the polytope's facet order.
 fn build<Q: ExactScalar>(
-    h: Homogeneous<Q>,
+    mut h: Homogeneous<Q>,
     limits: &Limits,
     progress: &Progress,
     engine: Engine,
@@ -774,7 +778,14 @@ fn build<Q: ExactScalar>(
     let d = h.d;
     let ng = h.gens.len();
     let bounded = !h.is_ray.iter().any(|&r| r);
-    let incremental = bounded
+    // generators of an H-representation: its facets are among its rows (Auto only: a
+    // forced route recomputes them, as the independent check of this shortcut)
+    let known = match engine {
+        Engine::Auto => h.facet_candidates.take(),
+        _ => None,
+    };
+    let incremental = known.is_none()
+        && bounded
         && match engine {
             // measured (BENCHMARKS: benches/hull.rs, same run): in 3D the incremental hull
             // wins from a few dozen points on; in 4–8D the double description wins on
@@ -785,13 +796,18 @@ fn build<Q: ExactScalar>(
             Engine::Dd => false,
         };
     // insertion order: points in lexicographic order, then rays
-    let order = incremental::lex_order(&h.coords, &h.is_ray);
+    let order = if known.is_none() {
+        incremental::lex_order(&h.coords, &h.is_ray)
+    } else {
+        Vec::new()
+    };
     // d ≥ 4: the incremental hull on many points unless a sampled hyperplane is crowded
     // (degenerate input: cubes, grids; their triangulated facets explode), decided before
     // any hull work; if it runs out of budget, the double description gets the whole budget
     // again, so Auto refuses exactly what the double description refuses
     let mut tried = None;
     if bounded
+        && known.is_none()
         && engine == Engine::Auto
         && d >= 4
         && ng >= auto_incremental_from(d)
@@ -818,6 +834,8 @@ fn build<Q: ExactScalar>(
     // the facet rows (b, −a) with the generators tight on each, ascending
     let mut facet_data: Vec<(Vec<Q::Int>, Vec<usize>)> = if let Some(f) = tried {
         f
+    } else if let Some(candidates) = known {
+        facets_among(&h.gens, candidates)
     } else if incremental {
         incremental::facets(&h.gens, &order, limits, progress)?
     } else if engine == Engine::Auto && d == 2 && bounded {
@@ -865,6 +883,7 @@ fn build<Q: ExactScalar>(
     // generator — for a ray: no other ray, as the face at infinity was dropped — is tight
     // on every facet through it. The rank is cheap for few facets, the count for many.
     let mut count = vec![0usize; ng];
+    let normals_small: Option<Vec<Vec<i128>>> = normals.iter().map(|r| small_row(r)).collect();
     let extreme: Vec<bool> = (0..ng)
         .map(|g| {
             let need = if h.is_ray[g] { d - 1 } else { d };
@@ -873,10 +892,22 @@ fn build<Q: ExactScalar>(
                 return false;
             }
             if t.len() <= 2 * (d + 1) {
-                let rank = small_rank::rank_small(&normals, t.iter().copied(), need)
-                    .unwrap_or_else(|| rank_int_of(&normals, t.iter().copied()));
+                let small = normals_small.as_ref().and_then(|ns| {
+                    let mut e = small_rank::Echelon::new();
+                    for &f in t {
+                        if e.rank() == need {
+                            break;
+                        }
+                        e.insert_small(&ns[f])?;
+                    }
+                    Some(e.rank())
+                });
+                let rank = small.unwrap_or_else(|| rank_int_of(&normals, t.iter().copied()));
                 return rank == need;
             }
+            // many facets: the count (a rank stopping at `need` is no cheaper in general:
+            // the cross-polytope's normals (±1, …) in lexicographic order reach rank `need`
+            // only after 2^(need − 1) of them)
             for &f in t {
                 for &o in &facet_gens[f] {
                     count[o] += 1;
@@ -962,6 +993,48 @@ fn build<Q: ExactScalar>(
     Ok((p, facets))
 }
 
+/// The facets among `candidates` (distinct homogeneous rows `(b, −a)` that include every
+/// facet of the cone of `gens`, of rank `D`): the rows whose tight generators span a
+/// hyperplane (rank `D − 1`), each with those generators, ascending. Exact: zero tests of
+/// dot products and ranks, in `i128` while the entries fit.
+fn facets_among<I: ExactInt>(
+    gens: &[Vec<I>],
+    candidates: Vec<Vec<I>>,
+) -> Vec<(Vec<I>, Vec<usize>)> {
+    let dd = gens.first().map_or(0, Vec::len);
+    let small: Option<Vec<Vec<i128>>> = gens.iter().map(|g| small_row(g)).collect();
+    candidates
+        .into_iter()
+        .filter_map(|c| {
+            let cs = small_row(&c);
+            let tight: Vec<usize> = (0..gens.len())
+                .filter(|&g| {
+                    match (&cs, &small) {
+                        (Some(a), Some(s)) => dot_small(a, &s[g]).map(|v| v == 0),
+                        _ => None,
+                    }
+                    .unwrap_or_else(|| dot(&c, &gens[g]).is_zero())
+                })
+                .collect();
+            let need = dd - 1;
+            let rank = small
+                .as_ref()
+                .and_then(|s| {
+                    let mut e = small_rank::Echelon::new();
+                    for &g in &tight {
+                        if e.rank() == need {
+                            break;
+                        }
+                        e.insert_small(&s[g])?;
+                    }
+                    Some(e.rank())
+                })
+                .unwrap_or_else(|| rank_int_of(gens, tight.iter().copied()));
+            (rank == need).then_some((c, tight))
+        })
+        .collect()
+}
+
 /// The edges of a polyhedron from its incidences: `u` and `w` span an edge iff the smallest
 /// face containing both (the generators tight on every facet through both) is `{u, w}`.
 /// Works per vertex on the generators sharing at least `d − 1` facets with it (an edge of
@@ -981,6 +1054,48 @@ fn edges(
     let need = d.saturating_sub(1).max(1);
     let mut edges = Vec::new();
     let mut ray_edges = Vec::new();
+    // few generators on many facets (cross-polytopes, simplicial polytopes with few
+    // vertices): one facet set per generator and word operations are cheaper than the
+    // counting below, which visits every generator of every facet at u (Σ_f |f|² in all)
+    let nf = facet_vertices.len();
+    let words = nf.div_ceil(64);
+    let counting: usize = facet_vertices
+        .iter()
+        .zip(facet_rays)
+        .map(|(v, r)| v.len() * (v.len() + r.len()))
+        .sum();
+    if nv.saturating_mul(ng).saturating_mul(words) <= counting {
+        let sets: Vec<BitSet> = vertex_facets
+            .iter()
+            .chain(ray_facets)
+            .map(|fs| BitSet::from_indices(nf, fs.iter().copied()))
+            .collect();
+        let mut cand: Vec<usize> = Vec::new();
+        for u in 0..nv {
+            // the generators sharing at least d − 1 facets with u
+            cand.clear();
+            cand.extend((0..ng).filter(|&w| w != u && sets[u].and_count(&sets[w]) >= need));
+            for &w in &cand {
+                if w < u {
+                    continue; // each bounded edge once, from its smaller end
+                }
+                // maximal: no other candidate lies on every facet through u and w
+                let maximal = cand
+                    .iter()
+                    .all(|&o| o == w || !sets[u].and_is_subset(&sets[w], &sets[o]));
+                if maximal {
+                    if w < nv {
+                        edges.push((u, w));
+                    } else {
+                        ray_edges.push((u, w - nv));
+                    }
+                }
+            }
+        }
+        edges.sort_unstable();
+        ray_edges.sort_unstable();
+        return (edges, ray_edges);
+    }
     // generator ids: vertices 0..nv, rays nv..; `shared[w]`: facets of u through w
     let mut shared = vec![0usize; ng];
     let mut touched: Vec<usize> = Vec::new();
@@ -1101,34 +1216,42 @@ pub(crate) fn from_inequalities<Q: ExactScalar>(
     }
     let order: Vec<usize> = (0..cons.len()).collect();
     let ext = extreme_rays_with_incidence(&cons, &order, limits, progress)?.0;
-    // generators: (t, y) with t > 0 a vertex y/t, t = 0 a ray y; vertices sorted
-    let mut pts: Vec<Vec<Q>> = Vec::new();
+    // generators: (t, y) with t > 0 a vertex y/t, t = 0 a ray y; vertices sorted. Each
+    // extreme ray is primitive with t ≥ 0, so it is already the homogeneous generator
+    // (the primitive integer vector of (1, y/t), resp. (0, y)).
+    let mut pts: Vec<(Vec<Q>, Vec<Q::Int>)> = Vec::new();
     let mut rys: Vec<Vec<Q::Int>> = Vec::new();
     for r in ext {
         if r[0].is_zero() {
             rys.push(r);
         } else {
             let t = Q::from_int(&r[0]);
-            pts.push(r[1..].iter().map(|x| Q::from_int(x).div(&t)).collect());
+            pts.push((r[1..].iter().map(|x| Q::from_int(x).div(&t)).collect(), r));
         }
     }
     if pts.is_empty() {
         return Err(PolytopeError::Infeasible);
     }
-    pts.sort();
+    pts.sort_by(|a, b| a.0.cmp(&b.0));
     rys.sort();
+    // the facets are among the distinct input rows (kept in row order)
+    let mut seen = std::collections::HashSet::new();
+    let candidates: Vec<Vec<Q::Int>> = row_key
+        .iter()
+        .flatten()
+        .filter(|k| seen.insert(*k))
+        .cloned()
+        .collect();
     let mut h = Homogeneous::<Q> {
         d,
-        gens: Vec::new(),
-        coords: Vec::new(),
-        is_ray: Vec::new(),
+        gens: Vec::with_capacity(pts.len() + rys.len()),
+        coords: Vec::with_capacity(pts.len() + rys.len()),
+        is_ray: Vec::with_capacity(pts.len() + rys.len()),
         n_input: 0,
+        facet_candidates: Some(candidates),
     };
-    for p in pts {
-        let mut x = Vec::with_capacity(d + 1);
-        x.push(Q::one());
-        x.extend(p.iter().cloned());
-        h.gens.push(primitive_integer_vector(&x));
+    for (p, g) in pts {
+        h.gens.push(g);
         h.coords.push(p);
         h.is_ray.push(false);
     }
@@ -1242,6 +1365,119 @@ mod tests {
         (0..8)
             .map(|k| (0..3).map(|b| q((k >> b) & 1)).collect())
             .collect()
+    }
+
+    /// Everything a polytope carries, for comparing two constructions.
+    #[allow(clippy::type_complexity)]
+    fn parts(
+        p: &Polytope<Rational>,
+    ) -> (
+        Vec<Vec<Rational>>,
+        Vec<Vec<Rational>>,
+        Vec<(Rational, Vec<Rational>)>,
+        Vec<Vec<usize>>,
+        Vec<Vec<usize>>,
+        Vec<(usize, usize)>,
+        Vec<(usize, usize)>,
+        Vec<RowRole>,
+    ) {
+        (
+            p.vertices().to_vec(),
+            p.rays().to_vec(),
+            p.facets()
+                .iter()
+                .map(|f| (f.b.clone(), f.a.clone()))
+                .collect(),
+            p.vertex_facets().to_vec(),
+            p.ray_facets().to_vec(),
+            p.edges().to_vec(),
+            p.ray_edges().to_vec(),
+            p.input_roles().to_vec(),
+        )
+    }
+
+    /// The shortcuts of the default route (ranks and the initial cone in `i128`, edges by
+    /// facet sets, the facets of an H-representation found among its rows) give the same
+    /// polytope as the forced double description, which recomputes all of it the plain
+    /// way: cross-polytopes and cubes in 2–8D (by hand: the d-cross-polytope has 2d
+    /// vertices, 2^d facets and 2d(d − 1) edges, every pair but the antipodal ones; the
+    /// d-cube 2^d vertices, 2d facets, d·2^(d−1) edges), from points with a redundant
+    /// centre, from their inequalities with a repeated and an implied row, scaled by 2^100
+    /// (beyond i128), and unbounded (the orthant cut by x_1 + x_2 ≤ 1).
+    #[test]
+    fn default_shortcuts_agree_with_the_double_description() {
+        let none = Progress::none();
+        let dd_limits = Limits {
+            algorithm: crate::polytope::HullAlgorithm::Dd,
+            ..Limits::default()
+        };
+        let check_v = |rows: &[Generator<Rational>]| {
+            let a = Polytope::from_generators(rows).unwrap();
+            let b = Polytope::from_generators_with(rows, &dd_limits, &none).unwrap();
+            assert_eq!(parts(&a), parts(&b));
+            a
+        };
+        let check_h = |rows: &[Inequality<Rational>]| {
+            let a = Polytope::from_inequalities(rows).unwrap();
+            let b = Polytope::from_inequalities_with(rows, &dd_limits, &none).unwrap();
+            assert_eq!(parts(&a), parts(&b));
+            a
+        };
+        let unit = |d: usize, i: usize, s: i64| -> Vec<Rational> {
+            (0..d).map(|j| q(if j == i { s } else { 0 })).collect()
+        };
+        for d in 2..=8usize {
+            for scale in [q(1), Rational::from_int(&Int::from_i128(1 << 100))] {
+                // the cross-polytope ±scale·e_i and its centre
+                let mut cross: Vec<Generator<Rational>> = (0..2 * d)
+                    .map(|k| {
+                        let v = unit(d, k / 2, if k % 2 == 0 { 1 } else { -1 });
+                        Generator::Point(v.iter().map(|x| x.mul(&scale)).collect())
+                    })
+                    .collect();
+                cross.push(Generator::Point(vec![q(0); d]));
+                let p = check_v(&cross);
+                assert_eq!(
+                    (p.vertices().len(), p.facets().len(), p.edges().len()),
+                    (2 * d, 1 << d, 2 * d * (d - 1))
+                );
+                assert_eq!(p.redundant_rows(), vec![2 * d]);
+                let mut ineqs = p.facets().to_vec();
+                ineqs.push(ineqs[0].clone());
+                ineqs.push(Inequality {
+                    a: unit(d, 0, 1),
+                    b: scale.mul(&q(2)),
+                });
+                let h = check_h(&ineqs);
+                assert_eq!(h.vertices().len(), 2 * d);
+                if d <= 6 {
+                    let cube: Vec<Generator<Rational>> = (0..1usize << d)
+                        .map(|k| {
+                            let v = (0..d).map(|b| q(((k >> b) & 1) as i64).mul(&scale));
+                            Generator::Point(v.collect())
+                        })
+                        .collect();
+                    let c = check_v(&cube);
+                    assert_eq!(
+                        (c.vertices().len(), c.facets().len(), c.edges().len()),
+                        (1 << d, 2 * d, d << (d - 1))
+                    );
+                    check_h(c.facets());
+                }
+            }
+            // unbounded: y ≥ 0 and y_1 + y_2 ≤ 1
+            let mut ineqs: Vec<Inequality<Rational>> = (0..d)
+                .map(|i| Inequality {
+                    a: unit(d, i, -1),
+                    b: q(0),
+                })
+                .collect();
+            let mut cut = unit(d, 0, 1);
+            cut[1] = q(1);
+            ineqs.push(Inequality { a: cut, b: q(1) });
+            let u = check_h(&ineqs);
+            assert_eq!(u.rays().len(), d - 2);
+        }
     }
 
     #[test]

@@ -47,6 +47,13 @@ impl Echelon {
         self.reduce_buf()
     }
 
+    /// [`Echelon::insert`] of a row already in `i128`.
+    pub(crate) fn insert_small(&mut self, v: &[i128]) -> Option<bool> {
+        self.buf.clear();
+        self.buf.extend_from_slice(v);
+        self.reduce_buf()
+    }
+
     fn reduce_buf(&mut self) -> Option<bool> {
         let mut w = std::mem::take(&mut self.buf);
         let out = self.reduce(&mut w);
