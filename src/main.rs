@@ -23,8 +23,11 @@ use std::process::ExitCode;
 static ALLOC: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 fn main() -> ExitCode {
+    // `hull FILE [--out F]` without clap's parser (the same values; see `quick_hull`)
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let quick = Cli::quick_hull(&args);
     // clap prints help/version with status 0 and usage errors with status 2
-    let cli = match Cli::try_parse() {
+    let cli = match quick.map_or_else(|| Cli::try_parse_from(&args), Ok) {
         Ok(c) => c,
         Err(e) => {
             use clap::error::ErrorKind;
@@ -221,5 +224,49 @@ fn main() -> ExitCode {
             threads,
             shard,
         }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The quick `hull` parse gives exactly what clap gives (compared through `Debug`, all
+    /// fields with the defaults clap fills in), and declines everything else.
+    #[test]
+    fn quick_hull_is_what_clap_parses() {
+        let argv = |a: &[&str]| -> Vec<std::ffi::OsString> {
+            std::iter::once("polardual")
+                .chain(a.iter().copied())
+                .map(Into::into)
+                .collect()
+        };
+        for a in [
+            &["hull", "cube.ext"][..],
+            &["hull", "cube.ext", "--out", "ine"],
+            &["hull", "x.ine", "--out", "ext"],
+            &["hull", "--out", "json", "p.json"],
+            &["hull", "a b.ext", "--out=json"],
+        ] {
+            let quick = Cli::quick_hull(&argv(a)).expect("quick");
+            let clap = Cli::try_parse_from(argv(a)).expect("clap");
+            assert_eq!(format!("{quick:?}"), format!("{clap:?}"), "{a:?}");
+        }
+        for a in [
+            &["hull"][..],
+            &["hull", "-"],
+            &["hull", "a.ext", "b.ext"],
+            &["hull", "a.ext", "--out"],
+            &["hull", "a.ext", "--out", "INE"],
+            &["hull", "a.ext", "--out", "ine", "--out", "ext"],
+            &["hull", "a.ext", "--algorithm", "dd"],
+            &["hull", "a.ext", "--max-dd-work", "5"],
+            &["hull", "--", "a.ext"],
+            &["hull", "a.ext", "--help"],
+            &["dual", "a.ext"],
+            &["--max-dd-work", "5", "hull", "a.ext"],
+        ] {
+            assert!(Cli::quick_hull(&argv(a)).is_none(), "{a:?}");
+        }
     }
 }

@@ -26,6 +26,57 @@ pub(crate) struct Cli {
     pub(crate) max_dd_rays: usize,
 }
 
+impl Cli {
+    /// What clap parses from `hull FILE [--out ine|ext|json]` and nothing else, found
+    /// without building clap's parser (start-up of the small hull files, issue 11): one
+    /// argument after `hull` that does not start with `-` (the file) and at most one
+    /// `--out V` or `--out=V` with `V` one of clap's names of [`HullOut`], in either order.
+    /// `None` for anything else (every other command, flag, value or spelling), which
+    /// clap then parses. The global flags take their `default_value_t` above.
+    pub(crate) fn quick_hull(args: &[std::ffi::OsString]) -> Option<Cli> {
+        let args: Vec<&str> = args.iter().map(|a| a.to_str()).collect::<Option<_>>()?;
+        let ["hull", rest @ ..] = args.get(1..)? else {
+            return None;
+        };
+        let value = |v: &str| match v {
+            "ine" => Some(HullOut::Ine),
+            "ext" => Some(HullOut::Ext),
+            "json" => Some(HullOut::Json),
+            _ => None,
+        };
+        let (mut file, mut out) = (None, None);
+        let mut i = 0;
+        while i < rest.len() {
+            let a = rest[i];
+            let v = if a == "--out" {
+                i += 1;
+                Some(value(rest.get(i)?)?)
+            } else if let Some(v) = a.strip_prefix("--out=") {
+                Some(value(v)?)
+            } else {
+                None
+            };
+            match v {
+                Some(v) if out.is_none() => out = Some(v),
+                Some(_) => return None,
+                None if a.starts_with('-') || file.is_some() => return None,
+                None => file = Some(PathBuf::from(a)),
+            }
+            i += 1;
+        }
+        Some(Cli {
+            command: Command::Hull {
+                file: file?,
+                out,
+                algorithm: HullAlgo::Auto,
+            },
+            max_input_bytes: io::ReadLimits::default().max_file_bytes,
+            max_dd_work: polardual::polytope::DEFAULT_MAX_DD_WORK,
+            max_dd_rays: polardual::polytope::Limits::default().max_dd_rays,
+        })
+    }
+}
+
 /// Output formats of `hull`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub(crate) enum HullOut {

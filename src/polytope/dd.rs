@@ -7,8 +7,10 @@
 //!   `{h : h·g ≥ 0 for every generator g}`; `h = (b, −a)` is the facet `a·y ≤ b`, and the
 //!   facet `h = (1, 0…0)` ("`1 ≥ 0`", the face at infinity) is dropped.
 //! - **H→V**: the extreme rays of `{(t, y) : t ≥ 0, b t − a·y ≥ 0}` are `(1, v)` for the
-//!   vertices and `(0, r)` for the rays; the facets are then recomputed from those (V→H),
-//!   which removes redundant inequalities and gives the incidences.
+//!   vertices and `(0, r)` for the rays; the facets are then the input rows whose tight
+//!   generators span a hyperplane (rank `D − 1`), which removes redundant inequalities and
+//!   gives the incidences (with a forced [`HullAlgorithm`], recomputed from the generators
+//!   by that route, V→H, as an independent check).
 //!
 //! [`extreme_rays`] is the double description method of Motzkin et al. with the
 //! combinatorial adjacency test (two extreme rays are adjacent iff no third ray is tight on

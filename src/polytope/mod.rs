@@ -448,8 +448,10 @@ impl<Q: ExactScalar> Polytope<Q> {
 
     /// [`Polytope::from_inequalities`] with explicit limits and a progress sink: the
     /// double description reports each inserted row to `progress` under the stage
-    /// [`dd::DD_STAGE`] (`done` of `total` constraints; the facets are then recomputed
-    /// from the vertices, a second run reported the same way).
+    /// [`dd::DD_STAGE`] (`done` of `total` constraints). The facets are then the rows
+    /// whose tight vertices and rays span a hyperplane; with a forced
+    /// [`Limits::algorithm`] they are recomputed from the vertices instead, a second run
+    /// reported the same way.
     pub fn from_inequalities_with(
         rows: &[Inequality<Q>],
         limits: &Limits,
