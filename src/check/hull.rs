@@ -126,7 +126,9 @@ pub fn view_checks<Q: ExactScalar>(input: &CaseInput<Q>, h: &HullView<Q>) -> Vec
 }
 
 /// [`HULL_ROUTES_AGREE`]: builds the input again with [`HullAlgorithm::Dd`] and with
-/// [`HullAlgorithm::Incremental`] and compares everything.
+/// [`HullAlgorithm::Incremental`] and compares everything; for inequalities also with
+/// [`HullAlgorithm::Auto`], whose facets are chosen among the input rows (the forced
+/// double description finds them by a second run instead).
 pub fn check_hull_routes_agree<Q: ExactScalar>(input: &CaseInput<Q>) -> Check {
     Check::from_result(HULL_ROUTES_AGREE, hull_routes_agree(input))
 }
@@ -143,9 +145,33 @@ fn hull_routes_agree<Q: ExactScalar>(input: &CaseInput<Q>) -> Result<(), String>
             CaseInput::Inequalities(rows) => Polytope::from_inequalities_with(rows, &limits, &none),
         }
     };
-    match (with(HullAlgorithm::Dd), with(HullAlgorithm::Incremental)) {
+    let dd = with(HullAlgorithm::Dd);
+    routes_agree(
+        &dd,
+        &with(HullAlgorithm::Incremental),
+        "the double description",
+        "the incremental hull",
+    )?;
+    if let CaseInput::Inequalities(_) = input {
+        routes_agree(
+            &dd,
+            &with(HullAlgorithm::Auto),
+            "the double description",
+            "the default route",
+        )?;
+    }
+    Ok(())
+}
+
+fn routes_agree<Q: ExactScalar, E: PartialEq + std::fmt::Display>(
+    a: &Result<Polytope<Q>, E>,
+    b: &Result<Polytope<Q>, E>,
+    a_name: &str,
+    b_name: &str,
+) -> Result<(), String> {
+    match (a, b) {
         (Ok(a), Ok(b)) => {
-            let (a, b) = (HullView::of(&a), HullView::of(&b));
+            let (a, b) = (HullView::of(a), HullView::of(b));
             let fields = [
                 ("vertices", a.vertices == b.vertices),
                 ("rays", a.rays == b.rays),
@@ -161,16 +187,16 @@ fn hull_routes_agree<Q: ExactScalar>(input: &CaseInput<Q>) -> Result<(), String>
             ];
             match fields.iter().find(|(_, same)| !same) {
                 None => Ok(()),
-                Some((name, _)) => Err(format!(
-                    "the double description and the incremental hull differ in {name}"
-                )),
+                Some((name, _)) => Err(format!("{a_name} and {b_name} differ in {name}")),
             }
         }
         (Err(a), Err(b)) if a == b => Ok(()),
         (a, b) => Err(format!(
-            "the double description gives {}, the incremental hull {}",
-            a.map_or_else(|e| format!("the error `{e}`"), |_| "a polytope".into()),
-            b.map_or_else(|e| format!("the error `{e}`"), |_| "a polytope".into()),
+            "{a_name} gives {}, {b_name} {}",
+            a.as_ref()
+                .map_or_else(|e| format!("the error `{e}`"), |_| "a polytope".into()),
+            b.as_ref()
+                .map_or_else(|e| format!("the error `{e}`"), |_| "a polytope".into()),
         )),
     }
 }
