@@ -42,6 +42,9 @@ use crate::scalar::{ExactInt, ExactScalar};
 use crate::wide::{Wide, WideRatios};
 use std::cmp::Ordering;
 
+#[path = "wide2d.rs"]
+mod wide2d;
+
 /// Which route [`Wachspress::coordinates`](super::Wachspress::coordinates) took at a
 /// point (for tests and benchmarks).
 #[doc(hidden)]
@@ -1662,6 +1665,11 @@ impl<Q: ExactScalar> Wachspress<Q> {
     /// assert_eq!(exact, w.at(&x).unwrap().coordinates);
     /// ```
     pub fn coordinates_fixed(&self, x: &[Q]) -> Option<WideRatios> {
+        if let Some(r) =
+            (self.int.as_ref()?.polygon.as_ref()).and_then(|p| wide2d::coordinates(p, x))
+        {
+            return Some(r);
+        }
         self.int.as_ref()?.wide.as_ref()?.eval(x)
     }
 }

@@ -205,6 +205,23 @@ impl WideRatios {
     }
 }
 
+impl WideRatios {
+    /// `n` coordinates of `limbs` limbs per part, every limb 0, to be filled through
+    /// [`WideRatios::parts_mut`] (the 2D polygon route writes its numbers in place).
+    pub(crate) fn zeroed(limbs: usize, n: usize) -> Self {
+        WideRatios {
+            limbs,
+            data: vec![0; 2 * limbs * n],
+        }
+    }
+
+    /// The numerator and the denominator limbs of coordinate `i`, all `limbs` of each.
+    pub(crate) fn parts_mut(&mut self, i: usize) -> (&mut [u64], &mut [u64]) {
+        let at = 2 * self.limbs * i;
+        self.data[at..at + 2 * self.limbs].split_at_mut(self.limbs)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

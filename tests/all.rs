@@ -103,6 +103,8 @@ mod wachspress;
 mod wachspress_int;
 #[path = "wachspress_props.rs"]
 mod wachspress_props;
+#[path = "wide2d.rs"]
+mod wide2d;
 
 /// Fails when a file `tests/NAME.rs` is not declared above (it would silently never run).
 #[test]

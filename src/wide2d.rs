@@ -1,0 +1,398 @@
+//! The fixed-width route of
+//! [`Wachspress::coordinates_fixed`](crate::wachspress::Wachspress::coordinates_fixed)
+//! for polygons (a child of `src/wachspress_int.rs`, whose `Polygon` data it reads): the
+//! lattice 20- and 100-gons of the exact batch, whose coordinates need more than `u128`.
+//!
+//! In 2D every vertex `i` has one simplex, its two edges `F_i = {a, b}` and the corner
+//! constant `K_i`, so with the integer slacks `L_f = q B_f − A_f·X` at `x = X / q`
+//! (MATH.md, fast exact evaluation) `M_i = K_i Π_{f ∉ F_i} L_f = K_i Δ / (L_a L_b)`,
+//! `Δ = Π_f L_f`, and `b_i = M_i / S`, `S = Σ_k M_k` (the point's denominator `q` cancels:
+//! every `M_i` is homogeneous of degree `n − 2` in `(X, q)`, as in the `u128` polygon
+//! route). Per point:
+//!
+//! 1. the slacks in `u64` and the bit bound `max(Σ bits L, max_i (bits K_i + Σ bits L −
+//!    bits L_a − bits L_b) + ⌈log2 n⌉)` decide the width `W` (in 64-bit limbs, at most
+//!    64: 4096 bits) before any product;
+//! 2. `Δ` by `n` multiplications by a `u64` (slacks packed while their product fits);
+//! 3. each `M_i` by one pass over `Δ`: Hensel's exact division by the odd part of
+//!    `L_a L_b`, the shift by its power of 2 and the multiplication by `K_i` fused, written
+//!    straight into the result's limbs, then added into `S` — `O(n W)` word operations
+//!    for all `n` numerators, no product of `n − 2` factors per vertex, no copy of a
+//!    fixed-width number;
+//! 4. the reduction without a big gcd or a factorization: with `C_i = Δ / (L_a L_b)`,
+//!    `gcd(M_i, S) = gcd(C_i, S) · gcd(K_i, S / gcd(C_i, S))` (`gcd(ab, c) = gcd(a, c) ·
+//!    gcd(b, c / gcd(a, c))`, prime by prime `min(α + β, γ) = min(α, γ) + min(β, γ − min(α, γ))`).
+//!    The same identity splits `G = gcd(Δ, S)` over the edges in order,
+//!    `a_f = gcd(L_f, S / Π_{g<f} a_g)`: the powers of 2 from trailing zeros, the odd parts
+//!    from `S` modulo products of odd slacks packed in one `u64` (one Hensel pass per
+//!    product: `gcd(m, S) = gcd(m, c)` for the residue `c`), whose gcd with `S` is split over
+//!    the product's slacks in `u64`. Then `Δ' = Δ / G = Π_f L_f / a_f`, `S' = S / G`, and
+//!    prime by prime (`v_p(Δ')` and `v_p(S')` are not both positive)
+//!    `gcd(C_i, S) = G / r_i` with `r_i = L_a L_b / d_i`, `d_i = gcd(L_a L_b, Δ')` (`L_a L_b`
+//!    itself when neither edge's `a_f` exceeds 1, else one residue of `Δ'`), so
+//!    `b_i = (K_i Δ' / d_i) / (S' r_i)`: one fused pass for the numerator, one multiplication
+//!    by a `u64` for the denominator. `gcd(K_i, S' r_i)` is tested once per distinct `K_i`
+//!    against `S'` and computed exactly only when that (or `gcd(K_i, r_i)`) is not 1. The
+//!    result's width is that of the reduced numbers.
+//!
+//! Any overflow, a slack that is not positive (the boundary, outside: the other routes
+//! decide) or out of `u64`, or a bound beyond 4096 bits declines (`None`), and the general
+//! fixed-width route runs.
+
+use super::{bits, integer_point, Polygon};
+use crate::scalar::{gcd_u64, ExactScalar};
+use crate::wide::{inverse_u64, WideRatios};
+
+/// The widest numbers of the route, in 64-bit limbs (4096 bits, as the general
+/// fixed-width route and the printer).
+const MAX_LIMBS: usize = 64;
+
+/// The most edges the route takes (its per-point slacks live on the stack).
+const MAX_EDGES: usize = 1024;
+
+/// The distinct corner constants whose `gcd(K, S)` is kept per point.
+const K_SLOTS: usize = 8;
+
+/// The coordinates of the polygon `p` at `x` in lowest terms, in vertex order, or `None`
+/// (see the module's documentation).
+pub(super) fn coordinates<Q: ExactScalar>(p: &Polygon, x: &[Q]) -> Option<WideRatios> {
+    let m = p.rows.len();
+    let nv = p.vertices.len();
+    if x.len() != 2 || m > MAX_EDGES || nv == 0 {
+        return None;
+    }
+    let (big_x, q) = integer_point(x)?;
+    // the slacks L_f = q B_f − A_f·X, positive (interior) and in u64
+    let mut ell = [0u64; MAX_EDGES];
+    let mut all_bits = 0u32;
+    for (slot, &([a0, a1], b)) in ell.iter_mut().zip(&p.rows) {
+        let s = q
+            .checked_mul(b)?
+            .checked_sub(a0.checked_mul(big_x[0])?)?
+            .checked_sub(a1.checked_mul(big_x[1])?)?;
+        if s <= 0 {
+            return None;
+        }
+        *slot = u64::try_from(s).ok()?;
+        all_bits += bits(*slot);
+    }
+    let ell = &ell[..m];
+    // the bit bound, before any product: M_i < 2^(bits K_i + Σ_{f ∉ F_i} bits L_f),
+    // S < n max M_i, Δ < 2^(Σ bits L); every L_a L_b in u64
+    let (mut top, mut k_bits, mut d_bits) = (0u32, 0u32, 0u32);
+    for v in &p.vertices {
+        let k = u64::try_from(v.coef).ok().filter(|&k| k > 0)?;
+        let (la, lb) = (ell[v.edges[0]], ell[v.edges[1]]);
+        d_bits = d_bits.max(bits(la.checked_mul(lb)?));
+        k_bits = k_bits.max(bits(k));
+        top = top.max(bits(k) + all_bits - bits(la) - bits(lb));
+    }
+    let bound = all_bits.max(top + usize::BITS - (nv - 1).leading_zeros());
+    let w = (bound as usize).div_ceil(64).max(1);
+    if w > MAX_LIMBS {
+        return None;
+    }
+    // Δ = Π L_f, then S = Σ_i K_i Δ / (L_a L_b), one pass over Δ per vertex
+    let mut delta = [0u64; MAX_LIMBS];
+    product(&mut delta[..w], ell)?;
+    let mut sum = [0u64; MAX_LIMBS];
+    for v in &p.vertices {
+        // K_i and L_a L_b in u64: checked above
+        let d = ell[v.edges[0]] * ell[v.edges[1]];
+        if !div_mul_add(&delta[..w], d, v.coef as u64, &mut sum[..w]) {
+            return None;
+        }
+    }
+    // G = gcd(Δ, S) split over the edges in order: a_f = gcd(L_f, S / Π_{g<f} a_g),
+    // λ_f = L_f / a_f (so G = Π a_f); S' = S / G in place. First the powers of 2.
+    let s = &mut sum[..w];
+    let mut lam = [0u64; MAX_EDGES];
+    let mut shared = [false; MAX_EDGES];
+    let mut twos = trailing_zeros(s);
+    shr_in_place(s, twos.min(ell.iter().map(|l| l.trailing_zeros()).sum()));
+    for (f, &l) in ell.iter().enumerate() {
+        let t = l.trailing_zeros().min(twos);
+        twos -= t;
+        lam[f] = l >> t;
+        shared[f] = t > 0;
+    }
+    // then the odd parts: S' modulo a product of odd slacks that fits a u64 (one pass),
+    // the product's gcd with S' split over its members in u64, S' divided by it
+    let mut members = [0usize; 64];
+    let (mut nm, mut chunk) = (0, 1u64);
+    for f in 0..=m {
+        let o = ell.get(f).map_or(1, |l| l >> l.trailing_zeros());
+        if f < m && o == 1 {
+            continue;
+        }
+        if f < m && nm < members.len() {
+            if let Some(c) = chunk.checked_mul(o) {
+                chunk = c;
+                members[nm] = f;
+                nm += 1;
+                continue;
+            }
+        }
+        if chunk > 1 {
+            let g = gcd_u64(chunk, residue(s, chunk, inverse_u64(chunk)));
+            if g > 1 {
+                // gcd(o_1 o_2 …, S') = gcd(o_1, g) · gcd(o_2, g / gcd(o_1, g)) · …
+                let mut rest = g;
+                for &j in &members[..nm] {
+                    let a = gcd_u64(ell[j] >> ell[j].trailing_zeros(), rest);
+                    if a > 1 {
+                        lam[j] /= a;
+                        rest /= a;
+                        shared[j] = true;
+                    }
+                }
+                if rest != 1 || !div_in_place(s, g, inverse_u64(g)) {
+                    return None;
+                }
+            }
+        }
+        (chunk, nm) = (o, 0);
+        if f < m {
+            members[0] = f;
+            nm = 1;
+        }
+    }
+    // Δ' = Δ / G = Π λ_f; per vertex d = L_a L_b, d' = gcd(d, Δ') (d itself when neither
+    // edge shares a factor with S), b_i = (K_i Δ' / d') / (S' d / d'), then gcd(K_i, ·)
+    let mut dp = [0u64; MAX_LIMBS];
+    product(&mut dp[..w], &lam[..m])?;
+    let out_bits = (limb_bits(&dp[..w]) + k_bits).max(limb_bits(s) + d_bits);
+    let wo = (out_bits as usize).div_ceil(64).clamp(1, w);
+    let (dp, s) = (&dp[..wo], &sum[..wo]);
+    let dp_twos = trailing_zeros(dp);
+    let mut out = WideRatios::zeroed(wo, nv);
+    // gcd(odd part of K, S') per distinct K
+    let mut ks = [(0u64, 0u64); K_SLOTS];
+    let mut next_k = 0;
+    for (i, v) in p.vertices.iter().enumerate() {
+        let [ea, eb] = v.edges;
+        let d = ell[ea] * ell[eb];
+        let dd = if shared[ea] || shared[eb] {
+            let t = d.trailing_zeros();
+            let o = d >> t;
+            let g = if o == 1 {
+                1
+            } else {
+                gcd_u64(o, residue(dp, o, inverse_u64(o)))
+            };
+            g << t.min(dp_twos)
+        } else {
+            d
+        };
+        let r = d / dd;
+        let k = v.coef as u64;
+        let (numer, denom) = out.parts_mut(i);
+        if !div_shr_mul(dp, dd, k, numer) {
+            return None;
+        }
+        denom.copy_from_slice(s);
+        if r != 1 && mul_small(denom, wo, r).is_none() {
+            return None;
+        }
+        // h = gcd(K_i, S' r) (the rest of the numerator is prime to S' r)
+        if k != 1 {
+            let t = k.trailing_zeros().min(trailing_zeros(denom));
+            if t > 0 {
+                shr_in_place(numer, t);
+                shr_in_place(denom, t);
+            }
+            let o = k >> k.trailing_zeros();
+            if o != 1 {
+                let with_s = match ks.iter().find(|e| e.0 == o) {
+                    Some(e) => e.1,
+                    None => {
+                        let g = gcd_u64(o, residue(s, o, inverse_u64(o)));
+                        ks[next_k] = (o, g);
+                        next_k = (next_k + 1) % K_SLOTS;
+                        g
+                    }
+                };
+                if with_s != 1 || gcd_u64(o, r) != 1 {
+                    let h = gcd_u64(o, residue(denom, o, inverse_u64(o)));
+                    if h != 1 {
+                        let hi = inverse_u64(h);
+                        if !div_in_place(numer, h, hi) || !div_in_place(denom, h, hi) {
+                            return None;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Some(out)
+}
+
+/// `x = Π ls` (`x` zero on entry), the factors multiplied in `u64` while they fit; `None`
+/// when the product needs more limbs than `x` has.
+fn product(x: &mut [u64], ls: &[u64]) -> Option<()> {
+    x[0] = 1;
+    let mut len = 1;
+    let mut acc: u64 = 1;
+    for &l in ls {
+        match acc.checked_mul(l) {
+            Some(a) => acc = a,
+            None => {
+                len = mul_small(x, len, acc)?;
+                acc = l;
+            }
+        }
+    }
+    mul_small(x, len, acc).map(|_| ())
+}
+
+/// The bits of the number of the limbs `x`.
+fn limb_bits(x: &[u64]) -> u32 {
+    match x.iter().rposition(|&l| l != 0) {
+        Some(i) => 64 * i as u32 + bits(x[i]),
+        None => 0,
+    }
+}
+
+/// `sum += k · (src / d)` for `d > 0` dividing `src` ([`div_shr_mul`]'s pass, the product
+/// added instead of stored); `false` when `d` does not divide `src` or on a carry out.
+fn div_mul_add(src: &[u64], d: u64, k: u64, sum: &mut [u64]) -> bool {
+    let t = d.trailing_zeros();
+    let o = d >> t;
+    let oinv = inverse_u64(o);
+    let (mut c, mut prev, mut carry, mut add) = (0u64, 0u64, 0u64, false);
+    let mut low = 0u64;
+    let mut put = |j: usize, y: u64, carry: &mut u64, add: &mut bool| {
+        let p = u128::from(y) * u128::from(k) + u128::from(*carry);
+        *carry = (p >> 64) as u64;
+        let (s1, c1) = sum[j].overflowing_add(p as u64);
+        let (s2, c2) = s1.overflowing_add(u64::from(*add));
+        sum[j] = s2;
+        *add = c1 | c2;
+    };
+    for (j, &a) in src.iter().enumerate() {
+        let (x, borrow) = a.overflowing_sub(c);
+        let qj = x.wrapping_mul(oinv);
+        c = ((u128::from(qj) * u128::from(o)) >> 64) as u64 + u64::from(borrow);
+        if j == 0 {
+            low = qj;
+        } else {
+            put(
+                j - 1,
+                (prev >> t) | ((qj << 1) << (63 - t)),
+                &mut carry,
+                &mut add,
+            );
+        }
+        prev = qj;
+    }
+    put(src.len() - 1, prev >> t, &mut carry, &mut add);
+    c == 0 && carry == 0 && !add && low & ((1u64 << t) - 1) == 0
+}
+
+/// `x *= m` for the number of `x[..len]` (the rest zero); the new significant length, or
+/// `None` when the product needs more limbs than `x` has.
+fn mul_small(x: &mut [u64], len: usize, m: u64) -> Option<usize> {
+    let mut carry: u64 = 0;
+    for limb in &mut x[..len] {
+        let p = u128::from(*limb) * u128::from(m) + u128::from(carry);
+        *limb = p as u64;
+        carry = (p >> 64) as u64;
+    }
+    if carry == 0 {
+        return Some(len);
+    }
+    *x.get_mut(len)? = carry;
+    Some(len + 1)
+}
+
+/// `dst = k · (src / d)` for `d > 0` dividing `src` (`d = 2^t o`, `o` odd): one pass from
+/// the low limb — the quotient by `o` by Hensel's method (`o⁻¹ mod 2^64`, two
+/// multiplications per limb, no division), shifted right by `t` one limb behind, times `k`.
+/// `false` when `d` does not divide `src` or the product does not fit `dst` (same length).
+fn div_shr_mul(src: &[u64], d: u64, k: u64, dst: &mut [u64]) -> bool {
+    let t = d.trailing_zeros();
+    let o = d >> t;
+    let oinv = inverse_u64(o);
+    let (mut c, mut prev, mut carry) = (0u64, 0u64, 0u64);
+    // the low t bits of the quotient must be 0 (2^t divides it)
+    let mut low = 0u64;
+    for (j, &a) in src.iter().enumerate() {
+        let (x, borrow) = a.overflowing_sub(c);
+        let qj = x.wrapping_mul(oinv);
+        c = ((u128::from(qj) * u128::from(o)) >> 64) as u64 + u64::from(borrow);
+        if j == 0 {
+            low = qj;
+        } else {
+            // (prev >> t) | (qj << (64 − t)), also for t = 0
+            let y = (prev >> t) | ((qj << 1) << (63 - t));
+            let p = u128::from(y) * u128::from(k) + u128::from(carry);
+            dst[j - 1] = p as u64;
+            carry = (p >> 64) as u64;
+        }
+        prev = qj;
+    }
+    let p = u128::from(prev >> t) * u128::from(k) + u128::from(carry);
+    if let Some(last) = dst.last_mut() {
+        *last = p as u64;
+    }
+    c == 0 && (p >> 64) == 0 && low & ((1u64 << t) - 1) == 0
+}
+
+/// `x /= o` in place for the odd `o` (`oinv = o⁻¹ mod 2^64`) dividing `x`; `false` when it
+/// does not.
+fn div_in_place(x: &mut [u64], o: u64, oinv: u64) -> bool {
+    let mut c: u64 = 0;
+    for limb in x.iter_mut() {
+        let (y, borrow) = limb.overflowing_sub(c);
+        let qj = y.wrapping_mul(oinv);
+        *limb = qj;
+        c = ((u128::from(qj) * u128::from(o)) >> 64) as u64 + u64::from(borrow);
+    }
+    c == 0
+}
+
+/// For the odd `o` (`oinv = o⁻¹ mod 2^64`): `c < o` with `x ≡ −c 2^(64 len) (mod o)`, so
+/// `gcd(o, x) = gcd(o, c)` (Hensel's pass without the quotient, as `Wide::residue_odd`).
+fn residue(x: &[u64], o: u64, oinv: u64) -> u64 {
+    let mut c: u64 = 0;
+    for &a in x {
+        let (y, borrow) = a.overflowing_sub(c);
+        let qj = y.wrapping_mul(oinv);
+        c = ((u128::from(qj) * u128::from(o)) >> 64) as u64 + u64::from(borrow);
+    }
+    c
+}
+
+/// The trailing zero bits of `x` (`64 len` for 0).
+fn trailing_zeros(x: &[u64]) -> u32 {
+    let mut t = 0;
+    for &l in x {
+        if l != 0 {
+            return t + l.trailing_zeros();
+        }
+        t += 64;
+    }
+    t
+}
+
+/// `x >>= k` in place.
+fn shr_in_place(x: &mut [u64], k: u32) {
+    let n = x.len();
+    let (words, b) = ((k / 64) as usize, k % 64);
+    for i in 0..n {
+        let lo = x.get(i + words).copied().unwrap_or(0);
+        let hi = x.get(i + words + 1).copied().unwrap_or(0);
+        x[i] = (lo >> b) | ((hi << 1) << (63 - b));
+    }
+}
+
+impl<Q: ExactScalar> crate::wachspress::Wachspress<Q> {
+    /// The 2D polygon route of [`Self::coordinates_fixed`] alone (for tests and
+    /// benchmarks: `coordinates_fixed` tries it first on polygons and otherwise runs the
+    /// general fixed-width route); `None` when the polytope is not a polygon with small
+    /// integer data or the route declines at `x`.
+    #[doc(hidden)]
+    pub fn coordinates_fixed_polygon(&self, x: &[Q]) -> Option<WideRatios> {
+        coordinates(self.int.as_ref()?.polygon.as_ref()?, x)
+    }
+}
