@@ -143,6 +143,12 @@ const DIGIT_PAIRS: &[u8; 200] = b"0001020304050607080910111213141516171819\
 /// constants only).
 fn push_19_digits(out: &mut String, r: u64) {
     let mut buf = [b'0'; 19];
+    fill_19_digits(&mut buf, r);
+    out.push_str(std::str::from_utf8(&buf).expect("ASCII digits"));
+}
+
+/// `r < 10^19` as exactly 19 decimal digits (with leading zeros) into `buf`.
+fn fill_19_digits(buf: &mut [u8; 19], r: u64) {
     // r = a 10^16 + b 10^8 + c, a < 1000, b, c < 10^8
     let a = (r / 10_000_000_000_000_000) as u32;
     let rest = r % 10_000_000_000_000_000;
@@ -153,15 +159,14 @@ fn push_19_digits(out: &mut String, r: u64) {
         buf[at + 1] = DIGIT_PAIRS[k + 1];
     };
     buf[0] = b'0' + (a / 100) as u8;
-    pair(&mut buf, 1, a % 100);
+    pair(buf, 1, a % 100);
     for (at, v) in [(3, b), (11, c)] {
         let (hi, lo) = (v / 10_000, v % 10_000);
-        pair(&mut buf, at, hi / 100);
-        pair(&mut buf, at + 2, hi % 100);
-        pair(&mut buf, at + 4, lo / 100);
-        pair(&mut buf, at + 6, lo % 100);
+        pair(buf, at, hi / 100);
+        pair(buf, at + 2, hi % 100);
+        pair(buf, at + 4, lo / 100);
+        pair(buf, at + 6, lo % 100);
     }
-    out.push_str(std::str::from_utf8(&buf).expect("ASCII digits"));
 }
 
 /// `n/d` (`n` when `d = 1`), each by [`write_u128`], appended to `out`: the text of a
@@ -232,7 +237,7 @@ const MAX_LIMBS: usize = 64;
 /// The decimal digits of `words` (little-endian 64-bit limbs, at most [`MAX_LIMBS`] of
 /// them once leading zero limbs are dropped), consumed: divided by `10^19` limb by limb
 /// ([`div_2by1`]) until zero; the remainders are the base-`10^19` digits, printed with
-/// zero padding after the first.
+/// zero padding after the first, laid out in one stack buffer.
 fn write_words(words: &mut [u64], out: &mut String) {
     let mut len = words.len();
     while len > 0 && words[len - 1] == 0 {
@@ -261,11 +266,19 @@ fn write_words(words: &mut [u64], out: &mut String) {
             len -= 1;
         }
     }
-    let mut buf = itoa::Buffer::new();
-    out.push_str(buf.format(chunks[k - 1]));
+    // all digits in one stack buffer, checked as text once
+    let mut text = [b'0'; (MAX_LIMBS * 64 / 63 + 2) * 19];
+    let mut lead = itoa::Buffer::new();
+    let first = lead.format(chunks[k - 1]).as_bytes();
+    text[..first.len()].copy_from_slice(first);
+    let mut at = first.len();
     for &c in chunks[..k - 1].iter().rev() {
-        push_19_digits(out, c);
+        let mut d = [b'0'; 19];
+        fill_19_digits(&mut d, c);
+        text[at..at + 19].copy_from_slice(&d);
+        at += 19;
     }
+    out.push_str(std::str::from_utf8(&text[..at]).expect("ASCII digits"));
 }
 
 /// The decimal digits of the integer of the little-endian 64-bit `limbs` (leading zero
@@ -300,7 +313,8 @@ const DENOM_CACHE: usize = 4;
 /// `S` itself): the text of the last few distinct ones is copied instead of
 /// converted again.
 pub fn coords_fixed_entry(c: &WideRatios, slots: &[Option<usize>]) -> String {
-    let mut s = String::with_capacity(16 + 24 * c.width() * slots.len());
+    // numerator and denominator: at most 2 · 19.3 digits per limb each, and separators
+    let mut s = String::with_capacity(16 + (40 * c.width() + 2) * slots.len());
     s.push_str(crate::coordinates::Location::Interior.name());
     // recently printed denominators: their limbs and where their text is in `s`
     let mut cache: [(&[u64], usize, usize); DENOM_CACHE] = [(&[], 0, 0); DENOM_CACHE];
