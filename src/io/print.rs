@@ -235,8 +235,8 @@ fn write_natural(n: &malachite_nz::natural::Natural, out: &mut String) -> bool {
 const MAX_LIMBS: usize = 64;
 
 /// The decimal digits of `words` (little-endian 64-bit limbs, at most [`MAX_LIMBS`] of
-/// them once leading zero limbs are dropped), consumed: divided by `10^19` limb by limb
-/// ([`div_2by1`]) until zero; the remainders are the base-`10^19` digits, printed with
+/// them once leading zero limbs are dropped), consumed: divided by `10^19` twice per pass
+/// limb by limb ([`div_2by1`]) until zero; the remainders are the base-`10^19` digits, printed with
 /// zero padding after the first, laid out in one stack buffer.
 fn write_words(words: &mut [u64], out: &mut String) {
     let mut len = words.len();
@@ -251,23 +251,32 @@ fn write_words(words: &mut [u64], out: &mut String) {
     }
     // base-10^19 digits, least significant first: 4096 bits are at most 1 234 decimal
     // digits, 65 of them
-    let mut chunks = [0u64; MAX_LIMBS * 64 / 63 + 2];
+    let mut chunks = [0u64; MAX_LIMBS * 64 / 63 + 4];
     let mut k = 0;
     while len > 0 {
-        let mut rem: u64 = 0;
+        // two divisions by 10^19 in one pass from the top limb: the second divides the
+        // first's quotient limb by limb as it is produced (two independent remainder
+        // chains, so the multiplications of one overlap the other's)
+        let (mut ra, mut rb) = (0u64, 0u64);
         for w in words[..len].iter_mut().rev() {
-            let (q, r) = div_2by1(rem, *w);
-            *w = q;
-            rem = r;
+            let (qa, a) = div_2by1(ra, *w);
+            let (qb, b) = div_2by1(rb, qa);
+            *w = qb;
+            (ra, rb) = (a, b);
         }
-        chunks[k] = rem;
-        k += 1;
+        chunks[k] = ra;
+        chunks[k + 1] = rb;
+        k += 2;
         while len > 0 && words[len - 1] == 0 {
             len -= 1;
         }
     }
+    // the last pass may leave a zero top digit
+    while k > 1 && chunks[k - 1] == 0 {
+        k -= 1;
+    }
     // all digits in one stack buffer, checked as text once
-    let mut text = [b'0'; (MAX_LIMBS * 64 / 63 + 2) * 19];
+    let mut text = [b'0'; (MAX_LIMBS * 64 / 63 + 4) * 19];
     let mut lead = itoa::Buffer::new();
     let first = lead.format(chunks[k - 1]).as_bytes();
     text[..first.len()].copy_from_slice(first);
