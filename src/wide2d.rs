@@ -47,8 +47,9 @@ use crate::wide::{inverse_u64, WideRatios};
 /// fixed-width route and the printer).
 const MAX_LIMBS: usize = 64;
 
-/// The most edges the route takes (its per-point slacks live on the stack).
-const MAX_EDGES: usize = 1024;
+/// The most edges the route takes (its per-point slacks live on the stack, zeroed per
+/// point; the general route takes at most 128 facets).
+const MAX_EDGES: usize = 256;
 
 /// The distinct corner constants whose `gcd(K, S)` is kept per point.
 const K_SLOTS: usize = 8;
