@@ -156,12 +156,29 @@ pub(crate) fn coords(a: &CoordsArgs) -> ExitCode {
                     report::coords_entry(f, x, c.location, &order.report(c), with_rays)
                 }
             },
-            &|x| match eval.coordinates_ratios(x) {
-                Some(r) => Ok(ExactText::Ratios(r)),
-                None => match eval.coordinates_fixed(x) {
-                    Some(r) => Ok(ExactText::Fixed(r)),
-                    None => eval.coordinates(x, &a.opts).map(ExactText::Full),
-                },
+            &|x| {
+                // both routes give the same numbers in lowest terms, so the order only
+                // decides the cost: after a point that needed more than two limbs, the
+                // fixed-width route goes first (the u128 route would decline), until it
+                // answers a point in two limbs again
+                if FIXED_FIRST.get() {
+                    if let Some(r) = eval.coordinates_fixed(x) {
+                        if r.width() <= 2 {
+                            FIXED_FIRST.set(false);
+                        }
+                        return Ok(ExactText::Fixed(r));
+                    }
+                }
+                match eval.coordinates_ratios(x) {
+                    Some(r) => Ok(ExactText::Ratios(r)),
+                    None => match eval.coordinates_fixed(x) {
+                        Some(r) => {
+                            FIXED_FIRST.set(r.width() > 2);
+                            Ok(ExactText::Fixed(r))
+                        }
+                        None => eval.coordinates(x, &a.opts).map(ExactText::Full),
+                    },
+                }
             },
         )
     } else {
@@ -176,6 +193,12 @@ pub(crate) fn coords(a: &CoordsArgs) -> ExitCode {
             &|x| eval.coordinates(x, &a.opts),
         )
     }
+}
+
+thread_local! {
+    /// Per pool thread: whether `coords`' text route tries the fixed-width route before
+    /// the `u128` one (set after a point that needed more than two limbs).
+    static FIXED_FIRST: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
 /// An exact point of `coords` in text form: coordinates of machine integers (interior,

@@ -249,9 +249,26 @@ fn write_words(words: &mut [u64], out: &mut String) {
         write_u128(out, (u128::from(hi) << 64) | u128::from(lo));
         return;
     }
-    // base-10^19 digits, least significant first: 4096 bits are at most 1 234 decimal
-    // digits, 65 of them
-    let mut chunks = [0u64; MAX_LIMBS * 64 / 63 + 4];
+    // the stack buffers sized by the number (they are zeroed per call: 2.4 KB for the
+    // widest, which was a visible share of printing three-limb numbers)
+    match len {
+        ..=8 => write_words_n::<12, { 12 * 19 }>(&mut words[..len], out),
+        ..=16 => write_words_n::<20, { 20 * 19 }>(&mut words[..len], out),
+        ..=32 => write_words_n::<36, { 36 * 19 }>(&mut words[..len], out),
+        _ => write_words_n::<CHUNKS, { CHUNKS * 19 }>(&mut words[..len], out),
+    }
+}
+
+/// The base-`10^19` digits [`write_words_n`] holds for [`MAX_LIMBS`] limbs (4096 bits are
+/// at most 1 234 decimal digits, 65 such digits; a pass produces two).
+const CHUNKS: usize = MAX_LIMBS * 64 / 63 + 4;
+
+/// [`write_words`] with room for `C` base-`10^19` digits (`T = 19 C` bytes of text):
+/// `C ≥ L · 64 / 63 + 4` for numbers of `L` limbs.
+fn write_words_n<const C: usize, const T: usize>(words: &mut [u64], out: &mut String) {
+    let mut len = words.len();
+    // base-10^19 digits, least significant first
+    let mut chunks = [0u64; C];
     let mut k = 0;
     while len > 0 {
         // two divisions by 10^19 in one pass from the top limb: the second divides the
@@ -276,7 +293,7 @@ fn write_words(words: &mut [u64], out: &mut String) {
         k -= 1;
     }
     // all digits in one stack buffer, checked as text once
-    let mut text = [b'0'; (MAX_LIMBS * 64 / 63 + 4) * 19];
+    let mut text = [b'0'; T];
     let mut lead = itoa::Buffer::new();
     let first = lead.format(chunks[k - 1]).as_bytes();
     text[..first.len()].copy_from_slice(first);
@@ -303,9 +320,15 @@ pub fn write_limbs(out: &mut String, limbs: &[u64]) {
         len -= 1;
     }
     assert!(len <= MAX_LIMBS, "write_limbs: more than {MAX_LIMBS} limbs");
-    let mut words = [0u64; MAX_LIMBS];
-    words[..len].copy_from_slice(&limbs[..len]);
-    write_words(&mut words[..len], out);
+    if len <= 8 {
+        let mut words = [0u64; 8];
+        words[..len].copy_from_slice(&limbs[..len]);
+        write_words(&mut words[..len], out);
+    } else {
+        let mut words = [0u64; MAX_LIMBS];
+        words[..len].copy_from_slice(&limbs[..len]);
+        write_words(&mut words[..len], out);
+    }
 }
 
 /// The distinct denominators [`coords_fixed_entry`] keeps the text of.
