@@ -589,6 +589,80 @@ fn two_hundred_thousand_points_stream_in_bounded_memory() {
     }
 }
 
+/// Peak resident memory (kB, polled from `/proc`) and exit status of `polardual ARGS` with
+/// standard output to `out`.
+fn peak_of(args: &[&str], out: &std::path::Path) -> (u64, std::process::ExitStatus) {
+    let out = std::fs::File::create(out).expect("output file");
+    let mut child = bin()
+        .args(args)
+        .stdout(Stdio::from(out))
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let mut peak = 0;
+    loop {
+        if let Some(kb) = vm_hwm_kb(child.id()) {
+            peak = peak.max(kb);
+        }
+        if let Some(s) = child.try_wait().expect("try_wait") {
+            return (peak, s);
+        }
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+}
+
+#[test]
+fn wide_exact_rows_stream_in_bounded_memory() {
+    // The 100 points (i, i²), 0 ≤ i < 100, are in convex position (on a parabola): a
+    // 100-gon whose exact coordinates at points p/64 take about 65 KB of text per point.
+    // With chunks of 512 rows, the chunks in flight held 30 MB each (126 MB peak with two
+    // threads); chunks sized by their printed bytes keep it near the narrow case's.
+    let mut ext = String::from("V-representation\nbegin\n100 3 integer\n");
+    for i in 0..100u64 {
+        ext.push_str(&format!("1 {i} {}\n", i * i));
+    }
+    ext.push_str("end\n");
+    let f = write_temp("parabola100.ext", &ext);
+    // interior points: 1 ≤ x ≤ 98 and x² < y < 99 x (below the chord from (0, 0) to
+    // (99, 9801)), in 64ths, on a deterministic pseudo-random sequence
+    let mut s: u64 = 7;
+    let mut pts = String::new();
+    let mut k = 0;
+    while k < 2000 {
+        s = s
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        let x = 64 + (s >> 33) % (97 * 64);
+        let (lo, hi) = (x * x / 64 + 1, 99 * x - 1);
+        let y = lo + (s >> 7) % (hi - lo);
+        pts.push_str(&format!("{x}/64 {y}/64\n"));
+        k += 1;
+    }
+    let p = write_temp("parabola100.pts", &pts);
+    let dir = temp_dir();
+    let out_path = dir.join("wide.txt");
+    let (peak, status) = peak_of(&["coords", &f, "--points", &p, "--threads", "2"], &out_path);
+    assert!(status.success());
+    let text = std::fs::read_to_string(&out_path).expect("read output");
+    let lines: Vec<&str> = text.lines().skip(1).collect();
+    assert_eq!(lines.len(), 2000);
+    assert!(lines.iter().all(|l| l.starts_with("interior ")));
+    // the same rows as one point at a time (`coords --at`, no pipeline), sampled
+    for i in [0, 15, 16, 17, 1999] {
+        let at = pts.lines().nth(i).expect("row").replace(' ', ",");
+        let one = run(&["coords", &f, "--at", &at]);
+        assert_eq!(
+            String::from_utf8_lossy(&one.stdout).lines().nth(1),
+            Some(lines[i]),
+            "row {i}"
+        );
+    }
+    assert!(text.len() > 100_000_000, "{} bytes", text.len());
+    if cfg!(target_os = "linux") && peak > 0 {
+        assert!(peak < 48 * 1024, "peak resident memory {peak} kB");
+    }
+}
+
 #[test]
 fn dual_of_the_square() {
     // by hand: the polar dual of [−1,1]² is the diamond conv{±e_k} (area 2); each vertex's

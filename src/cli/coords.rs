@@ -288,11 +288,16 @@ pub(crate) fn coords_run<R>(
     // by the writer) and reused by later chunks: no buffer grows again or is freed on
     // another thread than the one that made it while the batch runs
     let spare = Spare::new(pool.current_num_threads());
+    // rows per chunk: few at first, then as many as make about `CHUNK_OUT_BYTES` of output
+    // at the rows' printed size so far (a chunk of 512 points of a 100-gon prints 26 MB:
+    // with the chunks in flight, memory would grow with the output's width)
+    let rows_target = std::sync::atomic::AtomicUsize::new(FIRST_CHUNK_ROWS);
     let read = |chunk: &mut Cut| {
+        let rows = rows_target.load(std::sync::atomic::Ordering::Relaxed);
         if let Some((text, rows)) = spare.take(|l| &l.cuts, spare.me()) {
             (chunk.text, chunk.rows) = (text, rows);
         }
-        while chunk.rows.len() < CHUNK && chunk.text.len() < CHUNK_BYTES && index < hi {
+        while chunk.rows.len() < rows && chunk.text.len() < CHUNK_BYTES && index < hi {
             match reader.next_raw(&mut chunk.text) {
                 None => return false,
                 Some(Err(e)) => {
@@ -358,6 +363,13 @@ pub(crate) fn coords_run<R>(
         if let Some(e) = error {
             out.stop = Some((e.line, e.to_string()));
         }
+        if out.rows > 0 {
+            let per_row = (out.text.len() / out.rows as usize).max(1);
+            rows_target.store(
+                (CHUNK_OUT_BYTES / per_row).clamp(1, CHUNK),
+                std::sync::atomic::Ordering::Relaxed,
+            );
+        }
         text.clear();
         spare.give(|l| &l.cuts, me, (text, rows));
         out
@@ -394,6 +406,15 @@ pub(crate) fn coords_run<R>(
     }
     sink.finish(ExitCode::SUCCESS)
 }
+
+/// Rows of `coords --points`' first chunks, before a chunk's printed size is known.
+const FIRST_CHUNK_ROWS: usize = 16;
+
+/// The printed bytes a chunk of `coords --points` aims at: its rows are at most [`CHUNK`]
+/// and at least one, as many as print about this much at the size of the last chunk's
+/// rows, so the output held in flight stays `O(CHUNK_OUT_BYTES · chunks in flight)`
+/// however wide the numbers are.
+const CHUNK_OUT_BYTES: usize = 1 << 20;
 
 /// A chunk of PTS as the reading stage cuts it: the rows' text, the rows (0-based index
 /// in PTS, the row cut), and the read error that ends the input after them.
