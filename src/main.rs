@@ -255,6 +255,8 @@ mod tests {
         for a in [
             &["hull"][..],
             &["hull", "-"],
+            &["hull", ""],
+            &["hull", "", "--out", "ine"],
             &["hull", "a.ext", "b.ext"],
             &["hull", "a.ext", "--out"],
             &["hull", "a.ext", "--out", "INE"],

@@ -664,6 +664,57 @@ fn wide_exact_rows_stream_in_bounded_memory() {
 }
 
 #[test]
+fn narrow_and_wide_points_in_one_batch_are_the_single_point_lines() {
+    // `coords` tries the fixed-width route first after a point that needed more than two
+    // limbs, until one fits two again: the order of the routes must not show in the text.
+    // The 12-gon (i, i²), 0 ≤ i < 12 (in convex position: on a parabola); points p/64
+    // (the u128 route) alternate with runs of points of denominator 10^12 + 39 (slacks
+    // beyond 2^16: the fixed-width route, several limbs), on a deterministic sequence.
+    let mut ext = String::from("V-representation\nbegin\n12 3 integer\n");
+    for i in 0..12u64 {
+        ext.push_str(&format!("1 {i} {}\n", i * i));
+    }
+    ext.push_str("end\n");
+    let f = write_temp("parabola12.ext", &ext);
+    let mut s: u64 = 99;
+    let mut rows = Vec::new();
+    for k in 0..48 {
+        s = s
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        // x in (1, 10), y between the parabola and the chord y = 11 x, strictly
+        let q: u64 = if k % 5 < 2 { 64 } else { 1_000_000_000_039 };
+        let x = q + (s >> 20) % (9 * q);
+        let lo = (u128::from(x) * u128::from(x) / u128::from(q)) as u64 + 1;
+        let hi = 11 * x - 1;
+        let y = lo + (s >> 3) % (hi - lo);
+        rows.push(format!("{x}/{q} {y}/{q}"));
+    }
+    let p = write_temp("parabola12.pts", &(rows.join("\n") + "\n"));
+    for threads in ["1", "2"] {
+        let o = run(&["coords", &f, "--points", &p, "--threads", threads]);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let text = String::from_utf8(o.stdout).expect("UTF-8");
+        let lines: Vec<&str> = text.lines().skip(1).collect();
+        assert_eq!(lines.len(), rows.len());
+        for (i, row) in rows.iter().enumerate() {
+            let one = run(&["coords", &f, "--at", &row.replace(' ', ",")]);
+            assert_eq!(
+                String::from_utf8_lossy(&one.stdout).lines().nth(1),
+                Some(lines[i]),
+                "row {i} ({row}), {threads} threads"
+            );
+            assert!(lines[i].starts_with("interior "), "row {i}: {}", lines[i]);
+        }
+    }
+}
+
+#[test]
 fn dual_of_the_square() {
     // by hand: the polar dual of [−1,1]² is the diamond conv{±e_k} (area 2); each vertex's
     // pyramid is a right triangle of area 1/2, so w = 2·(1/2) = 1 and A_i = v_i

@@ -59,7 +59,8 @@ impl Cli {
             match v {
                 Some(v) if out.is_none() => out = Some(v),
                 Some(_) => return None,
-                None if a.starts_with('-') || file.is_some() => return None,
+                // (clap refuses an empty FILE with its own message)
+                None if a.is_empty() || a.starts_with('-') || file.is_some() => return None,
                 None => file = Some(PathBuf::from(a)),
             }
             i += 1;
