@@ -555,26 +555,8 @@ fn two_hundred_thousand_points_stream_in_bounded_memory() {
     std::fs::write(&pts, &text).expect("write points");
     drop(text);
     let out_path = dir.join("out.json");
-    let out = std::fs::File::create(&out_path).expect("output file");
-    let mut child = bin()
-        .args(["coords", &f, "--points"])
-        .arg(&pts)
-        .arg("--json")
-        .stdout(Stdio::from(out))
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn");
-    // poll the child's peak memory while it runs
-    let mut peak = 0;
-    let status = loop {
-        if let Some(kb) = vm_hwm_kb(child.id()) {
-            peak = peak.max(kb);
-        }
-        match child.try_wait().expect("try_wait") {
-            Some(s) => break s,
-            None => std::thread::sleep(std::time::Duration::from_millis(5)),
-        }
-    };
+    let pts = pts.to_str().expect("UTF-8 path");
+    let (peak, status) = peak_of(&["coords", &f, "--points", pts, "--json"], &out_path);
     assert!(status.success());
     let doc: Value =
         serde_json::from_slice(&std::fs::read(&out_path).expect("read output")).expect("JSON");
@@ -587,6 +569,16 @@ fn two_hundred_thousand_points_stream_in_bounded_memory() {
     if cfg!(target_os = "linux") && peak > 0 {
         assert!(peak < 32 * 1024, "peak resident memory {peak} kB");
     }
+}
+
+/// The cdd V-representation of the `n` integer points `(i, i²)`, `0 ≤ i < n` (in convex
+/// position: on a parabola, so an `n`-gon).
+fn parabola_ext(n: u64) -> String {
+    let mut ext = format!("V-representation\nbegin\n{n} 3 integer\n");
+    for i in 0..n {
+        ext.push_str(&format!("1 {i} {}\n", i * i));
+    }
+    ext + "end\n"
 }
 
 /// Peak resident memory (kB, polled from `/proc`) and exit status of `polardual ARGS` with
@@ -617,12 +609,7 @@ fn wide_exact_rows_stream_in_bounded_memory() {
     // 100-gon whose exact coordinates at points p/64 take about 65 KB of text per point.
     // With chunks of 512 rows, the chunks in flight held 30 MB each (126 MB peak with two
     // threads); chunks sized by their printed bytes keep it near the narrow case's.
-    let mut ext = String::from("V-representation\nbegin\n100 3 integer\n");
-    for i in 0..100u64 {
-        ext.push_str(&format!("1 {i} {}\n", i * i));
-    }
-    ext.push_str("end\n");
-    let f = write_temp("parabola100.ext", &ext);
+    let f = write_temp("parabola100.ext", &parabola_ext(100));
     // interior points: 1 ≤ x ≤ 98 and x² < y < 99 x (below the chord from (0, 0) to
     // (99, 9801)), in 64ths, on a deterministic pseudo-random sequence
     let mut s: u64 = 7;
@@ -670,12 +657,7 @@ fn narrow_and_wide_points_in_one_batch_are_the_single_point_lines() {
     // The 12-gon (i, i²), 0 ≤ i < 12 (in convex position: on a parabola); points p/64
     // (the u128 route) alternate with runs of points of denominator 10^12 + 39 (slacks
     // beyond 2^16: the fixed-width route, several limbs), on a deterministic sequence.
-    let mut ext = String::from("V-representation\nbegin\n12 3 integer\n");
-    for i in 0..12u64 {
-        ext.push_str(&format!("1 {i} {}\n", i * i));
-    }
-    ext.push_str("end\n");
-    let f = write_temp("parabola12.ext", &ext);
+    let f = write_temp("parabola12.ext", &parabola_ext(12));
     let mut s: u64 = 99;
     let mut rows = Vec::new();
     for k in 0..48 {
