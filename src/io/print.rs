@@ -252,9 +252,9 @@ fn write_words(words: &mut [u64], out: &mut String) {
     // the stack buffers sized by the number (they are zeroed per call: 2.4 KB for the
     // widest, which was a visible share of printing three-limb numbers)
     match len {
-        ..=8 => write_words_n::<12, { 12 * 19 }>(&mut words[..len], out),
-        ..=16 => write_words_n::<20, { 20 * 19 }>(&mut words[..len], out),
-        ..=32 => write_words_n::<36, { 36 * 19 }>(&mut words[..len], out),
+        3..=8 => write_words_n::<12, { 12 * 19 }>(&mut words[..len], out),
+        9..=16 => write_words_n::<20, { 20 * 19 }>(&mut words[..len], out),
+        17..=32 => write_words_n::<36, { 36 * 19 }>(&mut words[..len], out),
         _ => write_words_n::<CHUNKS, { CHUNKS * 19 }>(&mut words[..len], out),
     }
 }
