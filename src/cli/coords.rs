@@ -293,11 +293,11 @@ pub(crate) fn coords_run<R>(
     // with the chunks in flight, memory would grow with the output's width)
     let rows_target = std::sync::atomic::AtomicUsize::new(FIRST_CHUNK_ROWS);
     let read = |chunk: &mut Cut| {
-        let rows = rows_target.load(std::sync::atomic::Ordering::Relaxed);
+        let want = rows_target.load(std::sync::atomic::Ordering::Relaxed);
         if let Some((text, rows)) = spare.take(|l| &l.cuts, spare.me()) {
             (chunk.text, chunk.rows) = (text, rows);
         }
-        while chunk.rows.len() < rows && chunk.text.len() < CHUNK_BYTES && index < hi {
+        while chunk.rows.len() < want && chunk.text.len() < CHUNK_BYTES && index < hi {
             match reader.next_raw(&mut chunk.text) {
                 None => return false,
                 Some(Err(e)) => {
