@@ -19,6 +19,8 @@
 //! Case counts: the default of each property is in its `proptest_config`; the environment
 //! variable `PROPTEST_CASES` overrides all of them.
 
+mod common;
+use common::lattice_polygon;
 use polardual::check::sample_points;
 use polardual::corpus::{corpus, CaseInput};
 #[cfg(not(feature = "proptest"))]
@@ -664,44 +666,6 @@ fn fixed_agree(
         );
     }
     true
-}
-
-/// A strictly convex lattice polygon of `n` (even) vertices: the `n / 2` shortest
-/// primitive integer directions of the upper half-plane with their negatives, sorted by
-/// angle and summed (distinct directions: every partial sum is a vertex).
-fn lattice_polygon(n: usize) -> Polytope<Rational> {
-    let mut dirs: Vec<(i64, i64)> = Vec::new();
-    for a in -20i64..=20 {
-        for b in 0i64..=20 {
-            let g = (1..=a.abs().max(b))
-                .filter(|d| a % d == 0 && b % d == 0)
-                .max();
-            if g == Some(1) && (b > 0 || a > 0) {
-                dirs.push((a, b));
-            }
-        }
-    }
-    dirs.sort_by_key(|&(a, b)| (a * a + b * b, a, b));
-    dirs.truncate(n / 2);
-    let neg: Vec<(i64, i64)> = dirs.iter().map(|&(a, b)| (-a, -b)).collect();
-    dirs.extend(neg);
-    dirs.sort_by(|p, q| {
-        (p.1 as f64)
-            .atan2(p.0 as f64)
-            .total_cmp(&(q.1 as f64).atan2(q.0 as f64))
-    });
-    let (mut x, mut y) = (0i64, 0i64);
-    let vs: Vec<Vec<Rational>> = dirs
-        .iter()
-        .map(|&(a, b)| {
-            x += a;
-            y += b;
-            vec![r(x, 1), r(y, 1)]
-        })
-        .collect();
-    let p = Polytope::from_vertices(&vs).unwrap();
-    assert_eq!(p.vertices().len(), n);
-    p
 }
 
 /// The fixed-width route on the lattice 20-gon and 100-gon (their values exceed `2^128`:

@@ -9,6 +9,8 @@
 //! odd primes), next to edges and vertices, and sweeping the widths. It declines on the
 //! boundary, outside and beyond 4096 bits.
 
+mod common;
+use common::lattice_polygon;
 use polardual::wachspress::{Location, Options, Wachspress};
 use polardual::wide::{limbs_to_int, WideRatios};
 use polardual::{ExactScalar, Int, Polytope, Rational, Scalar};
@@ -21,47 +23,6 @@ fn r(a: i64, b: i64) -> Rational {
 fn polygon(vs: &[(i64, i64)]) -> Polytope<Rational> {
     let rows: Vec<Vec<Rational>> = vs.iter().map(|&(a, b)| vec![r(a, 1), r(b, 1)]).collect();
     Polytope::from_vertices(&rows).unwrap()
-}
-
-/// The strictly convex lattice `n`-gon of `benches/compare/gen.py polygon` (`n` even): the
-/// `n / 2` shortest primitive directions and their negatives, sorted by angle, summed.
-fn lattice_polygon(n: usize) -> Polytope<Rational> {
-    let gcd = |mut a: i64, mut b: i64| {
-        (a, b) = (a.abs(), b.abs());
-        while b != 0 {
-            (a, b) = (b, a % b);
-        }
-        a
-    };
-    let mut dirs: Vec<(i64, i64)> = Vec::new();
-    for a in -20i64..=20 {
-        for b in 0i64..=20 {
-            if gcd(a, b) == 1 && (b > 0 || a > 0) {
-                dirs.push((a, b));
-            }
-        }
-    }
-    dirs.sort_by_key(|&(a, b)| (a * a + b * b, a, b));
-    dirs.truncate(n / 2);
-    let neg: Vec<(i64, i64)> = dirs.iter().map(|&(a, b)| (-a, -b)).collect();
-    dirs.extend(neg);
-    dirs.sort_by(|p, q| {
-        (p.1 as f64)
-            .atan2(p.0 as f64)
-            .total_cmp(&(q.1 as f64).atan2(q.0 as f64))
-    });
-    let (mut x, mut y) = (0i64, 0i64);
-    let vs: Vec<(i64, i64)> = dirs
-        .iter()
-        .map(|&(a, b)| {
-            x += a;
-            y += b;
-            (x, y)
-        })
-        .collect();
-    let p = polygon(&vs);
-    assert_eq!(p.vertices().len(), n);
-    p
 }
 
 /// `true` when the polygon route answers at `x`; then every coordinate's numerator and

@@ -1,7 +1,7 @@
 //! Helpers shared by the end-to-end tests of the `polardual` binary.
 #![allow(dead_code)]
 
-use polardual::{Rational, Scalar};
+use polardual::{Polytope, Rational, Scalar};
 use proptest::test_runner::{Config as ProptestConfig, FileFailurePersistence};
 use serde_json::Value;
 use std::path::PathBuf;
@@ -159,4 +159,47 @@ impl Lcg {
     pub fn below(&mut self, n: u64) -> i64 {
         (self.next() % n) as i64
     }
+}
+
+/// The strictly convex lattice `n`-gon of `benches/compare/gen.py polygon` (`n` even): the
+/// `n / 2` shortest primitive integer directions of the upper half-plane and their
+/// negatives, sorted by angle, summed (distinct directions: every partial sum is a
+/// vertex). Its Wachspress values exceed `2^128` from 20 vertices on.
+pub fn lattice_polygon(n: usize) -> Polytope<Rational> {
+    let gcd = |mut a: i64, mut b: i64| {
+        (a, b) = (a.abs(), b.abs());
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    let mut dirs: Vec<(i64, i64)> = Vec::new();
+    for a in -20i64..=20 {
+        for b in 0i64..=20 {
+            if gcd(a, b) == 1 && (b > 0 || a > 0) {
+                dirs.push((a, b));
+            }
+        }
+    }
+    dirs.sort_by_key(|&(a, b)| (a * a + b * b, a, b));
+    dirs.truncate(n / 2);
+    let neg: Vec<(i64, i64)> = dirs.iter().map(|&(a, b)| (-a, -b)).collect();
+    dirs.extend(neg);
+    dirs.sort_by(|p, q| {
+        (p.1 as f64)
+            .atan2(p.0 as f64)
+            .total_cmp(&(q.1 as f64).atan2(q.0 as f64))
+    });
+    let (mut x, mut y) = (0i64, 0i64);
+    let vs: Vec<Vec<Rational>> = dirs
+        .iter()
+        .map(|&(a, b)| {
+            x += a;
+            y += b;
+            vec![q(x), q(y)]
+        })
+        .collect();
+    let p = Polytope::from_vertices(&vs).unwrap();
+    assert_eq!(p.vertices().len(), n);
+    p
 }
