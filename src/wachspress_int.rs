@@ -1611,15 +1611,20 @@ impl Divisor {
     };
 
     /// `Π p^min(v_p(Δ) − at(j), v_p(S))` over the shared primes `(p, p⁻¹, v_p(S), v_p(Δ))`
-    /// (`j` their index); `None` beyond [`DIVISOR_CHUNKS`] chunks (then
-    /// [`Divisor::divide_each`]).
-    fn new(shared: &[(u64, u64, u32, u32)], at: impl Fn(usize) -> u32) -> Option<Divisor> {
-        let mut d = Divisor::ONE;
+    /// (`j` their index): its power of 2 returned, its odd part handed to `each` in `u64`
+    /// chunks with their inverses mod `2^64`, in order; `None` when `each` refuses one.
+    #[inline(always)]
+    fn for_each_chunk(
+        shared: &[(u64, u64, u32, u32)],
+        at: impl Fn(usize) -> u32,
+        mut each: impl FnMut(u64, u64) -> Option<()>,
+    ) -> Option<u32> {
+        let mut twos = 0;
         let (mut chunk, mut chunk_inv) = (1u64, 1u64);
         for (j, &(p, pinv, vs, vd)) in shared.iter().enumerate() {
             let k = (vd - at(j)).min(vs);
             if p == 2 {
-                d.twos = k;
+                twos = k;
                 continue;
             }
             for _ in 0..k {
@@ -1629,52 +1634,47 @@ impl Divisor {
                         chunk_inv = chunk_inv.wrapping_mul(pinv);
                     }
                     None => {
-                        *d.chunks.get_mut(d.len)? = (chunk, chunk_inv);
-                        d.len += 1;
+                        each(chunk, chunk_inv)?;
                         (chunk, chunk_inv) = (p, pinv);
                     }
                 }
             }
         }
         if chunk != 1 {
-            *d.chunks.get_mut(d.len)? = (chunk, chunk_inv);
-            d.len += 1;
+            each(chunk, chunk_inv)?;
         }
+        Some(twos)
+    }
+
+    /// The divisor of [`Divisor::for_each_chunk`]; `None` beyond [`DIVISOR_CHUNKS`]
+    /// chunks (then [`Divisor::divide_each`]).
+    fn new(shared: &[(u64, u64, u32, u32)], at: impl Fn(usize) -> u32) -> Option<Divisor> {
+        let mut d = Divisor::ONE;
+        d.twos = Self::for_each_chunk(shared, at, |c, ci| {
+            *d.chunks.get_mut(d.len)? = (c, ci);
+            d.len += 1;
+            Some(())
+        })?;
         Some(d)
     }
 
     /// `x / Π p^k` as [`Divisor::new`] would make it, dividing by each chunk as it is
-    /// made (any number of them).
+    /// made (any number of them; exact divisions by odd chunks keep the power of 2, which
+    /// is shifted out last).
     fn divide_each<const N: usize>(
         x: &mut Wide<N>,
         shared: &[(u64, u64, u32, u32)],
         at: impl Fn(usize) -> u32,
     ) -> Option<()> {
-        let (mut chunk, mut chunk_inv) = (1u64, 1u64);
-        for (j, &(p, pinv, vs, vd)) in shared.iter().enumerate() {
-            let k = (vd - at(j)).min(vs);
-            if p == 2 {
-                if k >= 64 * N as u32 || x.trailing_zeros() < k {
-                    return None;
-                }
-                x.shr_assign(k);
-                continue;
+        let twos = Self::for_each_chunk(shared, at, |c, ci| {
+            *x = x.div_exact_odd(c, ci)?;
+            Some(())
+        })?;
+        if twos > 0 {
+            if twos >= 64 * N as u32 || x.trailing_zeros() < twos {
+                return None;
             }
-            for _ in 0..k {
-                match chunk.checked_mul(p) {
-                    Some(c) => {
-                        chunk = c;
-                        chunk_inv = chunk_inv.wrapping_mul(pinv);
-                    }
-                    None => {
-                        *x = x.div_exact_odd(chunk, chunk_inv)?;
-                        (chunk, chunk_inv) = (p, pinv);
-                    }
-                }
-            }
-        }
-        if chunk != 1 {
-            *x = x.div_exact_odd(chunk, chunk_inv)?;
+            x.shr_assign(twos);
         }
         Some(())
     }

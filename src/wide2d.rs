@@ -254,22 +254,18 @@ fn limb_bits(x: &[u64]) -> u32 {
     }
 }
 
-/// `sum += k · (src / d)` for `d > 0` dividing `src` ([`div_shr_mul`]'s pass, the product
-/// added instead of stored); `false` when `d` does not divide `src` or on a carry out.
-fn div_mul_add(src: &[u64], d: u64, k: u64, sum: &mut [u64]) -> bool {
+/// The limbs of `src / d` for `d > 0` (`d = 2^t o`, `o` odd), low limb first, each handed
+/// to `emit(j, q_j)` as soon as it is known: one pass — the quotient by `o` by Hensel's
+/// method (`o⁻¹ mod 2^64`, two multiplications per limb, no division), shifted right by
+/// `t` one limb behind. `false` when `d` does not divide `src`.
+#[inline(always)]
+fn div_shr_each(src: &[u64], d: u64, mut emit: impl FnMut(usize, u64)) -> bool {
     let t = d.trailing_zeros();
     let o = d >> t;
     let oinv = inverse_u64(o);
-    let (mut c, mut prev, mut carry, mut add) = (0u64, 0u64, 0u64, false);
+    let (mut c, mut prev) = (0u64, 0u64);
+    // the low t bits of the quotient must be 0 (2^t divides it)
     let mut low = 0u64;
-    let mut put = |j: usize, y: u64, carry: &mut u64, add: &mut bool| {
-        let p = u128::from(y) * u128::from(k) + u128::from(*carry);
-        *carry = (p >> 64) as u64;
-        let (s1, c1) = sum[j].overflowing_add(p as u64);
-        let (s2, c2) = s1.overflowing_add(u64::from(*add));
-        sum[j] = s2;
-        *add = c1 | c2;
-    };
     for (j, &a) in src.iter().enumerate() {
         let (x, borrow) = a.overflowing_sub(c);
         let qj = x.wrapping_mul(oinv);
@@ -277,17 +273,30 @@ fn div_mul_add(src: &[u64], d: u64, k: u64, sum: &mut [u64]) -> bool {
         if j == 0 {
             low = qj;
         } else {
-            put(
-                j - 1,
-                (prev >> t) | ((qj << 1) << (63 - t)),
-                &mut carry,
-                &mut add,
-            );
+            // (prev >> t) | (qj << (64 − t)), also for t = 0
+            emit(j - 1, (prev >> t) | ((qj << 1) << (63 - t)));
         }
         prev = qj;
     }
-    put(src.len() - 1, prev >> t, &mut carry, &mut add);
-    c == 0 && carry == 0 && !add && low & ((1u64 << t) - 1) == 0
+    if !src.is_empty() {
+        emit(src.len() - 1, prev >> t);
+    }
+    c == 0 && low & ((1u64 << t) - 1) == 0
+}
+
+/// `sum += k · (src / d)` for `d > 0` dividing `src` ([`div_shr_each`], the product
+/// added); `false` when `d` does not divide `src` or on a carry out.
+fn div_mul_add(src: &[u64], d: u64, k: u64, sum: &mut [u64]) -> bool {
+    let (mut carry, mut add) = (0u64, false);
+    let exact = div_shr_each(src, d, |j, y| {
+        let p = u128::from(y) * u128::from(k) + u128::from(carry);
+        carry = (p >> 64) as u64;
+        let (s1, c1) = sum[j].overflowing_add(p as u64);
+        let (s2, c2) = s1.overflowing_add(u64::from(add));
+        sum[j] = s2;
+        add = c1 | c2;
+    });
+    exact && carry == 0 && !add
 }
 
 /// `x *= m` for the number of `x[..len]` (the rest zero); the new significant length, or
@@ -306,37 +315,17 @@ fn mul_small(x: &mut [u64], len: usize, m: u64) -> Option<usize> {
     Some(len + 1)
 }
 
-/// `dst = k · (src / d)` for `d > 0` dividing `src` (`d = 2^t o`, `o` odd): one pass from
-/// the low limb — the quotient by `o` by Hensel's method (`o⁻¹ mod 2^64`, two
-/// multiplications per limb, no division), shifted right by `t` one limb behind, times `k`.
-/// `false` when `d` does not divide `src` or the product does not fit `dst` (same length).
+/// `dst = k · (src / d)` for `d > 0` dividing `src` ([`div_shr_each`], the product
+/// stored). `false` when `d` does not divide `src` or the product does not fit `dst` (same
+/// length).
 fn div_shr_mul(src: &[u64], d: u64, k: u64, dst: &mut [u64]) -> bool {
-    let t = d.trailing_zeros();
-    let o = d >> t;
-    let oinv = inverse_u64(o);
-    let (mut c, mut prev, mut carry) = (0u64, 0u64, 0u64);
-    // the low t bits of the quotient must be 0 (2^t divides it)
-    let mut low = 0u64;
-    for (j, &a) in src.iter().enumerate() {
-        let (x, borrow) = a.overflowing_sub(c);
-        let qj = x.wrapping_mul(oinv);
-        c = ((u128::from(qj) * u128::from(o)) >> 64) as u64 + u64::from(borrow);
-        if j == 0 {
-            low = qj;
-        } else {
-            // (prev >> t) | (qj << (64 − t)), also for t = 0
-            let y = (prev >> t) | ((qj << 1) << (63 - t));
-            let p = u128::from(y) * u128::from(k) + u128::from(carry);
-            dst[j - 1] = p as u64;
-            carry = (p >> 64) as u64;
-        }
-        prev = qj;
-    }
-    let p = u128::from(prev >> t) * u128::from(k) + u128::from(carry);
-    if let Some(last) = dst.last_mut() {
-        *last = p as u64;
-    }
-    c == 0 && (p >> 64) == 0 && low & ((1u64 << t) - 1) == 0
+    let mut carry = 0u64;
+    let exact = div_shr_each(src, d, |j, y| {
+        let p = u128::from(y) * u128::from(k) + u128::from(carry);
+        dst[j] = p as u64;
+        carry = (p >> 64) as u64;
+    });
+    exact && carry == 0
 }
 
 /// `x /= o` in place for the odd `o` (`oinv = o⁻¹ mod 2^64`) dividing `x`; `false` when it
