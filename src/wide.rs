@@ -231,6 +231,15 @@ impl WideRatios {
         }
     }
 
+    /// The numerator limbs of coordinates `i` and `i + 1`, all `limbs` of each.
+    pub(crate) fn numers_mut2(&mut self, i: usize) -> [&mut [u64]; 2] {
+        let l = self.limbs;
+        let at = 2 * l * i;
+        let (a, rest) = self.data[at..at + 4 * l].split_at_mut(l);
+        let (_, rest) = rest.split_at_mut(l);
+        [a, &mut rest[..l]]
+    }
+
     /// The numerator and the denominator limbs of coordinate `i`, all `limbs` of each.
     pub(crate) fn parts_mut(&mut self, i: usize) -> (&mut [u64], &mut [u64]) {
         let at = 2 * self.limbs * i;

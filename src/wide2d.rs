@@ -97,10 +97,18 @@ pub(super) fn coordinates<Q: ExactScalar>(p: &Polygon, x: &[Q]) -> Option<WideRa
     let mut delta = [0u64; MAX_LIMBS];
     product(&mut delta[..w], ell)?;
     let mut sum = [0u64; MAX_LIMBS];
-    for v in &p.vertices {
-        // K_i and L_a L_b in u64: checked above
-        let d = ell[v.edges[0]] * ell[v.edges[1]];
-        if !div_mul_add(&delta[..w], d, v.coef as u64, &mut sum[..w]) {
+    // K_i and L_a L_b in u64: checked above; two vertices per pass over Δ
+    let corner = |v: &super::PolygonVertex| (ell[v.edges[0]] * ell[v.edges[1]], v.coef as u64);
+    let mut pairs = p.vertices.chunks_exact(2);
+    for pair in &mut pairs {
+        let ((da, ka), (db, kb)) = (corner(&pair[0]), corner(&pair[1]));
+        if !div_mul_add(&delta[..w], [da, db], [ka, kb], &mut sum[..w]) {
+            return None;
+        }
+    }
+    if let [v] = pairs.remainder() {
+        let (d, k) = corner(v);
+        if !div_mul_add(&delta[..w], [d], [k], &mut sum[..w]) {
             return None;
         }
     }
@@ -170,7 +178,8 @@ pub(super) fn coordinates<Q: ExactScalar>(p: &Polygon, x: &[Q]) -> Option<WideRa
     // gcd(odd part of K, S') per distinct K
     let mut ks = [(0u64, 0u64); K_SLOTS];
     let mut next_k = 0;
-    for (i, v) in p.vertices.iter().enumerate() {
+    // d' and r = d / d' of a vertex
+    let split = |v: &super::PolygonVertex| {
         let [ea, eb] = v.edges;
         let d = ell[ea] * ell[eb];
         let dd = if shared[ea] || shared[eb] {
@@ -185,44 +194,68 @@ pub(super) fn coordinates<Q: ExactScalar>(p: &Polygon, x: &[Q]) -> Option<WideRa
         } else {
             d
         };
-        let r = d / dd;
-        let k = v.coef as u64;
+        (dd, d / dd)
+    };
+    // the denominator S' r of coordinate i (its numerator made), then h = gcd(K_i, S' r)
+    // divided out (the rest of the numerator is prime to S' r)
+    let mut finish = |out: &mut WideRatios, i: usize, r: u64, k: u64| -> Option<()> {
         let (numer, denom) = out.parts_mut(i);
-        if !div_shr_mul(dp, dd, k, numer) {
-            return None;
-        }
         denom.copy_from_slice(s);
-        if r != 1 && mul_small(denom, wo, r).is_none() {
-            return None;
+        if r != 1 {
+            mul_small(denom, wo, r)?;
         }
-        // h = gcd(K_i, S' r) (the rest of the numerator is prime to S' r)
-        if k != 1 {
-            let t = k.trailing_zeros().min(trailing_zeros(denom));
-            if t > 0 {
-                shr_in_place(numer, t);
-                shr_in_place(denom, t);
+        if k == 1 {
+            return Some(());
+        }
+        let t = k.trailing_zeros().min(trailing_zeros(denom));
+        if t > 0 {
+            shr_in_place(numer, t);
+            shr_in_place(denom, t);
+        }
+        let o = k >> k.trailing_zeros();
+        if o == 1 {
+            return Some(());
+        }
+        let with_s = match ks.iter().find(|e| e.0 == o) {
+            Some(e) => e.1,
+            None => {
+                let g = gcd_u64(o, residue(s, o, inverse_u64(o)));
+                ks[next_k] = (o, g);
+                next_k = (next_k + 1) % K_SLOTS;
+                g
             }
-            let o = k >> k.trailing_zeros();
-            if o != 1 {
-                let with_s = match ks.iter().find(|e| e.0 == o) {
-                    Some(e) => e.1,
-                    None => {
-                        let g = gcd_u64(o, residue(s, o, inverse_u64(o)));
-                        ks[next_k] = (o, g);
-                        next_k = (next_k + 1) % K_SLOTS;
-                        g
-                    }
-                };
-                if with_s != 1 || gcd_u64(o, r) != 1 {
-                    let h = gcd_u64(o, residue(denom, o, inverse_u64(o)));
-                    if h != 1 {
-                        let hi = inverse_u64(h);
-                        if !div_in_place(numer, h, hi) || !div_in_place(denom, h, hi) {
-                            return None;
-                        }
-                    }
+        };
+        if with_s != 1 || gcd_u64(o, r) != 1 {
+            let h = gcd_u64(o, residue(denom, o, inverse_u64(o)));
+            if h != 1 {
+                let hi = inverse_u64(h);
+                if !div_in_place(numer, h, hi) || !div_in_place(denom, h, hi) {
+                    return None;
                 }
             }
+        }
+        Some(())
+    };
+    // the numerators K_i Δ' / d', two vertices per pass over Δ'
+    let mut i = 0;
+    while i < nv {
+        let (va, ka) = (&p.vertices[i], p.vertices[i].coef as u64);
+        let (dda, ra) = split(va);
+        if let Some(vb) = p.vertices.get(i + 1) {
+            let (ddb, rb) = split(vb);
+            let kb = vb.coef as u64;
+            if !div_shr_mul(dp, [dda, ddb], [ka, kb], out.numers_mut2(i)) {
+                return None;
+            }
+            finish(&mut out, i, ra, ka)?;
+            finish(&mut out, i + 1, rb, kb)?;
+            i += 2;
+        } else {
+            if !div_shr_mul(dp, [dda], [ka], [out.parts_mut(i).0]) {
+                return None;
+            }
+            finish(&mut out, i, ra, ka)?;
+            i += 1;
         }
     }
     Some(out)
@@ -254,49 +287,71 @@ fn limb_bits(x: &[u64]) -> u32 {
     }
 }
 
-/// The limbs of `src / d` for `d > 0` (`d = 2^t o`, `o` odd), low limb first, each handed
-/// to `emit(j, q_j)` as soon as it is known: one pass — the quotient by `o` by Hensel's
-/// method (`o⁻¹ mod 2^64`, two multiplications per limb, no division), shifted right by
-/// `t` one limb behind. `false` when `d` does not divide `src`.
+/// The limbs of `src / d[s]` for `K` divisors `d[s] > 0` (`d = 2^t o`, `o` odd), low limb
+/// first, each limb's `K` quotient limbs handed to `emit(j, q_j)` as soon as they are
+/// known: one pass — the quotients by the `o` by Hensel's method (`o⁻¹ mod 2^64`, two
+/// multiplications per limb, no division), shifted right by `t` one limb behind. The `K`
+/// borrow chains are independent, so with `K = 2` each one's multiplications overlap the
+/// other's (a chain alone is latency-bound). `false` when some `d[s]` does not divide
+/// `src`.
 #[inline(always)]
-fn div_shr_each(src: &[u64], d: u64, mut emit: impl FnMut(usize, u64)) -> bool {
-    let t = d.trailing_zeros();
-    let o = d >> t;
-    let oinv = inverse_u64(o);
-    let (mut c, mut prev) = (0u64, 0u64);
-    // the low t bits of the quotient must be 0 (2^t divides it)
-    let mut low = 0u64;
+fn div_shr_each<const K: usize>(
+    src: &[u64],
+    d: [u64; K],
+    mut emit: impl FnMut(usize, [u64; K]),
+) -> bool {
+    let t = d.map(u64::trailing_zeros);
+    let mut o = d;
+    let mut oinv = d;
+    for s in 0..K {
+        o[s] = d[s] >> t[s];
+        oinv[s] = inverse_u64(o[s]);
+    }
+    let (mut c, mut prev, mut low, mut q) = ([0u64; K], [0u64; K], [0u64; K], [0u64; K]);
     for (j, &a) in src.iter().enumerate() {
-        let (x, borrow) = a.overflowing_sub(c);
-        let qj = x.wrapping_mul(oinv);
-        c = ((u128::from(qj) * u128::from(o)) >> 64) as u64 + u64::from(borrow);
-        if j == 0 {
-            low = qj;
-        } else {
-            // (prev >> t) | (qj << (64 − t)), also for t = 0
-            emit(j - 1, (prev >> t) | ((qj << 1) << (63 - t)));
+        for s in 0..K {
+            let (x, borrow) = a.overflowing_sub(c[s]);
+            q[s] = x.wrapping_mul(oinv[s]);
+            c[s] = ((u128::from(q[s]) * u128::from(o[s])) >> 64) as u64 + u64::from(borrow);
         }
-        prev = qj;
+        if j == 0 {
+            low = q;
+        } else {
+            // (prev >> t) | (q << (64 − t)), also for t = 0
+            let mut y = q;
+            for s in 0..K {
+                y[s] = (prev[s] >> t[s]) | ((q[s] << 1) << (63 - t[s]));
+            }
+            emit(j - 1, y);
+        }
+        prev = q;
     }
     if !src.is_empty() {
-        emit(src.len() - 1, prev >> t);
+        let mut y = prev;
+        for s in 0..K {
+            y[s] = prev[s] >> t[s];
+        }
+        emit(src.len() - 1, y);
     }
-    c == 0 && low & ((1u64 << t) - 1) == 0
+    (0..K).all(|s| c[s] == 0 && low[s] & ((1u64 << t[s]) - 1) == 0)
 }
 
-/// `sum += k · (src / d)` for `d > 0` dividing `src` ([`div_shr_each`], the product
-/// added); `false` when `d` does not divide `src` or on a carry out.
-fn div_mul_add(src: &[u64], d: u64, k: u64, sum: &mut [u64]) -> bool {
-    let (mut carry, mut add) = (0u64, false);
+/// `sum += Σ_s k[s] · (src / d[s])` for `K` divisors `d[s] > 0` dividing `src`
+/// ([`div_shr_each`], the products added); `false` when some `d[s]` does not divide `src`
+/// or on a carry out.
+fn div_mul_add<const K: usize>(src: &[u64], d: [u64; K], k: [u64; K], sum: &mut [u64]) -> bool {
+    let (mut carry, mut add) = ([0u64; K], 0u64);
     let exact = div_shr_each(src, d, |j, y| {
-        let p = u128::from(y) * u128::from(k) + u128::from(carry);
-        carry = (p >> 64) as u64;
-        let (s1, c1) = sum[j].overflowing_add(p as u64);
-        let (s2, c2) = s1.overflowing_add(u64::from(add));
-        sum[j] = s2;
-        add = c1 | c2;
+        let mut t = u128::from(sum[j]) + u128::from(add);
+        for s in 0..K {
+            let p = u128::from(y[s]) * u128::from(k[s]) + u128::from(carry[s]);
+            carry[s] = (p >> 64) as u64;
+            t += u128::from(p as u64);
+        }
+        sum[j] = t as u64;
+        add = (t >> 64) as u64;
     });
-    exact && carry == 0 && !add
+    exact && carry.iter().all(|&c| c == 0) && add == 0
 }
 
 /// `x *= m` for the number of `x[..len]` (the rest zero); the new significant length, or
@@ -315,17 +370,24 @@ fn mul_small(x: &mut [u64], len: usize, m: u64) -> Option<usize> {
     Some(len + 1)
 }
 
-/// `dst = k · (src / d)` for `d > 0` dividing `src` ([`div_shr_each`], the product
-/// stored). `false` when `d` does not divide `src` or the product does not fit `dst` (same
-/// length).
-fn div_shr_mul(src: &[u64], d: u64, k: u64, dst: &mut [u64]) -> bool {
-    let mut carry = 0u64;
+/// `dst[s] = k[s] · (src / d[s])` for `K` divisors `d[s] > 0` dividing `src`
+/// ([`div_shr_each`], the products stored). `false` when some `d[s]` does not divide `src`
+/// or a product does not fit its `dst` (`src`'s length).
+fn div_shr_mul<const K: usize>(
+    src: &[u64],
+    d: [u64; K],
+    k: [u64; K],
+    mut dst: [&mut [u64]; K],
+) -> bool {
+    let mut carry = [0u64; K];
     let exact = div_shr_each(src, d, |j, y| {
-        let p = u128::from(y) * u128::from(k) + u128::from(carry);
-        dst[j] = p as u64;
-        carry = (p >> 64) as u64;
+        for s in 0..K {
+            let p = u128::from(y[s]) * u128::from(k[s]) + u128::from(carry[s]);
+            dst[s][j] = p as u64;
+            carry[s] = (p >> 64) as u64;
+        }
     });
-    exact && carry == 0
+    exact && carry.iter().all(|&c| c == 0)
 }
 
 /// `x /= o` in place for the odd `o` (`oinv = o⁻¹ mod 2^64`) dividing `x`; `false` when it
