@@ -6,7 +6,9 @@
 #   build_cpp NAME      g++ -O2 -DNDEBUG cgal/NAME.cpp -> target/compare/bin/NAME when the
 #                       source (or cgal/io.h) is newer than the binary; sets $bin
 #   timed N OUT CMD...  runs CMD (stdout to OUT, stderr to OUT.log) up to N times, keeps
-#                       the best wall time in $t (seconds), $ok=1 if every run exited 0;
+#                       the best wall time in $t (seconds; OUT is removed before each
+#                       run, not truncated inside the timed span), $ok=1 if every run
+#                       exited 0;
 #                       runs after the first only while the best is under $REPEAT_BELOW s
 #                       (default 20), and within $TIMEOUT s each (default 1800: $ok=0,
 #                       $timed_out=1); with CPU=1, $t is then the median CPU time
@@ -66,6 +68,10 @@ timed() {
     if [ $i -gt 0 ] && awk -v t="$t" -v r="${REPEAT_BELOW:-20}" 'BEGIN { exit !(t >= r) }'; then
       break
     fi
+    # the previous run's output is removed before the clock starts: truncating it in the
+    # redirection below freed its page-cache pages inside the timed span (~35 ms for the
+    # 104 MB of the exact 100-gon, a quarter of polardual's run; the same for both tools)
+    rm -f "$out"
     t0=$(now)
     if nice timeout "${TIMEOUT:-1800}" "$@" >"$out" 2>"$out.log"; then :; else
       local rc=$?
