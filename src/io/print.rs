@@ -503,14 +503,16 @@ fn may_tie(x: f64) -> bool {
 }
 
 /// The text of a finite `f64` that is not a tie ([`may_tie`]) exactly as Rust's `{}`
-/// (`plain`) or `{:e}` formatting prints it, from the shortest round-trip digits of `ryu`
+/// (`plain`) or `{:e}` formatting prints it, from the shortest round-trip digits of `zmij`
 /// (both print the shortest decimal that reads back to the same `f64`, the closest one;
 /// `tests/io_print.rs` compares the two on random bit patterns) laid out without the
-/// general formatting machinery (the hot path of `coords --f64` text).
+/// general formatting machinery (the hot path of `coords --f64` text). `zmij` (Schubfach)
+/// took 26 ns per coordinate-like value here where `ryu` took 37 ns, with the same text
+/// on 30 million random values but for its `e+` exponent sign.
 fn shortest_text(x: f64, plain: bool, out: &mut String) {
-    let mut buf = ryu::Buffer::new();
+    let mut buf = zmij::Buffer::new();
     let r = buf.format_finite(x);
-    // in the plain range ryu lays the digits out as `{}` does (`d.ddd`, `0.000ddd`), but
+    // in the plain range zmij lays the digits out as `{}` does (`d.ddd`, `0.000ddd`), but
     // for a `.0` after an integer: its text is used as it is
     if plain && !r.contains('e') {
         out.push_str(r.strip_suffix(".0").unwrap_or(r));
@@ -520,14 +522,15 @@ fn shortest_text(x: f64, plain: bool, out: &mut String) {
         Some(t) => (true, t),
         None => (false, r),
     };
-    // ryu prints `m[.f][e±k]`; read its digits and the decimal exponent `e` of the first
-    // significant digit (value = 0.d1d2… · 10^e)
+    // zmij prints `m[.f][e±k]` (`e+k` for positive exponents, which `parse` reads); read
+    // its digits and the decimal exponent `e` of the first significant digit (value =
+    // 0.d1d2… · 10^e)
     let (mant, exp10) = match r.split_once('e') {
         Some((m, e)) => (m, e.parse::<i32>().unwrap_or(0)),
         None => (r, 0),
     };
     let (int, frac) = mant.split_once('.').unwrap_or((mant, ""));
-    // the digits side by side on the stack (ryu prints at most 17 of them)
+    // the digits side by side on the stack (zmij prints at most 17 of them)
     let mut bytes = [0u8; 40];
     let len = (int.len() + frac.len()).min(bytes.len());
     for (slot, b) in bytes.iter_mut().zip(int.bytes().chain(frac.bytes())) {
