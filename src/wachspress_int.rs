@@ -833,16 +833,38 @@ fn integer_point<Q: ExactScalar>(x: &[Q]) -> Option<([i128; RATIO_MAX_DIM], i128
     for (slot, xk) in parts.iter_mut().zip(x) {
         let (n, dn) = xk.to_i128_ratio()?;
         if dn != q {
-            let g = crate::scalar::gcd_u128(q.unsigned_abs(), dn.unsigned_abs()) as i128;
-            q = q.checked_mul(dn / g)?;
+            // (denominators are positive)
+            q = q.checked_mul(quotient(dn, gcd_positive(q, dn)))?;
         }
         *slot = (n, dn);
     }
     let mut big_x = [0i128; RATIO_MAX_DIM];
     for (xk, &(n, dn)) in big_x.iter_mut().zip(&parts[..x.len()]) {
-        *xk = if dn == q { n } else { n.checked_mul(q / dn)? };
+        *xk = if dn == q {
+            n
+        } else {
+            n.checked_mul(quotient(q, dn))?
+        };
     }
     Some((big_x, q))
+}
+
+/// `gcd(a, b)` for `a, b > 0`: in `u64` when both fit (the common case of point files;
+/// the `u128` gcd is several times slower).
+fn gcd_positive(a: i128, b: i128) -> i128 {
+    match (u64::try_from(a), u64::try_from(b)) {
+        (Ok(a), Ok(b)) => i128::from(crate::scalar::gcd_u64(a, b)),
+        _ => crate::scalar::gcd_u128(a.unsigned_abs(), b.unsigned_abs()) as i128,
+    }
+}
+
+/// `a / b` for `a, b > 0`: a `u64` division when both fit (an `i128` division is a
+/// library call, `__divti3`).
+fn quotient(a: i128, b: i128) -> i128 {
+    match (u64::try_from(a), u64::try_from(b)) {
+        (Ok(a), Ok(b)) => i128::from(a / b),
+        _ => a / b,
+    }
 }
 
 /// For `2 ≤ n < SLACK_LIMIT`, the smallest prime factor `p` of `n` in the low 16 bits and

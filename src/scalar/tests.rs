@@ -877,3 +877,42 @@ exact_suite!(malachite_backend, malachite_q::Rational, "malachite");
 exact_suite!(num_backend, num_rational::BigRational, "num");
 #[cfg(feature = "rug")]
 exact_suite!(rug_backend, ::rug::Rational, "rug");
+
+/// `gcd_u64` against Euclid's algorithm by remainders (the independent route) on random
+/// pairs of every bit length, with zeros, equal values, powers of two and the largest
+/// values.
+#[test]
+fn gcd_u64_is_euclids() {
+    fn euclid(a: u64, b: u64) -> u64 {
+        if b == 0 {
+            a
+        } else {
+            euclid(b, a % b)
+        }
+    }
+    let mut pairs = vec![
+        (0, 0),
+        (0, 9),
+        (9, 0),
+        (1, 1),
+        (u64::MAX, u64::MAX),
+        (u64::MAX, 1),
+        (u64::MAX - 1, u64::MAX),
+        (1 << 63, 1 << 62),
+        (3 << 62, 9 << 58),
+    ];
+    let mut s: u64 = 17;
+    for k in 0..200_000u32 {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let t = s.rotate_left(31).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        // a common factor of random size, so that non-trivial gcds occur
+        let c = 1 + (t >> (40 + k % 24));
+        pairs.push((s >> (k % 64), t >> ((k / 64) % 64)));
+        pairs.push(((s >> 40).wrapping_mul(c), (t >> 40).wrapping_mul(c)));
+    }
+    for (a, b) in pairs {
+        assert_eq!(super::gcd_u64(a, b), euclid(a, b), "gcd({a}, {b})");
+    }
+}
