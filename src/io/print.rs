@@ -300,8 +300,11 @@ fn write_words(words: &mut [u64], out: &mut String) {
 const CHUNKS: usize = MAX_LIMBS * 64 / 63 + 4;
 
 /// [`write_words`] with room for `C` base-`10^19` digits (`T = 19 C` bytes of text):
-/// `C ≥ L · 64 / 63 + 4` for numbers of `L` limbs (at most `L · 64 / 63 + 1` digits, and
-/// three more from the last pass).
+/// `C ≥ 4 ⌈D / 4⌉` for numbers of `L` limbs, `D` the base-`10^19` digits of `2^(64 L) − 1`
+/// (the passes write four digits each): `D` = 9, 17, 33, 65 for `L` = 8, 16, 32, 64, so
+/// the arms of [`write_words`] (12, 20, 36, [`CHUNKS`] = 69) hold 12, 20, 36, 68 — the
+/// first three exactly (more chains per pass, or wider arms, need larger buffers; an
+/// overflow would be an index panic, never a wrong digit).
 fn write_words_n<const C: usize, const T: usize>(words: &mut [u64], out: &mut String) {
     let mut len = words.len();
     // base-10^19 digits, least significant first
