@@ -697,6 +697,77 @@ fn narrow_and_wide_points_in_one_batch_are_the_single_point_lines() {
 }
 
 #[test]
+fn runs_of_large_denominators_in_two_limbs_are_the_rational_routes_text() {
+    // Points of denominator 999 983 in the rectangle [0, 7] × [0, 5]: slacks beyond 2^16,
+    // so the u128 route declines, while the coordinates fit two limbs; `coords` then runs
+    // the fixed-width route first for a count of points and tries the u128 route again
+    // (a run of 70 such points crosses that count), and p/64 points in between go back to
+    // the u128 route. The text must be the exact rational route's (`--json`, the
+    // coordinates as "p/q" strings) on every row, with 1 and 2 threads.
+    let f = write_temp(
+        "rect75.ext",
+        "V-representation\nbegin\n4 3 integer\n1 0 0\n1 7 0\n1 7 5\n1 0 5\nend\n",
+    );
+    let mut s: u64 = 5;
+    let mut rows = Vec::new();
+    for k in 0..150 {
+        s = s
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        let q: u64 = if (70..80).contains(&k) { 64 } else { 999_983 };
+        // strictly inside: 1 ≤ numerator ≤ 7q − 1 (resp. 5q − 1)
+        let x = 1 + (s >> 20) % (7 * q - 1);
+        let y = 1 + (s >> 3) % (5 * q - 1);
+        rows.push(format!("{x}/{q} {y}/{q}"));
+    }
+    let p = write_temp("rect75.pts", &(rows.join("\n") + "\n"));
+    let o = run(&["coords", &f, "--points", &p, "--json"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let json: Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    let exact: Vec<Vec<String>> = json["points"]
+        .as_array()
+        .expect("points")
+        .iter()
+        .map(|pt| {
+            pt["coordinates"]
+                .as_array()
+                .expect("coordinates")
+                .iter()
+                .map(|c| c.as_str().expect("a string").to_string())
+                .collect()
+        })
+        .collect();
+    assert_eq!(exact.len(), rows.len());
+    for threads in ["1", "2"] {
+        let o = run(&["coords", &f, "--points", &p, "--threads", threads]);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let text = String::from_utf8(o.stdout).expect("UTF-8");
+        let lines: Vec<&str> = text.lines().skip(1).collect();
+        assert_eq!(lines.len(), rows.len());
+        for (i, (line, want)) in lines.iter().zip(&exact).enumerate() {
+            let got: Vec<&str> = line.split(' ').collect();
+            assert_eq!(got[0], "interior", "row {i}");
+            assert_eq!(
+                &got[1..],
+                want.as_slice(),
+                "row {i} ({}), {threads} threads",
+                rows[i]
+            );
+        }
+    }
+}
+
+#[test]
 fn dual_of_the_square() {
     // by hand: the polar dual of [−1,1]² is the diamond conv{±e_k} (area 2); each vertex's
     // pyramid is a right triangle of area 1/2, so w = 2·(1/2) = 1 and A_i = v_i

@@ -158,22 +158,35 @@ pub(crate) fn coords(a: &CoordsArgs) -> ExitCode {
             },
             &|x| {
                 // both routes give the same numbers in lowest terms, so the order only
-                // decides the cost: after a point that needed more than two limbs, the
-                // fixed-width route goes first (the u128 route would decline), until it
-                // answers a point in two limbs again
-                if FIXED_FIRST.get() {
+                // decides the cost. After a point that needed more than two limbs the
+                // fixed-width route goes first (the u128 route would decline) until it
+                // answers a point in two limbs; after a point in two limbs that the u128
+                // route declined all the same (slacks of 2^16 and more: points with large
+                // denominators) it goes first for the next FIXED_RUN points, then the u128
+                // route is tried again
+                let run = FIXED_FIRST.get();
+                if run > 0 {
                     if let Some(r) = eval.coordinates_fixed(x) {
-                        if r.width() <= 2 {
-                            FIXED_FIRST.set(false);
-                        }
+                        FIXED_FIRST.set(match run {
+                            UNTIL_NARROW if r.width() <= 2 => 0,
+                            UNTIL_NARROW => UNTIL_NARROW,
+                            n => n - 1,
+                        });
                         return Ok(ExactText::Fixed(r));
                     }
                 }
                 match eval.coordinates_ratios(x) {
-                    Some(r) => Ok(ExactText::Ratios(r)),
+                    Some(r) => {
+                        FIXED_FIRST.set(0);
+                        Ok(ExactText::Ratios(r))
+                    }
                     None => match eval.coordinates_fixed(x) {
                         Some(r) => {
-                            FIXED_FIRST.set(r.width() > 2);
+                            FIXED_FIRST.set(if r.width() > 2 {
+                                UNTIL_NARROW
+                            } else {
+                                FIXED_RUN
+                            });
                             Ok(ExactText::Fixed(r))
                         }
                         None => eval.coordinates(x, &a.opts).map(ExactText::Full),
@@ -196,10 +209,21 @@ pub(crate) fn coords(a: &CoordsArgs) -> ExitCode {
 }
 
 thread_local! {
-    /// Per pool thread: whether `coords`' text route tries the fixed-width route before
-    /// the `u128` one (set after a point that needed more than two limbs).
-    static FIXED_FIRST: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    /// Per pool thread: how many more points `coords`' text route evaluates by the
+    /// fixed-width route before the `u128` one: 0 (the `u128` route first), a count (set to
+    /// [`FIXED_RUN`] after a point in two limbs that the `u128` route declined), or
+    /// [`UNTIL_NARROW`] (after a point that needed more than two limbs).
+    static FIXED_FIRST: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
 }
+
+/// The points the fixed-width route goes first after a point in two limbs that the `u128`
+/// route declined (then the `u128` route is tried once more: a batch whose points all
+/// have slacks of `2^16` and more pays its refusal on one point in 64 instead of every
+/// point).
+const FIXED_RUN: u32 = 63;
+
+/// [`FIXED_FIRST`]: the fixed-width route first until it answers a point in two limbs.
+const UNTIL_NARROW: u32 = u32::MAX;
 
 /// An exact point of `coords` in text form: coordinates of machine integers (interior,
 /// small data) or the full result.
