@@ -650,6 +650,22 @@ fn wide_exact_rows_stream_in_bounded_memory() {
     }
 }
 
+/// The `n` point lines (after the header) of `coords f --points p --threads threads`, which
+/// must succeed.
+fn batch_lines(f: &str, p: &str, threads: &str, n: usize) -> Vec<String> {
+    let o = run(&["coords", f, "--points", p, "--threads", threads]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let text = String::from_utf8(o.stdout).expect("UTF-8");
+    let lines: Vec<String> = text.lines().skip(1).map(str::to_string).collect();
+    assert_eq!(lines.len(), n);
+    lines
+}
+
 #[test]
 fn narrow_and_wide_points_in_one_batch_are_the_single_point_lines() {
     // `coords` tries the fixed-width route first after a point that needed more than two
@@ -674,21 +690,12 @@ fn narrow_and_wide_points_in_one_batch_are_the_single_point_lines() {
     }
     let p = write_temp("parabola12.pts", &(rows.join("\n") + "\n"));
     for threads in ["1", "2"] {
-        let o = run(&["coords", &f, "--points", &p, "--threads", threads]);
-        assert_eq!(
-            o.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        let text = String::from_utf8(o.stdout).expect("UTF-8");
-        let lines: Vec<&str> = text.lines().skip(1).collect();
-        assert_eq!(lines.len(), rows.len());
+        let lines = batch_lines(&f, &p, threads, rows.len());
         for (i, row) in rows.iter().enumerate() {
             let one = run(&["coords", &f, "--at", &row.replace(' ', ",")]);
             assert_eq!(
                 String::from_utf8_lossy(&one.stdout).lines().nth(1),
-                Some(lines[i]),
+                Some(lines[i].as_str()),
                 "row {i} ({row}), {threads} threads"
             );
             assert!(lines[i].starts_with("interior "), "row {i}: {}", lines[i]);
@@ -744,16 +751,7 @@ fn runs_of_large_denominators_in_two_limbs_are_the_rational_routes_text() {
         .collect();
     assert_eq!(exact.len(), rows.len());
     for threads in ["1", "2"] {
-        let o = run(&["coords", &f, "--points", &p, "--threads", threads]);
-        assert_eq!(
-            o.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        let text = String::from_utf8(o.stdout).expect("UTF-8");
-        let lines: Vec<&str> = text.lines().skip(1).collect();
-        assert_eq!(lines.len(), rows.len());
+        let lines = batch_lines(&f, &p, threads, rows.len());
         for (i, (line, want)) in lines.iter().zip(&exact).enumerate() {
             let got: Vec<&str> = line.split(' ').collect();
             assert_eq!(got[0], "interior", "row {i}");
