@@ -834,7 +834,8 @@ fn integer_point<Q: ExactScalar>(x: &[Q]) -> Option<([i128; RATIO_MAX_DIM], i128
         let (n, dn) = xk.to_i128_ratio()?;
         if dn != q {
             // (denominators are positive)
-            q = q.checked_mul(quotient(dn, gcd_positive(q, dn)))?;
+            let g = crate::scalar::gcd_u128(q.unsigned_abs(), dn.unsigned_abs()) as i128;
+            q = q.checked_mul(quotient(dn, g))?;
         }
         *slot = (n, dn);
     }
@@ -847,15 +848,6 @@ fn integer_point<Q: ExactScalar>(x: &[Q]) -> Option<([i128; RATIO_MAX_DIM], i128
         };
     }
     Some((big_x, q))
-}
-
-/// `gcd(a, b)` for `a, b > 0`: in `u64` when both fit (the common case of point files;
-/// the `u128` gcd is several times slower).
-fn gcd_positive(a: i128, b: i128) -> i128 {
-    match (u64::try_from(a), u64::try_from(b)) {
-        (Ok(a), Ok(b)) => i128::from(crate::scalar::gcd_u64(a, b)),
-        _ => crate::scalar::gcd_u128(a.unsigned_abs(), b.unsigned_abs()) as i128,
-    }
 }
 
 /// `a / b` for `a, b > 0`: a `u64` division when both fit (an `i128` division is a

@@ -40,7 +40,7 @@
 use super::{Limits, PolytopeError};
 use crate::linalg::{cofactor_vector_int, rank_int_of};
 use crate::progress::Progress;
-use crate::scalar::{gcd_u64, make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
+use crate::scalar::{make_primitive, primitive_integer_vector, ExactInt, ExactScalar};
 use std::cell::OnceCell;
 use std::cmp::Ordering;
 
@@ -271,15 +271,12 @@ fn cofactor_i128(rows: &[&[i128]], scratch: &mut Vec<i128>) -> Option<Vec<i128>>
     Some(out)
 }
 
-/// Divides `v` by the gcd of its entries (in 64 bits while they fit, stopping at 1).
+/// Divides `v` by the gcd of its entries (`gcd_u128`: in 64 bits while they fit; stopping
+/// at 1).
 pub(crate) fn make_primitive_i128(v: &mut [i128]) {
     let mut g: u128 = 0;
     for x in v.iter() {
-        let a = x.unsigned_abs();
-        g = match (u64::try_from(g), u64::try_from(a)) {
-            (Ok(g), Ok(a)) => u128::from(gcd_u64(g, a)),
-            _ => crate::scalar::gcd_u128(g, a),
-        };
+        g = crate::scalar::gcd_u128(g, x.unsigned_abs());
         if g == 1 {
             return;
         }

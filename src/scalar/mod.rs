@@ -75,8 +75,12 @@ pub(crate) fn gcd_u64(mut u: u64, mut v: u64) -> u64 {
 }
 
 /// The greatest common divisor of `a` and `b` (binary algorithm: shifts and subtractions,
-/// no 128-bit division); `gcd(0, b) = b`.
+/// no 128-bit division); `gcd(0, b) = b`. Values that both fit `u64` go to [`gcd_u64`]
+/// (several times faster: the common case of the integer routes' data).
 pub(crate) fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
+    if let (Ok(x), Ok(y)) = (u64::try_from(a), u64::try_from(b)) {
+        return u128::from(gcd_u64(x, y));
+    }
     if a == 0 {
         return b;
     }
