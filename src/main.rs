@@ -87,7 +87,12 @@ fn main() -> ExitCode {
             }
             cli::verify::verify(json, threads, shard)
         }
-        Command::Hull { file, out, .. } => cli::hull::hull(&file, out),
+        Command::Hull {
+            file,
+            out,
+            max_face_work,
+            ..
+        } => cli::hull::hull(&file, out, max_face_work),
         Command::Dual {
             file,
             at,
@@ -263,6 +268,7 @@ mod tests {
             &["hull", "a.ext", "--out", "ine", "--out", "ext"],
             &["hull", "a.ext", "--algorithm", "dd"],
             &["hull", "a.ext", "--max-dd-work", "5"],
+            &["hull", "a.ext", "--max-face-work", "5"],
             &["hull", "--", "a.ext"],
             &["hull", "a.ext", "--help"],
             &["dual", "a.ext"],

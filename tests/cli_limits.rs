@@ -175,3 +175,40 @@ fn inertia_budgets_refuse_before_the_elimination_and_name_their_flags() {
     assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
     assert!(common::stdout(&o).contains("inertia positive 1 zero 3 negative 2"));
 }
+
+#[test]
+fn the_face_lattice_budget_of_hull_json_refuses_before_the_work_and_names_its_flag() {
+    // `hull --out json` reports the f-vector, which needs the whole face lattice. The
+    // 4-cross-polytope's f-vector by hand: 8 vertices ±e_k; 24 edges (the C(8, 2) = 28
+    // pairs but the 4 antipodal ones); 32 triangles (3 of the 4 axes, 2^3 signs); 16
+    // facets (one per sign vector).
+    let f = write_temp("facework_cross4.ext", &cross(4));
+    let o = run(&["hull", &f, "--out", "json"]);
+    let j = common::json_ok(&o);
+    assert_eq!(j["f_vector"], serde_json::json!([8, 24, 32, 16]));
+    // The first charge, before any face is built, is the facets' own storage: 16 facets
+    // × 4 (1 word of 8 generators + 4) = 320 units, so 319 refuses at once.
+    let o = run(&["hull", &f, "--out", "json", "--max-face-work", "319"]);
+    assert_one_line_error(
+        &o,
+        &["facework_cross4.ext", "face lattice", "--max-face-work N"],
+    );
+    assert!(
+        common::stdout(&o).is_empty(),
+        "nothing printed before the refusal"
+    );
+    // the cdd outputs need no face lattice: the budget does not apply to them
+    let o = run(&["hull", &f, "--max-face-work", "0"]);
+    assert_eq!(o.status.code(), Some(0), "{}", common::stderr(&o));
+    assert!(common::stdout(&o).contains("16 5 integer"));
+    // The 12-cross-polytope has 3^12 − 1 = 531 440 faces (a face is a choice of sign or
+    // absence per axis, not all absent), 4 096 of them facets, each meeting ~2 000 others
+    // at a vertex: a budget of 10^5 units refuses it while the ridges of its first facets
+    // are found, long before the lattice is built.
+    let f = write_temp("facework_cross12.ext", &cross(12));
+    let o = run(&["hull", &f, "--out", "json", "--max-face-work", "100000"]);
+    assert_one_line_error(
+        &o,
+        &["facework_cross12.ext", "would reach", "--max-face-work N"],
+    );
+}

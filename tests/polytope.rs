@@ -49,6 +49,57 @@ fn cubes_have_the_cube_f_vector() {
 }
 
 #[test]
+fn the_face_lattice_within_a_budget_is_the_face_lattice_or_a_refusal() {
+    use polardual::polytope::DEFAULT_MAX_FACE_WORK;
+    use polardual::PolytopeError;
+    // The 5-cube: 32 vertices (one 64-bit word of incidences per face) and 10 facets. The
+    // first charge is the facets' storage, 10 × 4 (1 + 4) = 200 units: 199 refuses before
+    // any face is built, for the f-vector and the lattice alike.
+    let p = Polytope::from_vertices(&rows(&cube(5))).unwrap();
+    let refused = |e: PolytopeError| match e {
+        PolytopeError::BudgetExceeded { needed, limit, .. } => needed > limit,
+        _ => false,
+    };
+    assert!(p.f_vector_within(199).is_err_and(refused));
+    assert!(p.face_lattice_within(199).is_err_and(refused));
+    // within the default budget: the same answers as without a budget
+    assert_eq!(
+        p.f_vector_within(DEFAULT_MAX_FACE_WORK).unwrap(),
+        p.f_vector()
+    );
+    assert_eq!(
+        p.face_lattice_within(DEFAULT_MAX_FACE_WORK).unwrap(),
+        p.face_lattice()
+    );
+    // a budget either gives the f-vector of the unbounded call or refuses: never another
+    // answer (the charges grow with the levels built, so every budget is one or the other)
+    // (the 5-cube's lattice is charged a few 10^4 units: the sweep sees both outcomes)
+    let full = p.f_vector();
+    let (mut answered, mut refusals) = (0, 0);
+    for budget in (0..60_000).step_by(293) {
+        match p.f_vector_within(budget) {
+            Ok(f) => {
+                assert_eq!(f, full, "budget {budget}");
+                answered += 1;
+            }
+            Err(e) => {
+                assert!(refused(e), "budget {budget}");
+                assert!(
+                    answered == 0,
+                    "a larger budget refused after a smaller one answered"
+                );
+                refusals += 1;
+            }
+        }
+    }
+    assert!(answered > 0 && refusals > 0);
+    assert!(
+        p.f_vector_within(50).is_err(),
+        "50 units hold the facets, not their ridges"
+    );
+}
+
+#[test]
 fn cross_polytopes_have_the_cross_f_vector() {
     // f_k of the d-cross-polytope is 2^(k+1) C(d, k+1) (a k-face picks k+1 axes and a sign each)
     for d in 2..=5 {

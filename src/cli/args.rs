@@ -70,6 +70,7 @@ impl Cli {
                 file: file?,
                 out,
                 algorithm: HullAlgo::Auto,
+                max_face_work: polardual::polytope::DEFAULT_MAX_FACE_WORK,
             },
             max_input_bytes: io::ReadLimits::default().max_file_bytes,
             max_dd_work: polardual::polytope::DEFAULT_MAX_DD_WORK,
@@ -154,6 +155,14 @@ pub(crate) enum Command {
         /// The route from generators to facets (the output is the same for all).
         #[arg(long, value_enum, default_value_t = HullAlgo::Auto)]
         algorithm: HullAlgo,
+        /// With `--out json`: refuse (exit 2) a polyhedron whose face lattice, behind the
+        /// `f_vector` field, needs more than N units of work (one 64-bit word of an
+        /// incidence set touched or stored; the default is about 2 s), checked before the
+        /// work. A polytope can have exponentially many faces: the 15-dimensional cut
+        /// polytope of K6 (32 vertices, 368 facets) has millions. The ine and ext outputs
+        /// need no face lattice.
+        #[arg(long, value_name = "N", default_value_t = polardual::polytope::DEFAULT_MAX_FACE_WORK)]
+        max_face_work: u64,
     },
     /// The polar dual of P - x.
     Dual {

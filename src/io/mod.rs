@@ -47,7 +47,7 @@ pub use points::{
 pub(crate) use write::generator_rows;
 pub use write::{
     write_cdv_certificate, write_cdv_schur_certificate, write_ext, write_ext_rows, write_ine,
-    write_ine_rows, write_json,
+    write_ine_rows, write_json, write_json_within,
 };
 
 use crate::polytope::{Generator, Inequality};
@@ -277,6 +277,9 @@ impl<Q: ExactScalar> Parsed<Q> {
             E::ContradictoryRow { row } => format!(
                 "{}: an inequality with zero normal and negative right-hand side: the polyhedron is empty",
                 at(row)
+            ),
+            E::BudgetExceeded { what, .. } if what == crate::polytope::FACE_WORK => format!(
+                "{file}: {e}; raise the limit with --max-face-work N (the ine and ext outputs need no face lattice)"
             ),
             E::BudgetExceeded { .. } => {
                 format!("{file}: {e}; raise the limit with --max-dd-work N")

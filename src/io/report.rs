@@ -12,14 +12,15 @@ use super::Kind;
 use crate::cone::{Cone, VectorCoordinates};
 use crate::coordinates::Location;
 use crate::dual::PolarDual;
-use crate::polytope::{Generator, Polytope};
+use crate::polytope::{Generator, Polytope, PolytopeError};
 use crate::scalar::Rational;
 use crate::wachspress::Ratio128;
 use serde_json::Value;
 
-/// `hull --out json`: [`super::write_json`] pretty-printed, with a final newline.
-pub fn hull_json(p: &Polytope<Rational>) -> String {
-    format!("{:#}\n", super::write_json(p))
+/// `hull --out json`: [`super::write_json_within`] pretty-printed, with a final newline
+/// (refused when the face lattice needs more than `max_work` units).
+pub fn hull_json(p: &Polytope<Rational>, max_work: u64) -> Result<String, PolytopeError> {
+    Ok(format!("{:#}\n", super::write_json_within(p, max_work)?))
 }
 
 /// `dual --out ext`: the vertices of the dual polytope itself (one per facet of `P`, and

@@ -7,7 +7,7 @@
 
 use crate::linalg::inertia::{InertiaCertificate, Pivot, SymmetricMatrix};
 use crate::linalg::schur::SchurCertificate;
-use crate::polytope::{Generator, Inequality, Polytope};
+use crate::polytope::{Generator, Inequality, Polytope, PolytopeError};
 use crate::scalar::{ExactScalar, Scalar};
 use serde_json::{json, Value};
 use std::fmt::Write;
@@ -154,8 +154,25 @@ fn strings<Q: Scalar>(v: &[Q]) -> Value {
 /// ```
 ///
 /// Every exact number is a string in lowest terms; indices are 0-based. The JSON reader
-/// reads it back to the vertices and rays (generators win over `inequalities`).
+/// reads it back to the vertices and rays (generators win over `inequalities`). The
+/// f-vector comes from the whole face lattice, without a limit: for input from outside,
+/// use [`write_json_within`].
 pub fn write_json<Q: ExactScalar>(p: &Polytope<Q>) -> Value {
+    json_with_f_vector(p, p.f_vector())
+}
+
+/// [`write_json`], refused with [`PolytopeError::BudgetExceeded`] (before anything is
+/// written) when the face lattice behind `f_vector` needs more than `max_work` units
+/// ([`Polytope::f_vector_within`]).
+pub fn write_json_within<Q: ExactScalar>(
+    p: &Polytope<Q>,
+    max_work: u64,
+) -> Result<Value, PolytopeError> {
+    Ok(json_with_f_vector(p, p.f_vector_within(max_work)?))
+}
+
+/// [`write_json`] with its f-vector given.
+fn json_with_f_vector<Q: ExactScalar>(p: &Polytope<Q>, f_vector: Vec<usize>) -> Value {
     let ineqs: Vec<Value> = p
         .facets()
         .iter()
@@ -173,7 +190,7 @@ pub fn write_json<Q: ExactScalar>(p: &Polytope<Q>) -> Value {
         "vertex_facets": p.vertex_facets(),
         "edges": p.edges().iter().map(|&(i, j)| json!([i, j])).collect::<Vec<_>>(),
         "ray_edges": p.ray_edges().iter().map(|&(i, j)| json!([i, j])).collect::<Vec<_>>(),
-        "f_vector": p.f_vector(),
+        "f_vector": f_vector,
         "redundant": p.redundant_rows(),
     })
 }

@@ -22,6 +22,7 @@ mod small_rank;
 pub mod triangulation;
 
 pub use faces::FaceLattice;
+pub(crate) use faces::FACE_WORK;
 pub use input::{Generator, Inequality};
 
 use crate::progress::Progress;
@@ -197,6 +198,14 @@ pub enum HullAlgorithm {
 /// 1.1·10¹⁰ by its 38th of 40 rows and stops there after 9.5 s.
 pub const DEFAULT_MAX_DD_WORK: u64 = 1 << 33;
 
+/// The default budget of [`Polytope::face_lattice_within`] and
+/// [`Polytope::f_vector_within`] (and of `hull --out json --max-face-work`): `2^28` ≈
+/// 2.7·10⁸ units (one 64-bit word of an incidence set touched, four per word kept), a few
+/// seconds of work and under 1 GB of face sets. Measured (release build, one core of the
+/// 2-core machine): the 10-cube's f-vector (59 049 faces) passes; the cut polytope of
+/// `K_6` (15D, 32 vertices, 368 facets) is refused after about 3 s.
+pub const DEFAULT_MAX_FACE_WORK: u64 = 1 << 28;
+
 impl Default for Limits {
     fn default() -> Self {
         Limits {
@@ -357,14 +366,37 @@ impl<T: Scalar> Polytope<T> {
         }
     }
 
-    /// The face lattice (all non-empty faces, by dimension).
+    /// The face lattice (all non-empty faces, by dimension). The number of faces can be
+    /// exponential in the vertices and facets (the 15-dimensional cut polytope of `K_6`,
+    /// 32 vertices and 368 facets, has millions): for input from outside, use
+    /// [`face_lattice_within`](Self::face_lattice_within).
     pub fn face_lattice(&self) -> FaceLattice {
-        FaceLattice::new(self)
+        FaceLattice::new(self, u64::MAX).expect("no budget of u64::MAX units runs out")
     }
 
-    /// The f-vector `(f_0, …, f_{d−1})`: the number of faces of each dimension below `d`.
+    /// [`face_lattice`](Self::face_lattice), refused with [`PolytopeError::BudgetExceeded`]
+    /// before its work would pass `max_work` units (one unit per 64-bit word of an
+    /// incidence set touched or stored: see [`DEFAULT_MAX_FACE_WORK`]), so that the work
+    /// and memory spent before a refusal stay proportional to `max_work`.
+    pub fn face_lattice_within(&self, max_work: u64) -> Result<FaceLattice, PolytopeError> {
+        FaceLattice::new(self, max_work)
+    }
+
+    /// The f-vector `(f_0, …, f_{d−1})`: the number of faces of each dimension below `d`
+    /// (from the face lattice, without a limit: see
+    /// [`f_vector_within`](Self::f_vector_within)).
     pub fn f_vector(&self) -> Vec<usize> {
-        self.face_lattice().f_vector()
+        self.f_vector_within(u64::MAX)
+            .expect("no budget of u64::MAX units runs out")
+    }
+
+    /// [`f_vector`](Self::f_vector) within [`face_lattice_within`](Self::face_lattice_within)'s
+    /// budget of `max_work` units (the faces are counted level by level, without their
+    /// index lists).
+    pub fn f_vector_within(&self, max_work: u64) -> Result<Vec<usize>, PolytopeError> {
+        let mut f = vec![0; self.dim];
+        faces::face_levels(self, max_work, &mut 0, |k, level| f[k] = level.len())?;
+        Ok(f)
     }
 
     /// The same polyhedron with coordinates converted to another scalar type (exactly
