@@ -572,6 +572,107 @@ fn cdd_error_linearity() {
     assert_eq!(p.linearity, vec![0, 1]);
 }
 
+#[test]
+fn cdd_and_lrs_options_that_change_the_polyhedron_are_read_as_the_peers_read_them() {
+    // The unit square 0 ≤ x, y ≤ 1 as rows `b c…` (b + c·y ≥ 0), one option added.
+    let square = |pre: &str, post: &str| {
+        format!(
+            "H-representation\n{pre}begin\n4 3 integer\n0 1 0\n0 0 1\n1 -1 0\n1 0 -1\nend\n{post}"
+        )
+    };
+    // `linearity` after `end`: cddlib (dd_ProcessCommandLine) and lrs (its options after
+    // `end`) both make row 3 (x ≤ 1, 0-based 2) an equality; before this reading the file
+    // was the square, for both peers the segment x = 1 (lrslib's `perm4.ine` is written so)
+    let p = cdd(&square("", "linearity 1 3\n"), None).unwrap();
+    assert_eq!(p.linearity, vec![2]);
+    // cddlib's synonyms, before `begin` and after `end`
+    for (pre, post) in [
+        ("equality 1 3\n", ""),
+        ("partial_enum 1 3\n", ""),
+        ("", "equality 1 3\n"),
+        ("", "* a comment\n\npartial_enum 1 3\nincidence\n"),
+    ] {
+        assert_eq!(
+            cdd(&square(pre, post), None).unwrap().linearity,
+            vec![2],
+            "{pre:?} {post:?}"
+        );
+    }
+    // given twice (in either place): an error on the second, never a choice of one
+    assert!(matches!(
+        cdd_err(&square("linearity 1 3\n", "linearity 1 4\n"), None),
+        (Some(10), ErrorKind::BadLinearity { .. })
+    ));
+    // after `end` the range is the rows read (4), the line the option's
+    assert_eq!(
+        cdd_err(&square("", "linearity 1 5\n"), None),
+        (
+            Some(9),
+            ErrorKind::LinearityOutOfRange {
+                index: "5".into(),
+                m: 4
+            }
+        )
+    );
+    // a V linearity row after `end` must be a ray too: row 1 (line 4) is a point
+    let v = "V-representation\nbegin\n2 3 integer\n1 0 0\n0 1 0\nend\nlinearity 1 1\n";
+    assert_eq!(
+        cdd_err(v, None),
+        (Some(4), ErrorKind::LinearityPoint { row: 0 })
+    );
+    let v_ray = "V-representation\nbegin\n2 3 integer\n1 0 0\n0 1 0\nend\nlinearity 1 2\n";
+    assert_eq!(cdd(v_ray, None).unwrap().linearity, vec![1]);
+    // lrs's `nonnegative` before `begin`: the rows x_i ≥ 0 (`0 e_i`, i.e. −e_i·y ≤ 0)
+    // appended, on the option's line (lrs's kq20_11.ine and zfw91.ine use it)
+    let nn = "H-representation\nnonnegative\nbegin\n2 3 integer\n1 -1 0\n1 0 -1\nend\n";
+    let p = cdd(nn, None).unwrap();
+    assert_eq!(
+        ineqs(&p),
+        &[
+            ineq(&[1, 0], 1),
+            ineq(&[0, 1], 1),
+            ineq(&[-1, 0], 0),
+            ineq(&[0, -1], 0)
+        ]
+    );
+    assert_eq!(p.lines, vec![5, 6, 2, 2]);
+    // … an H option only (lrs: "for H-representations only")
+    let nn_v = "V-representation\nnonnegative\nbegin\n1 3 integer\n1 0 0\nend\n";
+    assert!(matches!(
+        cdd_err(nn_v, None),
+        (Some(2), ErrorKind::BadOption { .. })
+    ));
+    // … after `end` lrs skips it ("must come before begin"): so do we
+    let p = cdd(&square("", "nonnegative\n"), None).unwrap();
+    assert_eq!(ineqs(&p).len(), 4);
+    // lrs's `hull` before `begin` is the V keyword
+    let hull = "hull\nbegin\n1 3 integer\n1 0 0\nend\n";
+    assert_eq!(cdd(hull, Some(Kind::H)).unwrap().kind(), Kind::V);
+    assert_eq!(
+        cdd_err(
+            "hull\nH-representation\nbegin\n1 3 integer\n1 0 0\nend\n",
+            None
+        ),
+        (Some(2), ErrorKind::ConflictingRepresentation)
+    );
+    // cddlib's `hull` after `end` reads the rows as V, lrs ignores it: refused for H, a
+    // no-op for V
+    assert!(matches!(
+        cdd_err(&square("", "hull\n"), None),
+        (Some(9), ErrorKind::BadOption { .. })
+    ));
+    let v_hull = "V-representation\nbegin\n1 3 integer\n1 0 0\nend\nhull\n";
+    assert_eq!(cdd(v_hull, None).unwrap().kind(), Kind::V);
+    // options that do not change the polyhedron stay ignored (an objective row on two
+    // lines, lrs's projection and printing options)
+    let p = cdd(
+        &square("", "maximize\n0 1\n1\nproject 1 1\nprintcobasis 10\n"),
+        None,
+    )
+    .unwrap();
+    assert_eq!((ineqs(&p).len(), p.linearity.len()), (4, 0));
+}
+
 // ---------------------------------------------------------------- OFF
 
 #[test]

@@ -10,8 +10,19 @@
 //! m n numtype                 (numtype: integer | rational | real; m may be lrs's `*****`)
 //! m rows of n numbers each, as one stream of numbers: a row may continue on the next line
 //! end
-//! anything after `end` (cdd options) is ignored
+//! options after `end`: `linearity` as before `begin`; the rest is ignored
 //! ```
+//!
+//! The options that change the polyhedron are read as cddlib and lrslib read them:
+//! `linearity k i1 … ik` (also spelled `equality` or `partial_enum`, cddlib's synonyms)
+//! before `begin` or after `end` (both cddlib and lrs read it there; given twice, in either
+//! place, it is an error); lrs's `hull` before `begin` is the V keyword; lrs's
+//! `nonnegative` before `begin` adds the rows `x_i ≥ 0` (`0 e_i`) after the file's rows
+//! (H only; their line is that of `nonnegative`). cddlib's `hull` after `end` (which reads
+//! the rows as a V-representation, where lrs ignores it) is refused for an
+//! H-representation, so that no reading of the file is silently chosen. Other options
+//! (`maximize`, `minimize`, `incidence`, lrs's `project`, `printcobasis`, …) do not change
+//! the polyhedron and are ignored.
 //!
 //! Before `begin`, a line counts as the keyword or `linearity` only if that is its first
 //! word (`begin`, `end`, keywords and numtypes are matched case-insensitively); lines
@@ -74,6 +85,66 @@ fn short_ratio(tok: &str, max_digits: usize) -> Option<(i128, i128)> {
 
 fn is_comment(line: &str) -> bool {
     line.trim_start().starts_with('*')
+}
+
+/// `linearity` or its cddlib synonyms `equality` and `partial_enum`.
+fn is_linearity_word(w: &str) -> bool {
+    ["linearity", "equality", "partial_enum"]
+        .iter()
+        .any(|t| w.eq_ignore_ascii_case(t))
+}
+
+/// The error of a second linearity line (before `begin` or after `end`).
+fn second_linearity(no: usize) -> ParseError {
+    ParseError::at(
+        no,
+        ErrorKind::BadLinearity {
+            reason: "a second `linearity` line (before `begin` or after `end`)".into(),
+        },
+    )
+}
+
+/// The 0-based row indices of `linearity k i1 … ik` (`toks`: the words after the keyword,
+/// on line `lno`), each in `1..=bound`; sorted, without repetitions.
+fn parse_linearity(lno: usize, toks: &[&str], bound: usize) -> Result<Vec<usize>, ParseError> {
+    let bad = |reason: String| ParseError::at(lno, ErrorKind::BadLinearity { reason });
+    let Some(k_text) = toks.first() else {
+        return Err(bad("expected `linearity k i1 … ik`".into()));
+    };
+    let k: usize = match k_text.parse::<usize>() {
+        Ok(k) => k,
+        Err(_) => {
+            return Err(bad(format!(
+                "the count k must be a non-negative integer, found `{}`",
+                snippet(k_text, 40)
+            )))
+        }
+    };
+    let idx = &toks[1..];
+    if idx.len() != k {
+        return Err(bad(format!(
+            "the count says {k} indices but {} follow",
+            idx.len()
+        )));
+    }
+    let mut linearity = Vec::with_capacity(k);
+    for t in idx {
+        match t.parse::<usize>() {
+            Ok(i) if (1..=bound).contains(&i) => linearity.push(i - 1),
+            _ => {
+                return Err(ParseError::at(
+                    lno,
+                    ErrorKind::LinearityOutOfRange {
+                        index: snippet(t, 40),
+                        m: bound,
+                    },
+                ))
+            }
+        }
+    }
+    linearity.sort_unstable();
+    linearity.dedup();
+    Ok(linearity)
 }
 
 fn first_word(line: &str) -> Option<&str> {
@@ -207,13 +278,15 @@ pub fn read_cdd_with<Q: ExactScalar>(
     let mut kind: Option<(Kind, usize)> = None;
     // (line, tokens after `linearity`)
     let mut linearity_line: Option<(usize, Vec<&str>)> = None;
+    // lrs's `nonnegative` (its line)
+    let mut nonnegative: Option<usize> = None;
     let mut begin_line = None;
     for (no, line) in lines.by_ref() {
         if is_comment(line) {
             continue;
         }
         let Some(w) = first_word(line) else { continue };
-        let this = if w.eq_ignore_ascii_case("V-representation") {
+        let this = if w.eq_ignore_ascii_case("V-representation") || w.eq_ignore_ascii_case("hull") {
             Some(Kind::V)
         } else if w.eq_ignore_ascii_case("H-representation") {
             Some(Kind::H)
@@ -227,16 +300,13 @@ pub fn read_cdd_with<Q: ExactScalar>(
                 }
                 _ => kind = Some((k, no)),
             }
-        } else if w.eq_ignore_ascii_case("linearity") {
+        } else if is_linearity_word(w) {
             if linearity_line.is_some() {
-                return Err(ParseError::at(
-                    no,
-                    ErrorKind::BadLinearity {
-                        reason: "a second `linearity` line".into(),
-                    },
-                ));
+                return Err(second_linearity(no));
             }
             linearity_line = Some((no, line.split_ascii_whitespace().skip(1).collect()));
+        } else if w.eq_ignore_ascii_case("nonnegative") {
+            nonnegative = Some(no);
         } else if w.eq_ignore_ascii_case("begin") {
             begin_line = Some(no);
             break;
@@ -250,6 +320,14 @@ pub fn read_cdd_with<Q: ExactScalar>(
         (None, Some(k)) => k,
         (None, None) => return Err(ParseError::at(begin_no, ErrorKind::NoRepresentation)),
     };
+    if let (Some(no), Kind::V) = (nonnegative, kind) {
+        return Err(ParseError::at(
+            no,
+            ErrorKind::BadOption {
+                reason: "lrs's `nonnegative` (the rows x_i ≥ 0) applies to an H-representation, and this is a V-representation".into(),
+            },
+        ));
+    }
 
     // Header: the first non-blank, non-comment line after `begin` (lrs writes its
     // `***** n numtype`, which looks like a comment, where the row count is unknown).
@@ -320,46 +398,10 @@ pub fn read_cdd_with<Q: ExactScalar>(
 
     // Linearity: the indices now, their range against m (or, for `*****`, against the
     // rows found, after reading them).
-    let mut linearity = Vec::new();
-    if let Some((lno, toks)) = &linearity_line {
-        let bad = |reason: String| ParseError::at(*lno, ErrorKind::BadLinearity { reason });
-        let Some(k_text) = toks.first() else {
-            return Err(bad("expected `linearity k i1 … ik`".into()));
-        };
-        let k: usize = match k_text.parse::<usize>() {
-            Ok(k) => k,
-            Err(_) => {
-                return Err(bad(format!(
-                    "the count k must be a non-negative integer, found `{}`",
-                    snippet(k_text, 40)
-                )))
-            }
-        };
-        let idx = &toks[1..];
-        if idx.len() != k {
-            return Err(bad(format!(
-                "the count says {k} indices but {} follow",
-                idx.len()
-            )));
-        }
-        let bound = m.unwrap_or(limits.max_rows);
-        for t in idx {
-            match t.parse::<usize>() {
-                Ok(i) if (1..=bound).contains(&i) => linearity.push(i - 1),
-                _ => {
-                    return Err(ParseError::at(
-                        *lno,
-                        ErrorKind::LinearityOutOfRange {
-                            index: snippet(t, 40),
-                            m: bound,
-                        },
-                    ))
-                }
-            }
-        }
-        linearity.sort_unstable();
-        linearity.dedup();
-    }
+    let mut linearity = match &linearity_line {
+        Some((lno, toks)) => parse_linearity(*lno, toks, m.unwrap_or(limits.max_rows))?,
+        None => Vec::new(),
+    };
 
     // Rows: as cddlib, a stream of numbers regardless of line breaks, `n` to a row, up to
     // `end`. A row's line is the line of its first entry; an error names the line of the
@@ -474,6 +516,48 @@ pub fn read_cdd_with<Q: ExactScalar>(
             ));
         }
         return Err(ParseError::at(last_no, ErrorKind::MissingEnd));
+    }
+    // options after `end`, as cddlib and lrs read them
+    for (no, line) in lines {
+        if is_comment(line) {
+            continue;
+        }
+        let Some(w) = first_word(line) else { continue };
+        if is_linearity_word(w) {
+            if linearity_line.is_some() {
+                return Err(second_linearity(no));
+            }
+            let toks: Vec<&str> = line.split_ascii_whitespace().skip(1).collect();
+            linearity = parse_linearity(no, &toks, got)?;
+            if kind == Kind::V {
+                if let Some(&row) = linearity
+                    .iter()
+                    .find(|&&r| matches!(gens[r], Generator::Point(_)))
+                {
+                    return Err(ParseError::at(
+                        row_lines[row],
+                        ErrorKind::LinearityPoint { row },
+                    ));
+                }
+            }
+            linearity_line = Some((no, toks));
+        } else if w.eq_ignore_ascii_case("hull") && kind == Kind::H {
+            return Err(ParseError::at(
+                no,
+                ErrorKind::BadOption {
+                    reason: "`hull` after `end` makes cddlib read the rows as a V-representation (lrs ignores it there) but they are read as an H-representation here: write `V-representation` before `begin`, or remove `hull`".into(),
+                },
+            ));
+        }
+    }
+    // lrs's `nonnegative`: the rows x_i ≥ 0 after the file's
+    if let Some(no) = nonnegative {
+        for i in 0..n - 1 {
+            let mut a = vec![Q::zero(); n - 1];
+            a[i] = Q::one().neg();
+            ineqs.push(Inequality { a, b: Q::zero() });
+            row_lines.push(no);
+        }
     }
     if m.is_none() {
         if let (Some((lno, _)), Some(&last)) = (&linearity_line, linearity.last()) {

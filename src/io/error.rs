@@ -164,6 +164,13 @@ pub enum ErrorKind {
         /// What is wrong with it.
         reason: String,
     },
+    /// A cdd or lrs option that cannot be read as the peers read it (the line is the
+    /// option's).
+    #[error("unsupported option: {reason}")]
+    BadOption {
+        /// What is wrong with it.
+        reason: String,
+    },
     /// A linearity index outside `1..=m` (the line is that of `linearity`).
     #[error("linearity index {index} is not a row number in 1..={m}")]
     LinearityOutOfRange {
