@@ -387,9 +387,16 @@ class Polytope:
         """The 0-based input rows that are neither vertices, extreme rays nor facets."""
         return tuple(self._n.redundant_rows())
 
-    def f_vector(self) -> Tuple[int, ...]:
-        """``(f_0, …, f_{d−1})``: the number of faces of each dimension."""
-        return tuple(self._n.f_vector())
+    def f_vector(self, *, max_work: int = 1 << 28) -> Tuple[int, ...]:
+        """``(f_0, …, f_{d−1})``: the number of faces of each dimension.
+
+        The face lattice behind it can be exponentially large (the 15-dimensional cut
+        polytope of K6 has 32 vertices, 368 facets and millions of faces): its work is
+        charged before it is done, in units of one 64-bit word of an incidence set
+        (``hull --out json --max-face-work``; the default is a few seconds), and
+        ``ValueError`` is raised past ``max_work``.
+        """
+        return tuple(self._n.f_vector(max_work))
 
     def wachspress(
         self, x: Iterable[Number], *, gradient: bool = False, extend: bool = False

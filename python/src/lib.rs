@@ -389,9 +389,15 @@ impl NativePolytope {
         self.p.redundant_rows()
     }
 
-    /// `(f_0, …, f_{d−1})`.
-    fn f_vector(&self) -> Vec<usize> {
-        self.p.f_vector()
+    /// `(f_0, …, f_{d−1})`, within a face-lattice budget of `max_work` units
+    /// (`Polytope::f_vector_within`; `ValueError` past it).
+    #[pyo3(signature = (max_work = polardual::polytope::DEFAULT_MAX_FACE_WORK))]
+    fn f_vector(&self, max_work: u64) -> PyResult<Vec<usize>> {
+        guard(|| {
+            self.p
+                .f_vector_within(max_work)
+                .map_err(|e| format!("{}: {e}; raise max_work", self.parsed.file))
+        })
     }
 
     /// Where the polytope came from (a path, `<vertices>` or `<inequalities>`).

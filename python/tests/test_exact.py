@@ -176,6 +176,11 @@ def test_f_vectors_and_facets():
     cube = Polytope.from_vertices(list(itertools.product([0, 1], repeat=3)))
     assert cube.f_vector() == (8, 12, 6)
     assert Polytope.from_vertices(PENTAGON).f_vector() == (5, 5)
+    # the face lattice is charged before the work: the cube's 6 facets alone are
+    # 6 * 4 * (1 word + 4) = 120 units, so 119 refuses (and the default answers)
+    with pytest.raises(ValueError, match="face lattice"):
+        cube.f_vector(max_work=119)
+    assert cube.f_vector(max_work=1 << 28) == (8, 12, 6)
     assert cube.dim == 3 and len(cube.facets) == 6
     for f in cube.facets:
         on = [v for v in cube.vertices if sum(a * c for a, c in zip(f.a, v)) == f.b]
