@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The expensive inputs of issue 9, each run as a user would under a 2 GB address-space
+# The expensive inputs of issue 9 (and the cut polytope of K6 of the peers' examples), each run as a user would under a 2 GB address-space
 # limit and a 60 s timeout: prints exit status, wall time, peak memory and the error line.
 # Every line must show rc=0 or rc=2 (never 124 = timeout, 137 = killed).
 # Usage: bash benches/hostile.sh   (builds the release binary; needs python3)
@@ -26,6 +26,11 @@ ext("cube10.ext", [list(p) for p in itertools.product((-1, 1), repeat=10)])
 ext("simplex32.ext", [[int(j == k) for j in range(32)] for k in range(32)] + [[-1] * 32])
 random.seed(1)
 ext("big6.ext", [[random.randrange(10**2999, 10**3000) * random.choice((1, -1)) for _ in range(6)] for _ in range(30)])
+# the cut polytope of K6 (cddlib's ccp6.ext, lrslib's cut32_16.ext): the 32 cuts S ∋ 1 as
+# ±1 vectors over the 15 edges; 368 facets, millions of faces
+pairs = list(itertools.combinations(range(6), 2))
+ext("cut6.ext", [[1 - 2 * ((i in s) != (j in s)) for i, j in pairs]
+                 for s in ({0} | {k + 1 for k in range(5) if m >> k & 1} for m in range(32))])
 PY
 run() {
     local start end rc
@@ -49,3 +54,5 @@ run cdv simplex32.ext
 run cdv cube10.ext --no-inertia
 run cdv cube10.ext
 run coords cross12.ext --at 1/100,0,0,0,0,0,0,0,0,0,0,0
+run hull cut6.ext
+run hull cut6.ext --out json
