@@ -77,13 +77,15 @@ fn charge_faces(spent: &mut u64, cost: u64, max_work: u64) -> Result<(), Polytop
 /// offset by the number of vertices).
 ///
 /// The work is charged to `spent` against `max_work` before it is done, in units of one
-/// 64-bit word of an incidence set: per face, the intersections with the facets near it
-/// (`words` each), the maximality filter of its candidates (`words` per pair), and the
-/// storage of each new face (`4 (words + 4)`: a kept face costs at most ~3.5 bytes per
-/// unit, so the memory of the two levels kept is bounded by the budget too). A polytope can have exponentially many faces in
-/// its vertices and facets (the 15-dimensional cut polytope of `K_6` has 32 vertices and
-/// 368 facets), and a face's set is as wide as the polytope has generators (35 700 for the
-/// dual of the cyclic polytope `C(25, 12)`), so the units count both.
+/// 64-bit word of an incidence set: per face, sorting its generators (one unit a
+/// comparison) and listing their facets (one a facet), the intersections with the
+/// facets near it (`words` each), the maximality filter of its candidates (`words` per
+/// pair), and the storage of each new face (`4 (words + 4)`: a kept face costs at most
+/// ~3.5 bytes per unit, so the memory of the faces kept is bounded by the budget too). A
+/// polytope can have exponentially many faces in its vertices and facets (the
+/// 15-dimensional cut polytope of `K_6` has 32 vertices and 368 facets), and a face's set
+/// is as wide as the polytope has generators (35 700 for the dual of the cyclic polytope
+/// `C(25, 12)`), so the units count both.
 pub(crate) fn face_levels<T: Scalar>(
     p: &Polytope<T>,
     max_work: u64,
@@ -97,7 +99,7 @@ pub(crate) fn face_levels<T: Scalar>(
     let nv = p.vertices.len();
     let n = nv + p.rays.len();
     let words = (n as u64).div_ceil(64).max(1);
-    // a kept face: its set and its hash-set entry, about 13 bytes per unit for one word
+    // a kept face: its set and its hash-set entry, ~70 bytes for one word (3.5 per unit)
     let stored = 4 * (words + 4);
     charge_faces(
         spent,
@@ -123,12 +125,18 @@ pub(crate) fn face_levels<T: Scalar>(
             let size = face.count();
             // a facet cutting a (k−1)-face out of this face contains at least k of its
             // `size` generators, hence one of any `size − k + 1` of them: take the
-            // generators on the fewest facets
+            // generators on the fewest facets (the sort charged first, one unit a
+            // comparison, then the facets of the generators taken)
+            let sort = (size as u64).saturating_mul(1 + u64::from((size as u64 + 1).ilog2()));
+            charge_faces(spent, sort, max_work)?;
             let mut gens: Vec<usize> = face.iter().collect();
             gens.sort_by_key(|&g| gen_facets[g].len());
+            let taken = &gens[..size + 1 - k.min(size)];
+            let incident: u64 = taken.iter().map(|&g| gen_facets[g].len() as u64).sum();
+            charge_faces(spent, incident, max_work)?;
             stamp += 1;
             let mut near: Vec<usize> = Vec::new();
-            for &g in &gens[..size + 1 - k.min(size)] {
+            for &g in taken {
                 for &t in gen_facets[g] {
                     if seen[t] != stamp {
                         seen[t] = stamp;

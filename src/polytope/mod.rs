@@ -203,7 +203,8 @@ pub const DEFAULT_MAX_DD_WORK: u64 = 1 << 33;
 /// 2.7·10⁸ units (one 64-bit word of an incidence set touched, four per word kept), a few
 /// seconds of work and under 1 GB of face sets. Measured (release build, one core of the
 /// 2-core machine): the 10-cube's f-vector (59 049 faces) passes; the cut polytope of
-/// `K_6` (15D, 32 vertices, 368 facets) is refused after about 3 s.
+/// `K_6` (15D, 32 vertices, 368 facets) is refused after about 1.4 s, the 12-cube (531 441
+/// faces, 4 096 vertices) after 0.3 s (with `--max-face-work 10^11` it finishes in 5.6 s).
 pub const DEFAULT_MAX_FACE_WORK: u64 = 1 << 28;
 
 impl Default for Limits {
