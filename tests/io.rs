@@ -598,7 +598,16 @@ fn cdd_and_lrs_options_that_change_the_polyhedron_are_read_as_the_peers_read_the
             "{pre:?} {post:?}"
         );
     }
-    // given twice (in either place): an error on the second, never a choice of one
+    // given twice with the same rows (lrslib's perm5–9.ine repeat theirs after `end`): the
+    // one reading of both peers
+    for (pre, post) in [
+        ("linearity 1 3\n", "linearity 1 3\n"),
+        ("linearity 1 3\nequality 1 3\n", ""),
+    ] {
+        assert_eq!(cdd(&square(pre, post), None).unwrap().linearity, vec![2]);
+    }
+    // other rows (in either place): an error on the second, never a choice of one (cddlib
+    // takes the union, lrs the last)
     assert!(matches!(
         cdd_err(&square("linearity 1 3\n", "linearity 1 4\n"), None),
         (Some(10), ErrorKind::BadLinearity { .. })

@@ -15,8 +15,9 @@
 //!
 //! The options that change the polyhedron are read as cddlib and lrslib read them:
 //! `linearity k i1 … ik` (also spelled `equality` or `partial_enum`, cddlib's synonyms)
-//! before `begin` or after `end` (both cddlib and lrs read it there; given twice, in either
-//! place, it is an error); lrs's `hull` before `begin` is the V keyword; lrs's
+//! before `begin` or after `end` (both cddlib and lrs read it there; given more than once,
+//! in either place, the lines must list the same rows: cddlib takes their union, lrs the
+//! last one, so other lists are an error); lrs's `hull` before `begin` is the V keyword; lrs's
 //! `nonnegative` before `begin` adds the rows `x_i ≥ 0` (`0 e_i`) after the file's rows
 //! (H only; their line is that of `nonnegative`). cddlib's `hull` after `end` (which reads
 //! the rows as a V-representation, where lrs ignores it) is refused for an
@@ -94,12 +95,13 @@ fn is_linearity_word(w: &str) -> bool {
         .any(|t| w.eq_ignore_ascii_case(t))
 }
 
-/// The error of a second linearity line (before `begin` or after `end`).
+/// The error of a second linearity line (before `begin` or after `end`) that lists other
+/// rows than the first: cddlib takes the union of all of them, lrs the last one.
 fn second_linearity(no: usize) -> ParseError {
     ParseError::at(
         no,
         ErrorKind::BadLinearity {
-            reason: "a second `linearity` line (before `begin` or after `end`)".into(),
+            reason: "a second `linearity` line lists other rows than the first (cddlib takes their union, lrs the last one)".into(),
         },
     )
 }
@@ -278,6 +280,8 @@ pub fn read_cdd_with<Q: ExactScalar>(
     let mut kind: Option<(Kind, usize)> = None;
     // (line, tokens after `linearity`)
     let mut linearity_line: Option<(usize, Vec<&str>)> = None;
+    // further linearity lines before `begin`: accepted when they list the same rows
+    let mut more_linearity: Vec<(usize, Vec<&str>)> = Vec::new();
     // lrs's `nonnegative` (its line)
     let mut nonnegative: Option<usize> = None;
     let mut begin_line = None;
@@ -301,10 +305,12 @@ pub fn read_cdd_with<Q: ExactScalar>(
                 _ => kind = Some((k, no)),
             }
         } else if is_linearity_word(w) {
+            let toks = line.split_ascii_whitespace().skip(1).collect();
             if linearity_line.is_some() {
-                return Err(second_linearity(no));
+                more_linearity.push((no, toks));
+            } else {
+                linearity_line = Some((no, toks));
             }
-            linearity_line = Some((no, line.split_ascii_whitespace().skip(1).collect()));
         } else if w.eq_ignore_ascii_case("nonnegative") {
             nonnegative = Some(no);
         } else if w.eq_ignore_ascii_case("begin") {
@@ -398,10 +404,16 @@ pub fn read_cdd_with<Q: ExactScalar>(
 
     // Linearity: the indices now, their range against m (or, for `*****`, against the
     // rows found, after reading them).
+    let bound = m.unwrap_or(limits.max_rows);
     let mut linearity = match &linearity_line {
-        Some((lno, toks)) => parse_linearity(*lno, toks, m.unwrap_or(limits.max_rows))?,
+        Some((lno, toks)) => parse_linearity(*lno, toks, bound)?,
         None => Vec::new(),
     };
+    for (lno, toks) in &more_linearity {
+        if parse_linearity(*lno, toks, bound)? != linearity {
+            return Err(second_linearity(*lno));
+        }
+    }
 
     // Rows: as cddlib, a stream of numbers regardless of line breaks, `n` to a row, up to
     // `end`. A row's line is the line of its first entry; an error names the line of the
@@ -524,11 +536,15 @@ pub fn read_cdd_with<Q: ExactScalar>(
         }
         let Some(w) = first_word(line) else { continue };
         if is_linearity_word(w) {
-            if linearity_line.is_some() {
-                return Err(second_linearity(no));
-            }
             let toks: Vec<&str> = line.split_ascii_whitespace().skip(1).collect();
-            linearity = parse_linearity(no, &toks, got)?;
+            let listed = parse_linearity(no, &toks, got)?;
+            if linearity_line.is_some() {
+                if listed != linearity {
+                    return Err(second_linearity(no));
+                }
+                continue;
+            }
+            linearity = listed;
             if kind == Kind::V {
                 if let Some(&row) = linearity
                     .iter()
