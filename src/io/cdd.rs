@@ -10,7 +10,7 @@
 //! m n numtype                 (numtype: integer | rational | real; m may be lrs's `*****`)
 //! m rows of n numbers each, as one stream of numbers: a row may continue on the next line
 //! end
-//! options after `end`: `linearity` as before `begin`; the rest is ignored
+//! options after `end`: `linearity` as before `begin`, `hull` (below); the rest is ignored
 //! ```
 //!
 //! The options that change the polyhedron are read as cddlib and lrslib read them:
