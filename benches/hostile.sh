@@ -27,7 +27,7 @@ ext("simplex32.ext", [[int(j == k) for j in range(32)] for k in range(32)] + [[-
 random.seed(1)
 ext("big6.ext", [[random.randrange(10**2999, 10**3000) * random.choice((1, -1)) for _ in range(6)] for _ in range(30)])
 # the cut polytope of K6 (cddlib's ccp6.ext, lrslib's cut32_16.ext): the 32 cuts S ∋ 1 as
-# ±1 vectors over the 15 edges; 368 facets, millions of faces
+# ±1 vectors over the 15 edges; 368 facets, more than a million faces
 pairs = list(itertools.combinations(range(6), 2))
 ext("cut6.ext", [[1 - 2 * ((i in s) != (j in s)) for i, j in pairs]
                  for s in ({0} | {k + 1 for k in range(5) if m >> k & 1} for m in range(32))])

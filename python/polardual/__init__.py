@@ -391,7 +391,7 @@ class Polytope:
         """``(f_0, …, f_{d−1})``: the number of faces of each dimension.
 
         The face lattice behind it can be exponentially large (the 15-dimensional cut
-        polytope of K6 has 32 vertices, 368 facets and millions of faces): its work is
+        polytope of K6 has 32 vertices, 368 facets and over a million faces): its work is
         charged before it is done, in units of one 64-bit word of an incidence set
         (``hull --out json --max-face-work``; the default is a few seconds), and
         ``ValueError`` is raised past ``max_work``.

@@ -159,7 +159,7 @@ pub(crate) enum Command {
         /// `f_vector` field, needs more than N units of work (one 64-bit word of an
         /// incidence set touched or stored; the default is about 2 s), checked before the
         /// work. A polytope can have exponentially many faces: the 15-dimensional cut
-        /// polytope of K6 (32 vertices, 368 facets) has millions. The ine and ext outputs
+        /// polytope of K6 (32 vertices, 368 facets) has more than a million. The ine and ext outputs
         /// need no face lattice.
         #[arg(long, value_name = "N", default_value_t = polardual::polytope::DEFAULT_MAX_FACE_WORK)]
         max_face_work: u64,

@@ -369,7 +369,7 @@ impl<T: Scalar> Polytope<T> {
 
     /// The face lattice (all non-empty faces, by dimension). The number of faces can be
     /// exponential in the vertices and facets (the 15-dimensional cut polytope of `K_6`,
-    /// 32 vertices and 368 facets, has millions): for input from outside, use
+    /// 32 vertices and 368 facets, has more than a million): for input from outside, use
     /// [`face_lattice_within`](Self::face_lattice_within).
     pub fn face_lattice(&self) -> FaceLattice {
         FaceLattice::new(self, u64::MAX).expect("no budget of u64::MAX units runs out")
