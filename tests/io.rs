@@ -657,6 +657,9 @@ fn cdd_and_lrs_options_that_change_the_polyhedron_are_read_as_the_peers_read_the
     // lrs's `hull` before `begin` is the V keyword
     let hull = "hull\nbegin\n1 3 integer\n1 0 0\nend\n";
     assert_eq!(cdd(hull, Some(Kind::H)).unwrap().kind(), Kind::V);
+    // … alone on its line: a title that starts with the word stays free text
+    let title = "hull of a square\nH-representation\nbegin\n1 3 integer\n1 0 0\nend\n";
+    assert_eq!(cdd(title, None).unwrap().kind(), Kind::H);
     assert_eq!(
         cdd_err(
             "hull\nH-representation\nbegin\n1 3 integer\n1 0 0\nend\n",

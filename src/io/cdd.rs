@@ -17,7 +17,8 @@
 //! `linearity k i1 … ik` (also spelled `equality` or `partial_enum`, cddlib's synonyms)
 //! before `begin` or after `end` (both cddlib and lrs read it there; given more than once,
 //! in either place, the lines must list the same rows: cddlib takes their union, lrs the
-//! last one, so other lists are an error); lrs's `hull` before `begin` is the V keyword; lrs's
+//! last one, so other lists are an error); lrs's `hull` before `begin`, alone on its line,
+//! is the V keyword; lrs's
 //! `nonnegative` before `begin` adds the rows `x_i ≥ 0` (`0 e_i`) after the file's rows
 //! (H only; their line is that of `nonnegative`). cddlib's `hull` after `end` (which reads
 //! the rows as a V-representation, where lrs ignores it) is refused for an
@@ -290,7 +291,9 @@ pub fn read_cdd_with<Q: ExactScalar>(
             continue;
         }
         let Some(w) = first_word(line) else { continue };
-        let this = if w.eq_ignore_ascii_case("V-representation") || w.eq_ignore_ascii_case("hull") {
+        // lrs's `hull` option on a line of its own (a title such as "hull of …" stays text)
+        let hull = w.eq_ignore_ascii_case("hull") && line.split_ascii_whitespace().count() == 1;
+        let this = if w.eq_ignore_ascii_case("V-representation") || hull {
             Some(Kind::V)
         } else if w.eq_ignore_ascii_case("H-representation") {
             Some(Kind::H)
